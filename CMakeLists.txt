@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian 12's VTK 9.1 and PCL configs need MPI::MPI_C (see below).
+project(virtual_white_cane VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+include(cmake/CompilerOptions.cmake)
+
+# --- dependencies (Debian 12 packages, see README) -------------------------------------------
+# Debian 12 pitfall: PCL's and VTK 9.1's configs reference MPI::MPI_C; find it first.
+find_package(MPI COMPONENTS C REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY IOXML FiltersCore)
+find_package(PCL REQUIRED COMPONENTS common io sample_consensus segmentation)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(glm REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OPENAL REQUIRED IMPORTED_TARGET openal)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+
+# --- core: the device pipeline (Eigen, PCL, OpenCV only) --------------------------------------
+add_library(vwc_core
+  core/intrinsics.cpp
+  core/sensor_frame.cpp
+)
+target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} opencv_core opencv_imgproc
+  Threads::Threads)
+target_include_directories(vwc_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+vwc_target_policy(vwc_core)
+
+# --- scenes: scene model, builders, the YAML format, the library -----------------------------
+add_library(vwc_scenes
+  scenes/scene.cpp
+  scenes/trajectory.cpp
+  scenes/builders.cpp
+  scenes/scene_file.cpp
+  scenes/mesh_import.cpp
+  scenes/yaml_reader.cpp
+)
+target_include_directories(vwc_scenes PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_scenes PUBLIC Eigen3::Eigen PRIVATE yaml-cpp VTK::CommonCore
+  VTK::CommonDataModel VTK::IOGeometry VTK::IOPLY VTK::FiltersCore)
+target_compile_definitions(vwc_scenes PRIVATE
+  VWC_SCENE_LIBRARY_DIR="${CMAKE_SOURCE_DIR}/scenes/library")
+vwc_target_policy(vwc_scenes)
+
+# --- renderer: the simulated ToF sensor (OSMesa, GLM) ----------------------------------------
+add_library(vwc_renderer
+  renderer/depth_image.cpp
+  renderer/sensor_profile.cpp
+  renderer/gl_renderer.cpp
+  renderer/ray_caster.cpp
+  renderer/tof_model.cpp
+  renderer/simulator.cpp
+)
+target_include_directories(vwc_renderer PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_renderer PUBLIC vwc_core vwc_scenes PRIVATE PkgConfig::OSMESA glm::glm
+  yaml-cpp)
+target_compile_definitions(vwc_renderer PRIVATE
+  VWC_PROFILE_DIR="${CMAKE_SOURCE_DIR}/renderer/profiles")
+vwc_target_policy(vwc_renderer)
+
+# --- sim: the vwc command line (a library so tests can reach it, and a thin main) -------------
+add_library(vwc_sim
+  sim/cli.cpp
+  sim/frame_io.cpp
+  sim/pcd_writer.cpp
+  sim/png_io.cpp
+  sim/atomic_output.cpp
+  sim/commands_scenes.cpp
+  sim/commands_render.cpp
+)
+target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer PRIVATE nlohmann_json::nlohmann_json
+  CLI11::CLI11 opencv_imgcodecs)
+vwc_target_policy(vwc_sim)
+
+add_executable(vwc sim/main.cpp)
+target_link_libraries(vwc PRIVATE vwc_sim)
+vwc_target_policy(vwc)
+
+# --- tests ------------------------------------------------------------------------------------
+enable_testing()
+include(GoogleTest)
+add_executable(vwc_tests
+  tests/core/intrinsics_test.cpp
+  tests/core/dependency_test.cpp
+  tests/scenes/trajectory_test.cpp
+  tests/scenes/builders_test.cpp
+  tests/scenes/scene_file_test.cpp
+  tests/renderer/gl_renderer_test.cpp
+  tests/renderer/tof_model_test.cpp
+  tests/renderer/simulator_test.cpp
+  tests/sim/render_command_test.cpp
+)
+target_link_libraries(vwc_tests PRIVATE vwc_sim GTest::gtest_main GTest::gmock ${PCL_LIBRARIES}
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(vwc_tests PRIVATE VWC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  VWC_BINARY="$<TARGET_FILE:vwc>")
+add_dependencies(vwc_tests vwc)
+vwc_target_policy(vwc_tests)
+gtest_discover_tests(vwc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

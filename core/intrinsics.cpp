@@ -1,0 +1,65 @@
+#include "core/intrinsics.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace vwc::core {
+
+Eigen::Vector2d Distort(const Intrinsics& K, const Eigen::Vector2d& u) {
+  const double x = u.x(), y = u.y();
+  const double r2 = x * x + y * y;
+  // Eq. 4.3 divided by r_u: r_d / r_u = 1 + k1 r^2 + k2 r^4 + k3 r^6
+  const double radial = 1.0 + r2 * (K.k1 + r2 * (K.k2 + r2 * K.k3));
+  // Brown's tangential terms
+  const double dx = 2.0 * K.p1 * x * y + K.p2 * (r2 + 2.0 * x * x);
+  const double dy = K.p1 * (r2 + 2.0 * y * y) + 2.0 * K.p2 * x * y;
+  return {x * radial + dx, y * radial + dy};
+}
+
+namespace {
+
+// Jacobian of Distort, for the Newton steps of Undistort.
+Eigen::Matrix2d DistortJacobian(const Intrinsics& K, const Eigen::Vector2d& u) {
+  const double x = u.x(), y = u.y();
+  const double r2 = x * x + y * y;
+  const double radial = 1.0 + r2 * (K.k1 + r2 * (K.k2 + r2 * K.k3));
+  const double dradial_dr2 = K.k1 + r2 * (2.0 * K.k2 + 3.0 * r2 * K.k3);
+  Eigen::Matrix2d J;
+  J(0, 0) = radial + 2.0 * x * x * dradial_dr2 + 2.0 * K.p1 * y + 6.0 * K.p2 * x;
+  J(0, 1) = 2.0 * x * y * dradial_dr2 + 2.0 * K.p1 * x + 2.0 * K.p2 * y;
+  J(1, 0) = 2.0 * x * y * dradial_dr2 + 2.0 * K.p1 * x + 2.0 * K.p2 * y;
+  J(1, 1) = radial + 2.0 * y * y * dradial_dr2 + 6.0 * K.p1 * y + 2.0 * K.p2 * x;
+  return J;
+}
+
+}  // namespace
+
+Eigen::Vector2d Undistort(const Intrinsics& K, const Eigen::Vector2d& d) {
+  Eigen::Vector2d u = d;
+  for (int i = 0; i < 20; ++i) {
+    // Newton step on Distort(u) - d = 0
+    const Eigen::Vector2d residual = Distort(K, u) - d;
+    if (residual.squaredNorm() < 1e-26) break;
+    u -= DistortJacobian(K, u).inverse() * residual;
+  }
+  return u;
+}
+
+std::optional<Eigen::Vector2d> Project(const Intrinsics& K, const Eigen::Vector3d& p) {
+  if (!(p.z() > 0.0)) return std::nullopt;
+  // Eq. 4.2: normalised undistorted coordinates
+  const Eigen::Vector2d normalised(p.x() / p.z(), p.y() / p.z());
+  // Eq. 4.3 and the tangential terms
+  const Eigen::Vector2d distorted = Distort(K, normalised);
+  // Eq. 4.1
+  return Eigen::Vector2d(K.fx_px * distorted.x() + K.cx_px, K.fy_px * distorted.y() + K.cy_px);
+}
+
+Eigen::Vector3d PixelRay(const Intrinsics& K, const Eigen::Vector2d& pixel) {
+  const Eigen::Vector2d distorted((pixel.x() - K.cx_px) / K.fx_px,
+                                  (pixel.y() - K.cy_px) / K.fy_px);
+  const Eigen::Vector2d u = Undistort(K, distorted);
+  return {u.x(), u.y(), 1.0};
+}
+
+}  // namespace vwc::core

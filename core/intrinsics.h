@@ -1,0 +1,44 @@
+// Pinhole camera with Brown distortion: the projection of Eq. 4.1-4.3 (§4.2.3).
+//
+// The thesis prints Eq. 4.1 and 4.3 with typos (PIPELINE.md, step 1); the intended model is
+//   x = fx * (X/Z) * (r_d/r_u) + cx,   y = fy * (Y/Z) * (r_d/r_u) + cy,
+//   r_u = sqrt((X^2 + Y^2) / Z^2),     r_d = r_u + k1 r_u^3 + k2 r_u^5 + k3 r_u^7.
+// The tangential terms p1, p2 of Brown's model are kept as well (zero reduces this to Eq. 4.3),
+// because the Tango calibration of the Phab 2 Pro carries them.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+namespace vwc::core {
+
+struct Intrinsics {
+  int width_px = 224;        // native image width (§4.4.1)
+  int height_px = 172;       // native image height (§4.4.1)
+  double fx_px = 216.026;    // focal length x, Phab 2 Pro Tango calibration
+  double fy_px = 216.026;    // focal length y
+  double cx_px = 111.951;    // principal point x
+  double cy_px = 85.5796;    // principal point y
+  double k1 = -0.155455;     // radial, Eq. 4.3
+  double k2 = -1.28213;      // radial, Eq. 4.3
+  double p1 = 8.59888e-4;    // tangential (Brown)
+  double p2 = 0.00116285;    // tangential (Brown)
+  double k3 = 2.74844;       // radial, Eq. 4.3
+
+  bool HasDistortion() const { return k1 != 0 || k2 != 0 || k3 != 0 || p1 != 0 || p2 != 0; }
+};
+
+// Normalised undistorted image coordinates (X/Z, Y/Z) -> distorted normalised coordinates.
+Eigen::Vector2d Distort(const Intrinsics& K, const Eigen::Vector2d& undistorted);
+
+// Inverse of Distort by fixed-point iteration with a Newton polish; accurate to 1e-12.
+Eigen::Vector2d Undistort(const Intrinsics& K, const Eigen::Vector2d& distorted);
+
+// Eq. 4.1-4.3: a point in the depth-camera frame to continuous pixel coordinates (pixel centres
+// at integers). Empty when the point is not in front of the camera.
+std::optional<Eigen::Vector2d> Project(const Intrinsics& K, const Eigen::Vector3d& p_camera);
+
+// The unit-z ray (X/Z, Y/Z, 1) of a pixel position: the inverse of Project up to depth.
+Eigen::Vector3d PixelRay(const Intrinsics& K, const Eigen::Vector2d& pixel);
+
+}  // namespace vwc::core

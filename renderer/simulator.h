@@ -1,0 +1,47 @@
+// The simulated phone: a scene played at 5 FPS through the renderer and the ToF model.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "core/sensor_frame.h"
+#include "renderer/sensor_profile.h"
+#include "renderer/tof_model.h"
+#include "scenes/scene.h"
+
+namespace vwc::renderer {
+
+struct SimulatorOptions {
+  std::uint64_t seed = 1;  // all noise comes from this seed
+  bool noise = true;       // off: clean depth (range limits and specular holes still apply)
+  double period_s = 0.2;   // 5 FPS (§3.1)
+};
+
+struct SimFrame {
+  int index = 0;
+  core::SensorFrame frame;  // the pipeline's input contract
+  GroundTruth truth;
+  scenes::DevicePose pose;
+};
+
+class GlRenderer;
+
+class Simulator {
+ public:
+  Simulator(const scenes::Scene& scene, const SensorProfile& profile, SimulatorOptions options);
+  ~Simulator();
+
+  int FrameCount() const;
+  SimFrame Frame(int index);
+  const SensorProfile& Profile() const { return profile_; }
+  const scenes::Scene& Scene() const { return scene_; }
+
+ private:
+  const scenes::Scene& scene_;
+  SensorProfile profile_;
+  SimulatorOptions options_;
+  std::vector<Surface> surfaces_;
+  std::unique_ptr<GlRenderer> renderer_;
+};
+
+}  // namespace vwc::renderer
