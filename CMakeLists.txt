@@ -37,7 +37,8 @@ add_library(vwc_core
   core/sensor_frame.cpp
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} opencv_core opencv_imgproc
+target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
+  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} opencv_core opencv_imgproc
   Threads::Threads)
 target_include_directories(vwc_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 vwc_target_policy(vwc_core)
@@ -93,24 +94,34 @@ add_executable(vwc sim/main.cpp)
 target_link_libraries(vwc PRIVATE vwc_sim)
 vwc_target_policy(vwc)
 
-# --- tests ------------------------------------------------------------------------------------
+# --- tests: one executable per folder, so the folders build and fail independently -------------
 enable_testing()
 include(GoogleTest)
-add_executable(vwc_tests
+function(vwc_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE VWC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  vwc_target_policy(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
+endfunction()
+
+vwc_test_suite(vwc_core_tests LIBS vwc_core SOURCES
   tests/core/intrinsics_test.cpp
   tests/core/dependency_test.cpp
+)
+vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp
   tests/scenes/builders_test.cpp
   tests/scenes/scene_file_test.cpp
+)
+vwc_test_suite(vwc_renderer_tests LIBS vwc_renderer LABELS gl SOURCES
   tests/renderer/gl_renderer_test.cpp
   tests/renderer/tof_model_test.cpp
   tests/renderer/simulator_test.cpp
+)
+vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} SOURCES
   tests/sim/render_command_test.cpp
 )
-target_link_libraries(vwc_tests PRIVATE vwc_sim GTest::gtest_main GTest::gmock ${PCL_LIBRARIES}
-  nlohmann_json::nlohmann_json)
-target_compile_definitions(vwc_tests PRIVATE VWC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  VWC_BINARY="$<TARGET_FILE:vwc>")
-add_dependencies(vwc_tests vwc)
-vwc_target_policy(vwc_tests)
-gtest_discover_tests(vwc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
+add_dependencies(vwc_sim_tests vwc)

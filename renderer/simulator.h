@@ -40,7 +40,7 @@ class Simulator {
   const scenes::Scene& scene_;
   SensorProfile profile_;
   SimulatorOptions options_;
-  std::vector<Surface> surfaces_;
+  ToFModel tof_;
   std::unique_ptr<GlRenderer> renderer_;
 };
 

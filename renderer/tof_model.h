@@ -12,6 +12,7 @@
 //   confidence  C = 1 - exp(-a / confidence_amplitude)
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
@@ -51,11 +52,25 @@ struct ToFOutput {
   GroundTruth truth;
 };
 
-// Applies the model. `noise_on` false gives the clean returns (range limits and specular holes
-// still apply, so that a hole stays a hole). Same inputs and seed -> identical output.
-ToFOutput ApplyToFModel(const DepthImage& clean, const std::vector<Surface>& surfaces,
-                        const SensorProfile& profile, bool noise_on, std::uint64_t seed,
-                        std::uint64_t frame_index);
+// The sensor: the profile's noise applied to clean depth images. Holds the per-pixel rays of
+// the distorted camera (computed once), so applying it costs one pass over the pixels.
+class ToFModel {
+ public:
+  ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces);
+
+  // `noise_on` false gives the clean returns: no axial noise, dropout or flying pixels, but the
+  // range limits and specular holes still apply, so that a hole stays a hole.
+  // Same inputs and seed -> identical output.
+  ToFOutput Apply(const DepthImage& clean, bool noise_on, std::uint64_t seed,
+                  std::uint64_t frame_index) const;
+
+  const SensorProfile& Profile() const { return profile_; }
+
+ private:
+  SensorProfile profile_;
+  std::vector<Surface> surfaces_;
+  std::vector<Eigen::Vector3f> rays_;  // PixelRay of every native pixel, row-major
+};
 
 // The model's axial sigma at an amplitude (for tests and documentation).
 double AxialSigmaM(const ToFNoiseParams& noise, double amplitude);
