@@ -24,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(OPENAL REQUIRED IMPORTED_TARGET openal)
@@ -80,14 +81,15 @@ add_library(vwc_sim
   sim/cli.cpp
   sim/frame_io.cpp
   sim/pcd_writer.cpp
+  sim/pcd_reader.cpp
   sim/png_io.cpp
   sim/atomic_output.cpp
   sim/commands_scenes.cpp
   sim/commands_render.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer PRIVATE nlohmann_json::nlohmann_json
-  CLI11::CLI11 opencv_imgcodecs)
+target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} PNG::PNG opencv_imgcodecs)
 vwc_target_policy(vwc_sim)
 
 add_executable(vwc sim/main.cpp)

@@ -9,22 +9,24 @@
 
 namespace vwc::renderer {
 
-// The ToF noise model; every effect can be switched off on its own (renderer/tof_model.h).
+// The ToF noise model (equations in renderer/tof_model.h); every effect can be switched off on
+// its own. Defaults: the Phab 2 Pro's pmd ToF camera (sigma about 1 % of depth, as pmd specifies
+// for its 224 x 172 sensors at 5 FPS); calibrating the profile means editing these values.
 struct ToFNoiseParams {
-  bool axial_noise = true;     // Gaussian depth noise along the ray
+  bool axial_noise = true;     // Gaussian range noise along the ray
   bool dropout = true;         // no return when the amplitude is low (soft, probabilistic)
   bool flying_pixels = true;   // mixed depths at depth discontinuities
   bool range_limits = true;    // no return below min_range_m (saturation) or beyond max_range_m
   bool specular_holes = true;  // no return from specular materials (glass, mirror)
 
-  // amplitude a = reflectivity * cos(incidence) / (z / 1 m)^2, dimensionless
-  double sigma_floor_m = 0.002;   // axial sigma that remains at any amplitude
-  double sigma_ref_m = 0.006;     // axial sigma at amplitude sigma_ref_amplitude ...
-  double sigma_ref_amplitude = 0.1;  // ... falling as 1/sqrt(a) above it (shot noise)
-  double dropout_amplitude = 0.012;  // amplitude at which half the pixels return
+  // amplitude a = reflectivity * cos(incidence) / (range / 1 m)^2, dimensionless
+  double sigma_floor_m = 0.002;      // axial sigma left at any amplitude (timing jitter), m
+  double sigma_ref_m = 0.01;         // axial sigma at sigma_ref_amplitude (1 % of 1 m) ...
+  double sigma_ref_amplitude = 0.5;  // ... = mid-grey (0.5) at 1 m, head on; sigma ~ 1/sqrt(a)
+  double dropout_amplitude = 0.012;  // a50: amplitude at which half the pixels return
   double dropout_softness = 0.5;     // width of the logistic in ln(a); larger is softer
-  double flying_threshold_m = 0.15;  // depth jump to a 4-neighbour that marks an edge pixel
-  double flying_probability = 0.5;   // chance that an edge pixel returns a mixed depth
+  double flying_threshold_m = 0.15;  // clean depth jump to a 4-neighbour that marks an edge, m
+  double flying_probability = 0.5;   // chance that an edge pixel returns a mixed depth, 0..1
   double confidence_amplitude = 0.05;  // C = 1 - exp(-a / confidence_amplitude)
 };
 

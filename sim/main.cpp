@@ -1,1 +1,3 @@
-int main() { return 0; }
+#include "sim/cli.h"
+
+int main(int argc, char** argv) { return vwc::sim::RunCli(argc, argv); }

@@ -1,0 +1,31 @@
+// Output that appears whole or not at all (DESIGN.md: no half-written output): everything is
+// written into a staging path beside the target and renamed into place on success.
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+namespace vwc::sim {
+
+// A folder filled in a staging folder `<dir>.partial-<pid>`; Commit() puts it in place of `dir`
+// (replacing an earlier output), destruction without Commit() removes the staging folder.
+class StagedDir {
+ public:
+  explicit StagedDir(std::filesystem::path final_dir);
+  ~StagedDir();
+  StagedDir(const StagedDir&) = delete;
+  StagedDir& operator=(const StagedDir&) = delete;
+
+  const std::filesystem::path& Path() const { return staging_; }
+  void Commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+// Writes a file through a temporary name and a rename. Throws std::runtime_error naming the file.
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
+
+}  // namespace vwc::sim

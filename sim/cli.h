@@ -1,0 +1,21 @@
+// The `vwc` command line: one executable, a subcommand per job, `--help` on each.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace vwc::sim {
+
+// Runs `vwc` with its arguments; returns the exit status (0 ok, 1 bad input or failure,
+// 3 regression below baseline). Messages go to stderr.
+int RunCli(int argc, char** argv);
+
+// Each subcommand registers itself and the action to run when it is chosen.
+struct Command {
+  CLI::App* cli = nullptr;
+  std::function<int()> run;
+};
+Command AddScenesCommand(CLI::App& app);
+Command AddRenderCommand(CLI::App& app);
+
+}  // namespace vwc::sim

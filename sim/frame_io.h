@@ -1,0 +1,52 @@
+// A folder of rendered frames, as `vwc render` writes it and `vwc run` reads it:
+//   frames.json            {"scene", "seed", "sensor": {...}, "frames": [{"index", "timestamp",
+//                           "pose", "gravity", "display_rotation", "cloud", ...}]}
+//   cloud_NNNN.pcd         the sensor's unordered points: x y z confidence (binary PCD)
+//   truth_NNNN.pcd         per point, same order: pixel object class walkable flying
+//   depth_NNNN.png         measured depth, 16-bit millimetres, 0 = no return (native orientation)
+//   truth_depth_NNNN.png   clean depth of the geometry, 16-bit millimetres, 0 = nothing hit
+//   labels_NNNN.png        per pixel class, indexed PNG (palette in sim/png_io.cpp)
+//   objects_NNNN.png       per pixel object id, 16-bit
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/sensor_frame.h"
+#include "renderer/sensor_profile.h"
+#include "renderer/simulator.h"
+
+namespace vwc::sim {
+
+struct FramesHeader {
+  std::string scene;
+  std::uint64_t seed = 1;
+  bool noise = true;
+  renderer::SensorProfile profile;
+};
+
+// Writes frames one by one into `dir` (a staging folder), then frames.json with Finish().
+class FrameWriter {
+ public:
+  FrameWriter(std::filesystem::path dir, FramesHeader header);
+  void Add(const renderer::SimFrame& frame);
+  void Finish();
+
+ private:
+  std::filesystem::path dir_;
+  FramesHeader header_;
+  std::string frames_json_;  // the "frames" array entries written so far
+  int count_ = 0;
+};
+
+struct FramesDir {
+  FramesHeader header;
+  std::vector<core::SensorFrame> frames;
+  std::vector<std::vector<renderer::PointTruth>> truth;  // per frame, parallel to points
+};
+
+// Reads a folder written by FrameWriter. Throws InputError naming the file and field.
+FramesDir ReadFramesDir(const std::filesystem::path& dir);
+
+}  // namespace vwc::sim

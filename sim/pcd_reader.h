@@ -1,0 +1,31 @@
+// Reads any PCD file (ASCII, binary, binary_compressed; organized or not) through PCL into named
+// columns, for frames written by `vwc render` and for real recordings.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vwc::sim {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PcdData {
+  std::size_t width = 0;
+  std::size_t height = 1;  // > 1: organized
+  std::size_t points = 0;
+  std::map<std::string, std::vector<float>> columns;  // every scalar field, as float
+
+  bool Organized() const { return height > 1; }
+  bool Has(const std::string& name) const { return columns.count(name) > 0; }
+};
+
+// Throws InputError "FILE: what is wrong" for a missing, corrupt or truncated file.
+PcdData ReadPcd(const std::filesystem::path& path);
+
+}  // namespace vwc::sim
