@@ -24,6 +24,7 @@ struct SensorFrame {
   double timestamp_s = 0;              // 0.2 s steps at 5 FPS (§3.1)
   std::vector<PointXYZC> points;       // unordered, valid returns only: a hole is a missing point
   Eigen::Matrix4d T_world_device = Eigen::Matrix4d::Identity();  // start-of-service pose
+  bool has_pose = true;  // false for a bare recording (a PCD with gravity only)
   Eigen::Vector3d gravity_camera{0, 9.81, 0};  // gravity in the depth-camera frame, pointing down
   Intrinsics intrinsics;
   DisplayRotation display_rotation = DisplayRotation::kRot90;  // portrait, as held in the thesis

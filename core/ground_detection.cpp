@@ -1,0 +1,409 @@
+#include "core/ground_detection.h"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace vwc::core {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kDegToRad = M_PI / 180.0;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+bool IsFinite(const PointXYZC& p) {
+  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.z_m);
+}
+
+// Native pixel (u, v) of a W x H image to the display orientation (clockwise rotation).
+std::array<int, 2> ToDisplay(int u, int v, int w, int h, DisplayRotation r) {
+  switch (r) {
+    case DisplayRotation::kRot90: return {h - 1 - v, u};
+    case DisplayRotation::kRot180: return {w - 1 - u, h - 1 - v};
+    case DisplayRotation::kRot270: return {v, w - 1 - u};
+    default: return {u, v};
+  }
+}
+
+bool Transposed(DisplayRotation r) {
+  return r == DisplayRotation::kRot90 || r == DisplayRotation::kRot270;
+}
+
+// Focal length and principal point along the display's rows (row = "v" of the display image).
+std::array<double, 2> RowFocalAndCentre(const Intrinsics& K, DisplayRotation r) {
+  switch (r) {
+    case DisplayRotation::kRot90: return {K.fx_px, K.cx_px};
+    case DisplayRotation::kRot180: return {K.fy_px, K.height_px - 1 - K.cy_px};
+    case DisplayRotation::kRot270: return {K.fx_px, K.width_px - 1 - K.cx_px};
+    default: return {K.fy_px, K.cy_px};
+  }
+}
+
+// PIPELINE.md step 3: 1/z = (cos p (v - c)/f + sin p) / h, as a disparity index (Eq. 4.4).
+double FloorIndexAtRow(double row, double tilt_deg, double height_m, double f, double c,
+                       const VDisparityParams& vd) {
+  const double p = tilt_deg * kDegToRad;
+  const double inv_z = (std::cos(p) * (row - c) / f + std::sin(p)) / height_m;
+  return vd.focal_baseline_m * inv_z * (vd.bins - 1);
+}
+
+// The slope of that line, as OpenCV's theta: x = a y + b has its normal at 180 - atan(a).
+double FloorThetaDeg(double tilt_deg, double height_m, double f, const VDisparityParams& vd) {
+  const double a = vd.focal_baseline_m * (vd.bins - 1) * std::cos(tilt_deg * kDegToRad) / (f * height_m);
+  return 180.0 - std::atan(a) / kDegToRad;
+}
+
+bool InsideWindow(const HoughLine& line, const LineWindow& w, int rows) {
+  const double top = line.XAtRow(0), bottom = line.XAtRow(rows - 1);
+  return line.theta_deg >= w.theta_min_deg && line.theta_deg <= w.theta_max_deg &&
+         top >= w.top_min && top <= w.top_max && bottom >= w.bottom_min && bottom <= w.bottom_max;
+}
+
+using PclCloud = pcl::PointCloud<pcl::PointXYZ>;
+
+// Candidates in the gravity frame (y up, device at the origin), after the Y filter (§4.3.3).
+PclCloud::Ptr GravityFrameCandidates(const std::vector<PointXYZC>& points,
+                                     const std::vector<std::int32_t>& indices,
+                                     const Eigen::Matrix3f& R, const RansacParams& params) {
+  auto cloud = std::make_shared<PclCloud>();
+  cloud->reserve(indices.size());
+  for (std::int32_t i : indices) {
+    const PointXYZC& p = points[i];
+    const Eigen::Vector3f q = R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m);
+    if (q.y() < params.y_filter_m) cloud->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+  }
+  return cloud;
+}
+
+// §3.2.2, §4.3.3: the plane with the most inliers, if it is the floor.
+PlaneResult FitFloorPlane(const PclCloud::Ptr& cloud, const RansacParams& params) {
+  PlaneResult result;
+  result.input_points = static_cast<int>(cloud->size());
+  if (cloud->size() < 3) {
+    result.verdict = PlaneVerdict::kTooFewPoints;
+    return result;
+  }
+  // PCL's RANSAC plane segmentation, as on the device (deterministic seed by default)
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(params.distance_threshold_m);
+  seg.setMaxIterations(params.max_iterations);
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  if (coefficients.values.size() != 4 || inliers.indices.empty()) {
+    result.verdict = PlaneVerdict::kTooFewPoints;
+    return result;
+  }
+  // the normal points up (n_y > 0), |n| = 1
+  Eigen::Vector4f c(coefficients.values[0], coefficients.values[1], coefficients.values[2],
+                    coefficients.values[3]);
+  c /= c.head<3>().norm();
+  if (c.y() < 0) c = -c;
+  result.coefficients = c;
+  result.inliers = static_cast<int>(inliers.indices.size());
+  result.height_m = c.w();  // the device (origin) is d above the plane n.p + d = 0
+  // the three checks of §4.3.3: dominant y, 0.8-1.3 m below the device, >= 30 % inliers
+  if (!(std::abs(c.y()) > std::abs(c.x()) && std::abs(c.y()) > std::abs(c.z())))
+    result.verdict = PlaneVerdict::kNotDominantY;
+  else if (result.height_m < params.min_height_m - params.height_tolerance_m ||
+           result.height_m > params.max_height_m + params.height_tolerance_m)
+    result.verdict = PlaneVerdict::kOutsideHeight;
+  else if (result.inliers < params.min_inlier_fraction * result.input_points)
+    result.verdict = PlaneVerdict::kTooFewInliers;
+  else
+    result.verdict = PlaneVerdict::kAccepted;
+  return result;
+}
+
+// PIPELINE.md step 5 (Listing 4.3): points whose (row, disparity) lies on the floor line.
+std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const HoughLine& line,
+                                         const MaskParams& mask, const VDisparityParams& vd) {
+  std::vector<std::int32_t> candidates;
+  for (int row = 0; row < organized.height_px; ++row) {
+    const double line_x = line.XAtRow(row);
+    for (int col = 0; col < organized.width_px; ++col) {
+      const std::size_t px = static_cast<std::size_t>(row) * organized.width_px + col;
+      const int index = DisparityIndex(organized.z_m[px], vd);
+      if (index >= 0 && std::abs(index - line_x) <= mask.half_width_bins)
+        candidates.push_back(organized.point[px]);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  return candidates;
+}
+
+// PIPELINE.md step 7: floor within the band of the plane, every other point an obstacle.
+void ClassifyByPlane(const std::vector<PointXYZC>& points, const Eigen::Matrix3f& R,
+                     const Eigen::Vector4f& plane, const ClassifyParams& params,
+                     std::vector<PointLabel>& labels) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (labels[i] == PointLabel::kNoReturn) continue;
+    const PointXYZC& p = points[i];
+    const Eigen::Vector3f q = R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m);
+    const float distance = std::abs(plane.head<3>().dot(q) + plane.w());
+    labels[i] = distance <= params.floor_band_m ? PointLabel::kFloor : PointLabel::kObstacle;
+  }
+}
+
+// Every valid point starts as an obstacle; invalid ones have no return.
+std::vector<PointLabel> InitialLabels(const std::vector<PointXYZC>& points) {
+  std::vector<PointLabel> labels(points.size(), PointLabel::kObstacle);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!IsFinite(points[i]) || !(points[i].z_m > 0)) labels[i] = PointLabel::kNoReturn;
+  return labels;
+}
+
+std::vector<std::int32_t> AllValid(const std::vector<PointLabel>& labels) {
+  std::vector<std::int32_t> indices;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (labels[i] != PointLabel::kNoReturn) indices.push_back(static_cast<std::int32_t>(i));
+  return indices;
+}
+
+std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
+                                         const std::vector<PointLabel>& labels,
+                                         const Eigen::Matrix3f& R) {
+  std::vector<Eigen::Vector3f> out;
+  out.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (labels[i] == PointLabel::kObstacle)
+      out.push_back(R * Eigen::Vector3f(points[i].x_m, points[i].y_m, points[i].z_m));
+  return out;
+}
+
+}  // namespace
+
+std::string_view MethodName(Method m) {
+  switch (m) {
+    case Method::kVDisparity: return "vdisparity";
+    case Method::kRansac: return "ransac";
+    default: return "combined";
+  }
+}
+
+std::optional<Method> MethodFromName(std::string_view name) {
+  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac})
+    if (MethodName(m) == name) return m;
+  return std::nullopt;
+}
+
+std::string_view VerdictName(PlaneVerdict v) {
+  switch (v) {
+    case PlaneVerdict::kAccepted: return "accepted";
+    case PlaneVerdict::kNoLine: return "no_line";
+    case PlaneVerdict::kTooFewPoints: return "too_few_points";
+    case PlaneVerdict::kNotDominantY: return "not_dominant_y";
+    case PlaneVerdict::kOutsideHeight: return "outside_0.8_1.3_m";
+    case PlaneVerdict::kTooFewInliers: return "under_30_percent_inliers";
+  }
+  return "unknown";
+}
+
+double HoughLine::XAtRow(double row) const {
+  const double t = theta_deg * kDegToRad;
+  return (rho_px - row * std::sin(t)) / std::cos(t);
+}
+
+OrganizedCloud Organize(const std::vector<PointXYZC>& points, const Intrinsics& K,
+                        DisplayRotation rotation) {
+  OrganizedCloud out;
+  const int w = K.width_px, h = K.height_px;
+  out.width_px = Transposed(rotation) ? h : w;
+  out.height_px = Transposed(rotation) ? w : h;
+  out.z_m.assign(static_cast<std::size_t>(w) * h, std::numeric_limits<float>::quiet_NaN());
+  out.point.assign(out.z_m.size(), -1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const PointXYZC& p = points[i];
+    if (!IsFinite(p) || !(p.z_m > 0)) continue;
+    // Eq. 4.1-4.3, to the nearest pixel
+    const auto pixel = Project(K, Eigen::Vector3d(p.x_m, p.y_m, p.z_m));
+    if (!pixel) continue;
+    const int u = static_cast<int>(std::lround(pixel->x()));
+    const int v = static_cast<int>(std::lround(pixel->y()));
+    if (u < 0 || v < 0 || u >= w || v >= h) continue;
+    // turned to the display orientation (§4.4.1); the nearest point wins a shared pixel
+    const auto [col, row] = ToDisplay(u, v, w, h, rotation);
+    const std::size_t px = static_cast<std::size_t>(row) * out.width_px + col;
+    if (out.point[px] < 0 || p.z_m < out.z_m[px]) {
+      out.z_m[px] = p.z_m;
+      out.point[px] = static_cast<std::int32_t>(i);
+    }
+  }
+  return out;
+}
+
+int DisparityIndex(float z_m, const VDisparityParams& params) {
+  if (!(z_m >= params.min_depth_m)) return -1;  // NaN and z < 0.2 m are skipped (Listing 4.2)
+  // in float, as the OpenCL kernel computes it (0.2f / 0.2f is exactly 1)
+  const float d = std::clamp(static_cast<float>(params.focal_baseline_m) / z_m, 0.0f, 1.0f);
+  return static_cast<int>(std::floor(d * static_cast<float>(params.bins - 1)));
+}
+
+VDisparityMap ComputeVDisparity(const OrganizedCloud& organized, const VDisparityParams& params) {
+  VDisparityMap map;
+  map.rows = organized.height_px;
+  map.bins = params.bins;
+  map.counts.assign(static_cast<std::size_t>(map.rows) * map.bins, 0);
+  for (int row = 0; row < organized.height_px; ++row) {
+    std::uint8_t* line = map.counts.data() + static_cast<std::size_t>(row) * map.bins;
+    const float* z = organized.z_m.data() + static_cast<std::size_t>(row) * organized.width_px;
+    for (int col = 0; col < organized.width_px; ++col) {
+      // Eq. 4.4 and Listing 4.2, counting with saturation instead of the listing's wrap
+      const int index = DisparityIndex(z[col], params);
+      if (index >= 0 && line[index] < 255) ++line[index];
+    }
+  }
+  return map;
+}
+
+LineWindow ComputeLineWindow(double tilt_deg, const Intrinsics& K, DisplayRotation rotation,
+                             int rows, const LineSearchParams& params, const VDisparityParams& vd) {
+  const auto [f, c] = RowFocalAndCentre(K, rotation);
+  LineWindow w;
+  // where a floor 0.8-1.3 m below would cross the top and bottom rows (§3.1, PIPELINE.md step 3)
+  const double top_near = FloorIndexAtRow(0, tilt_deg, params.min_height_m, f, c, vd);
+  const double top_far = FloorIndexAtRow(0, tilt_deg, params.max_height_m, f, c, vd);
+  const double bottom_near = FloorIndexAtRow(rows - 1, tilt_deg, params.min_height_m, f, c, vd);
+  const double bottom_far = FloorIndexAtRow(rows - 1, tilt_deg, params.max_height_m, f, c, vd);
+  w.top_min = std::min(top_near, top_far) - params.border_tolerance_bins;
+  w.top_max = std::max(top_near, top_far) + params.border_tolerance_bins;
+  w.bottom_min = std::min(bottom_near, bottom_far) - params.border_tolerance_bins;
+  w.bottom_max = std::max(bottom_near, bottom_far) + params.border_tolerance_bins;
+  if (params.mode == WindowMode::kThesis) {
+    // Eq. 3.1: angle = k * tilt + d, within +-1 deg
+    const double theta = params.k * tilt_deg + params.d_deg;
+    w.theta_min_deg = theta - params.window_deg;
+    w.theta_max_deg = theta + params.window_deg;
+  } else {
+    // the slope of the floor line for the 0.8-1.3 m range, from the intrinsics and the tilt
+    const double near = FloorThetaDeg(tilt_deg, params.min_height_m, f, vd);
+    const double far = FloorThetaDeg(tilt_deg, params.max_height_m, f, vd);
+    w.theta_min_deg = std::min(near, far) - params.geometric_margin_deg;
+    w.theta_max_deg = std::max(near, far) + params.geometric_margin_deg;
+  }
+  return w;
+}
+
+LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg, const Intrinsics& K,
+                               DisplayRotation rotation, const LineSearchParams& params,
+                               const VDisparityParams& vd) {
+  LineSearchResult result;
+  result.window = ComputeLineWindow(tilt_deg, K, rotation, map.rows, params, vd);
+  // Canny on the v-disparity image keeps the most prominent lines (§3.2.1)
+  const cv::Mat image(map.rows, map.bins, CV_8U, const_cast<std::uint8_t*>(map.counts.data()));
+  cv::Mat edges;
+  cv::Canny(image, edges, params.canny_low, params.canny_high);
+  result.edges.assign(edges.datastart, edges.dataend);
+  // Hough lines near the window (the window itself is checked below, to report rejections)
+  const double lo = std::max(0.0, result.window.theta_min_deg - 5.0);
+  const double hi = std::min(180.0, result.window.theta_max_deg + 5.0);
+  std::vector<cv::Vec3f> lines;
+  cv::HoughLines(edges, lines, params.hough_rho_px, params.hough_theta_deg * kDegToRad,
+                 params.hough_votes, 0, 0, lo * kDegToRad, hi * kDegToRad);
+  for (const cv::Vec3f& l : lines)
+    result.lines.push_back({l[0], l[1] / kDegToRad, static_cast<int>(l[2])});
+  std::stable_sort(result.lines.begin(), result.lines.end(),
+                   [](const HoughLine& a, const HoughLine& b) { return a.votes > b.votes; });
+  // only lines where a floor 0.8-1.3 m below would be (§3.1)
+  for (const HoughLine& l : result.lines)
+    if (InsideWindow(l, result.window, map.rows)) result.accepted.push_back(l);
+  if (!result.accepted.empty()) result.chosen = result.accepted.front();
+  return result;
+}
+
+Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {
+  if (frame.has_pose) {
+    // the pose keeps the world heading: G <- W <- D <- C (core/frames.h)
+    return RotationGlWorld() * frame.T_world_device.topLeftCorner<3, 3>() * RotationDeviceCamera();
+  }
+  // gravity alone: y_G up, -z_G the optical axis projected on the ground
+  const Eigen::Vector3d up = -frame.gravity_camera.normalized();
+  Eigen::Vector3d forward = Eigen::Vector3d::UnitZ() - up.z() * up;
+  if (forward.norm() < 1e-6) forward = Eigen::Vector3d::UnitY() - up.y() * up;  // looking straight down
+  forward.normalize();
+  const Eigen::Vector3d z_gl = -forward;
+  const Eigen::Vector3d x_gl = up.cross(z_gl);
+  Eigen::Matrix3d R;
+  R.row(0) = x_gl.transpose();
+  R.row(1) = up.transpose();
+  R.row(2) = z_gl.transpose();
+  return R;
+}
+
+GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params) {
+  const auto start = Clock::now();
+  GroundDetectionResult r;
+  r.method = params.method;
+  r.tilt_deg = TiltDeg(frame.gravity_camera);
+  r.R_gl_camera = RotationGlCamera(frame);
+  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
+  r.labels = InitialLabels(frame.points);
+  // step 1: organize
+  auto t = Clock::now();
+  r.organized = Organize(frame.points, frame.intrinsics, frame.display_rotation);
+  r.times.organize_ms = MsSince(t);
+  if (params.method != Method::kRansac) {
+    // step 2: v-disparity map
+    t = Clock::now();
+    r.vdisparity = ComputeVDisparity(r.organized, params.vdisparity);
+    r.times.vdisparity_ms = MsSince(t);
+    // step 3: Canny + Hough inside the window
+    t = Clock::now();
+    r.line = FindFloorLine(r.vdisparity, r.tilt_deg, frame.intrinsics, frame.display_rotation,
+                           params.line, params.vdisparity);
+    r.times.hough_ms = MsSince(t);
+    // step 4: no line, no floor (Fig. 3.1)
+    if (!r.line.chosen) {
+      r.plane.verdict = PlaneVerdict::kNoLine;
+      r.obstacles_gl = ObstaclesGl(frame.points, r.labels, R);
+      r.times.total_ms = MsSince(start);
+      return r;
+    }
+    // step 5: the disparity mask gives the floor candidates
+    t = Clock::now();
+    r.candidates = MaskCandidates(r.organized, *r.line.chosen, params.mask, params.vdisparity);
+    r.times.filter_ms = MsSince(t);
+  } else {
+    r.candidates = AllValid(r.labels);
+  }
+  if (params.method == Method::kVDisparity) {
+    // the mask alone decides floor (§5.1 "v-disparity only")
+    for (std::int32_t i : r.candidates) r.labels[i] = PointLabel::kFloor;
+    r.plane.verdict = PlaneVerdict::kAccepted;
+    r.plane.input_points = static_cast<int>(r.candidates.size());
+  } else {
+    // step 6: RANSAC in the gravity frame
+    t = Clock::now();
+    const PclCloud::Ptr cloud = GravityFrameCandidates(frame.points, r.candidates, R, params.ransac);
+    r.times.transform_ms = MsSince(t);
+    t = Clock::now();
+    r.plane = FitFloorPlane(cloud, params.ransac);
+    r.times.ransac_ms = MsSince(t);
+    // step 7: classify the whole cloud by the plane
+    t = Clock::now();
+    if (r.plane.verdict == PlaneVerdict::kAccepted)
+      ClassifyByPlane(frame.points, R, r.plane.coefficients, params.classify, r.labels);
+    r.times.classify_ms = MsSince(t);
+  }
+  r.obstacles_gl = ObstaclesGl(frame.points, r.labels, R);
+  r.times.total_ms = MsSince(start);
+  return r;
+}
+
+}  // namespace vwc::core

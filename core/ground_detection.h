@@ -1,0 +1,186 @@
+// Ground plane detection (§3.2, §4.3.3, §4.4.1, Fig. 3.1): organize -> v-disparity -> Canny +
+// Hough -> disparity mask -> RANSAC -> classify. PIPELINE.md steps 1-8.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/sensor_frame.h"
+
+namespace vwc::core {
+
+// §5.1 compares exactly these three.
+enum class Method {
+  kCombined,    // the thesis: v-disparity candidates refined by RANSAC
+  kVDisparity,  // the v-disparity mask alone decides floor
+  kRansac,      // RANSAC with the same plane checks on the whole cloud
+};
+std::string_view MethodName(Method m);
+std::optional<Method> MethodFromName(std::string_view name);
+
+// --- step 1: organize ----------------------------------------------------------------------
+
+// The cloud reprojected into the image (Eq. 4.1-4.3), turned to the display orientation.
+struct OrganizedCloud {
+  int width_px = 0;   // display orientation (172 in portrait)
+  int height_px = 0;  // display orientation (224 in portrait)
+  std::vector<float> z_m;          // depth per pixel, NaN where no point landed
+  std::vector<std::int32_t> point; // index of the point in the input cloud, -1 where none
+};
+OrganizedCloud Organize(const std::vector<PointXYZC>& points, const Intrinsics& intrinsics,
+                        DisplayRotation rotation);
+
+// --- step 2: v-disparity ----------------------------------------------------------------------
+
+struct VDisparityParams {
+  double focal_baseline_m = 0.2;  // f * B = 0.2: d = 1 at z = 0.2 m (Eq. 4.4, §4.4.1)
+  double min_depth_m = 0.2;       // closer readings are skipped (§4.4.1 saturation)
+  int bins = 256;                 // the disparity is discretised into 256 values (§4.4.1)
+};
+
+// Listing 4.2: index = floor(clamp(0.2 / z, 0, 1) * 255); -1 for z < 0.2 m or NaN.
+int DisparityIndex(float z_m, const VDisparityParams& params);
+
+struct VDisparityMap {
+  int rows = 0;
+  int bins = 256;
+  std::vector<std::uint8_t> counts;  // rows x bins, saturating at 255 (the listing would wrap)
+  std::uint8_t At(int row, int bin) const { return counts[static_cast<std::size_t>(row) * bins + bin]; }
+};
+VDisparityMap ComputeVDisparity(const OrganizedCloud& organized, const VDisparityParams& params);
+
+// --- step 3: the floor line ------------------------------------------------------------------
+
+enum class WindowMode {
+  kThesis,     // theta = k * tilt + d within +-1 deg (§3.1, Eq. 3.1)
+  kGeometric,  // window and border crossings from intrinsics, tilt and the 0.8-1.3 m range
+};
+
+struct LineSearchParams {
+  WindowMode mode = WindowMode::kThesis;
+  double k = 0.1478;              // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
+  double d_deg = 163.223;         // Eq. 3.1 offset (§3.1)
+  double window_deg = 1.0;        // accepted deviation from Eq. 3.1 (§3.1)
+  double min_height_m = 0.8;      // floor at least 0.8 m below the device (§3.1)
+  double max_height_m = 1.3;      // and at most 1.3 m (§3.1)
+  double border_tolerance_bins = 4.0;  // slack on the border crossings (noise, rounding)
+  double geometric_margin_deg = 0.5;   // slack on the geometric window
+  double canny_low = 40;          // Canny hysteresis thresholds on the v-disparity image
+  double canny_high = 120;        //   (not given in the thesis)
+  int hough_votes = 25;           // minimum Hough accumulator votes (not given in the thesis)
+  double hough_rho_px = 1.0;      // accumulator resolution in rho
+  double hough_theta_deg = 0.25;  // accumulator resolution in theta
+};
+
+// A line in OpenCV's (rho, theta) convention over the v-disparity image (x = disparity index,
+// y = row): x cos(theta) + y sin(theta) = rho. Theta in degrees.
+struct HoughLine {
+  double rho_px = 0;
+  double theta_deg = 0;
+  int votes = 0;
+  double XAtRow(double row) const;  // disparity index where the line crosses a row
+};
+
+struct LineWindow {
+  double theta_min_deg = 0, theta_max_deg = 180;
+  // where an accepted line must cross the top and bottom rows (disparity index ranges)
+  double top_min = 0, top_max = 255, bottom_min = 0, bottom_max = 255;
+};
+
+struct LineSearchResult {
+  std::vector<std::uint8_t> edges;   // Canny output, rows x bins
+  std::vector<HoughLine> lines;      // every Hough line, strongest first
+  LineWindow window;                 // what was accepted
+  std::vector<HoughLine> accepted;   // lines inside the window, strongest first
+  std::optional<HoughLine> chosen;   // the floor line: the strongest accepted one
+};
+
+LineWindow ComputeLineWindow(double tilt_deg, const Intrinsics& intrinsics, DisplayRotation rotation,
+                             int rows, const LineSearchParams& params, const VDisparityParams& vd);
+LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg,
+                               const Intrinsics& intrinsics, DisplayRotation rotation,
+                               const LineSearchParams& params, const VDisparityParams& vd);
+
+// --- steps 5-7: mask, RANSAC, classify -------------------------------------------------------
+
+struct MaskParams {
+  int half_width_bins = 2;  // a point is a candidate within +-2 disparity bins of the line
+};
+
+struct RansacParams {
+  double distance_threshold_m = 0.03;  // RANSAC inlier distance (PCL SACSegmentation)
+  int max_iterations = 200;
+  double min_inlier_fraction = 0.3;    // the plane must hold >= 30 % of its input (§3.2.2)
+  double min_height_m = 0.8;           // plane 0.8-1.3 m below the device (§3.1)
+  double max_height_m = 1.3;
+  double height_tolerance_m = 0.001;  // float rounding at the 0.8 and 1.3 m bounds
+  double y_filter_m = -0.5;  // Y filter: candidates higher than this (device frame, y up) are
+                             // dropped before RANSAC, e.g. table tops (§4.3.3)
+};
+
+struct ClassifyParams {
+  double floor_band_m = 0.07;  // points within 7 cm of the plane are floor (§3.2.2)
+};
+
+enum class PlaneVerdict {
+  kAccepted,
+  kNoLine,            // the v-disparity found no floor line: everything is an obstacle (Fig. 3.1)
+  kTooFewPoints,      // nothing (or fewer than 3 points) to fit
+  kNotDominantY,      // the normal is not mostly vertical (a wall)
+  kOutsideHeight,     // not 0.8-1.3 m below the device
+  kTooFewInliers,     // under 30 % of the input
+};
+std::string_view VerdictName(PlaneVerdict v);
+
+struct PlaneResult {
+  PlaneVerdict verdict = PlaneVerdict::kNoLine;
+  Eigen::Vector4f coefficients = Eigen::Vector4f::Zero();  // n.p + d = 0 in the gravity frame,
+                                                           // |n| = 1, n_y > 0
+  int input_points = 0;
+  int inliers = 0;
+  double height_m = 0;  // distance of the device above the plane
+};
+
+enum class PointLabel : std::uint8_t { kNoReturn = 0, kFloor = 1, kObstacle = 2 };
+
+struct GroundDetectionParams {
+  Method method = Method::kCombined;
+  VDisparityParams vdisparity;
+  LineSearchParams line;
+  MaskParams mask;
+  RansacParams ransac;
+  ClassifyParams classify;
+};
+
+// Per stage wall-clock times of one frame, the rows of Tables 5.1 (milliseconds).
+struct StageTimes {
+  double organize_ms = 0, vdisparity_ms = 0, hough_ms = 0, filter_ms = 0;
+  double ransac_ms = 0, transform_ms = 0, classify_ms = 0, total_ms = 0;
+};
+
+struct GroundDetectionResult {
+  Method method = Method::kCombined;
+  double tilt_deg = 0;
+  OrganizedCloud organized;
+  VDisparityMap vdisparity;
+  LineSearchResult line;
+  std::vector<std::int32_t> candidates;  // indices into the input cloud
+  PlaneResult plane;
+  std::vector<PointLabel> labels;        // per input point
+  std::vector<Eigen::Vector3f> obstacles_gl;  // obstacle points, translated OpenGL world frame
+  Eigen::Matrix3d R_gl_camera = Eigen::Matrix3d::Identity();
+  StageTimes times;
+};
+
+// The gravity-aligned frame with OpenGL axes (y up) for a camera: from the device pose when it is
+// known (keeps the world heading), else from gravity alone (heading of the camera's own axis).
+Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame);
+
+GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params = {});
+
+}  // namespace vwc::core

@@ -1,0 +1,29 @@
+// One frame through the device pipeline: ground detection, then the Conservative Polar
+// Histogram (§3.4: what the Ground Detection worker and the Warning worker do in turn).
+#pragma once
+
+#include "core/ground_detection.h"
+#include "core/polar_histogram.h"
+#include "core/warnings.h"
+
+namespace vwc::core {
+
+struct PipelineParams {
+  GroundDetectionParams ground;
+  PolarHistogramParams cph;
+};
+
+struct FrameResult {
+  GroundDetectionResult ground;
+  PolarHistogram cph;
+  DeviceState device;
+  double cph_ms = 0;
+};
+
+// Where the device looks, from the frame (heading from the optical axis, translation removed).
+DeviceState DeviceStateOf(const SensorFrame& frame, const Eigen::Matrix3d& R_gl_camera);
+
+// Ground detection and the CPH of one frame: the same stage code for batch and runtime.
+FrameResult RunPipeline(const SensorFrame& frame, const PipelineParams& params = {});
+
+}  // namespace vwc::core

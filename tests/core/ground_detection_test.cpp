@@ -1,0 +1,218 @@
+// Ground detection (§3.2, PIPELINE.md steps 1-8) on clouds built in the test.
+#include "core/ground_detection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace vwc::core {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+// Camera axes in the z-up world for a device held in portrait, facing +y, tilted down (frames.h).
+Eigen::Matrix3d PortraitCamera(double tilt_deg) {
+  const double p = tilt_deg * kDegToRad;
+  const Eigen::Vector3d forward(0, std::cos(p), -std::sin(p)), right(1, 0, 0);
+  const Eigen::Vector3d down = forward.cross(right);
+  Eigen::Matrix3d R;
+  R << down, -right, forward;  // portrait: x_C = down, y_C = left
+  return R;
+}
+
+SensorFrame EmptyFrame(double tilt_deg, const Intrinsics& K = {}) {
+  SensorFrame f;
+  const Eigen::Matrix3d R = PortraitCamera(tilt_deg);
+  f.intrinsics = K;
+  f.display_rotation = DisplayRotation::kRot90;
+  f.T_world_device.topLeftCorner<3, 3>() = R * RotationDeviceCamera().transpose();
+  f.gravity_camera = R.transpose() * Eigen::Vector3d(0, 0, -9.81);
+  return f;
+}
+
+// Every pixel's ray hits a floor `height_m` below the camera (up to `max_range_m`).
+SensorFrame FloorFrame(double height_m, double tilt_deg, const Intrinsics& K = {},
+                       double max_range_m = 6.0) {
+  SensorFrame f = EmptyFrame(tilt_deg, K);
+  const Eigen::Matrix3d R = PortraitCamera(tilt_deg);
+  for (int v = 0; v < K.height_px; ++v)
+    for (int u = 0; u < K.width_px; ++u) {
+      const Eigen::Vector3d ray = PixelRay(K, {u, v});
+      const double down = -(R * ray).z();  // metres fallen per unit of z along the ray
+      if (down <= 0) continue;
+      const Eigen::Vector3d p = ray * (height_m / down);
+      if (p.norm() > max_range_m) continue;
+      f.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1.0f});
+    }
+  return f;
+}
+
+Intrinsics Undistorted() {
+  Intrinsics K;
+  K.k1 = K.k2 = K.k3 = K.p1 = K.p2 = 0;
+  return K;
+}
+
+GroundDetectionParams Geometric(Method m = Method::kCombined) {
+  GroundDetectionParams p;
+  p.method = m;
+  p.line.mode = WindowMode::kGeometric;
+  return p;
+}
+
+TEST(Organize, PointsLandOnTheirPixelInDisplayOrientation) {
+  const Intrinsics K;  // Phab 2 Pro, with distortion
+  SensorFrame f = EmptyFrame(30);
+  const Eigen::Vector3d p = 2.0 * PixelRay(K, {40, 100});  // native pixel (40, 100)
+  f.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1});
+  const OrganizedCloud o = Organize(f.points, K, DisplayRotation::kRot90);
+  EXPECT_EQ(o.width_px, 172);   // portrait: 172 columns (§4.4.1)
+  EXPECT_EQ(o.height_px, 224);  // x 224 rows
+  // clockwise rotation: display (col, row) = (H - 1 - v, u) = (171 - 100, 40)
+  const std::size_t px = static_cast<std::size_t>(40) * 172 + 71;
+  EXPECT_EQ(o.point[px], 0);
+  EXPECT_NEAR(o.z_m[px], 2.0, 1e-6);
+}
+
+TEST(VDisparity, IndexFollowsListing4_2) {
+  const VDisparityParams vd;
+  EXPECT_EQ(DisparityIndex(0.2f, vd), 255);  // d = 0.2 / 0.2 = 1 -> 255
+  EXPECT_EQ(DisparityIndex(1.0f, vd), 51);   // floor(0.2 * 255) = 51
+  EXPECT_EQ(DisparityIndex(0.19f, vd), -1);  // closer than 0.2 m is skipped (§4.4.1)
+  EXPECT_EQ(DisparityIndex(std::numeric_limits<float>::quiet_NaN(), vd), -1);
+}
+
+TEST(VDisparity, CountsSaturateInsteadOfWrapping) {
+  OrganizedCloud o;
+  o.width_px = 300;  // 300 equal depths in one row: more than a uchar holds
+  o.height_px = 1;
+  o.z_m.assign(300, 1.0f);
+  o.point.assign(300, 0);
+  const VDisparityMap map = ComputeVDisparity(o, {});
+  EXPECT_EQ(map.At(0, 51), 255);  // saturated at 255 (PIPELINE.md step 2), not 300 % 256 = 44
+}
+
+// The v-disparity of a known floor gives its line at the angle predicted by the geometry.
+TEST(FloorLine, SyntheticFloorGivesThePredictedTheta) {
+  const Intrinsics K = Undistorted();
+  for (double tilt : {20.0, 35.0, 50.0}) {
+    const double h = 1.0;
+    const GroundDetectionResult r = DetectGround(FloorFrame(h, tilt, K), Geometric());
+    ASSERT_TRUE(r.line.chosen.has_value()) << tilt;
+    // x = a y + b with a = 0.2 * 255 cos p / (f h); theta = 180 - atan(a) (PIPELINE.md step 3)
+    const double a = 0.2 * 255 * std::cos(tilt * kDegToRad) / (K.fx_px * h);
+    EXPECT_NEAR(r.line.chosen->theta_deg, 180.0 - std::atan(a) / kDegToRad, 0.75) << tilt;
+  }
+}
+
+TEST(FloorLine, ThesisWindowFollowsEquation3_1) {
+  LineSearchParams p;  // thesis mode, k = 0.1478, d = 163.223 (§3.1)
+  const LineWindow w = ComputeLineWindow(30, Intrinsics{}, DisplayRotation::kRot90, 224, p, {});
+  EXPECT_NEAR(w.theta_min_deg, 0.1478 * 30 + 163.223 - 1, 1e-9);  // Eq. 3.1 - 1 deg
+  EXPECT_NEAR(w.theta_max_deg, 0.1478 * 30 + 163.223 + 1, 1e-9);  // Eq. 3.1 + 1 deg
+}
+
+TEST(GroundDetection, FloorsFrom0_8To1_3MetresAreAccepted) {
+  for (double h : {0.8, 1.0, 1.3}) {
+    const SensorFrame f = FloorFrame(h, 35);
+    const GroundDetectionResult r = DetectGround(f, Geometric());
+    EXPECT_EQ(r.plane.verdict, PlaneVerdict::kAccepted) << h << " " << VerdictName(r.plane.verdict);
+    EXPECT_NEAR(r.plane.height_m, h, 0.01) << h;  // the plane found is the one built
+    int floor = 0;
+    for (PointLabel l : r.labels) floor += l == PointLabel::kFloor;
+    EXPECT_EQ(floor, static_cast<int>(f.points.size())) << h;  // a bare floor is all floor
+  }
+}
+
+TEST(GroundDetection, FloorsAt0_5And1_6MetresAreRejected) {
+  for (double h : {0.5, 1.6}) {
+    // the combined method: the line falls outside the 0.8-1.3 m border crossings
+    const GroundDetectionResult combined = DetectGround(FloorFrame(h, 35), Geometric());
+    EXPECT_NE(combined.plane.verdict, PlaneVerdict::kAccepted) << h;
+    // RANSAC alone finds the plane and rejects it by its height (Y filter off for 0.5 m)
+    GroundDetectionParams p = Geometric(Method::kRansac);
+    p.ransac.y_filter_m = 0.0;
+    const GroundDetectionResult ransac = DetectGround(FloorFrame(h, 35), p);
+    EXPECT_EQ(ransac.plane.verdict, PlaneVerdict::kOutsideHeight) << h;
+    for (PointLabel l : ransac.labels) ASSERT_EQ(l, PointLabel::kObstacle);  // no floor, Fig. 3.1
+  }
+}
+
+TEST(GroundDetection, WallDominatedCloudFailsTheDominantYTest) {
+  SensorFrame f = EmptyFrame(10);
+  const Eigen::Matrix3d R = PortraitCamera(10);
+  // a wall 1.5 m ahead (world y = 1.5), from the floor up, seen by RANSAC alone
+  for (double x = -1.0; x <= 1.0; x += 0.02)
+    for (double z = -1.2; z <= -0.55; z += 0.02) {
+      const Eigen::Vector3d p = R.transpose() * Eigen::Vector3d(x, 1.5, z);
+      f.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1});
+    }
+  const GroundDetectionResult r = DetectGround(f, Geometric(Method::kRansac));
+  EXPECT_EQ(r.plane.verdict, PlaneVerdict::kNotDominantY) << VerdictName(r.plane.verdict);
+}
+
+TEST(GroundDetection, UnderThirtyPercentInliersIsRejected) {
+  SensorFrame f = FloorFrame(1.0, 35, Intrinsics{}, 2.0);
+  const int floor_points = static_cast<int>(f.points.size());
+  // three scattered points for every floor point: the floor holds 25 % < 30 % (§3.2.2); they
+  // lie between the floor and the Y filter, in the gravity frame, so RANSAC sees them all
+  const Eigen::Matrix3d R_camera_gl = RotationGlCamera(f).transpose();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(-1.5, 1.5), y(-0.9, -0.6), z(-3.0, -0.8);
+  for (int i = 0; i < 3 * floor_points; ++i) {
+    const Eigen::Vector3d p = R_camera_gl * Eigen::Vector3d(x(rng), y(rng), z(rng));
+    f.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1});
+  }
+  const GroundDetectionResult r = DetectGround(f, Geometric(Method::kRansac));
+  EXPECT_EQ(r.plane.verdict, PlaneVerdict::kTooFewInliers) << VerdictName(r.plane.verdict);
+}
+
+TEST(GroundDetection, NoLineMeansEveryPointIsAnObstacle) {
+  SensorFrame f = EmptyFrame(35);
+  // a few points straight ahead at one depth: no floor line in the window
+  for (int i = 0; i < 50; ++i) f.points.push_back({0.01f * i, 0.0f, 2.0f, 1});
+  const GroundDetectionResult r = DetectGround(f, Geometric());
+  EXPECT_EQ(r.plane.verdict, PlaneVerdict::kNoLine);
+  for (PointLabel l : r.labels) EXPECT_EQ(l, PointLabel::kObstacle);  // Fig. 3.1
+  EXPECT_EQ(r.obstacles_gl.size(), f.points.size());
+}
+
+TEST(GroundDetection, DegenerateCloudsGiveAReasonAndNoCrash) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac}) {
+    SensorFrame empty = EmptyFrame(35);
+    const GroundDetectionResult r0 = DetectGround(empty, Geometric(m));
+    EXPECT_NE(r0.plane.verdict, PlaneVerdict::kAccepted) << MethodName(m);
+    EXPECT_TRUE(r0.labels.empty());
+    SensorFrame bad = EmptyFrame(35);
+    bad.points = {{nan, 0, 1, 1}, {0, inf, 1, 1}, {0, 0, -1, 1}, {0.1f, 0.9f, 1.5f, 1}};
+    const GroundDetectionResult r1 = DetectGround(bad, Geometric(m));
+    EXPECT_NE(r1.plane.verdict, PlaneVerdict::kAccepted) << MethodName(m);
+    ASSERT_EQ(r1.labels.size(), 4u);  // one label per input point
+    EXPECT_EQ(r1.labels[0], PointLabel::kNoReturn);  // NaN
+    EXPECT_EQ(r1.labels[1], PointLabel::kNoReturn);  // inf
+    EXPECT_EQ(r1.labels[2], PointLabel::kNoReturn);  // behind the camera
+    EXPECT_EQ(r1.labels[3], PointLabel::kObstacle);  // the single valid point
+  }
+}
+
+TEST(GroundDetection, MethodNamesRoundTrip) {
+  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac})
+    EXPECT_EQ(MethodFromName(MethodName(m)), m);
+  EXPECT_FALSE(MethodFromName("hough").has_value());
+}
+
+TEST(GroundDetection, GravityOnlyFrameMatchesThePosedFrame) {
+  SensorFrame f = FloorFrame(1.1, 40);
+  const Eigen::Matrix3d with_pose = RotationGlCamera(f);
+  f.has_pose = false;
+  const Eigen::Matrix3d from_gravity = RotationGlCamera(f);
+  // facing world +y is facing -z_G: both frames agree when the heading is the camera's own
+  EXPECT_LT((with_pose - from_gravity).norm(), 1e-9);
+}
+
+}  // namespace
+}  // namespace vwc::core
