@@ -36,6 +36,11 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_library(vwc_core
   core/intrinsics.cpp
   core/sensor_frame.cpp
+  core/ground_detection.cpp
+  core/pipeline.cpp
+  core/polar_histogram.cpp
+  core/warnings.cpp
+  core/runtime.cpp
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
@@ -76,6 +81,26 @@ target_compile_definitions(vwc_renderer PRIVATE
   VWC_PROFILE_DIR="${CMAKE_SOURCE_DIR}/renderer/profiles")
 vwc_target_policy(vwc_renderer)
 
+# --- eval: metrics, runner, reports, baselines, calibration (core, scenes, renderer) ----------
+add_library(vwc_eval
+  eval/bench.cpp
+  eval/params_json.cpp
+  eval/true_polar_histogram.cpp
+  eval/metrics.cpp
+  eval/runner.cpp
+  eval/report.cpp
+  eval/report_merge.cpp
+  eval/baseline.cpp
+  eval/thesis.cpp
+  eval/html_report.cpp
+  eval/calibration.cpp
+)
+target_include_directories(vwc_eval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_eval PUBLIC vwc_core vwc_scenes vwc_renderer nlohmann_json::nlohmann_json)
+target_compile_definitions(vwc_eval PRIVATE
+  VWC_PROFILE_DIR="${CMAKE_SOURCE_DIR}/renderer/profiles")
+vwc_target_policy(vwc_eval)
+
 # --- sim: the vwc command line (a library so tests can reach it, and a thin main) -------------
 add_library(vwc_sim
   sim/cli.cpp
@@ -86,9 +111,15 @@ add_library(vwc_sim
   sim/atomic_output.cpp
   sim/commands_scenes.cpp
   sim/commands_render.cpp
+  sim/commands_run.cpp
+  sim/commands_bench.cpp
+  sim/frame_source.cpp
+  sim/overlay.cpp
+  sim/report_json.cpp
+  sim/commands_eval.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer CLI11::CLI11
+target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} PNG::PNG opencv_imgcodecs)
 vwc_target_policy(vwc_sim)
 
@@ -111,6 +142,10 @@ endfunction()
 vwc_test_suite(vwc_core_tests LIBS vwc_core SOURCES
   tests/core/intrinsics_test.cpp
   tests/core/dependency_test.cpp
+  tests/core/ground_detection_test.cpp
+  tests/core/polar_histogram_test.cpp
+  tests/core/warnings_test.cpp
+  tests/core/runtime_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp
@@ -124,6 +159,20 @@ vwc_test_suite(vwc_renderer_tests LIBS vwc_renderer LABELS gl SOURCES
 )
 vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} SOURCES
   tests/sim/render_command_test.cpp
+  tests/sim/run_command_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
+vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
+  tests/eval/metrics_test.cpp
+  tests/eval/true_polar_histogram_test.cpp
+  tests/eval/baseline_test.cpp
+  tests/eval/report_test.cpp
+  tests/eval/calibration_test.cpp
+)
+vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
+  tests/eval/runner_test.cpp
+  tests/eval/eval_command_test.cpp
+)
+target_compile_definitions(vwc_eval_gl_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
+add_dependencies(vwc_eval_gl_tests vwc)

@@ -11,6 +11,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 namespace vwc::core {
@@ -248,6 +249,28 @@ OrganizedCloud Organize(const std::vector<PointXYZC>& points, const Intrinsics& 
   return out;
 }
 
+OrganizedCloud OrganizeFrame(const SensorFrame& frame) {
+  const int w = frame.grid_width_px, h = frame.grid_height_px;
+  if (w <= 0 || h <= 0 || static_cast<std::size_t>(w) * h != frame.points.size())
+    return Organize(frame.points, frame.intrinsics, frame.display_rotation);
+  // an organized grid: point i is native pixel (i % w, i / w), turned for display
+  OrganizedCloud out;
+  out.width_px = Transposed(frame.display_rotation) ? h : w;
+  out.height_px = Transposed(frame.display_rotation) ? w : h;
+  out.z_m.assign(frame.points.size(), std::numeric_limits<float>::quiet_NaN());
+  out.point.assign(frame.points.size(), -1);
+  for (std::size_t i = 0; i < frame.points.size(); ++i) {
+    const PointXYZC& p = frame.points[i];
+    if (!IsFinite(p) || !(p.z_m > 0)) continue;
+    const auto [col, row] = ToDisplay(static_cast<int>(i % w), static_cast<int>(i / w), w, h,
+                                      frame.display_rotation);
+    const std::size_t px = static_cast<std::size_t>(row) * out.width_px + col;
+    out.z_m[px] = p.z_m;
+    out.point[px] = static_cast<std::int32_t>(i);
+  }
+  return out;
+}
+
 int DisparityIndex(float z_m, const VDisparityParams& params) {
   if (!(z_m >= params.min_depth_m)) return -1;  // NaN and z < 0.2 m are skipped (Listing 4.2)
   // in float, as the OpenCL kernel computes it (0.2f / 0.2f is exactly 1)
@@ -356,7 +379,7 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
   r.labels = InitialLabels(frame.points);
   // step 1: organize
   auto t = Clock::now();
-  r.organized = Organize(frame.points, frame.intrinsics, frame.display_rotation);
+  r.organized = OrganizeFrame(frame);
   r.times.organize_ms = MsSince(t);
   if (params.method != Method::kRansac) {
     // step 2: v-disparity map

@@ -34,6 +34,8 @@ struct OrganizedCloud {
 };
 OrganizedCloud Organize(const std::vector<PointXYZC>& points, const Intrinsics& intrinsics,
                         DisplayRotation rotation);
+// A frame's image: its own grid when it has one, else the reprojection above.
+OrganizedCloud OrganizeFrame(const SensorFrame& frame);
 
 // --- step 2: v-disparity ----------------------------------------------------------------------
 

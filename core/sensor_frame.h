@@ -27,6 +27,11 @@ struct SensorFrame {
   bool has_pose = true;  // false for a bare recording (a PCD with gravity only)
   Eigen::Vector3d gravity_camera{0, 9.81, 0};  // gravity in the depth-camera frame, pointing down
   Intrinsics intrinsics;
+  // > 0: the points are already an organized grid of grid_width_px x grid_height_px (row-major,
+  // NaN where the camera saw nothing), as an organized PCD of another depth camera delivers them;
+  // the grid is then the image, and no reprojection is needed (issue 3 §6).
+  int grid_width_px = 0;
+  int grid_height_px = 0;
   DisplayRotation display_rotation = DisplayRotation::kRot90;  // portrait, as held in the thesis
 };
 

@@ -124,9 +124,8 @@ DepthImage RayCast(const scenes::Scene& scene, const core::Intrinsics& intrinsic
       // depth, |cos| between the ray and the face normal, and the object
       const std::size_t i = image.Index(u, v);
       image.z_m[i] = static_cast<float>(hit.t);
-      image.cos_incidence[i] =
-          static_cast<float>(std::abs(hit.triangle->normal.dot(ray.direction)) /
-                             ray.direction.norm());
+      image.cos_incidence[i] = static_cast<float>(
+          std::abs(hit.triangle->normal.dot(ray.direction)) / ray.direction.norm());
       image.object_id[i] = hit.id;
     }
   }

@@ -1,0 +1,97 @@
+#include "renderer/sensor_profile.h"
+
+#include "scenes/scene_file.h"
+#include "scenes/yaml_reader.h"
+
+namespace vwc::renderer {
+
+namespace {
+
+using scenes::Bounds;
+using scenes::YamlNode;
+
+constexpr const char* kBuiltinName = "phab2pro";
+
+// intrinsics: the fields of core::Intrinsics, each defaulting to the built-in value.
+core::Intrinsics ReadIntrinsics(const YamlNode& n, core::Intrinsics K) {
+  n.AllowKeys(
+      {"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "k1", "k2", "p1", "p2", "k3"});
+  K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, 4096));
+  K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, 4096));
+  K.fx_px = n.Double("fx_px", K.fx_px, Bounds::Positive());
+  K.fy_px = n.Double("fy_px", K.fy_px, Bounds::Positive());
+  K.cx_px = n.Double("cx_px", K.cx_px, Bounds::Between(0, K.width_px));
+  K.cy_px = n.Double("cy_px", K.cy_px, Bounds::Between(0, K.height_px));
+  K.k1 = n.Double("k1", K.k1);
+  K.k2 = n.Double("k2", K.k2);
+  K.p1 = n.Double("p1", K.p1);
+  K.p2 = n.Double("p2", K.p2);
+  K.k3 = n.Double("k3", K.k3);
+  return K;
+}
+
+// noise: the fields of ToFNoiseParams, each defaulting to the built-in value.
+ToFNoiseParams ReadNoise(const YamlNode& n, ToFNoiseParams p) {
+  n.AllowKeys({"axial_noise", "dropout", "flying_pixels", "range_limits", "specular_holes",
+               "sigma_floor_m", "sigma_ref_m", "sigma_ref_amplitude", "dropout_amplitude",
+               "dropout_softness", "flying_threshold_m", "flying_probability",
+               "confidence_amplitude"});
+  p.axial_noise = n.Bool("axial_noise", p.axial_noise);
+  p.dropout = n.Bool("dropout", p.dropout);
+  p.flying_pixels = n.Bool("flying_pixels", p.flying_pixels);
+  p.range_limits = n.Bool("range_limits", p.range_limits);
+  p.specular_holes = n.Bool("specular_holes", p.specular_holes);
+  p.sigma_floor_m = n.Double("sigma_floor_m", p.sigma_floor_m, Bounds::NonNegative());
+  p.sigma_ref_m = n.Double("sigma_ref_m", p.sigma_ref_m, Bounds::NonNegative());
+  p.sigma_ref_amplitude =
+      n.Double("sigma_ref_amplitude", p.sigma_ref_amplitude, Bounds::Positive());
+  p.dropout_amplitude = n.Double("dropout_amplitude", p.dropout_amplitude, Bounds::Positive());
+  p.dropout_softness = n.Double("dropout_softness", p.dropout_softness, Bounds::Positive());
+  p.flying_threshold_m = n.Double("flying_threshold_m", p.flying_threshold_m, Bounds::Positive());
+  p.flying_probability =
+      n.Double("flying_probability", p.flying_probability, Bounds::Between(0, 1));
+  p.confidence_amplitude =
+      n.Double("confidence_amplitude", p.confidence_amplitude, Bounds::Positive());
+  return p;
+}
+
+SensorProfile ReadProfile(const YamlNode& root) {
+  root.AllowKeys(
+      {"name", "intrinsics", "min_range_m", "max_range_m", "hough_k", "hough_d_deg", "noise"});
+  SensorProfile profile = Phab2ProProfile();
+  profile.name = root.String("name", root.File().stem().string());
+  if (const auto n = root.Optional("intrinsics"))
+    profile.intrinsics = ReadIntrinsics(*n, profile.intrinsics);
+  profile.min_range_m = root.Double("min_range_m", profile.min_range_m, Bounds::NonNegative());
+  // the far limit must lie beyond the near one
+  profile.max_range_m = root.Double("max_range_m", profile.max_range_m, Bounds::Positive());
+  if (profile.max_range_m <= profile.min_range_m)
+    root.Required("max_range_m").Fail("must be larger than min_range_m");
+  profile.hough_k = root.Double("hough_k", profile.hough_k);
+  profile.hough_d_deg = root.Double("hough_d_deg", profile.hough_d_deg, Bounds::Between(0, 180));
+  if (const auto n = root.Optional("noise")) profile.noise = ReadNoise(*n, profile.noise);
+  return profile;
+}
+
+// A profile file: the path as given, else in VWC_PROFILE_DIR, with or without ".yaml".
+std::filesystem::path FindProfile(const std::string& name_or_path) {
+  const std::filesystem::path given(name_or_path);
+  const std::filesystem::path dir(VWC_PROFILE_DIR);
+  for (const std::filesystem::path& p : {given, dir / given, dir / (name_or_path + ".yaml")}) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(p, ec)) return p;
+  }
+  throw scenes::SceneError(name_or_path + ": no such sensor profile (built in: " + kBuiltinName +
+                           "; files are looked up in " + dir.string() + ")");
+}
+
+}  // namespace
+
+SensorProfile Phab2ProProfile() { return SensorProfile{}; }
+
+SensorProfile LoadSensorProfile(const std::string& name_or_path) {
+  if (name_or_path == kBuiltinName) return Phab2ProProfile();
+  return ReadProfile(YamlNode::Load(FindProfile(name_or_path)));
+}
+
+}  // namespace vwc::renderer

@@ -20,13 +20,13 @@ struct ToFNoiseParams {
   bool specular_holes = true;  // no return from specular materials (glass, mirror)
 
   // amplitude a = reflectivity * cos(incidence) / (range / 1 m)^2, dimensionless
-  double sigma_floor_m = 0.002;      // axial sigma left at any amplitude (timing jitter), m
-  double sigma_ref_m = 0.01;         // axial sigma at sigma_ref_amplitude (1 % of 1 m) ...
-  double sigma_ref_amplitude = 0.5;  // ... = mid-grey (0.5) at 1 m, head on; sigma ~ 1/sqrt(a)
-  double dropout_amplitude = 0.012;  // a50: amplitude at which half the pixels return
-  double dropout_softness = 0.5;     // width of the logistic in ln(a); larger is softer
-  double flying_threshold_m = 0.15;  // clean depth jump to a 4-neighbour that marks an edge, m
-  double flying_probability = 0.5;   // chance that an edge pixel returns a mixed depth, 0..1
+  double sigma_floor_m = 0.002;        // axial sigma left at any amplitude (timing jitter), m
+  double sigma_ref_m = 0.01;           // axial sigma at sigma_ref_amplitude (1 % of 1 m) ...
+  double sigma_ref_amplitude = 0.5;    // ... = mid-grey (0.5) at 1 m, head on; sigma ~ 1/sqrt(a)
+  double dropout_amplitude = 0.012;    // a50: amplitude at which half the pixels return
+  double dropout_softness = 0.5;       // width of the logistic in ln(a); larger is softer
+  double flying_threshold_m = 0.15;    // clean depth jump to a 4-neighbour that marks an edge, m
+  double flying_probability = 0.5;     // chance that an edge pixel returns a mixed depth, 0..1
   double confidence_amplitude = 0.05;  // C = 1 - exp(-a / confidence_amplitude)
 };
 
@@ -35,6 +35,11 @@ struct SensorProfile {
   core::Intrinsics intrinsics;  // defaults: Phab 2 Pro Tango calibration (core/intrinsics.h)
   double min_range_m = 0.2;     // saturation below 0.2 m (§4.4.1)
   double max_range_m = 4.0;     // beyond this the ToF camera returns nothing
+  // Eq. 3.1 floor-line angle = k * tilt + d for this camera, used by the thesis window. The
+  // thesis fitted k = 0.1478, d = 163.223 deg on the real phone (§3.1); `vwc calibrate` refits
+  // them on the simulated one.
+  double hough_k = 0.1478;
+  double hough_d_deg = 163.223;
   ToFNoiseParams noise;
 };
 

@@ -14,7 +14,7 @@ namespace vwc::scenes {
 enum class HoldOrientation { kPortrait, kLandscape };
 
 struct DeviceKeyframe {
-  double t_s = 0;                                         // time of the keyframe
+  double t_s = 0;                                        // time of the keyframe
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // on the floor, world x, y
   double height_m = 1.0;  // holding height above the floor, 0.8-1.3 m in the thesis (§3.1)
   double yaw_deg = 0;     // heading of the optical axis, 0 = world +y, counter-clockwise positive
@@ -22,7 +22,8 @@ struct DeviceKeyframe {
   double roll_deg = 0;    // about the optical axis, positive turns the image clockwise (Fig. 5.4)
 };
 
-// Walking adds a vertical bob and a lateral sway at the step frequency.
+// Walking adds a vertical bob and a lateral sway at the step frequency, faded in with the
+// walking speed (full amplitude from 0.3 m/s; none while the user stands).
 struct WalkingMotion {
   double bob_amplitude_m = 0.0;    // vertical, once per step
   double sway_amplitude_m = 0.0;   // lateral, once per stride (two steps)
@@ -45,7 +46,8 @@ struct Trajectory {
   WalkingMotion walking;
   HoldOrientation orientation = HoldOrientation::kPortrait;
 
-  // Interpolated pose (Catmull-Rom through the keyframes, held constant outside their span).
+  // Interpolated pose: monotone cubic (PCHIP) through the keyframes, C1, never overshooting them,
+  // at rest at the first and last keyframe and held constant outside their span.
   DevicePose At(double t_s) const;
 };
 

@@ -1,0 +1,262 @@
+#include "scenes/yaml_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "scenes/scene_file.h"
+
+namespace vwc::scenes {
+
+namespace {
+
+// A number as a user wrote it: shortest round-trip-ish form, no trailing zeros.
+std::string FormatNumber(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+// One line: newlines inside a message would break the FILE:LINE:COL contract.
+std::string OneLine(std::string_view text) {
+  std::string s(text);
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+// "a, b or c" for messages that list the accepted words.
+std::string JoinChoices(const std::vector<std::string_view>& words) {
+  std::string s;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) s += i + 1 == words.size() ? " or " : ", ";
+    s += words[i];
+  }
+  return s;
+}
+
+// A plain (unquoted) scalar: quoted text is a string even when it looks like a number.
+bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+
+std::optional<double> ParseNumber(const std::string& text) {
+  double value = 0;
+  const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::string ErrorMessage(const std::filesystem::path& file, int line, int column,
+                         std::string_view field, std::string_view what) {
+  std::ostringstream out;
+  out << file.string() << ':' << line << ':' << column << ": "
+      << (field.empty() ? std::string_view("document") : field) << ": " << OneLine(what);
+  return out.str();
+}
+
+YamlNode::YamlNode(YAML::Node node, std::string field,
+                   std::shared_ptr<const std::filesystem::path> file, YAML::Mark mark)
+    : node_(std::move(node)), field_(std::move(field)), file_(std::move(file)), mark_(mark) {
+  // an empty document or an absent value has no position of its own: 1:1 or the parent's
+  if (mark_.is_null()) mark_ = YAML::Mark();
+}
+
+YamlNode YamlNode::Parse(const std::string& text, const std::filesystem::path& file_name) {
+  auto file = std::make_shared<const std::filesystem::path>(file_name);
+  try {
+    const YAML::Node root = YAML::Load(text);
+    return YamlNode(root, "", file, root.Mark());
+  } catch (const YAML::ParserException& e) {
+    // YAML syntax errors carry their own position
+    throw SceneError(ErrorMessage(file_name, e.mark.line + 1, e.mark.column + 1, "syntax", e.msg));
+  }
+}
+
+YamlNode YamlNode::Load(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(ErrorMessage(path, 1, 1, "file", "cannot be opened for reading"));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return Parse(text.str(), path);
+}
+
+void YamlNode::Fail(std::string_view what) const {
+  throw SceneError(ErrorMessage(*file_, Line(), Column(), field_, what));
+}
+
+std::string YamlNode::ChildField(std::string_view key) const {
+  return field_.empty() ? std::string(key) : field_ + "." + std::string(key);
+}
+
+YamlNode YamlNode::Child(const YAML::Node& node, std::string field) const {
+  const YAML::Mark mark = node.Mark().is_null() ? mark_ : node.Mark();
+  return YamlNode(node, std::move(field), file_, mark);
+}
+
+std::string YamlNode::Describe() const {
+  if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+  if (node_.IsMap()) return "a map";
+  if (node_.IsSequence()) return "a list";
+  return "'" + node_.Scalar() + "'";
+}
+
+bool YamlNode::Has(std::string_view key) const {
+  return node_.IsMap() && node_[std::string(key)].IsDefined();
+}
+
+void YamlNode::AllowKeys(std::initializer_list<std::string_view> allowed) const {
+  AllowKeys(std::vector<std::string_view>(allowed));
+}
+
+void YamlNode::AllowKeys(const std::vector<std::string_view>& allowed) const {
+  if (!node_.IsMap()) Fail("expected a map, got " + Describe());
+  std::set<std::string> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const YamlNode key = Child(it->first, ChildField(it->first.Scalar()));
+    // every key must be known, and given once
+    if (std::find(allowed.begin(), allowed.end(), it->first.Scalar()) == allowed.end())
+      key.Fail("unknown key (expected " + JoinChoices(allowed) + ")");
+    if (!seen.insert(it->first.Scalar()).second) key.Fail("duplicate key");
+  }
+}
+
+YamlNode YamlNode::Required(std::string_view key) const {
+  if (!node_.IsMap()) Fail("expected a map, got " + Describe());
+  const YAML::Node child = node_[std::string(key)];
+  // a missing field is reported where its map starts
+  if (!child.IsDefined())
+    YamlNode(node_, ChildField(key), file_, mark_).Fail("missing required field");
+  return Child(child, ChildField(key));
+}
+
+std::optional<YamlNode> YamlNode::Optional(std::string_view key) const {
+  if (!Has(key)) return std::nullopt;
+  return Required(key);
+}
+
+std::vector<YamlNode> YamlNode::Items() const {
+  if (!node_.IsSequence()) Fail("expected a list, got " + Describe());
+  std::vector<YamlNode> items;
+  for (std::size_t i = 0; i < node_.size(); ++i)
+    items.push_back(Child(node_[i], field_ + "[" + std::to_string(i) + "]"));
+  return items;
+}
+
+std::vector<std::pair<std::string, YamlNode>> YamlNode::Entries() const {
+  if (!node_.IsMap()) Fail("expected a map, got " + Describe());
+  std::vector<std::pair<std::string, YamlNode>> entries;
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    entries.emplace_back(it->first.Scalar(), Child(it->second, ChildField(it->first.Scalar())));
+  return entries;
+}
+
+std::vector<YamlNode> YamlNode::Keys() const {
+  if (!node_.IsMap()) Fail("expected a map, got " + Describe());
+  std::vector<YamlNode> keys;
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    keys.push_back(Child(it->first, ChildField(it->first.Scalar())));
+  return keys;
+}
+
+void YamlNode::CheckBounds(double value, const Bounds& bounds) const {
+  const bool low = bounds.min_exclusive ? value <= bounds.min : value < bounds.min;
+  if (!low && value <= bounds.max) return;
+  // name the range the way a user thinks of it
+  const std::string got = ", got " + FormatNumber(value);
+  if (std::isinf(bounds.max) && bounds.min_exclusive)
+    Fail("must be > " + FormatNumber(bounds.min) + got);
+  if (std::isinf(bounds.max)) Fail("must be >= " + FormatNumber(bounds.min) + got);
+  if (std::isinf(bounds.min)) Fail("must be <= " + FormatNumber(bounds.max) + got);
+  if (bounds.min_exclusive)
+    Fail("must be > " + FormatNumber(bounds.min) + " and <= " + FormatNumber(bounds.max) + got);
+  Fail("must be between " + FormatNumber(bounds.min) + " and " + FormatNumber(bounds.max) + got);
+}
+
+double YamlNode::AsDouble(const Bounds& bounds) const {
+  const std::optional<double> value =
+      IsPlainScalar(node_) ? ParseNumber(node_.Scalar()) : std::nullopt;
+  if (!value) Fail("expected a number, got " + Describe());
+  CheckBounds(*value, bounds);
+  return *value;
+}
+
+int YamlNode::AsInt(const Bounds& bounds) const {
+  int value = 0;
+  const std::string text = IsPlainScalar(node_) ? node_.Scalar() : std::string();
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
+    Fail("expected a whole number, got " + Describe());
+  CheckBounds(value, bounds);
+  return value;
+}
+
+bool YamlNode::AsBool() const {
+  const std::string text = IsPlainScalar(node_) ? node_.Scalar() : std::string();
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  Fail("expected true or false, got " + Describe());
+}
+
+std::string YamlNode::AsString() const {
+  if (!node_.IsScalar()) Fail("expected a text, got " + Describe());
+  return node_.Scalar();
+}
+
+std::string YamlNode::AsChoice(std::initializer_list<std::string_view> choices) const {
+  const std::string value = AsString();
+  if (std::find(choices.begin(), choices.end(), value) == choices.end())
+    Fail("unknown value '" + value + "' (expected " + JoinChoices(choices) + ")");
+  return value;
+}
+
+std::vector<double> YamlNode::AsDoubles(std::size_t min_count, std::size_t max_count,
+                                        const Bounds& bounds) const {
+  // the count first, so "[1, 2]" for a 3-vector says what is wrong with the list
+  const std::string expected = min_count == max_count
+                                   ? std::to_string(min_count)
+                                   : std::to_string(min_count) + " to " + std::to_string(max_count);
+  if (!node_.IsSequence()) Fail("expected a list of " + expected + " numbers, got " + Describe());
+  if (node_.size() < min_count || node_.size() > max_count)
+    Fail("expected a list of " + expected + " numbers, got " + std::to_string(node_.size()));
+  std::vector<double> values;
+  for (const YamlNode& item : Items()) values.push_back(item.AsDouble(bounds));
+  return values;
+}
+
+Eigen::Vector2d YamlNode::AsVector2(const Bounds& bounds) const {
+  const std::vector<double> v = AsDoubles(2, 2, bounds);
+  return {v[0], v[1]};
+}
+
+Eigen::Vector3d YamlNode::AsVector3(const Bounds& bounds) const {
+  const std::vector<double> v = AsDoubles(3, 3, bounds);
+  return {v[0], v[1], v[2]};
+}
+
+double YamlNode::Double(std::string_view key, double fallback, const Bounds& bounds) const {
+  const std::optional<YamlNode> child = Optional(key);
+  return child ? child->AsDouble(bounds) : fallback;
+}
+
+int YamlNode::Int(std::string_view key, int fallback, const Bounds& bounds) const {
+  const std::optional<YamlNode> child = Optional(key);
+  return child ? child->AsInt(bounds) : fallback;
+}
+
+bool YamlNode::Bool(std::string_view key, bool fallback) const {
+  const std::optional<YamlNode> child = Optional(key);
+  return child ? child->AsBool() : fallback;
+}
+
+std::string YamlNode::String(std::string_view key, const std::string& fallback) const {
+  const std::optional<YamlNode> child = Optional(key);
+  return child ? child->AsString() : fallback;
+}
+
+}  // namespace vwc::scenes

@@ -17,5 +17,10 @@ struct Command {
 };
 Command AddScenesCommand(CLI::App& app);
 Command AddRenderCommand(CLI::App& app);
+Command AddRunCommand(CLI::App& app);
+Command AddBenchCommand(CLI::App& app);
+Command AddEvalCommand(CLI::App& app);
+Command AddReportCommand(CLI::App& app);
+Command AddCalibrateCommand(CLI::App& app);
 
 }  // namespace vwc::sim

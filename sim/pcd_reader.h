@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -27,5 +28,14 @@ struct PcdData {
 
 // Throws InputError "FILE: what is wrong" for a missing, corrupt or truncated file.
 PcdData ReadPcd(const std::filesystem::path& path);
+
+}  // namespace vwc::sim
+
+namespace vwc::sim {
+
+// Copies a PCD with every field of every point, in order, adding a uint8 field `label`
+// (0 no return / NaN, 1 floor, 2 obstacle); written binary to `out`. Throws InputError.
+void WriteLabelledPcd(const std::filesystem::path& input, const std::vector<std::uint8_t>& labels,
+                      const std::filesystem::path& out);
 
 }  // namespace vwc::sim

@@ -1,60 +1,29 @@
 // `vwc render` end to end, and the file formats it writes.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "sim/atomic_output.h"
 #include "sim/frame_io.h"
 #include "sim/pcd_reader.h"
 #include "sim/pcd_writer.h"
+#include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = 0;
-  std::string output;  // stdout and stderr
-};
-
-Result RunVwc(const std::string& args) {
-  const std::string cmd = std::string(VWC_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  r.status = WEXITSTATUS(pclose(pipe));
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vwc_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // A small scene: a room corner with a box, 1 s long (5 frames at 5 FPS).
 const char* kSmallScene = R"(name: small_test
 description: a box in a room corner
 duration_s: 1.0
 objects:
-  - floor: {rects: [[-3, -1, 3, 6]]}
-  - wall: {from: [-3, 6], to: [3, 6], height_m: 2.5}
-  - box: {center_m: [0.3, 2.0], size_m: [0.5, 0.5, 0.7], material: wood}
+  - floor: {rects_m: [[-3, -1, 3, 6]]}
+  - wall: {from_m: [-3, 6], to_m: [3, 6], height_m: 2.5}
+  - box: {position_m: [0.3, 2.0], size_m: [0.5, 0.5, 0.7], material: wood}
 trajectory:
   keyframes:
     - {t_s: 0, position_m: [0, 0], height_m: 1.1, yaw_deg: 0, tilt_deg: 35, roll_deg: 0}

@@ -1,0 +1,175 @@
+#include "eval/baseline.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace vwc::eval {
+
+using nlohmann::json;
+
+namespace {
+
+// The metric of a method's counts by name.
+std::optional<double> MetricByName(const Metrics& m, const std::string& name) {
+  if (name == "floor_iou") return m.floor_iou;
+  if (name == "floor_f1") return m.floor_f1;
+  if (name == "obstacle_recall") return m.obstacle_recall;
+  if (name == "obstacle_recall_2m") return m.obstacle_recall_2m;
+  if (name == "cph_error_m") return m.cph_error_m;
+  if (name == "missed_warnings") return static_cast<double>(m.missed_warnings);
+  if (name == "false_warnings") return static_cast<double>(m.false_warnings);
+  return std::nullopt;
+}
+
+const BaselineMetric* FindMetric(const std::string& name) {
+  for (const BaselineMetric& m : BaselineMetrics())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
+const json& Field(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key))
+    throw std::runtime_error(std::string("baseline: missing field \"") + key + "\"");
+  return j.at(key);
+}
+
+std::string Num(double x) {
+  char s[32];
+  std::snprintf(s, sizeof(s), "%.4g", x);
+  return s;
+}
+
+// One metric of one scene and method against its baseline value.
+std::optional<Regression> Compare(const std::string& scene, const std::string& method,
+                                  const BaselineMetric& metric, std::optional<double> value,
+                                  double base, double tolerance) {
+  Regression r{scene, method, metric.name, value, base, tolerance, metric.higher_is_better};
+  if (!value) return r;
+  const bool worse = metric.higher_is_better ? *value < base - tolerance : *value > base + tolerance;
+  return worse ? std::optional<Regression>(r) : std::nullopt;
+}
+
+}  // namespace
+
+const std::vector<BaselineMetric>& BaselineMetrics() {
+  // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame
+  static const std::vector<BaselineMetric> metrics = {
+      {"floor_iou", true, 0.01},          {"floor_f1", true, 0.01},
+      {"obstacle_recall", true, 0.01},    {"obstacle_recall_2m", true, 0.01},
+      {"cph_error_m", false, 0.02},       {"missed_warnings", false, 1},
+      {"false_warnings", false, 1},
+  };
+  return metrics;
+}
+
+Baseline BaselineOf(const Report& report) {
+  Baseline b;
+  b.frames_limit = report.frames_limit;
+  b.seed = report.seed;
+  b.seeds = report.seeds;
+  for (const BaselineMetric& m : BaselineMetrics()) b.tolerance[m.name] = m.tolerance;
+  for (const SceneReport& s : report.scenes)
+    for (const MethodResult& mr : s.methods) {
+      const Metrics metrics = MetricsOf(mr.counts);
+      for (const BaselineMetric& m : BaselineMetrics())
+        b.values[s.scene][std::string(core::MethodName(mr.method))][m.name] =
+            MetricByName(metrics, m.name);
+    }
+  return b;
+}
+
+json ToJson(const Baseline& b) {
+  json scenes = json::object();
+  for (const auto& [scene, methods] : b.values)
+    for (const auto& [method, metrics] : methods)
+      for (const auto& [name, value] : metrics)
+        scenes[scene][method][name] = value ? json(*value) : json();
+  return {{"comment",
+           "vwc eval regression baseline: written by `vwc eval --write-baseline`; a run of the "
+           "same frames, seed and seeds fails (exit 3) when a metric is worse than its value by "
+           "more than its tolerance"},
+          {"frames_limit", b.frames_limit},
+          {"seed", b.seed},
+          {"seeds", b.seeds},
+          {"tolerance", b.tolerance},
+          {"scenes", scenes}};
+}
+
+Baseline BaselineFromJson(const json& j) {
+  Baseline b;
+  b.frames_limit = Field(j, "frames_limit").get<int>();
+  b.seed = Field(j, "seed").get<std::uint64_t>();
+  b.seeds = Field(j, "seeds").get<int>();
+  for (const auto& [name, tol] : Field(j, "tolerance").items()) {
+    if (!FindMetric(name)) throw std::runtime_error("baseline: tolerance: unknown metric " + name);
+    b.tolerance[name] = tol.get<double>();
+  }
+  for (const auto& [scene, methods] : Field(j, "scenes").items())
+    for (const auto& [method, metrics] : methods.items())
+      for (const auto& [name, value] : metrics.items()) {
+        if (!FindMetric(name))
+          throw std::runtime_error("baseline: " + scene + "." + method + ": unknown metric " + name);
+        b.values[scene][method][name] =
+            value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
+      }
+  return b;
+}
+
+std::string Regression::Message() const {
+  const std::string what = scene + " " + method + " " + metric + " ";
+  if (!value) return what + "is undefined, baseline " + Num(baseline);
+  return what + Num(*value) + (higher_is_better ? " < baseline " : " > baseline ") +
+         Num(baseline) + (higher_is_better ? " - " : " + ") + Num(tolerance);
+}
+
+std::string BaselineComparison::BriefReport() const {
+  if (Passed()) return "baseline: ok (" + std::to_string(compared) + " values compared)";
+  return "baseline: " + std::to_string(regressions.size()) + " regression(s) in " +
+         std::to_string(compared) + " values compared";
+}
+
+std::string BaselineComparison::FullReport() const {
+  std::string out = BriefReport() + "\n";
+  for (const Regression& r : regressions) out += "  regression: " + r.Message() + "\n";
+  for (const std::string& n : notes) out += "  note: " + n + "\n";
+  return out;
+}
+
+BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
+  if (b.frames_limit != report.frames_limit || b.seed != report.seed || b.seeds != report.seeds)
+    throw std::runtime_error(
+        "baseline: written for --frames " + std::to_string(b.frames_limit) + " --seed " +
+        std::to_string(b.seed) + " --seeds " + std::to_string(b.seeds) + ", this run is --frames " +
+        std::to_string(report.frames_limit) + " --seed " + std::to_string(report.seed) +
+        " --seeds " + std::to_string(report.seeds));
+  BaselineComparison c;
+  for (const SceneReport& s : report.scenes) {
+    const auto scene = b.values.find(s.scene);
+    if (scene == b.values.end()) {
+      c.notes.push_back(s.scene + ": not in the baseline");
+      continue;
+    }
+    for (const MethodResult& mr : s.methods) {
+      const std::string method(core::MethodName(mr.method));
+      const auto values = scene->second.find(method);
+      if (values == scene->second.end()) {
+        c.notes.push_back(s.scene + " " + method + ": not in the baseline");
+        continue;
+      }
+      const Metrics metrics = MetricsOf(mr.counts);
+      // every metric the baseline defines, in the bad direction beyond its tolerance
+      for (const auto& [name, base] : values->second) {
+        const BaselineMetric* metric = FindMetric(name);
+        if (!metric || !base) continue;
+        const auto tol = b.tolerance.find(name);
+        const double tolerance = tol != b.tolerance.end() ? tol->second : metric->tolerance;
+        ++c.compared;
+        if (auto r = Compare(s.scene, method, *metric, MetricByName(metrics, name), *base, tolerance))
+          c.regressions.push_back(*r);
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace vwc::eval

@@ -1,0 +1,63 @@
+// Regression baselines (issue 4 §3): the committed figures of every scene and method, and the
+// comparison that makes `vwc eval --baseline FILE` exit with status 3 when one falls below.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/report.h"
+
+namespace vwc::eval {
+
+// The metrics a baseline holds, whether higher is better, and the default tolerance.
+struct BaselineMetric {
+  const char* name;
+  bool higher_is_better;
+  double tolerance;  // a regression is a change beyond this in the bad direction
+};
+const std::vector<BaselineMetric>& BaselineMetrics();
+
+struct Baseline {
+  int frames_limit = 0;  // the sweep it was measured on: a baseline compares only to the same
+  std::uint64_t seed = 1;
+  int seeds = 1;
+  std::map<std::string, double> tolerance;  // per metric name
+  // scene -> method -> metric -> value (empty optional: undefined in the baseline run)
+  std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>>
+      values;
+};
+
+// The baseline of a report, with the default tolerances.
+Baseline BaselineOf(const Report& report);
+nlohmann::json ToJson(const Baseline& baseline);
+// Throws std::runtime_error naming the field.
+Baseline BaselineFromJson(const nlohmann::json& json);
+
+struct Regression {
+  std::string scene, method, metric;
+  std::optional<double> value;  // empty: the run has no value where the baseline has one
+  double baseline = 0;
+  double tolerance = 0;
+  bool higher_is_better = true;
+  std::string Message() const;  // "carpet_far combined floor_iou 0.81 < baseline 0.93 - 0.01"
+};
+
+struct BaselineComparison {
+  std::vector<Regression> regressions;
+  std::vector<std::string> notes;  // scenes or methods one side lacks
+  int compared = 0;                // metric values compared
+  bool Passed() const { return regressions.empty(); }
+  int ExitStatus() const { return Passed() ? 0 : 3; }  // DESIGN.md: 3 regression below baseline
+  std::string BriefReport() const;
+  std::string FullReport() const;  // one line per regression and note
+};
+
+// Compares every scene and method both hold. Throws std::runtime_error when the baseline was
+// measured on another sweep (frames, seed or seeds differ): its figures would not apply.
+BaselineComparison CompareToBaseline(const Report& report, const Baseline& baseline);
+
+}  // namespace vwc::eval

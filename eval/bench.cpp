@@ -1,0 +1,108 @@
+#include "eval/bench.h"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+
+namespace vwc::eval {
+
+using Clock = std::chrono::steady_clock;
+
+void StageSamples::Add(const core::FrameResult& r) {
+  const core::StageTimes& t = r.ground.times;
+  vdisparity.push_back(t.vdisparity_ms);
+  hough.push_back(t.hough_ms);
+  filter.push_back(t.filter_ms);
+  // the rows as Table 5.1 defines them: "complete" includes the transformations
+  vdisparity_complete.push_back(t.organize_ms + t.vdisparity_ms + t.hough_ms + t.filter_ms);
+  ransac.push_back(t.ransac_ms);
+  ransac_transformations.push_back(t.transform_ms + t.ransac_ms + t.classify_ms);
+  cph.push_back(r.cph_ms);
+  complete.push_back(t.total_ms + r.cph_ms);
+  // the sizes the thesis reports beside its times (Tables 5.1, 5.2)
+  std::size_t valid = 0;
+  for (core::PointLabel l : r.ground.labels) valid += l != core::PointLabel::kNoReturn;
+  points.push_back(static_cast<double>(valid));
+  cph_points.push_back(static_cast<double>(r.ground.obstacles_gl.size()));
+}
+
+void StageSamples::Append(const StageSamples& o) {
+  auto append = [](std::vector<double>& a, const std::vector<double>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+  };
+  append(vdisparity, o.vdisparity), append(hough, o.hough), append(filter, o.filter);
+  append(vdisparity_complete, o.vdisparity_complete), append(ransac, o.ransac);
+  append(ransac_transformations, o.ransac_transformations), append(cph, o.cph);
+  append(complete, o.complete), append(peer, o.peer), append(cph_points, o.cph_points);
+  append(points, o.points);
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+StageMedians Medians(const StageSamples& s) {
+  StageMedians m;
+  m.vdisparity_ms = Median(s.vdisparity);
+  m.hough_ms = Median(s.hough);
+  m.filter_ms = Median(s.filter);
+  m.vdisparity_complete_ms = Median(s.vdisparity_complete);
+  m.ransac_ms = Median(s.ransac);
+  m.ransac_transformations_ms = Median(s.ransac_transformations);
+  m.cph_ms = Median(s.cph);
+  m.complete_ms = Median(s.complete);
+  m.peer_ms = Median(s.peer);
+  m.points = Median(s.points);
+  m.cph_points = Median(s.cph_points);
+  m.frames = static_cast<int>(s.complete.size());
+  return m;
+}
+
+double PclRansacFullCloudMs(const core::SensorFrame& frame, const core::RansacParams& params) {
+  const auto start = Clock::now();
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->reserve(frame.points.size());
+  for (const core::PointXYZC& p : frame.points) cloud->push_back({p.x_m, p.y_m, p.z_m});
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(params.distance_threshold_m);
+  seg.setMaxIterations(params.max_iterations);
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double PeakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;  // kilobytes on Linux
+}
+
+const std::vector<PhoneFigure>& PhoneFigures() {
+  // Table 5.1 (4 scenes, 11.9k-13.6k valid points) and Table 5.2 (CPH) of the thesis
+  static const std::vector<PhoneFigure> figures = {
+      {"vdisparity", "v-disparity", "2.6-2.9"},
+      {"hough", "Hough", "24.5-25.1"},
+      {"filter", "filter", "4.2-4.4"},
+      {"vdisparity_complete", "v-disparity complete", "69-72"},
+      {"ransac", "RANSAC", "8.7-9.6"},
+      {"ransac_transformations", "RANSAC + transformations", "55-60"},
+      {"cph", "CPH (Table 5.2)", "9.5-18.8"},
+      {"complete", "complete", "142-143"},
+  };
+  return figures;
+}
+
+}  // namespace vwc::eval

@@ -1,0 +1,51 @@
+// The stage timings of the thesis's Tables 5.1 and 5.2: per frame samples of the pipeline's
+// stages, their medians, and the peer measurement (plain PCL RANSAC on the full cloud). `vwc
+// bench` and the evaluation report measure with the same code.
+#pragma once
+
+#include <vector>
+
+#include "core/pipeline.h"
+#include "core/sensor_frame.h"
+
+namespace vwc::eval {
+
+// The rows of Tables 5.1 and 5.2, one sample per frame run, milliseconds.
+struct StageSamples {
+  std::vector<double> vdisparity, hough, filter, vdisparity_complete, ransac,
+      ransac_transformations, cph, complete, peer;
+  std::vector<double> cph_points;  // obstacle points the CPH bins (Table 5.2's "points")
+  std::vector<double> points;      // valid points of the frame (Table 5.1's "points")
+
+  // Records one frame's stage times, in the rows as Table 5.1 defines them.
+  void Add(const core::FrameResult& result);
+  void Append(const StageSamples& other);
+};
+
+// Medians of StageSamples, milliseconds (points: median counts).
+struct StageMedians {
+  double vdisparity_ms = 0, hough_ms = 0, filter_ms = 0, vdisparity_complete_ms = 0;
+  double ransac_ms = 0, ransac_transformations_ms = 0, cph_ms = 0, complete_ms = 0, peer_ms = 0;
+  double points = 0, cph_points = 0;
+  int frames = 0;
+};
+StageMedians Medians(const StageSamples& samples);
+
+// The median of a sample (0 for an empty one; the mean of the middle two for an even count).
+double Median(std::vector<double> values);
+
+// The peer: PCL's RANSAC plane segmentation of the whole cloud, no v-disparity, no checks (ms).
+double PclRansacFullCloudMs(const core::SensorFrame& frame, const core::RansacParams& params);
+
+// Peak resident memory of this process so far, megabytes (getrusage).
+double PeakRssMb();
+
+// The phone's figures beside each row (Tables 5.1, 5.2 of the thesis), as printed there.
+struct PhoneFigure {
+  const char* row;    // the StageMedians field's name without "_ms"
+  const char* label;  // the row's name in the thesis
+  const char* phone;  // the thesis's range
+};
+const std::vector<PhoneFigure>& PhoneFigures();
+
+}  // namespace vwc::eval

@@ -1,0 +1,339 @@
+#include "eval/html_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "eval/bench.h"
+#include "eval/thesis.h"
+
+namespace vwc::eval {
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+std::string Fmt(const char* format, double x) {
+  char s[64];
+  std::snprintf(s, sizeof(s), format, x);
+  return s;
+}
+
+std::string Opt(const std::optional<double>& x, const char* format = "%.3f") {
+  return x ? Fmt(format, *x) : "&ndash;";
+}
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+const char* MethodColour(core::Method m) {
+  switch (m) {
+    case core::Method::kVDisparity: return "#d95f02";
+    case core::Method::kRansac: return "#7570b3";
+    default: return "#1b9e77";
+  }
+}
+
+std::string Name(core::Method m) { return std::string(core::MethodName(m)); }
+
+const char* kStyle = R"(<style>
+body{font-family:sans-serif;margin:2em;max-width:1300px;color:#222}
+table{border-collapse:collapse;margin:0.5em 0 1.5em}
+th,td{border:1px solid #ccc;padding:3px 7px;text-align:right;font-size:13px}
+th{background:#f0f0f0} td.l,th.l{text-align:left}
+.holds{color:#1a7f37;font-weight:bold} .fails{color:#c62828;font-weight:bold} .na{color:#888}
+.frames{display:flex;flex-wrap:wrap;gap:14px} .frame{border:1px solid #ddd;padding:6px}
+.frame img{image-rendering:pixelated;vertical-align:top} pre{background:#f7f7f7;padding:1em;font-size:12px}
+.legend span{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px}
+</style>)";
+
+std::string Legend(const std::vector<core::Method>& methods) {
+  std::string out = "<p class=\"legend\">";
+  for (core::Method m : methods)
+    out += std::string("<span style=\"background:") + MethodColour(m) + "\"></span>" + Name(m);
+  return out + "</p>\n";
+}
+
+// --- tables ------------------------------------------------------------------------------------
+
+std::string MetricCells(const Counts& c) {
+  const Metrics m = MetricsOf(c);
+  std::string row;
+  for (const std::optional<double>& x :
+       {m.floor_iou, m.floor_precision, m.floor_recall, m.floor_f1, m.obstacle_recall,
+        m.obstacle_recall_2m, m.cph_error_m})
+    row += "<td>" + Opt(x) + "</td>";
+  for (std::int64_t x : {m.missed_warnings, m.false_warnings, m.warning_frames_gt})
+    row += "<td>" + std::to_string(x) + "</td>";
+  return row + "<td>" + Fmt("%.2f", m.ms_per_frame) + "</td>";
+}
+
+const char* kMetricHeader =
+    "<th>floor IoU</th><th>precision</th><th>recall</th><th>F1</th><th>obstacle recall</th>"
+    "<th>obstacle recall &le; 2 m</th><th>CPH error (m)</th><th>missed warnings</th>"
+    "<th>false warnings</th><th>warning frames (truth)</th><th>ms / frame</th>";
+
+std::string SummaryTable(const Report& r) {
+  std::string out = "<h2>Summary (pooled over every scene)</h2>\n<table><tr><th class=l>method</th>" +
+                    std::string(kMetricHeader) + "</tr>\n";
+  const std::vector<Counts> pooled = SummaryCounts(r);
+  for (std::size_t m = 0; m < r.methods.size(); ++m)
+    out += "<tr><td class=l>" + Name(r.methods[m]) + "</td>" + MetricCells(pooled[m]) + "</tr>\n";
+  return out + "</table>\n";
+}
+
+std::string SceneTable(const Report& r) {
+  std::string out = "<h2>Per scene</h2>\n<table><tr><th class=l>scene</th><th>frames</th>"
+                    "<th class=l>method</th>" + std::string(kMetricHeader) + "</tr>\n";
+  for (const SceneReport& s : r.scenes)
+    for (const MethodResult& m : s.methods)
+      out += "<tr><td class=l>" + Escape(s.scene) + "</td><td>" + std::to_string(s.Frames()) +
+             "</td><td class=l>" + Name(m.method) + "</td>" + MetricCells(m.counts) + "</tr>\n";
+  return out + "</table>\n";
+}
+
+// --- charts ------------------------------------------------------------------------------------
+
+// Per scene floor IoU, one bar per method.
+std::string IouBars(const Report& r) {
+  const int group = 14 * static_cast<int>(r.methods.size()) + 18, height = 220, top = 10,
+            left = 40, plot = 160;
+  const int width = left + group * static_cast<int>(r.scenes.size()) + 10;
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
+                    "\" height=\"" + std::to_string(height + 60) + "\" font-size=\"10\">\n";
+  for (double y : {0.0, 0.25, 0.5, 0.75, 0.9, 1.0}) {
+    const double py = top + plot * (1 - y);
+    svg += "<line x1=\"" + std::to_string(left) + "\" x2=\"" + std::to_string(width) + "\" y1=\"" +
+           Fmt("%.1f", py) + "\" y2=\"" + Fmt("%.1f", py) + "\" stroke=\"" +
+           (y == 0.9 ? "#c62828" : "#ddd") + "\"/><text x=\"4\" y=\"" + Fmt("%.1f", py + 3) +
+           "\">" + Fmt("%.2f", y) + "</text>\n";
+  }
+  for (std::size_t s = 0; s < r.scenes.size(); ++s) {
+    const int x0 = left + static_cast<int>(s) * group + 9;
+    for (std::size_t m = 0; m < r.scenes[s].methods.size(); ++m) {
+      const MethodResult& mr = r.scenes[s].methods[m];
+      const double iou = MetricsOf(mr.counts).floor_iou.value_or(0);
+      svg += "<rect x=\"" + std::to_string(x0 + 14 * static_cast<int>(m)) + "\" y=\"" +
+             Fmt("%.1f", top + plot * (1 - iou)) + "\" width=\"12\" height=\"" +
+             Fmt("%.1f", plot * iou) + "\" fill=\"" + MethodColour(mr.method) + "\"><title>" +
+             Escape(r.scenes[s].scene) + " " + Name(mr.method) + ": " + Fmt("%.3f", iou) +
+             "</title></rect>\n";
+    }
+    svg += "<text transform=\"translate(" + std::to_string(x0) + "," +
+           std::to_string(top + plot + 12) + ") rotate(30)\">" + Escape(r.scenes[s].scene) +
+           "</text>\n";
+  }
+  return svg + "</svg>\n";
+}
+
+// Floor IoU over the frames of one scene's first seed, one line per method.
+std::string IouOverTime(const SceneReport& s, const std::vector<core::Method>& methods) {
+  if (s.series.empty()) return "";
+  const SeedSeries& series = s.series.front();
+  const int width = 300, height = 120, pad = 22;
+  std::size_t frames = 1;
+  for (const auto& v : series.floor_iou) frames = std::max(frames, v.size());
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
+                    "\" height=\"" + std::to_string(height) + "\" font-size=\"10\">" +
+                    "<rect x=\"" + std::to_string(pad) + "\" y=\"4\" width=\"" +
+                    std::to_string(width - pad - 4) + "\" height=\"" +
+                    std::to_string(height - pad - 4) + "\" fill=\"none\" stroke=\"#ccc\"/>" +
+                    "<text x=\"2\" y=\"12\">1</text><text x=\"2\" y=\"" +
+                    std::to_string(height - pad) + "\">0</text><text x=\"" + std::to_string(pad) +
+                    "\" y=\"" + std::to_string(height - 6) + "\">" + Escape(s.scene) + ", seed " +
+                    std::to_string(series.seed) + ", frames 0-" + std::to_string(frames - 1) +
+                    "</text>\n";
+  const double sx = static_cast<double>(width - pad - 4) / std::max<std::size_t>(1, frames - 1);
+  const double sy = height - pad - 8;
+  for (std::size_t m = 0; m < series.floor_iou.size() && m < methods.size(); ++m) {
+    // a gap where the IoU is undefined
+    std::string path;
+    bool pen = false;
+    for (std::size_t i = 0; i < series.floor_iou[m].size(); ++i) {
+      const std::optional<double>& y = series.floor_iou[m][i];
+      if (!y) {
+        pen = false;
+        continue;
+      }
+      path += (pen ? " L" : " M") + Fmt("%.1f", pad + sx * i) + "," + Fmt("%.1f", 8 + sy * (1 - *y));
+      pen = true;
+    }
+    svg += "<path d=\"" + path + "\" fill=\"none\" stroke-width=\"1.3\" stroke=\"" +
+           MethodColour(methods[m]) + "\"/>\n";
+  }
+  return svg + "</svg>\n";
+}
+
+std::string Charts(const Report& r) {
+  std::string out = "<h2>Floor IoU per scene</h2>\n" + Legend(r.methods) + IouBars(r) +
+                    "<h2>Floor IoU over time</h2>\n" + Legend(r.methods) +
+                    "<div class=\"frames\">\n";
+  for (const SceneReport& s : r.scenes) out += IouOverTime(s, r.methods);
+  return out + "</div>\n";
+}
+
+// --- the thesis --------------------------------------------------------------------------------
+
+std::string ClaimsTable(const Report& r) {
+  std::string out =
+      "<h2>§5.1 of the thesis, claim by claim</h2>\n<p>Pooled floor IoU per scene. A method "
+      "<i>fails</i> below IoU " + Fmt("%.2f", ClaimRules{}.fail_iou) + "; <i>similar</i> means "
+      "within " + Fmt("%.2f", ClaimRules{}.similar_iou) + "; <i>steps are obstacles</i> means at "
+      "least " + Fmt("%.0f", 100 * ClaimRules{}.steps_obstacle) + " % of the step points are "
+      "labelled obstacle by the combined method. The scenes are not tuned until a claim holds.</p>"
+      "\n<table><tr><th class=l>scene</th><th class=l>claim (§5.1)</th><th>combined</th>"
+      "<th>vdisparity</th><th>ransac</th><th>steps as obstacle</th><th class=l>verdict</th></tr>\n";
+  for (const Claim& c : ThesisClaims(r)) {
+    const char* css = c.verdict == Verdict::kHolds ? "holds"
+                      : c.verdict == Verdict::kDoesNotHold ? "fails" : "na";
+    out += "<tr><td class=l>" + c.scene + "</td><td class=l>" + Escape(c.claim) + "</td><td>" +
+           Opt(c.combined_iou) + "</td><td>" + Opt(c.vdisparity_iou) + "</td><td>" +
+           Opt(c.ransac_iou) + "</td><td>" + Opt(c.steps_obstacle_fraction) +
+           "</td><td class=\"l " + css + "\">" + VerdictText(c.verdict) + "</td></tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+double StageMs(const StageMedians& m, const std::string& row) {
+  if (row == "vdisparity") return m.vdisparity_ms;
+  if (row == "hough") return m.hough_ms;
+  if (row == "filter") return m.filter_ms;
+  if (row == "vdisparity_complete") return m.vdisparity_complete_ms;
+  if (row == "ransac") return m.ransac_ms;
+  if (row == "ransac_transformations") return m.ransac_transformations_ms;
+  if (row == "cph") return m.cph_ms;
+  return m.complete_ms;
+}
+
+std::string StageTables(const Report& r) {
+  std::string out =
+      "<h2>Tables 5.1 and 5.2: time per stage</h2>\n<p>Medians per frame of the combined method "
+      "(milliseconds), measured in this run by the code of <code>vwc bench</code> (eval/bench.h) "
+      "with " + std::to_string(r.run.jobs) + " job(s) in parallel; the phone's figures as the "
+      "thesis prints them. Timing: differs from run to run.</p>\n<table><tr><th class=l>stage</th>";
+  for (const SceneReport& s : r.scenes) out += "<th>" + Escape(s.scene) + "</th>";
+  out += "<th>phone (Lenovo Phab 2 Pro)</th></tr>\n<tr><td class=l>valid points</td>";
+  for (const SceneReport& s : r.scenes) out += "<td>" + Fmt("%.0f", s.stages.points) + "</td>";
+  out += "<td>11.9k-13.6k</td></tr>\n";
+  for (const PhoneFigure& f : PhoneFigures()) {
+    out += "<tr><td class=l>" + std::string(f.label) + "</td>";
+    for (const SceneReport& s : r.scenes) out += "<td>" + Fmt("%.3f", StageMs(s.stages, f.row)) + "</td>";
+    out += "<td>" + std::string(f.phone) + "</td></tr>\n";
+  }
+  out += "<tr><td class=l>FPS (complete)</td>";
+  for (const SceneReport& s : r.scenes)
+    out += "<td>" + Fmt("%.0f", s.stages.complete_ms > 0 ? 1000 / s.stages.complete_ms : 0) + "</td>";
+  out += "<td>&asymp; 7</td></tr>\n<tr><td class=l>CPH input points (Table 5.2)</td>";
+  for (const SceneReport& s : r.scenes) out += "<td>" + Fmt("%.0f", s.stages.cph_points) + "</td>";
+  out += "<td>2.7k-16.4k</td></tr>\n<tr><td class=l>CPH FPS (Table 5.2)</td>";
+  for (const SceneReport& s : r.scenes)
+    out += "<td>" + Fmt("%.0f", s.stages.cph_ms > 0 ? 1000 / s.stages.cph_ms : 0) + "</td>";
+  return out + "<td>53-105</td></tr>\n</table>\n";
+}
+
+// --- worst frames ------------------------------------------------------------------------------
+
+std::string WorstFrames(const Report& r) {
+  std::string out =
+      "<h2>Worst frames</h2>\n<p>Per scene and method the frame with the lowest floor IoU: the "
+      "labelled image (floor green, obstacles red, no return dark, §5.1), the v-disparity map "
+      "(Hough lines grey, the accepted window orange, the chosen line green), and the CPH seen "
+      "from above with the heading up (red: the pipeline's nearest obstacle per 5&deg; sector; "
+      "blue: the true one; grey rings every metre; the tactile sector shaded).</p>\n";
+  for (const SceneReport& s : r.scenes) {
+    out += "<h3>" + Escape(s.scene) + "</h3>\n<div class=\"frames\">\n";
+    for (const MethodResult& m : s.methods) {
+      if (!m.worst) continue;
+      const WorstFrame& w = *m.worst;
+      out += "<div class=\"frame\"><b>" + Name(m.method) + "</b>: seed " + std::to_string(w.seed) +
+             ", frame " + std::to_string(w.frame) + ", IoU " + Fmt("%.3f", w.floor_iou) + "<br>\n";
+      if (!w.overlay_png.empty()) out += "<img src=\"" + Escape(w.overlay_png) + "\" alt=\"overlay\">\n";
+      if (!w.vdisparity_png.empty())
+        out += "<img src=\"" + Escape(w.vdisparity_png) + "\" alt=\"v-disparity\">\n";
+      out += CphSvg(w) + "</div>\n";
+    }
+    out += "</div>\n";
+  }
+  return out;
+}
+
+std::string Header(const Report& r) {
+  std::string methods;
+  for (core::Method m : r.methods) methods += (methods.empty() ? "" : ", ") + Name(m);
+  return "<h1>Virtual White Cane: evaluation report</h1>\n<p>" +
+         std::to_string(r.scenes.size()) + " scene(s); methods " + methods + "; " +
+         (r.frames_limit > 0 ? "first " + std::to_string(r.frames_limit) + " frames"
+                             : std::string("every frame")) +
+         " of each scene; seed " + std::to_string(r.seed) + " (" + std::to_string(r.seeds) +
+         " seed(s)). Run: " + Fmt("%.1f", r.run.wall_s) + " s wall, peak resident memory " +
+         Fmt("%.0f", r.run.peak_rss_mb) + " MB, " + std::to_string(r.run.jobs) + " job(s), shard " +
+         Escape(r.run.shard) + ".</p>\n";
+}
+
+std::string Protocol(const Report& r) {
+  std::string out = "<h2>Protocol</h2>\n<ul>\n";
+  const nlohmann::json protocol = ProtocolJson(r.protocol);
+  for (const auto& [key, value] : protocol.items())
+    out += "<li><b>" + key + "</b>: " + Escape(value.is_string() ? value.get<std::string>()
+                                                                 : value.dump()) + "</li>\n";
+  return out + "</ul>\n";
+}
+
+}  // namespace
+
+std::string CphSvg(const WorstFrame& w, int size_px) {
+  const double c = size_px / 2.0, range_m = 4.5, scale = (size_px / 2.0 - 8) / range_m;
+  const double heading = std::isfinite(w.heading_deg) ? w.heading_deg : 270.0;
+  const int bins = static_cast<int>(std::max(w.cph_m.size(), w.true_m.size()));
+  const double sector_deg = bins > 0 ? 360.0 / bins : 5.0;
+  // a point at angle beta and ground range r, the heading up and its right to the right
+  auto at = [&](double beta_deg, double r_m) {
+    const double rel = (beta_deg - heading) * kDegToRad;
+    const double rr = std::min(r_m, range_m);
+    return Fmt("%.1f", c + scale * rr * std::sin(rel)) + "," + Fmt("%.1f", c - scale * rr * std::cos(rel));
+  };
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(size_px) +
+                    "\" height=\"" + std::to_string(size_px) + "\" font-size=\"9\">\n";
+  // the tactile sector (+-10 deg, 1 m) and the range rings
+  svg += "<path d=\"M" + Fmt("%.1f", c) + "," + Fmt("%.1f", c) + " L" + at(heading - 10, 1.0) +
+         " L" + at(heading + 10, 1.0) + " Z\" fill=\"#fde7c6\"/>\n";
+  for (int ring = 1; ring <= 4; ++ring)
+    svg += "<circle cx=\"" + Fmt("%.1f", c) + "\" cy=\"" + Fmt("%.1f", c) + "\" r=\"" +
+           Fmt("%.1f", ring * scale) + "\" fill=\"none\" stroke=\"#ccc\"/><text x=\"" +
+           Fmt("%.1f", c + 2) + "\" y=\"" + Fmt("%.1f", c - ring * scale - 1) + "\">" +
+           std::to_string(ring) + " m</text>\n";
+  // per sector: the true nearest obstacle (blue) and the CPH's (red), at the sector's centre
+  auto dots = [&](const std::vector<double>& d, const char* colour, double radius) {
+    std::string out;
+    for (int k = 0; k < static_cast<int>(d.size()); ++k) {
+      if (!std::isfinite(d[k])) continue;
+      const std::string p = at(k * sector_deg + sector_deg / 2, d[k]);
+      const std::size_t comma = p.find(',');
+      out += "<circle cx=\"" + p.substr(0, comma) + "\" cy=\"" + p.substr(comma + 1) + "\" r=\"" +
+             Fmt("%.1f", radius) + "\" fill=\"" + colour + "\"><title>sector " +
+             std::to_string(k) + ": " + Fmt("%.2f", d[k]) + " m</title></circle>\n";
+    }
+    return out;
+  };
+  svg += dots(w.true_m, "#1f5fbf", 3.2) + dots(w.cph_m, "#d62728", 2.2);
+  svg += "<circle cx=\"" + Fmt("%.1f", c) + "\" cy=\"" + Fmt("%.1f", c) + "\" r=\"3\" fill=\"#000\"/>\n";
+  return svg + "</svg>\n";
+}
+
+std::string ReportHtml(const Report& r) {
+  return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vwc eval report</title>" +
+         std::string(kStyle) + "</head><body>\n" + Header(r) + SummaryTable(r) + ClaimsTable(r) +
+         Charts(r) + SceneTable(r) + StageTables(r) + WorstFrames(r) + Protocol(r) +
+         "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) + "</pre>\n</body></html>\n";
+}
+
+}  // namespace vwc::eval

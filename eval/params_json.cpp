@@ -1,0 +1,77 @@
+#include "eval/params_json.h"
+
+namespace vwc::eval {
+
+using nlohmann::json;
+
+json ToJson(const core::PipelineParams& p) {
+  const core::GroundDetectionParams& g = p.ground;
+  return {
+      {"method", core::MethodName(g.method)},
+      {"vdisparity",
+       {{"focal_baseline_m", g.vdisparity.focal_baseline_m},
+        {"min_depth_m", g.vdisparity.min_depth_m},
+        {"bins", g.vdisparity.bins}}},
+      {"line",
+       {{"mode", g.line.mode == core::WindowMode::kThesis ? "thesis" : "geometric"},
+        {"k", g.line.k},
+        {"d_deg", g.line.d_deg},
+        {"window_deg", g.line.window_deg},
+        {"min_height_m", g.line.min_height_m},
+        {"max_height_m", g.line.max_height_m},
+        {"border_tolerance_bins", g.line.border_tolerance_bins},
+        {"geometric_margin_deg", g.line.geometric_margin_deg},
+        {"canny_low", g.line.canny_low},
+        {"canny_high", g.line.canny_high},
+        {"hough_votes", g.line.hough_votes},
+        {"hough_rho_px", g.line.hough_rho_px},
+        {"hough_theta_deg", g.line.hough_theta_deg}}},
+      {"mask", {{"half_width_bins", g.mask.half_width_bins}}},
+      {"ransac",
+       {{"distance_threshold_m", g.ransac.distance_threshold_m},
+        {"max_iterations", g.ransac.max_iterations},
+        {"min_inlier_fraction", g.ransac.min_inlier_fraction},
+        {"min_height_m", g.ransac.min_height_m},
+        {"max_height_m", g.ransac.max_height_m},
+        {"height_tolerance_m", g.ransac.height_tolerance_m},
+        {"y_filter_m", g.ransac.y_filter_m}}},
+      {"classify", {{"floor_band_m", g.classify.floor_band_m}}},
+      {"cph",
+       {{"angle_bins", p.cph.angle_bins},
+        {"disparity_bins", p.cph.disparity_bins},
+        {"focal_baseline_m", p.cph.focal_baseline_m},
+        {"min_count", p.cph.min_count},
+        {"obstacle_height", p.cph.obstacle_height}}},
+  };
+}
+
+json ToJson(const core::TactileParams& p) {
+  return {{"sector_half_width_deg", p.sector_half_width_deg}, {"distance_m", p.distance_m}};
+}
+
+json ToJson(const renderer::SensorProfile& s) {
+  const core::Intrinsics& K = s.intrinsics;
+  const renderer::ToFNoiseParams& n = s.noise;
+  return {
+      {"name", s.name},
+      {"intrinsics",
+       {{"width_px", K.width_px}, {"height_px", K.height_px}, {"fx_px", K.fx_px},
+        {"fy_px", K.fy_px}, {"cx_px", K.cx_px}, {"cy_px", K.cy_px}, {"k1", K.k1}, {"k2", K.k2},
+        {"p1", K.p1}, {"p2", K.p2}, {"k3", K.k3}}},
+      {"min_range_m", s.min_range_m},
+      {"max_range_m", s.max_range_m},
+      {"hough_k", s.hough_k},
+      {"hough_d_deg", s.hough_d_deg},
+      {"noise",
+       {{"axial_noise", n.axial_noise}, {"dropout", n.dropout}, {"flying_pixels", n.flying_pixels},
+        {"range_limits", n.range_limits}, {"specular_holes", n.specular_holes},
+        {"sigma_floor_m", n.sigma_floor_m}, {"sigma_ref_m", n.sigma_ref_m},
+        {"sigma_ref_amplitude", n.sigma_ref_amplitude},
+        {"dropout_amplitude", n.dropout_amplitude}, {"dropout_softness", n.dropout_softness},
+        {"flying_threshold_m", n.flying_threshold_m},
+        {"flying_probability", n.flying_probability},
+        {"confidence_amplitude", n.confidence_amplitude}}},
+  };
+}
+
+}  // namespace vwc::eval

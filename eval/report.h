@@ -1,0 +1,99 @@
+// The evaluation report as a value: what `vwc eval` measured, scene by scene and method by method,
+// pooled as counts (so shards merge exactly), and its JSON and CSV forms.
+//
+// report.json: {"protocol", "params", "seed", "seeds", "frames_limit", "methods", "scene_order",
+//   "scenes": [{"scene", "frames", "seeds", "methods": {"combined": {<Metrics>, "counts",
+//   "worst_frame"}, ...}, "floor_iou_series"}], "summary": {"combined": {<Metrics>, "counts"}},
+//   "thesis": {"claims"}, "run": {timing}}. Timing lives in "run" and in the "ms_per_frame" and
+//   "pipeline_ms" fields only (WithoutTiming drops them); everything else is identical for a seed.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ground_detection.h"
+#include "eval/bench.h"
+#include "eval/metrics.h"
+
+namespace vwc::eval {
+
+// The frame of a scene and method with the lowest floor IoU, for the pictures of the report.
+struct WorstFrame {
+  std::uint64_t seed = 0;
+  int frame = 0;
+  double floor_iou = 0;
+  double heading_deg = 0;
+  std::vector<double> cph_m;   // per sector, the pipeline's nearest distance (+inf: empty)
+  std::vector<double> true_m;  // per sector, the true nearest distance (+inf: empty)
+  std::string overlay_png;     // paths relative to report.json, empty when not drawn
+  std::string vdisparity_png;
+};
+// Whether a is the worse frame: lower IoU, then lower seed, then earlier frame.
+bool WorseThan(const WorstFrame& a, const WorstFrame& b);
+
+struct MethodResult {
+  core::Method method = core::Method::kCombined;
+  Counts counts;
+  std::optional<WorstFrame> worst;
+};
+
+// Per frame floor IoU of one seed's run of a scene, one series per method (Report::methods).
+struct SeedSeries {
+  std::uint64_t seed = 0;
+  std::vector<std::vector<std::optional<double>>> floor_iou;
+};
+
+struct SceneReport {
+  std::string scene;
+  std::vector<std::uint64_t> seeds;  // the seeds pooled here, ascending
+  std::vector<MethodResult> methods;  // in Report::methods order
+  std::vector<SeedSeries> series;     // ascending seed
+  StageMedians stages;  // timing: Tables 5.1/5.2 rows of the combined method (first seed here)
+  std::int64_t Frames() const { return methods.empty() ? 0 : methods.front().counts.frames; }
+};
+
+// How the run went (timing, not compared between runs).
+struct RunInfo {
+  double wall_s = 0;
+  double peak_rss_mb = 0;
+  int jobs = 1;
+  std::string shard = "0/1";
+  std::string sources;  // the reports a merge read, "" for a run
+};
+
+struct Report {
+  ProtocolParams protocol;
+  nlohmann::json params;             // the full parameter set (pipeline, tactile, sensor, ...)
+  std::uint64_t seed = 1;            // the first seed
+  int seeds = 1;                     // seeds seed .. seed + seeds - 1
+  int frames_limit = 0;              // --frames (0: whole scenes)
+  std::vector<core::Method> methods;
+  std::vector<std::string> scene_order;  // every scene of the sweep, in report order
+  std::vector<SceneReport> scenes;       // the ones this report holds, in scene_order
+  RunInfo run;
+};
+
+// Pooled over every scene of the report, per method (Report::methods order).
+std::vector<Counts> SummaryCounts(const Report& report);
+
+// The protocol as words and numbers, as it is written into every report.
+nlohmann::json ProtocolJson(const ProtocolParams& protocol);
+
+nlohmann::json ToJson(const Report& report);
+// Reads a report written by ToJson. Throws std::runtime_error naming the missing field.
+Report ReportFromJson(const nlohmann::json& json);
+// The report without its timing fields ("run", "ms_per_frame", "pipeline_ms").
+nlohmann::json WithoutTiming(nlohmann::json json);
+
+// Pools reports of shards of one sweep into the report of the whole sweep. Throws
+// std::runtime_error when they are not shards of one sweep (protocol, params, seeds, scenes
+// differ) or a scene and seed is missing or repeated.
+Report MergeReports(const std::vector<Report>& shards);
+
+// One row per scene and method: the metrics and the counts they come from.
+std::string ReportCsv(const Report& report);
+
+}  // namespace vwc::eval

@@ -1,0 +1,294 @@
+#include "eval/runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "eval/params_json.h"
+#include "renderer/simulator.h"
+#include "scenes/scene_file.h"
+
+namespace vwc::eval {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPeriodS = 0.2;  // 5 FPS (§3.1)
+
+// One (scene, seed) of the sweep.
+struct Unit {
+  int scene = 0;
+  std::uint64_t seed = 0;
+};
+
+// What one unit measured, per method in EvalOptions::methods order.
+struct UnitResult {
+  std::vector<Counts> counts;
+  std::vector<std::optional<WorstFrame>> worst;
+  std::vector<std::vector<std::optional<double>>> series;
+  std::vector<Picture> pictures;
+  StageSamples stages;
+};
+
+// The worst frame so far of one method, with its pipeline result for the pictures.
+struct WorstCandidate {
+  std::optional<WorstFrame> frame;
+  core::GroundDetectionResult ground;
+};
+
+std::string MethodKey(core::Method m) { return std::string(core::MethodName(m)); }
+
+std::string PicturePath(const std::string& scene, core::Method m, const WorstFrame& w,
+                        const char* what) {
+  char name[256];
+  std::snprintf(name, sizeof(name), "pictures/%s_%s_s%llu_f%04d_%s.png", scene.c_str(),
+                MethodKey(m).c_str(), static_cast<unsigned long long>(w.seed), w.frame, what);
+  return name;
+}
+
+// Keeps the frame if it is the method's worst so far.
+void TrackWorst(const FrameScore& score, const FrameTruth& truth, const core::FrameResult& r,
+                std::uint64_t seed, int frame, WorstCandidate& worst) {
+  const std::optional<double> iou = MetricsOf(score.counts).floor_iou;
+  if (!iou) return;  // no floor in the truth nor in the prediction: nothing went wrong
+  WorstFrame w;
+  w.seed = seed, w.frame = frame, w.floor_iou = *iou, w.heading_deg = truth.heading_deg;
+  if (worst.frame && !WorseThan(w, *worst.frame)) return;
+  w.cph_m = score.cph_m;
+  w.true_m = truth.cph.nearest_m;
+  worst.frame = std::move(w);
+  worst.ground = r.ground;
+}
+
+// The pictures of a method's worst frame, drawn by the hooks.
+void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hooks,
+               WorstCandidate& worst, std::vector<Picture>& pictures) {
+  if (!worst.frame) return;
+  if (hooks.overlay_png) {
+    worst.frame->overlay_png = PicturePath(scene, m, *worst.frame, "overlay");
+    pictures.push_back({worst.frame->overlay_png, hooks.overlay_png(worst.ground)});
+  }
+  if (hooks.vdisparity_png && m != core::Method::kRansac) {
+    worst.frame->vdisparity_png = PicturePath(scene, m, *worst.frame, "vdisparity");
+    pictures.push_back({worst.frame->vdisparity_png, hooks.vdisparity_png(worst.ground)});
+  }
+}
+
+// Renders every frame of one (scene, seed) once and scores every method on it.
+UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
+                   const PictureHooks& hooks) {
+  const renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor);
+  renderer::Simulator sim(scene, profile, {seed, o.noise, kPeriodS});
+  const RayTable rays = MakeRayTable(profile.intrinsics);
+  const int frames = o.frames > 0 ? std::min(o.frames, sim.FrameCount()) : sim.FrameCount();
+  // per method the pipeline's parameters, with this camera's Eq. 3.1 calibration
+  const std::size_t methods = o.methods.size();
+  std::vector<core::PipelineParams> params(methods, o.pipeline);
+  for (std::size_t m = 0; m < methods; ++m) {
+    params[m].ground.method = o.methods[m];
+    params[m].ground.line = LineSearchFor(profile, o.pipeline.ground.line);
+  }
+  UnitResult u;
+  u.counts.resize(methods), u.series.resize(methods);
+  std::vector<WorstCandidate> worst(methods);
+  for (int i = 0; i < frames; ++i) {
+    // render once, then the truth the methods are scored against
+    const renderer::SimFrame f = sim.Frame(i);
+    const FrameTruth truth = MakeFrameTruth(f.frame, f.truth, rays, profile.max_range_m,
+                                            o.pipeline.cph, o.protocol);
+    for (std::size_t m = 0; m < methods; ++m) {
+      // the device pipeline, scored
+      const core::FrameResult r = core::RunPipeline(f.frame, params[m]);
+      const FrameScore score = ScoreFrame(r, truth, o.pipeline.cph, o.protocol);
+      u.counts[m].Add(score.counts);
+      u.series[m].push_back(MetricsOf(score.counts).floor_iou);
+      if (o.methods[m] == core::Method::kCombined) u.stages.Add(r);
+      TrackWorst(score, truth, r, seed, i, worst[m]);
+    }
+  }
+  // the worst frames' pictures
+  for (std::size_t m = 0; m < methods; ++m) {
+    DrawWorst(scene.name, o.methods[m], hooks, worst[m], u.pictures);
+    u.worst.push_back(worst[m].frame);
+  }
+  return u;
+}
+
+// The units of this shard: (scene, seed) in sweep order, every shard_count-th from shard_index.
+std::vector<Unit> ShardUnits(int scenes, const EvalOptions& o) {
+  std::vector<Unit> units;
+  for (int s = 0; s < scenes; ++s)
+    for (int j = 0; j < o.seeds; ++j) {
+      const int id = s * o.seeds + j;
+      if (id % o.shard_count == o.shard_index) units.push_back({s, o.seed + j});
+    }
+  return units;
+}
+
+// Runs the units on `jobs` threads; results land at their unit's index, whatever the thread.
+std::vector<UnitResult> RunUnits(const std::vector<scenes::Scene>& scenes,
+                                 const std::vector<Unit>& units, const EvalOptions& o,
+                                 const PictureHooks& hooks, int jobs) {
+  std::vector<UnitResult> results(units.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  const auto start = Clock::now();
+  auto work = [&] {
+    for (std::size_t k = next++; k < units.size(); k = next++) {
+      try {
+        const auto unit_start = Clock::now();
+        results[k] = RunUnit(scenes[units[k].scene], units[k].seed, o, hooks);
+        // progress on stderr, one line per unit
+        const std::size_t finished = ++done;
+        if (!o.progress) continue;
+        std::lock_guard lock(mutex);
+        std::fprintf(stderr, "eval: %-16s seed %llu: %4lld frames in %5.1f s  (%zu/%zu, %.0f s)\n",
+                     scenes[units[k].scene].name.c_str(),
+                     static_cast<unsigned long long>(units[k].seed),
+                     static_cast<long long>(results[k].counts.empty()
+                                                ? 0
+                                                : results[k].counts.front().frames),
+                     std::chrono::duration<double>(Clock::now() - unit_start).count(), finished,
+                     units.size(), std::chrono::duration<double>(Clock::now() - start).count());
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = units.size();  // stop handing out work
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < jobs; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+// Pools the units of each scene (ascending seed) into its scene report.
+std::vector<SceneReport> PoolScenes(const std::vector<scenes::Scene>& scenes,
+                                    const std::vector<Unit>& units,
+                                    std::vector<UnitResult>& results, const EvalOptions& o,
+                                    std::vector<Picture>& pictures) {
+  std::vector<SceneReport> out;
+  for (int s = 0; s < static_cast<int>(scenes.size()); ++s) {
+    SceneReport report;
+    report.scene = scenes[s].name;
+    report.methods.resize(o.methods.size());
+    for (std::size_t m = 0; m < o.methods.size(); ++m) report.methods[m].method = o.methods[m];
+    std::vector<Picture> candidates;
+    for (std::size_t k = 0; k < units.size(); ++k) {
+      if (units[k].scene != s) continue;
+      UnitResult& u = results[k];
+      report.seeds.push_back(units[k].seed);
+      if (report.series.empty()) report.stages = Medians(u.stages);
+      report.series.push_back({units[k].seed, std::move(u.series)});
+      for (std::size_t m = 0; m < o.methods.size(); ++m) {
+        MethodResult& mr = report.methods[m];
+        mr.counts.Add(u.counts[m]);
+        if (u.worst[m] && (!mr.worst || WorseThan(*u.worst[m], *mr.worst))) mr.worst = u.worst[m];
+      }
+      for (Picture& p : u.pictures) candidates.push_back(std::move(p));
+    }
+    if (report.seeds.empty()) continue;
+    // only the pictures of the frames that stayed the worst
+    for (Picture& p : candidates)
+      if (std::any_of(report.methods.begin(), report.methods.end(), [&p](const MethodResult& mr) {
+            return mr.worst && (p.path == mr.worst->overlay_png || p.path == mr.worst->vdisparity_png);
+          }))
+        pictures.push_back(std::move(p));
+    out.push_back(std::move(report));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool EvalOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (methods.empty()) return fail("methods: at least one method");
+  for (std::size_t i = 0; i < methods.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (methods[i] == methods[j])
+        return fail("methods: " + MethodKey(methods[i]) + " named twice");
+  if (frames < 0) return fail("frames must not be negative");
+  if (seeds < 1) return fail("seeds must be at least 1");
+  if (jobs < 0) return fail("jobs must not be negative");
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+    return fail("shard must be i/N with 0 <= i < N");
+  std::string why;
+  if (!protocol.IsValid(&why)) return fail("protocol: " + why);
+  return true;
+}
+
+std::vector<scenes::Scene> LoadScenes(const std::vector<std::string>& names) {
+  std::vector<scenes::Scene> out;
+  if (names.empty())
+    for (const scenes::LibraryEntry& e : scenes::ListLibrary())
+      out.push_back(scenes::LoadSceneFile(e.path));
+  for (const std::string& name : names) out.push_back(scenes::LoadScene(name));
+  return out;
+}
+
+core::LineSearchParams LineSearchFor(const renderer::SensorProfile& profile,
+                                     core::LineSearchParams base) {
+  // Eq. 3.1 as calibrated for this camera (`vwc calibrate`, §3.1)
+  base.k = profile.hough_k;
+  base.d_deg = profile.hough_d_deg;
+  return base;
+}
+
+nlohmann::json SweepParams(const std::vector<scenes::Scene>& scenes, const EvalOptions& o) {
+  // the pipeline's parameters; the method varies, k and d are per sensor below
+  nlohmann::json pipeline = ToJson(o.pipeline);
+  pipeline.erase("method");
+  nlohmann::json sensors = nlohmann::json::object();
+  for (const scenes::Scene& s : scenes)
+    if (!sensors.contains(s.sensor))
+      sensors[s.sensor] = ToJson(renderer::LoadSensorProfile(s.sensor));
+  return {{"pipeline", pipeline},
+          {"tactile", ToJson(o.protocol.tactile)},
+          {"simulator", {{"noise", o.noise}, {"period_s", kPeriodS}}},
+          {"sensors", sensors}};
+}
+
+EvalOutput RunEvaluation(const std::vector<scenes::Scene>& scenes, const EvalOptions& o,
+                         const PictureHooks& hooks) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("eval options: " + why);
+  const auto start = Clock::now();
+  EvalOutput out;
+  Report& report = out.report;
+  report.protocol = o.protocol;
+  report.params = SweepParams(scenes, o);
+  report.seed = o.seed, report.seeds = o.seeds, report.frames_limit = o.frames;
+  report.methods = o.methods;
+  for (const scenes::Scene& s : scenes) report.scene_order.push_back(s.name);
+  // this shard's (scene, seed) units, on the threads
+  const std::vector<Unit> units = ShardUnits(static_cast<int>(scenes.size()), o);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : cores,
+                                             static_cast<int>(units.size())));
+  std::vector<UnitResult> results = RunUnits(scenes, units, o, hooks, jobs);
+  report.scenes = PoolScenes(scenes, units, results, o, out.pictures);
+  // how the run went
+  report.run.jobs = jobs;
+  report.run.shard = std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
+  report.run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  report.run.peak_rss_mb = PeakRssMb();
+  return out;
+}
+
+}  // namespace vwc::eval

@@ -1,0 +1,34 @@
+# The Lenovo Phab 2 Pro depth camera: the values of the built-in profile "phab2pro"
+# (renderer/sensor_profile.h), written out so a new camera can start from a copy of this file.
+# Every field is optional; an omitted field keeps the value shown here.
+name: phab2pro
+intrinsics:             # core/intrinsics.h: pinhole with Brown distortion (Eq. 4.1-4.3)
+  width_px: 224
+  height_px: 172
+  fx_px: 216.026
+  fy_px: 216.026
+  cx_px: 111.951
+  cy_px: 85.5796
+  k1: -0.155455
+  k2: -1.28213
+  p1: 8.59888e-4
+  p2: 0.00116285
+  k3: 2.74844
+min_range_m: 0.2        # saturation below 0.2 m (§4.4.1)
+max_range_m: 4.0        # nothing comes back from beyond this
+hough_k: 0.1478         # Eq. 3.1 floor-line angle = k * tilt + d (§3.1)
+hough_d_deg: 163.223
+noise:                  # renderer/tof_model.h
+  axial_noise: true
+  dropout: true
+  flying_pixels: true
+  range_limits: true
+  specular_holes: true
+  sigma_floor_m: 0.002
+  sigma_ref_m: 0.01
+  sigma_ref_amplitude: 0.5
+  dropout_amplitude: 0.012
+  dropout_softness: 0.5
+  flying_threshold_m: 0.15
+  flying_probability: 0.5
+  confidence_amplitude: 0.05

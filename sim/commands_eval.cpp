@@ -1,0 +1,294 @@
+// `vwc eval`, `vwc report merge` and `vwc calibrate`: the evaluation workbench (issue 4) on the
+// command line. The work is in eval/; this file parses options, draws the worst frames with
+// sim/overlay.h, and writes the report folder whole or not at all.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "eval/baseline.h"
+#include "eval/bench.h"
+#include "eval/calibration.h"
+#include "eval/html_report.h"
+#include "eval/report.h"
+#include "eval/runner.h"
+#include "eval/thesis.h"
+#include "scenes/scene_file.h"
+#include "sim/atomic_output.h"
+#include "sim/cli.h"
+#include "sim/overlay.h"
+
+namespace vwc::sim {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct EvalCliOptions {
+  std::vector<std::string> scenes;
+  std::string methods;  // "m1,m2"; empty: all three
+  int frames = 0;
+  std::uint64_t seed = 1;
+  int seeds = 1;
+  int jobs = 0;
+  std::string shard = "0/1";
+  std::string report_dir = "report";
+  std::string baseline, write_baseline;
+  std::string window;  // thesis | geometric; empty: thesis with the profile's k, d
+  std::string noise = "on";
+  bool thesis = false;
+};
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+json ReadJson(const fs::path& path) {
+  try {
+    return json::parse(ReadText(path));
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error(path.string() + ": not JSON: " + e.what());
+  }
+}
+
+std::vector<core::Method> ParseMethods(const std::string& text) {
+  if (text.empty()) return eval::EvalOptions{}.methods;
+  std::vector<core::Method> methods;
+  std::stringstream ss(text);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    const auto m = core::MethodFromName(name);
+    if (!m) throw std::runtime_error("--methods: unknown method '" + name +
+                                     "' (combined, vdisparity, ransac)");
+    methods.push_back(*m);
+  }
+  return methods;
+}
+
+// "i/N" -> (i, N).
+std::pair<int, int> ParseShard(const std::string& text) {
+  int i = -1, n = 0;
+  char slash = 0;
+  std::stringstream ss(text);
+  if (!(ss >> i >> slash >> n) || slash != '/' || !ss.eof() || n < 1 || i < 0 || i >= n)
+    throw std::runtime_error("--shard: expected i/N with 0 <= i < N, got '" + text + "'");
+  return {i, n};
+}
+
+eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
+  eval::EvalOptions e;
+  e.methods = ParseMethods(o.methods);
+  e.frames = o.frames, e.seed = o.seed, e.seeds = o.seeds, e.jobs = o.jobs;
+  std::tie(e.shard_index, e.shard_count) = ParseShard(o.shard);
+  e.noise = o.noise == "on";
+  if (o.window == "geometric") e.pipeline.ground.line.mode = core::WindowMode::kGeometric;
+  std::string why;
+  if (!e.IsValid(&why)) throw std::runtime_error(why);
+  return e;
+}
+
+// The report folder: report.json, report.csv, report.html and the pictures, whole or not at all.
+void WriteReportDir(const fs::path& dir, const eval::Report& report,
+                    const std::vector<eval::Picture>& pictures) {
+  StagedDir staged(dir);
+  fs::create_directories(staged.Path() / "pictures");
+  for (const eval::Picture& p : pictures) WriteFileAtomic(staged.Path() / p.path, p.png);
+  WriteFileAtomic(staged.Path() / "report.json", eval::ToJson(report).dump(1) + "\n");
+  WriteFileAtomic(staged.Path() / "report.csv", eval::ReportCsv(report));
+  WriteFileAtomic(staged.Path() / "report.html", eval::ReportHtml(report));
+  staged.Commit();
+}
+
+void PrintSummary(const eval::Report& r, const fs::path& dir) {
+  const std::vector<eval::Counts> pooled = eval::SummaryCounts(r);
+  std::printf("vwc eval: %zu scene(s), %.1f s, peak RSS %.0f MB, %d job(s) -> %s\n",
+              r.scenes.size(), r.run.wall_s, r.run.peak_rss_mb, r.run.jobs, dir.c_str());
+  std::printf("%-11s %9s %9s %9s %9s %9s %8s %7s %7s %8s\n", "method", "floor_iou", "precision",
+              "recall", "obst_rec", "obst_2m", "cph_err", "missed", "false", "ms/frame");
+  auto num = [](const std::optional<double>& x) { return x ? *x : std::nan(""); };
+  for (std::size_t m = 0; m < r.methods.size(); ++m) {
+    const eval::Metrics x = eval::MetricsOf(pooled[m]);
+    std::printf("%-11s %9.4f %9.4f %9.4f %9.4f %9.4f %8.3f %7lld %7lld %8.2f\n",
+                std::string(core::MethodName(r.methods[m])).c_str(), num(x.floor_iou),
+                num(x.floor_precision), num(x.floor_recall), num(x.obstacle_recall),
+                num(x.obstacle_recall_2m), num(x.cph_error_m),
+                static_cast<long long>(x.missed_warnings), static_cast<long long>(x.false_warnings),
+                x.ms_per_frame);
+  }
+}
+
+void PrintThesis(const eval::Report& r) {
+  std::printf("\n§5.1 claims (pooled floor IoU combined / vdisparity / ransac):\n");
+  for (const eval::Claim& c : eval::ThesisClaims(r))
+    std::printf("  %-15s %-46s %-14s %s\n", c.scene.c_str(), c.claim.c_str(),
+                eval::VerdictText(c.verdict), c.measured.c_str());
+  std::printf("\nTables 5.1/5.2 (median ms per frame, combined; phone in the last column):\n");
+  std::printf("  %-26s", "stage");
+  for (const eval::SceneReport& s : r.scenes) std::printf(" %14.14s", s.scene.c_str());
+  std::printf(" %12s\n", "phone");
+  const json stages = eval::ToJson(r)["run"]["stages"];
+  for (const eval::PhoneFigure& f : eval::PhoneFigures()) {
+    std::printf("  %-26s", f.label);
+    for (const eval::SceneReport& s : r.scenes)
+      std::printf(" %14.3f", stages[s.scene]["ms"][f.row].get<double>());
+    std::printf(" %12s\n", f.phone);
+  }
+}
+
+int CheckBaseline(const eval::Report& report, const std::string& file) {
+  const eval::Baseline baseline = eval::BaselineFromJson(ReadJson(file));
+  const eval::BaselineComparison c = eval::CompareToBaseline(report, baseline);
+  std::fprintf(stderr, "%s", c.FullReport().c_str());
+  return c.ExitStatus();
+}
+
+int RunEval(const EvalCliOptions& o) {
+  const auto start = Clock::now();
+  eval::EvalOptions options = OptionsOf(o);
+  // the scenes: as named, the §5.1 scenes for --thesis, else the whole library
+  std::vector<std::string> names = o.scenes;
+  if (names.empty() && o.thesis) names = eval::ThesisScenes();
+  const std::vector<scenes::Scene> scenes = eval::LoadScenes(names);
+  eval::PictureHooks hooks;
+  hooks.overlay_png = [](const core::GroundDetectionResult& r) { return OverlayPng(r); };
+  hooks.vdisparity_png = [](const core::GroundDetectionResult& r) { return VDisparityPng(r); };
+  eval::EvalOutput out = eval::RunEvaluation(scenes, options, hooks);
+  // the whole run's time and memory go into the report
+  out.report.run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  out.report.run.peak_rss_mb = eval::PeakRssMb();
+  WriteReportDir(o.report_dir, out.report, out.pictures);
+  PrintSummary(out.report, o.report_dir);
+  if (o.thesis) PrintThesis(out.report);
+  if (!o.write_baseline.empty()) {
+    WriteFileAtomic(o.write_baseline, eval::ToJson(eval::BaselineOf(out.report)).dump(2) + "\n");
+    std::fprintf(stderr, "eval: baseline written to %s\n", o.write_baseline.c_str());
+  }
+  return o.baseline.empty() ? 0 : CheckBaseline(out.report, o.baseline);
+}
+
+// --- report merge ------------------------------------------------------------------------------
+
+int RunMerge(const std::vector<std::string>& inputs, const std::string& report_dir) {
+  std::vector<eval::Report> shards;
+  for (const std::string& input : inputs) {
+    try {
+      shards.push_back(eval::ReportFromJson(ReadJson(input)));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(input + ": " + e.what());
+    }
+  }
+  const eval::Report merged = eval::MergeReports(shards);
+  // the worst frames' pictures, from the folder of the shard that drew them
+  std::vector<eval::Picture> pictures;
+  for (const eval::SceneReport& s : merged.scenes)
+    for (const eval::MethodResult& m : s.methods) {
+      if (!m.worst) continue;
+      for (const std::string& path : {m.worst->overlay_png, m.worst->vdisparity_png}) {
+        if (path.empty()) continue;
+        for (const std::string& input : inputs) {
+          const fs::path source = fs::path(input).parent_path() / path;
+          if (!fs::exists(source)) continue;
+          pictures.push_back({path, ReadText(source)});
+          break;
+        }
+      }
+    }
+  WriteReportDir(report_dir, merged, pictures);
+  PrintSummary(merged, report_dir);
+  return 0;
+}
+
+// --- calibrate ---------------------------------------------------------------------------------
+
+struct CalibrateCliOptions {
+  std::string scene = "tilt_sweep";
+  bool json = false;
+  bool samples = false;
+  std::string noise = "on";
+  std::uint64_t seed = 1;
+  int frames = 0;
+  std::string profile_file = eval::Phab2ProProfileFile().string();
+  bool no_write = false;
+};
+
+int RunCalibrate(const CalibrateCliOptions& o) {
+  eval::CalibrationOptions options;
+  options.seed = o.seed, options.noise = o.noise == "on", options.frames = o.frames;
+  const eval::CalibrationResult r = eval::Calibrate(scenes::LoadScene(o.scene), options);
+  if (r.fit.samples < 2) throw std::runtime_error(o.scene + ": too few frames with a floor line");
+  if (o.json)
+    std::cout << r.ToJson(o.samples).dump() << std::endl;
+  else
+    std::printf("vwc calibrate %s: %s\n", o.scene.c_str(), r.BriefReport().c_str());
+  // where the profile takes them
+  if (!o.no_write) {
+    const std::string text = eval::WithHoughCalibration(ReadText(o.profile_file), r.fit.k, r.fit.d_deg);
+    WriteFileAtomic(o.profile_file, text);
+    std::fprintf(stderr, "calibrate: hough_k, hough_d_deg written to %s\n", o.profile_file.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command AddEvalCommand(CLI::App& app) {
+  auto o = std::make_shared<EvalCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Score every method on every scene against the ground truth; write report/");
+  cmd->add_option("scenes", o->scenes, "Library scenes or scene files (default: the whole library)");
+  cmd->add_option("--methods", o->methods, "Comma-separated: combined,vdisparity,ransac (default all)");
+  cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (the first seed)");
+  cmd->add_option("--seeds", o->seeds, "Number of seeds: seed, seed+1, ...")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", o->shard, "Run the deterministic slice i/N of the (scene, seed) list");
+  cmd->add_option("--report", o->report_dir, "Report folder (replaced whole on success)");
+  cmd->add_option("--baseline", o->baseline, "Compare with a baseline; exit 3 on a regression");
+  cmd->add_option("--write-baseline", o->write_baseline, "Write this run's figures as a baseline");
+  cmd->add_option("--window", o->window, "Hough window: thesis (Eq. 3.1, default) or geometric")
+      ->check(CLI::IsMember({"thesis", "geometric"}));
+  cmd->add_option("--noise", o->noise, "Sensor noise on or off")->check(CLI::IsMember({"on", "off"}));
+  cmd->add_flag("--thesis", o->thesis,
+                "The thesis side by side: §5.1 claims and Tables 5.1/5.2 (default scenes: §5.1's)");
+  return {cmd, [o] { return RunEval(*o); }};
+}
+
+Command AddReportCommand(CLI::App& app) {
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  auto report_dir = std::make_shared<std::string>("report");
+  CLI::App* cmd = app.add_subcommand("report", "Work with evaluation reports");
+  cmd->require_subcommand(1);
+  CLI::App* merge = cmd->add_subcommand(
+      "merge", "Merge the report.json of shards (vwc eval --shard i/N) into the whole sweep's report");
+  merge->add_option("reports", *inputs, "report.json of every shard")->required()->check(CLI::ExistingFile);
+  merge->add_option("--report", *report_dir, "Report folder (replaced whole on success)");
+  return {cmd, [inputs, report_dir] { return RunMerge(*inputs, *report_dir); }};
+}
+
+Command AddCalibrateCommand(CLI::App& app) {
+  auto o = std::make_shared<CalibrateCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Fit Eq. 3.1 (Hough angle = k * tilt + d) over the tilt sweep (§3.1)");
+  cmd->add_option("--scene", o->scene, "The empty-room tilt sweep (library scene or file)");
+  cmd->add_flag("--json", o->json, "Print {\"k\", \"d\", \"r2\", \"thesis\"}");
+  cmd->add_flag("--samples", o->samples, "With --json: the (tilt, angle) sample of every frame too");
+  cmd->add_option("--noise", o->noise, "Sensor noise on (like the phone) or off")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
+  cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CLI::PositiveNumber);
+  cmd->add_option("--profile-file", o->profile_file, "The profile YAML that takes hough_k, hough_d_deg");
+  cmd->add_flag("--no-write", o->no_write, "Only print the fit");
+  return {cmd, [o] { return RunCalibrate(*o); }};
+}
+
+}  // namespace vwc::sim

@@ -1,0 +1,152 @@
+// `vwc run`: the device pipeline over a scene, a folder of rendered frames, or a PCD.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/pipeline.h"
+#include "core/warnings.h"
+#include "sim/atomic_output.h"
+#include "sim/cli.h"
+#include "sim/frame_source.h"
+#include "sim/overlay.h"
+#include "sim/pcd_reader.h"
+#include "sim/report_json.h"
+
+namespace vwc::sim {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct RunOptions {
+  std::string source;  // scene name, scene file or frames folder
+  std::string cloud;   // or a PCD
+  std::string intrinsics, gravity, size;
+  std::string method = "combined";
+  std::string window;  // thesis | geometric; empty: what the source's camera calls for
+  std::string out_dir;
+  int frames = 0;
+  std::uint64_t seed = 1;
+};
+
+// The acoustic module's events, kept for the JSON (the audio sinks come with `vwc audio`).
+class RecordingSink : public core::AudioSink {
+ public:
+  void Play(const core::SoundEvent& e, const core::DeviceState&) override { events.push_back(e); }
+  std::vector<core::SoundEvent> events;
+};
+
+std::unique_ptr<FrameSource> Open(const RunOptions& o) {
+  if (!o.cloud.empty()) {
+    if (o.intrinsics.empty()) throw InputError("--cloud needs --intrinsics fx,fy,cx,cy[,...]");
+    if (o.gravity.empty()) throw InputError("--cloud needs --gravity gx,gy,gz");
+    return OpenCloud(o.cloud, ParseIntrinsicsOption(o.intrinsics), ParseGravityOption(o.gravity),
+                     o.size);
+  }
+  if (o.source.empty()) throw InputError("give a scene, a frames folder, or --cloud FILE.pcd");
+  if (fs::is_directory(o.source)) return OpenFramesDir(o.source, o.frames);
+  return OpenScene(o.source, {o.seed, true, o.frames});
+}
+
+core::PipelineParams Params(const RunOptions& o, const FrameSource& source) {
+  core::PipelineParams p;
+  p.ground.method = *core::MethodFromName(o.method);
+  p.ground.line = source.LineSearch();
+  if (o.window == "geometric") p.ground.line.mode = core::WindowMode::kGeometric;
+  if (o.window == "thesis") p.ground.line.mode = core::WindowMode::kThesis;
+  return p;
+}
+
+std::string FrameFile(const char* stem, int index, const char* ext) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "%s_%04d.%s", stem, index, ext);
+  return name;
+}
+
+void Write(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
+}
+
+std::vector<std::uint8_t> LabelBytes(const std::vector<core::PointLabel>& labels) {
+  std::vector<std::uint8_t> out(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) out[i] = static_cast<std::uint8_t>(labels[i]);
+  return out;
+}
+
+int Run(const RunOptions& o) {
+  if (!core::MethodFromName(o.method)) throw InputError("--method: unknown method " + o.method);
+  std::unique_ptr<FrameSource> source = Open(o);
+  const core::PipelineParams params = Params(o, *source);
+  StagedDir staged(o.out_dir);
+  core::TactileWarning tactile;
+  RecordingSink sink;
+  core::AcousticWarning acoustic(&sink);
+  json summary = json::array();
+  const int n = source->Count();
+  for (int i = 0; i < n; ++i) {
+    const SourceFrame f = source->Frame(i);
+    // ground detection and the CPH, then each warning module in turn (§3.4.3)
+    const core::FrameResult r = core::RunPipeline(f.frame, params);
+    sink.events.clear();
+    tactile.Warn(r.cph.centroids, r.device);
+    acoustic.Warn(r.cph.centroids, r.device);
+    json j = FrameJson(r, true);
+    j["index"] = i;
+    j["timestamp"] = f.frame.timestamp_s;
+    j["warnings"] = {{"vibration", tactile.IsOn()}, {"sound_events", json::array()}};
+    for (const core::SoundEvent& e : sink.events) j["warnings"]["sound_events"].push_back(ToJson(e));
+    Write(staged.Path() / FrameFile("frame", i, "json"), j.dump());
+    // the pictures: labelled image in the thesis's colours, and the v-disparity map
+    Write(staged.Path() / FrameFile("overlay", i, "png"), OverlayPng(r.ground));
+    if (params.ground.method != core::Method::kRansac)
+      Write(staged.Path() / FrameFile("vdisparity", i, "png"), VDisparityPng(r.ground));
+    // a PCD input gets its own points back with their labels
+    if (!o.cloud.empty())
+      WriteLabelledPcd(o.cloud, LabelBytes(r.ground.labels),
+                       staged.Path() / (fs::path(o.cloud).stem().string() + "_labelled.pcd"));
+    summary.push_back({{"index", i},
+                       {"verdict", core::VerdictName(r.ground.plane.verdict)},
+                       {"floor_points", j["floor_points"]},
+                       {"obstacle_points", j["obstacle_points"]},
+                       {"vibration", tactile.IsOn()}});
+    if ((i + 1) % 25 == 0 || i + 1 == n)
+      std::fprintf(stderr, "run %s: %d/%d frames\n", source->Name().c_str(), i + 1, n);
+  }
+  json changes = json::array();
+  for (const core::VibrationChange& c : tactile.Changes())
+    changes.push_back({{"time_s", c.time_s}, {"on", c.on}});
+  const json run = {{"source", source->Name()}, {"params", ToJson(params)},
+                    {"seed", o.seed},           {"frames", summary},
+                    {"vibration_changes", changes}};
+  Write(staged.Path() / "run.json", run.dump(2));
+  staged.Commit();
+  return 0;
+}
+
+}  // namespace
+
+Command AddRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run the device pipeline on a scene, a folder written by `vwc render`, or a PCD file");
+  cmd->add_option("source", o->source, "Library scene, scene file, or frames folder");
+  cmd->add_option("--cloud", o->cloud, "A PCD file from any depth camera (organized or not)");
+  cmd->add_option("--intrinsics", o->intrinsics, "With --cloud: fx,fy,cx,cy[,k1,k2,p1,p2,k3]");
+  cmd->add_option("--gravity", o->gravity,
+                  "With --cloud: gravity in the camera frame gx,gy,gz (pointing down, any length)");
+  cmd->add_option("--size", o->size, "With an unorganized --cloud: image size WxH");
+  cmd->add_option("--method", o->method, "combined (the thesis), vdisparity or ransac")
+      ->check(CLI::IsMember({"combined", "vdisparity", "ransac"}));
+  cmd->add_option("--window", o->window, "Hough angle window: thesis (Eq. 3.1) or geometric")
+      ->check(CLI::IsMember({"thesis", "geometric"}));
+  cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)")->required();
+  cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");
+  return {cmd, [o] { return Run(*o); }};
+}
+
+}  // namespace vwc::sim

@@ -1,0 +1,173 @@
+#include "sim/frame_source.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "renderer/sensor_profile.h"
+#include "scenes/scene_file.h"
+#include "sim/frame_io.h"
+#include "sim/pcd_reader.h"
+
+namespace vwc::sim {
+
+namespace {
+
+core::LineSearchParams ThesisWindow(const renderer::SensorProfile& profile) {
+  core::LineSearchParams p;
+  p.mode = core::WindowMode::kThesis;
+  p.k = profile.hough_k;
+  p.d_deg = profile.hough_d_deg;
+  return p;
+}
+
+class SceneSource : public FrameSource {
+ public:
+  SceneSource(scenes::Scene scene, SceneSourceOptions options)
+      : scene_(std::move(scene)),
+        sim_(scene_, renderer::LoadSensorProfile(scene_.sensor), {options.seed, options.noise, 0.2}),
+        count_(options.max_frames > 0 ? std::min(options.max_frames, sim_.FrameCount())
+                                      : sim_.FrameCount()) {}
+  std::string Name() const override { return scene_.name; }
+  int Count() const override { return count_; }
+  SourceFrame Frame(int index) override {
+    renderer::SimFrame f = sim_.Frame(index);
+    return {index, std::move(f.frame), std::move(f.truth.points)};
+  }
+  core::LineSearchParams LineSearch() const override { return ThesisWindow(sim_.Profile()); }
+
+ private:
+  scenes::Scene scene_;
+  renderer::Simulator sim_;
+  int count_;
+};
+
+class DirSource : public FrameSource {
+ public:
+  DirSource(FramesDir dir, int max_frames) : dir_(std::move(dir)) {
+    count_ = static_cast<int>(dir_.frames.size());
+    if (max_frames > 0) count_ = std::min(count_, max_frames);
+  }
+  std::string Name() const override { return dir_.header.scene; }
+  int Count() const override { return count_; }
+  SourceFrame Frame(int index) override {
+    SourceFrame f{index, dir_.frames[index], {}};
+    if (index < static_cast<int>(dir_.truth.size())) f.truth = dir_.truth[index];
+    return f;
+  }
+  core::LineSearchParams LineSearch() const override {
+    // a folder from the simulated phab2pro uses its calibration; any other camera is geometric
+    if (dir_.header.profile.name == "phab2pro") return ThesisWindow(renderer::Phab2ProProfile());
+    core::LineSearchParams p;
+    p.mode = core::WindowMode::kGeometric;
+    return p;
+  }
+
+ private:
+  FramesDir dir_;
+  int count_ = 0;
+};
+
+class CloudSource : public FrameSource {
+ public:
+  CloudSource(std::string name, core::SensorFrame frame)
+      : name_(std::move(name)), frame_(std::move(frame)) {}
+  std::string Name() const override { return name_; }
+  int Count() const override { return 1; }
+  SourceFrame Frame(int) override { return {0, frame_, {}}; }
+  core::LineSearchParams LineSearch() const override {
+    core::LineSearchParams p;
+    p.mode = core::WindowMode::kGeometric;  // no calibrated k, d for another camera
+    return p;
+  }
+
+ private:
+  std::string name_;
+  core::SensorFrame frame_;
+};
+
+std::vector<double> ParseNumbers(const std::string& text, const std::string& option) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      values.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError(option + ": '" + item + "' is not a number");
+    }
+  }
+  return values;
+}
+
+}  // namespace
+
+std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path, SceneSourceOptions options) {
+  return std::make_unique<SceneSource>(scenes::LoadScene(name_or_path), options);
+}
+
+std::unique_ptr<FrameSource> OpenFramesDir(const std::filesystem::path& dir, int max_frames) {
+  return std::make_unique<DirSource>(ReadFramesDir(dir), max_frames);
+}
+
+core::Intrinsics ParseIntrinsicsOption(const std::string& text) {
+  const std::vector<double> v = ParseNumbers(text, "--intrinsics");
+  if (v.size() != 4 && v.size() != 9)
+    throw InputError("--intrinsics: expected fx,fy,cx,cy or fx,fy,cx,cy,k1,k2,p1,p2,k3, got " +
+                     std::to_string(v.size()) + " numbers");
+  if (!(v[0] > 0) || !(v[1] > 0)) throw InputError("--intrinsics: focal lengths must be positive");
+  if (!(v[2] > 0) || !(v[3] > 0))
+    throw InputError("--intrinsics: the principal point must lie inside the image");
+  core::Intrinsics K;
+  K.fx_px = v[0], K.fy_px = v[1], K.cx_px = v[2], K.cy_px = v[3];
+  K.k1 = K.k2 = K.p1 = K.p2 = K.k3 = 0;
+  if (v.size() == 9) K.k1 = v[4], K.k2 = v[5], K.p1 = v[6], K.p2 = v[7], K.k3 = v[8];
+  return K;
+}
+
+Eigen::Vector3d ParseGravityOption(const std::string& text) {
+  const std::vector<double> v = ParseNumbers(text, "--gravity");
+  if (v.size() != 3) throw InputError("--gravity: expected gx,gy,gz");
+  const Eigen::Vector3d g(v[0], v[1], v[2]);
+  if (!(g.norm() > 0) || !g.allFinite()) throw InputError("--gravity: must be a non-zero vector");
+  return g;
+}
+
+std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd, core::Intrinsics K,
+                                       const Eigen::Vector3d& gravity_camera,
+                                       const std::string& size) {
+  const PcdData data = ReadPcd(pcd);
+  for (const char* f : {"x", "y", "z"})
+    if (!data.Has(f)) throw InputError(pcd.string() + ": field " + f + " missing");
+  core::SensorFrame frame;
+  frame.has_pose = false;
+  frame.gravity_camera = gravity_camera;
+  frame.display_rotation = core::DisplayRotation::kRot0;  // a recording is upright as stored
+  // the image: an organized cloud's own grid wins, else the requested or implied size
+  if (data.Organized()) {
+    K.width_px = static_cast<int>(data.width), K.height_px = static_cast<int>(data.height);
+    frame.grid_width_px = K.width_px, frame.grid_height_px = K.height_px;
+  } else if (!size.empty()) {
+    const auto x = size.find('x');
+    const std::vector<double> wh =
+        x == std::string::npos ? std::vector<double>{}
+                               : std::vector<double>{ParseNumbers(size.substr(0, x), "--size")[0],
+                                                     ParseNumbers(size.substr(x + 1), "--size")[0]};
+    if (wh.size() != 2 || !(wh[0] >= 1) || !(wh[1] >= 1))
+      throw InputError("--size: expected WxH, e.g. 224x172");
+    K.width_px = static_cast<int>(wh[0]), K.height_px = static_cast<int>(wh[1]);
+  } else {
+    K.width_px = static_cast<int>(std::ceil(2 * K.cx_px));
+    K.height_px = static_cast<int>(std::ceil(2 * K.cy_px));
+  }
+  frame.intrinsics = K;
+  frame.points.resize(data.points);
+  const auto& x = data.columns.at("x");
+  const auto& y = data.columns.at("y");
+  const auto& z = data.columns.at("z");
+  for (std::size_t i = 0; i < data.points; ++i) frame.points[i] = {x[i], y[i], z[i], 1.0f};
+  return std::make_unique<CloudSource>(pcd.stem().string(), std::move(frame));
+}
+
+}  // namespace vwc::sim

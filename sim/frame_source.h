@@ -1,0 +1,59 @@
+// Where frames come from: a scene played through the simulated sensor, a folder written by
+// `vwc render`, or a single PCD of another depth camera.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ground_detection.h"
+#include "core/sensor_frame.h"
+#include "renderer/simulator.h"
+#include "renderer/tof_model.h"
+#include "scenes/scene.h"
+
+namespace vwc::sim {
+
+struct SourceFrame {
+  int index = 0;
+  core::SensorFrame frame;
+  std::vector<renderer::PointTruth> truth;  // empty where no ground truth is known
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual std::string Name() const = 0;
+  virtual int Count() const = 0;
+  virtual SourceFrame Frame(int index) = 0;
+  // The line search this source's camera calls for: the profile's k, d (thesis mode) or the
+  // geometric window for a camera without a calibration.
+  virtual core::LineSearchParams LineSearch() const = 0;
+};
+
+struct SceneSourceOptions {
+  std::uint64_t seed = 1;
+  bool noise = true;
+  int max_frames = 0;  // 0: the whole scene
+};
+
+// A library name or scene file played through the simulated sensor.
+std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path, SceneSourceOptions options);
+
+// A folder written by `vwc render`.
+std::unique_ptr<FrameSource> OpenFramesDir(const std::filesystem::path& dir, int max_frames = 0);
+
+// "fx,fy,cx,cy[,k1,k2,p1,p2,k3]" -> intrinsics. Throws InputError naming the option.
+core::Intrinsics ParseIntrinsicsOption(const std::string& text);
+// "gx,gy,gz" -> gravity in the camera frame (pointing down, any non-zero length).
+Eigen::Vector3d ParseGravityOption(const std::string& text);
+
+// A PCD from any depth camera: organized clouds keep their grid, unorganized ones are organized
+// by the intrinsics (image size from `size` "WxH", else about twice the principal point).
+std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd, core::Intrinsics intrinsics,
+                                       const Eigen::Vector3d& gravity_camera,
+                                       const std::string& size = "");
+
+}  // namespace vwc::sim

@@ -1,0 +1,79 @@
+#include "sim/overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+namespace vwc::sim {
+
+namespace {
+
+// Brightness falls with depth so that the shape stays readable (1 at 0.2 m, 0.35 at 5 m).
+double Shade(float z_m) { return std::clamp(1.0 - 0.13 * (z_m - 0.2), 0.35, 1.0); }
+
+std::string Encode(const cv::Mat& bgr, int scale) {
+  cv::Mat big;
+  cv::resize(bgr, big, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", big, png);
+  return std::string(png.begin(), png.end());
+}
+
+void DrawLine(cv::Mat& img, const core::HoughLine& line, const cv::Scalar& color, int thickness) {
+  const double rows = img.rows;
+  cv::line(img, cv::Point2d(line.XAtRow(0), 0), cv::Point2d(line.XAtRow(rows - 1), rows - 1),
+           color, thickness, cv::LINE_AA);
+}
+
+}  // namespace
+
+std::string OverlayPng(const core::GroundDetectionResult& r, int scale) {
+  const core::OrganizedCloud& o = r.organized;
+  cv::Mat img(o.height_px, o.width_px, CV_8UC3, cv::Scalar(40, 40, 40));
+  for (int row = 0; row < o.height_px; ++row)
+    for (int col = 0; col < o.width_px; ++col) {
+      const std::size_t px = static_cast<std::size_t>(row) * o.width_px + col;
+      const std::int32_t i = o.point[px];
+      if (i < 0) continue;  // no return: uncoloured
+      const double s = Shade(o.z_m[px]);
+      const bool floor = r.labels[i] == core::PointLabel::kFloor;
+      img.at<cv::Vec3b>(row, col) = floor ? cv::Vec3b(0, static_cast<uchar>(220 * s), 0)
+                                          : cv::Vec3b(0, 0, static_cast<uchar>(230 * s));
+    }
+  return Encode(img, scale);
+}
+
+std::string VDisparityPng(const core::GroundDetectionResult& r, int scale) {
+  const core::VDisparityMap& m = r.vdisparity;
+  if (m.rows == 0) return Encode(cv::Mat(1, 256, CV_8UC3, cv::Scalar(0, 0, 0)), scale);
+  // counts as grey levels, stretched so that sparse rows show
+  cv::Mat grey(m.rows, m.bins, CV_8U);
+  for (int row = 0; row < m.rows; ++row)
+    for (int bin = 0; bin < m.bins; ++bin)
+      grey.at<uchar>(row, bin) = static_cast<uchar>(std::min(255, m.At(row, bin) * 8));
+  cv::Mat img;
+  cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
+  cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  const double s = scale;
+  auto scaled = [s](core::HoughLine l) {
+    l.rho_px *= s;
+    return l;
+  };
+  for (const core::HoughLine& l : r.line.lines) DrawLine(img, scaled(l), {110, 110, 110}, 1);
+  // the window: its border-crossing bounds on the top and bottom rows
+  const core::LineWindow& w = r.line.window;
+  const double bottom = img.rows - 1;
+  const cv::Scalar orange(255, 140, 0);
+  cv::line(img, cv::Point2d(w.top_min * s, 0), cv::Point2d(w.bottom_min * s, bottom), orange, 1,
+           cv::LINE_AA);
+  cv::line(img, cv::Point2d(w.top_max * s, 0), cv::Point2d(w.bottom_max * s, bottom), orange, 1,
+           cv::LINE_AA);
+  if (r.line.chosen) DrawLine(img, scaled(*r.line.chosen), {0, 220, 0}, 2);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", img, png);
+  return std::string(png.begin(), png.end());
+}
+
+}  // namespace vwc::sim

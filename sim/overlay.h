@@ -1,0 +1,19 @@
+// Pictures of the pipeline's intermediate results, in the thesis's colours (§5.1): floor green,
+// obstacles red, pixels without a return left uncoloured (dark); and the v-disparity map with the
+// accepted window and the chosen line (Fig. 5.8, 5.10).
+#pragma once
+
+#include <string>
+
+#include "core/ground_detection.h"
+
+namespace vwc::sim {
+
+// The labelled organized image (display orientation) as a PNG, `scale` times enlarged.
+std::string OverlayPng(const core::GroundDetectionResult& result, int scale = 2);
+
+// The v-disparity map (x = disparity index, y = row) with every Hough line (grey), the accepted
+// window (blue: the theta range through the border-crossing bounds) and the chosen line (green).
+std::string VDisparityPng(const core::GroundDetectionResult& result, int scale = 2);
+
+}  // namespace vwc::sim
