@@ -132,20 +132,26 @@ PlaneResult FitFloorPlane(const PclCloud::Ptr& cloud, const RansacParams& params
   return result;
 }
 
-// PIPELINE.md step 5 (Listing 4.3): points whose (row, disparity) lies on the floor line.
-std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const HoughLine& line,
-                                         const MaskParams& mask, const VDisparityParams& vd) {
-  std::vector<std::int32_t> candidates;
+// PIPELINE.md step 5 (Listing 4.3): points whose (row, disparity) lies on the floor line, in
+// the input's order.
+std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, std::size_t point_count,
+                                         const HoughLine& line, const MaskParams& mask,
+                                         const VDisparityParams& vd) {
+  std::vector<std::uint8_t> on_line(point_count, 0);
   for (int row = 0; row < organized.height_px; ++row) {
+    // the line's disparity band on this row
     const double line_x = line.XAtRow(row);
-    for (int col = 0; col < organized.width_px; ++col) {
-      const std::size_t px = static_cast<std::size_t>(row) * organized.width_px + col;
+    const float lo = static_cast<float>(line_x - mask.half_width_bins);
+    const float hi = static_cast<float>(line_x + mask.half_width_bins);
+    const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
+    for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
       const int index = DisparityIndex(organized.z_m[px], vd);
-      if (index >= 0 && std::abs(index - line_x) <= mask.half_width_bins)
-        candidates.push_back(organized.point[px]);
+      if (index >= 0 && index >= lo && index <= hi) on_line[organized.point[px]] = 1;
     }
   }
-  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::int32_t> candidates;
+  for (std::size_t i = 0; i < point_count; ++i)
+    if (on_line[i]) candidates.push_back(static_cast<std::int32_t>(i));
   return candidates;
 }
 
@@ -400,7 +406,8 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
     }
     // step 5: the disparity mask gives the floor candidates
     t = Clock::now();
-    r.candidates = MaskCandidates(r.organized, *r.line.chosen, params.mask, params.vdisparity);
+    r.candidates = MaskCandidates(r.organized, frame.points.size(), *r.line.chosen, params.mask,
+                                  params.vdisparity);
     r.times.filter_ms = MsSince(t);
   } else {
     r.candidates = AllValid(r.labels);

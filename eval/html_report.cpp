@@ -281,7 +281,7 @@ std::string Header(const Report& r) {
 
 std::string Protocol(const Report& r) {
   std::string out = "<h2>Protocol</h2>\n<ul>\n";
-  const nlohmann::json protocol = ProtocolJson(r.protocol);
+  const nlohmann::ordered_json protocol = ProtocolJson(r.protocol);
   for (const auto& [key, value] : protocol.items())
     out += "<li><b>" + key + "</b>: " + Escape(value.is_string() ? value.get<std::string>()
                                                                  : value.dump()) + "</li>\n";

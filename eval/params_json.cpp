@@ -70,7 +70,8 @@ json ToJson(const renderer::SensorProfile& s) {
         {"dropout_amplitude", n.dropout_amplitude}, {"dropout_softness", n.dropout_softness},
         {"flying_threshold_m", n.flying_threshold_m},
         {"flying_probability", n.flying_probability},
-        {"confidence_amplitude", n.confidence_amplitude}}},
+        {"confidence_amplitude", n.confidence_amplitude},
+        {"illumination_falloff", n.illumination_falloff}}},
   };
 }
 

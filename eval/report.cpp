@@ -8,7 +8,7 @@
 
 namespace vwc::eval {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 namespace {
 
@@ -329,7 +329,7 @@ json ToJson(const Report& r) {
     summary[Key(r.methods[m])] = MetricsJson(pooled[m]);
   const ClaimRules rules;
   return {{"protocol", ProtocolJson(r.protocol)},
-          {"params", r.params},
+          {"params", json(r.params)},
           {"seed", r.seed},
           {"seeds", r.seeds},
           {"frames_limit", r.frames_limit},
@@ -344,7 +344,7 @@ json ToJson(const Report& r) {
 Report ReportFromJson(const json& j) {
   Report r;
   r.protocol = ProtocolFrom(Field(j, "protocol"));
-  r.params = Field(j, "params");
+  r.params = nlohmann::json(Field(j, "params"));
   r.seed = Field(j, "seed").get<std::uint64_t>();
   r.seeds = Field(j, "seeds").get<int>();
   r.frames_limit = Field(j, "frames_limit").get<int>();

@@ -80,13 +80,14 @@ struct Report {
 std::vector<Counts> SummaryCounts(const Report& report);
 
 // The protocol as words and numbers, as it is written into every report.
-nlohmann::json ProtocolJson(const ProtocolParams& protocol);
+nlohmann::ordered_json ProtocolJson(const ProtocolParams& protocol);
 
-nlohmann::json ToJson(const Report& report);
+// Keys in the order above (report.json is read by people too).
+nlohmann::ordered_json ToJson(const Report& report);
 // Reads a report written by ToJson. Throws std::runtime_error naming the missing field.
-Report ReportFromJson(const nlohmann::json& json);
+Report ReportFromJson(const nlohmann::ordered_json& json);
 // The report without its timing fields ("run", "ms_per_frame", "pipeline_ms").
-nlohmann::json WithoutTiming(nlohmann::json json);
+nlohmann::ordered_json WithoutTiming(nlohmann::ordered_json json);
 
 // Pools reports of shards of one sweep into the report of the whole sweep. Throws
 // std::runtime_error when they are not shards of one sweep (protocol, params, seeds, scenes

@@ -97,9 +97,10 @@ std::vector<Claim> ThesisClaims(const Report& report, const ClaimRules& rules) {
   return claims;
 }
 
-nlohmann::json ToJson(const std::vector<Claim>& claims, const ClaimRules& rules) {
-  auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
-  nlohmann::json list = nlohmann::json::array();
+nlohmann::ordered_json ToJson(const std::vector<Claim>& claims, const ClaimRules& rules) {
+  using json = nlohmann::ordered_json;
+  auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(); };
+  json list = json::array();
   for (const Claim& c : claims)
     list.push_back({{"scene", c.scene},
                     {"claim", c.claim},

@@ -38,6 +38,6 @@ std::vector<Claim> ThesisClaims(const Report& report, const ClaimRules& rules = 
 // The scenes §5.1 speaks about, in its order (`vwc eval --thesis` runs these).
 std::vector<std::string> ThesisScenes();
 
-nlohmann::json ToJson(const std::vector<Claim>& claims, const ClaimRules& rules);
+nlohmann::ordered_json ToJson(const std::vector<Claim>& claims, const ClaimRules& rules);
 
 }  // namespace vwc::eval

@@ -35,7 +35,7 @@ ToFNoiseParams ReadNoise(const YamlNode& n, ToFNoiseParams p) {
   n.AllowKeys({"axial_noise", "dropout", "flying_pixels", "range_limits", "specular_holes",
                "sigma_floor_m", "sigma_ref_m", "sigma_ref_amplitude", "dropout_amplitude",
                "dropout_softness", "flying_threshold_m", "flying_probability",
-               "confidence_amplitude"});
+               "confidence_amplitude", "illumination_falloff"});
   p.axial_noise = n.Bool("axial_noise", p.axial_noise);
   p.dropout = n.Bool("dropout", p.dropout);
   p.flying_pixels = n.Bool("flying_pixels", p.flying_pixels);
@@ -52,6 +52,8 @@ ToFNoiseParams ReadNoise(const YamlNode& n, ToFNoiseParams p) {
       n.Double("flying_probability", p.flying_probability, Bounds::Between(0, 1));
   p.confidence_amplitude =
       n.Double("confidence_amplitude", p.confidence_amplitude, Bounds::Positive());
+  p.illumination_falloff =
+      n.Double("illumination_falloff", p.illumination_falloff, Bounds::NonNegative());
   return p;
 }
 

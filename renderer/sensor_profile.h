@@ -23,11 +23,16 @@ struct ToFNoiseParams {
   double sigma_floor_m = 0.002;        // axial sigma left at any amplitude (timing jitter), m
   double sigma_ref_m = 0.01;           // axial sigma at sigma_ref_amplitude (1 % of 1 m) ...
   double sigma_ref_amplitude = 0.5;    // ... = mid-grey (0.5) at 1 m, head on; sigma ~ 1/sqrt(a)
-  double dropout_amplitude = 0.012;    // a50: amplitude at which half the pixels return
+  double dropout_amplitude = 0.065;    // a50: amplitude at which half the pixels return;
+                                       // calibrated so that office_clutter and corridor return
+                                       // 30-45 % of the pixels (Tables 5.1, 5.2)
   double dropout_softness = 0.5;       // width of the logistic in ln(a); larger is softer
   double flying_threshold_m = 0.15;    // clean depth jump to a 4-neighbour that marks an edge, m
   double flying_probability = 0.5;     // chance that an edge pixel returns a mixed depth, 0..1
   double confidence_amplitude = 0.05;  // C = 1 - exp(-a / confidence_amplitude)
+  // the illumination cone and the lens dim the field of view towards its edges: a is multiplied
+  // by cos^n of the angle between the pixel's ray and the optical axis (n = 4: the cos^4 law)
+  double illumination_falloff = 4.0;
 };
 
 struct SensorProfile {

@@ -153,6 +153,9 @@ ToFModel::ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces)
       rays_.push_back(core::PixelRay(K, Eigen::Vector2d(u, v)).cast<float>());
       ray_length_.push_back(rays_.back().norm());
       inverse_ray_length_.push_back(1.0f / ray_length_.back());
+      // cos of the angle off the axis is 1 / |ray| for a ray (x, y, 1)
+      illumination_.push_back(std::pow(inverse_ray_length_.back(),
+                                       static_cast<float>(profile.noise.illumination_falloff)));
     }
   // the amplitude response at every table node
   const std::uint32_t last_bits = std::bit_cast<std::uint32_t>(kLastNodeAmplitude);
@@ -255,7 +258,8 @@ inline bool ToFModel::Measure(const DepthImage& clean, int u, int v, bool noise_
   // amplitude from the range r = z * |ray|, and the sensor's response to it
   const double range_m = clean.z_m[i] * ray_length_[i];
   const double amplitude =
-      Amplitude(objects_[clean.object_id[i]].reflectivity, clean.cos_incidence[i], range_m);
+      Amplitude(objects_[clean.object_id[i]].reflectivity, clean.cos_incidence[i], range_m) *
+      illumination_[i];
   m.z_m = clean.z_m[i];
   m.amplitude = static_cast<float>(amplitude);
   m.response = ResponseAt(m.amplitude);

@@ -125,6 +125,7 @@ class ToFModel {
   std::vector<Eigen::Vector3f> rays_;      // PixelRay of every native pixel, row-major
   std::vector<float> ray_length_;          // |ray|: range = z * |ray|
   std::vector<float> inverse_ray_length_;  // 1 / |ray|: depth = range / |ray|
+  std::vector<float> illumination_;        // cos^n of the ray's angle off the optical axis
   std::vector<Response> response_;         // at 32 amplitudes per octave (ResponseAt)
 };
 

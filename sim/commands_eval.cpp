@@ -52,9 +52,9 @@ std::string ReadText(const fs::path& path) {
   return ss.str();
 }
 
-json ReadJson(const fs::path& path) {
+nlohmann::ordered_json ReadJson(const fs::path& path) {
   try {
-    return json::parse(ReadText(path));
+    return nlohmann::ordered_json::parse(ReadText(path));
   } catch (const json::parse_error& e) {
     throw std::runtime_error(path.string() + ": not JSON: " + e.what());
   }
@@ -135,7 +135,7 @@ void PrintThesis(const eval::Report& r) {
   std::printf("  %-26s", "stage");
   for (const eval::SceneReport& s : r.scenes) std::printf(" %14.14s", s.scene.c_str());
   std::printf(" %12s\n", "phone");
-  const json stages = eval::ToJson(r)["run"]["stages"];
+  const nlohmann::ordered_json stages = eval::ToJson(r)["run"]["stages"];
   for (const eval::PhoneFigure& f : eval::PhoneFigures()) {
     std::printf("  %-26s", f.label);
     for (const eval::SceneReport& s : r.scenes)
@@ -145,7 +145,7 @@ void PrintThesis(const eval::Report& r) {
 }
 
 int CheckBaseline(const eval::Report& report, const std::string& file) {
-  const eval::Baseline baseline = eval::BaselineFromJson(ReadJson(file));
+  const eval::Baseline baseline = eval::BaselineFromJson(nlohmann::json(ReadJson(file)));
   const eval::BaselineComparison c = eval::CompareToBaseline(report, baseline);
   std::fprintf(stderr, "%s", c.FullReport().c_str());
   return c.ExitStatus();

@@ -27,8 +27,9 @@ noise:                  # renderer/tof_model.h
   sigma_floor_m: 0.002
   sigma_ref_m: 0.01
   sigma_ref_amplitude: 0.5
-  dropout_amplitude: 0.012
+  dropout_amplitude: 0.065   # calibrated: office_clutter, corridor return 30-45 % (Tables 5.1, 5.2)
   dropout_softness: 0.5
   flying_threshold_m: 0.15
   flying_probability: 0.5
   confidence_amplitude: 0.05
+  illumination_falloff: 4.0

@@ -1,1 +1,102 @@
+// The regression baseline (issue 4 §3, §6): a run equal to its baseline passes, a planted
+// regression exits 3 naming the scene, method and metric.
+#include "eval/baseline.h"
+
 #include <gtest/gtest.h>
+
+#include "tests/eval/report_fixture.h"
+
+namespace vwc::eval {
+namespace {
+
+using testing::AllMethods;
+using testing::CountsOf;
+using testing::ReportOf;
+using testing::SceneOf;
+
+Report TwoScenes(std::int64_t carpet_tp) {
+  // floor IoU 90 / 100 on both scenes (TP 90, FP 5, FN 5), unless carpet_far's TP is changed
+  return ReportOf({SceneOf("carpet_far", 1,
+                           {CountsOf(carpet_tp, 5, 5, 50), CountsOf(90, 5, 5, 50),
+                            CountsOf(90, 5, 5, 50)},
+                           AllMethods()),
+                   SceneOf("stairs_up", 1,
+                           {CountsOf(90, 5, 5, 50), CountsOf(90, 5, 5, 50), CountsOf(90, 5, 5, 50)},
+                           AllMethods())},
+                  AllMethods());
+}
+
+TEST(Baseline, SameRunPasses) {
+  const Report r = TwoScenes(90);
+  const BaselineComparison c = CompareToBaseline(r, BaselineOf(r));
+  EXPECT_TRUE(c.Passed()) << c.FullReport();
+  EXPECT_EQ(c.ExitStatus(), 0);
+  EXPECT_GT(c.compared, 0);
+}
+
+TEST(Baseline, PlantedRegressionExitsThreeNamingTheScene) {
+  const Baseline baseline = BaselineOf(TwoScenes(90));
+  // carpet_far combined drops from IoU 90/100 to 45/55 (TP 45): far beyond the 0.01 tolerance
+  const BaselineComparison c = CompareToBaseline(TwoScenes(45), baseline);
+  EXPECT_EQ(c.ExitStatus(), 3);  // DESIGN.md: 3 regression below baseline
+  ASSERT_FALSE(c.regressions.empty());
+  for (const Regression& r : c.regressions) {
+    EXPECT_EQ(r.scene, "carpet_far");
+    EXPECT_EQ(r.method, "combined");
+  }
+  EXPECT_NE(c.FullReport().find("carpet_far combined floor_iou"), std::string::npos)
+      << c.FullReport();
+  EXPECT_EQ(c.FullReport().find("stairs_up"), std::string::npos);
+}
+
+TEST(Baseline, WithinToleranceIsNoRegression) {
+  // TP 90 -> 89: IoU 0.900 -> 0.8990 (89 / 99), a drop of 0.001 < 0.01
+  const BaselineComparison c = CompareToBaseline(TwoScenes(89), BaselineOf(TwoScenes(90)));
+  EXPECT_TRUE(c.Passed()) << c.FullReport();
+}
+
+TEST(Baseline, LowerIsBetterMetricsRegressUpwards) {
+  // one more missed warning frame than the baseline is within its tolerance of 1, two are not
+  Report run = TwoScenes(90);
+  const Baseline baseline = BaselineOf(run);
+  run.scenes[1].methods[2].counts.missed_warnings += 2;
+  const BaselineComparison c = CompareToBaseline(run, baseline);
+  ASSERT_EQ(c.regressions.size(), 1u) << c.FullReport();
+  EXPECT_EQ(c.regressions[0].scene, "stairs_up");
+  EXPECT_EQ(c.regressions[0].method, "ransac");
+  EXPECT_EQ(c.regressions[0].metric, "missed_warnings");
+}
+
+TEST(Baseline, JsonRoundTrip) {
+  const Baseline b = BaselineOf(TwoScenes(90));
+  const Baseline back = BaselineFromJson(ToJson(b));
+  EXPECT_EQ(ToJson(back), ToJson(b));
+  EXPECT_TRUE(CompareToBaseline(TwoScenes(90), back).Passed());
+}
+
+TEST(Baseline, OtherSweepIsAnError) {
+  // a baseline of the full scenes does not apply to a --frames 8 run
+  Report run = TwoScenes(90);
+  const Baseline baseline = BaselineOf(run);
+  run.frames_limit = 8;
+  EXPECT_THROW(CompareToBaseline(run, baseline), std::runtime_error);
+}
+
+TEST(Baseline, ScenesMissingOnEitherSideAreNotes) {
+  Report run = TwoScenes(90);
+  Baseline baseline = BaselineOf(run);
+  baseline.values.erase("stairs_up");
+  const BaselineComparison c = CompareToBaseline(run, baseline);
+  EXPECT_TRUE(c.Passed());
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_NE(c.notes[0].find("stairs_up"), std::string::npos);
+}
+
+TEST(Baseline, UnknownMetricIsRejected) {
+  nlohmann::json j = ToJson(BaselineOf(TwoScenes(90)));
+  j["scenes"]["carpet_far"]["combined"]["floor_iuo"] = 0.5;
+  EXPECT_THROW(BaselineFromJson(j), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace vwc::eval

@@ -1,1 +1,187 @@
+// The report (issue 4 §3, §6): report.json against its JSON Schema (eval/report.schema.json),
+// the JSON round trip merge relies on, merging shards, the CSV rows, and the §5.1 claims.
+#include "eval/report.h"
+
 #include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "eval/html_report.h"
+#include "eval/thesis.h"
+#include "tests/eval/json_schema.h"
+#include "tests/eval/report_fixture.h"
+
+namespace vwc::eval {
+namespace {
+
+using testing::AllMethods;
+using testing::CountsOf;
+using testing::ReportOf;
+using testing::SceneOf;
+
+testing::SchemaValidator ReportSchema() {
+  std::ifstream in(std::string(VWC_SOURCE_DIR) + "/eval/report.schema.json");
+  return testing::SchemaValidator(nlohmann::json::parse(in));
+}
+
+Report Sample() {
+  return ReportOf(
+      {SceneOf("carpet_far", 1,
+               {CountsOf(90, 5, 5, 50), CountsOf(70, 5, 25, 50), CountsOf(80, 10, 10, 40)},
+               AllMethods()),
+       SceneOf("stairs_up", 1,
+               {CountsOf(60, 30, 10, 20), CountsOf(50, 30, 20, 20), CountsOf(40, 50, 10, 0)},
+               AllMethods())},
+      AllMethods());
+}
+
+TEST(ReportJson, ValidatesAgainstTheSchema) {
+  const std::string error = ReportSchema().Validate(ToJson(Sample()));
+  EXPECT_EQ(error, "");
+}
+
+TEST(ReportJson, SchemaCatchesAMissingKeyAndAWrongType) {
+  // the validator is not a yes-machine: drop the summary, then make a count a string
+  nlohmann::ordered_json j = ToJson(Sample());
+  j.erase("summary");
+  EXPECT_NE(ReportSchema().Validate(j).find("missing summary"), std::string::npos);
+  j = ToJson(Sample());
+  j["scenes"][0]["methods"]["combined"]["missed_warnings"] = "one";
+  EXPECT_NE(ReportSchema().Validate(j), "");
+  j = ToJson(Sample());
+  j["scenes"][0]["methods"]["combined"]["floor_iou"] = 1.5;  // a ratio above 1
+  EXPECT_NE(ReportSchema().Validate(j), "");
+}
+
+TEST(ReportJson, HasTheIssueShape) {
+  // issue 4 §3: {"protocol", "params", "seed", "scenes": [{"scene", "frames", "methods":
+  // {"combined": {...}}}], "summary": {"combined": {...}}}
+  const nlohmann::ordered_json j = ToJson(Sample());
+  for (const char* key : {"protocol", "params", "seed", "scenes", "summary"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const auto& combined = j["scenes"][0]["methods"]["combined"];
+  for (const char* key :
+       {"floor_iou", "floor_precision", "floor_recall", "floor_f1", "obstacle_recall",
+        "obstacle_recall_2m", "cph_error_m", "missed_warnings", "false_warnings",
+        "warning_frames_gt", "ms_per_frame"}) {
+    EXPECT_TRUE(combined.contains(key)) << key;
+    EXPECT_TRUE(j["summary"]["ransac"].contains(key)) << key;
+  }
+  // TP 90, FP 5, FN 5: IoU 90 / 100
+  EXPECT_DOUBLE_EQ(combined["floor_iou"].get<double>(), 0.9);
+  // summary pooled over the scenes as counts: (90 + 60) / (100 + 100)
+  EXPECT_DOUBLE_EQ(j["summary"]["combined"]["floor_iou"].get<double>(), 150.0 / 200.0);
+}
+
+TEST(ReportJson, RoundTripIsExact) {
+  const nlohmann::ordered_json j = ToJson(Sample());
+  EXPECT_EQ(ToJson(ReportFromJson(j)).dump(), j.dump());
+}
+
+TEST(ReportJson, WithoutTimingDropsOnlyTiming) {
+  const nlohmann::ordered_json j = WithoutTiming(ToJson(Sample()));
+  EXPECT_FALSE(j.contains("run"));
+  EXPECT_FALSE(j["summary"]["combined"].contains("ms_per_frame"));
+  EXPECT_FALSE(j["summary"]["combined"]["counts"].contains("pipeline_ms"));
+  EXPECT_TRUE(j["summary"]["combined"].contains("floor_iou"));
+}
+
+// The sweep of two scenes x two seeds, as shard i of 2 (units in order: A1 A2 B1 B2).
+Report Shard(int i) {
+  const std::vector<SceneReport> units = {
+      SceneOf("a", 1, {CountsOf(10, 1, 2, 3), CountsOf(9, 1, 2, 3), CountsOf(8, 1, 2, 3)}, AllMethods()),
+      SceneOf("a", 2, {CountsOf(20, 2, 1, 3), CountsOf(19, 1, 2, 3), CountsOf(18, 1, 2, 3)}, AllMethods()),
+      SceneOf("b", 1, {CountsOf(30, 1, 2, 3), CountsOf(29, 1, 2, 3), CountsOf(28, 1, 2, 3)}, AllMethods()),
+      SceneOf("b", 2, {CountsOf(40, 1, 2, 3), CountsOf(39, 1, 2, 3), CountsOf(38, 1, 2, 3)}, AllMethods())};
+  Report r = ReportOf({units[i], units[i + 2]}, AllMethods());
+  r.seeds = 2;
+  r.scene_order = {"a", "b"};
+  r.scenes[0].methods[0].worst->floor_iou = i == 0 ? 0.5 : 0.2;  // seed 2's worst frame is worse
+  return r;
+}
+
+TEST(MergeReports, PoolsTheShardsCounts) {
+  const Report merged = MergeReports({Shard(1), Shard(0)});
+  ASSERT_EQ(merged.scenes.size(), 2u);
+  const SceneReport& a = merged.scenes[0];
+  EXPECT_EQ(a.scene, "a");
+  EXPECT_EQ(a.seeds, (std::vector<std::uint64_t>{1, 2}));
+  // TP 10 + 20, frames 10 + 10, seeds in order in the series
+  EXPECT_EQ(a.methods[0].counts.floor_tp, 30);
+  EXPECT_EQ(a.Frames(), 20);
+  EXPECT_EQ(a.series[0].seed, 1u);
+  EXPECT_EQ(a.series[1].seed, 2u);
+  // the worst frame over both seeds: seed 2's IoU 0.2
+  EXPECT_EQ(a.methods[0].worst->seed, 2u);
+  EXPECT_EQ(a.methods[0].counts.cph_error.Total(), 4);
+  // shard order does not matter
+  EXPECT_EQ(WithoutTiming(ToJson(merged)), WithoutTiming(ToJson(MergeReports({Shard(0), Shard(1)}))));
+}
+
+TEST(MergeReports, RejectsMissingRepeatedAndForeignShards) {
+  EXPECT_THROW(MergeReports({Shard(0)}), std::runtime_error);             // seed 2 missing
+  EXPECT_THROW(MergeReports({Shard(0), Shard(0)}), std::runtime_error);   // seed 1 twice
+  Report foreign = Shard(1);
+  foreign.params["pipeline"]["cph"]["angle_bins"] = 36;
+  EXPECT_THROW(MergeReports({Shard(0), foreign}), std::runtime_error);    // another sweep
+}
+
+TEST(ReportCsv, OneRowPerSceneAndMethodPlusTheSummary) {
+  const std::string csv = ReportCsv(Sample());
+  int lines = 0;
+  for (char c : csv) lines += c == '\n';
+  // a header, 2 scenes x 3 methods, 3 summary rows
+  EXPECT_EQ(lines, 1 + 6 + 3);
+  EXPECT_EQ(csv.rfind("scene,method,frames,floor_iou,", 0), 0u);
+  EXPECT_NE(csv.find("\ncarpet_far,combined,10,0.9,"), std::string::npos) << csv;
+}
+
+TEST(ReportHtml, IsOnePageWithTheTablesAndPictures) {
+  const std::string html = ReportHtml(Sample());
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("pictures/carpet_far_overlay.png"), std::string::npos);
+  EXPECT_NE(html.find("§5.1"), std::string::npos);
+  EXPECT_NE(html.find("Tables 5.1 and 5.2"), std::string::npos);
+}
+
+// A report whose scenes have the pooled floor IoUs given (combined, vdisparity, ransac).
+Report WithIous(const std::string& scene, int c, int v, int r) {
+  // IoU = TP / 100 with TP + FP + FN = 100
+  auto counts = [](int tp) { return CountsOf(tp, (100 - tp) / 2, 100 - tp - (100 - tp) / 2, 10); };
+  return ReportOf({SceneOf(scene, 1, {counts(c), counts(v), counts(r)}, AllMethods())}, AllMethods());
+}
+
+Verdict VerdictOf(const Report& report, const std::string& scene) {
+  for (const Claim& c : ThesisClaims(report))
+    if (c.scene == scene) return c.verdict;
+  return Verdict::kNotRun;
+}
+
+TEST(ThesisClaims, EachClaimAsSection51StatesIt) {
+  // carpet_far: combined >= both
+  EXPECT_EQ(VerdictOf(WithIous("carpet_far", 90, 80, 85), "carpet_far"), Verdict::kHolds);
+  EXPECT_EQ(VerdictOf(WithIous("carpet_far", 90, 80, 95), "carpet_far"), Verdict::kDoesNotHold);
+  // large_table: RANSAC alone fails (< 0.5), combined >= v-disparity
+  EXPECT_EQ(VerdictOf(WithIous("large_table", 90, 80, 30), "large_table"), Verdict::kHolds);
+  EXPECT_EQ(VerdictOf(WithIous("large_table", 90, 80, 60), "large_table"), Verdict::kDoesNotHold);
+  // rolled_device: v-disparity alone fails, combined >= RANSAC
+  EXPECT_EQ(VerdictOf(WithIous("rolled_device", 90, 20, 85), "rolled_device"), Verdict::kHolds);
+  // thin_poles: all within 0.05
+  EXPECT_EQ(VerdictOf(WithIous("thin_poles", 90, 88, 92), "thin_poles"), Verdict::kHolds);
+  EXPECT_EQ(VerdictOf(WithIous("thin_poles", 90, 80, 92), "thin_poles"), Verdict::kDoesNotHold);
+  // a scene the report does not hold
+  EXPECT_EQ(VerdictOf(WithIous("carpet_far", 90, 80, 85), "office_clutter"), Verdict::kNotRun);
+}
+
+TEST(ThesisClaims, StepsAreObstaclesFromTheStepPoints) {
+  Report r = WithIous("stairs_down", 90, 80, 85);
+  r.scenes[0].methods[0].counts.steps = 100;
+  r.scenes[0].methods[0].counts.steps_detected = 95;  // 0.95 >= 0.9
+  EXPECT_EQ(VerdictOf(r, "stairs_down"), Verdict::kHolds);
+  r.scenes[0].methods[0].counts.steps_detected = 70;
+  EXPECT_EQ(VerdictOf(r, "stairs_down"), Verdict::kDoesNotHold);
+}
+
+}  // namespace
+}  // namespace vwc::eval

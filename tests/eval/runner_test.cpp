@@ -1,1 +1,98 @@
+// The runner on library scenes through the OSMesa renderer (label gl; issue 4 §2, §6): the same
+// report for any --jobs, and a sharded run merged equal to the unsharded one.
+#include "eval/runner.h"
+
 #include <gtest/gtest.h>
+
+#include "eval/report.h"
+
+namespace vwc::eval {
+namespace {
+
+// Two small scenes, three frames each, two seeds: four (scene, seed) units.
+EvalOptions Small() {
+  EvalOptions o;
+  o.frames = 3;
+  o.seeds = 2;
+  o.progress = false;
+  return o;
+}
+
+const std::vector<scenes::Scene>& Scenes() {
+  static const std::vector<scenes::Scene> scenes = LoadScenes({"thin_poles", "stairs_down"});
+  return scenes;
+}
+
+// Runs, or skips the test when no OpenGL context can be opened here.
+#define RUN_OR_SKIP(out, options, hooks)                                       \
+  EvalOutput out;                                                              \
+  try {                                                                        \
+    out = RunEvaluation(Scenes(), options, hooks);                             \
+  } catch (const std::runtime_error& e) {                                      \
+    if (std::string(e.what()).find("GlRenderer") != std::string::npos)         \
+      GTEST_SKIP() << "no OpenGL context: " << e.what();                       \
+    throw;                                                                     \
+  }
+
+std::string Bytes(const Report& r) { return WithoutTiming(ToJson(r)).dump(); }
+
+TEST(Runner, ReportIsTheSameForAnyNumberOfJobs) {
+  EvalOptions one = Small(), two = Small();
+  one.jobs = 1, two.jobs = 2;
+  RUN_OR_SKIP(a, one, {});
+  RUN_OR_SKIP(b, two, {});
+  EXPECT_EQ(Bytes(a.report), Bytes(b.report));
+  // every frame of every seed scored: 3 frames x 2 seeds per scene
+  ASSERT_EQ(a.report.scenes.size(), 2u);
+  EXPECT_EQ(a.report.scenes[0].Frames(), 6);
+  EXPECT_EQ(a.report.scenes[0].seeds, (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_GT(a.report.scenes[0].methods[0].counts.valid_points, 0);
+}
+
+TEST(Runner, ShardsMergedEqualTheUnshardedRun) {
+  EvalOptions whole = Small();
+  RUN_OR_SKIP(all, whole, {});
+  // three shards over the four units: 0/3 gets units 0 and 3, 1/3 unit 1, 2/3 unit 2
+  std::vector<Report> shards;
+  for (int i = 0; i < 3; ++i) {
+    EvalOptions o = Small();
+    o.shard_index = i, o.shard_count = 3;
+    RUN_OR_SKIP(part, o, {});
+    // through JSON, as `vwc report merge` reads them
+    shards.push_back(ReportFromJson(ToJson(part.report)));
+  }
+  EXPECT_EQ(Bytes(MergeReports(shards)), Bytes(all.report));
+}
+
+TEST(Runner, DrawsTheWorstFramesThroughTheHooks) {
+  EvalOptions o = Small();
+  o.seeds = 1;
+  o.methods = {core::Method::kCombined, core::Method::kRansac};
+  PictureHooks hooks;
+  hooks.overlay_png = [](const core::GroundDetectionResult&) { return std::string("overlay"); };
+  hooks.vdisparity_png = [](const core::GroundDetectionResult&) { return std::string("vd"); };
+  RUN_OR_SKIP(out, o, hooks);
+  // per scene: the combined method's overlay and v-disparity map, RANSAC's overlay only
+  EXPECT_EQ(out.pictures.size(), 2u * 3u);
+  for (const SceneReport& s : out.report.scenes) {
+    ASSERT_TRUE(s.methods[0].worst.has_value());
+    EXPECT_FALSE(s.methods[0].worst->vdisparity_png.empty());
+    EXPECT_TRUE(s.methods[1].worst->vdisparity_png.empty());
+    EXPECT_EQ(s.methods[0].worst->true_m.size(), 72u);
+  }
+}
+
+TEST(EvalOptions, RejectsImpossibleOptions) {
+  EvalOptions o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why));
+  o.shard_index = 2, o.shard_count = 2;
+  EXPECT_FALSE(o.IsValid(&why));
+  o = {};
+  o.methods = {core::Method::kRansac, core::Method::kRansac};
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("twice"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vwc::eval

@@ -88,8 +88,12 @@ const std::vector<double>& RayLengths() {
 }
 
 // The model's amplitude at a pixel of a clean image.
-double PixelAmplitude(const DepthImage& d, std::size_t i, const std::vector<Surface>& s) {
-  return Amplitude(s[d.object_id[i]].reflectivity, d.cos_incidence[i], d.z_m[i] * RayLengths()[i]);
+// The model's amplitude of pixel i (tof_model.h), with the cos^n illumination falloff.
+double PixelAmplitude(const DepthImage& d, std::size_t i, const std::vector<Surface>& s,
+                      const ToFNoiseParams& noise) {
+  const double falloff = std::pow(RayLengths()[i], -noise.illumination_falloff);
+  return Amplitude(s[d.object_id[i]].reflectivity, d.cos_incidence[i], d.z_m[i] * RayLengths()[i]) *
+         falloff;
 }
 
 double ReturnedFraction(const ToFOutput& out) {
@@ -105,7 +109,8 @@ DropoutStats Dropout(const ToFModel& model, const DepthImage& d, int frames) {
   DropoutStats s;
   for (int f = 0; f < frames; ++f) s.returned += ReturnedFraction(model.Apply(d, true, 7, f));
   for (std::size_t i = 0; i < d.PixelCount(); ++i)
-    s.predicted += ReturnProbability(model.Profile().noise, PixelAmplitude(d, i, TestSurfaces()));
+    s.predicted += ReturnProbability(model.Profile().noise,
+                                     PixelAmplitude(d, i, TestSurfaces(), model.Profile().noise));
   s.returned /= frames;
   s.predicted /= d.PixelCount();
   return s;
@@ -165,7 +170,8 @@ TEST(ToFModel, EmpiricalSigmaMatchesTheModelAt1mAnd3m) {
         sum2 += error_m * error_m;
         // in units of the pixel's own sigma: along the ray, seen in z
         const double pixel_sigma_m =
-            AxialSigmaM(model.Profile().noise, PixelAmplitude(wall, i, TestSurfaces())) /
+            AxialSigmaM(model.Profile().noise,
+                        PixelAmplitude(wall, i, TestSurfaces(), model.Profile().noise)) /
             RayLengths()[i];
         within_1_sigma += std::abs(error_m) < pixel_sigma_m;
         within_2_sigma += std::abs(error_m) < 2 * pixel_sigma_m;
@@ -196,8 +202,8 @@ TEST(ToFModel, AxialNoiseIsAlongTheRay) {
     for (std::size_t k = 0; k < out.points.size(); ++k) {
       const std::uint32_t i = out.truth.points[k].pixel;
       const double range_error_m = (out.points[k].z_m - 2.0) * RayLengths()[i];
-      const double sigma_m =
-          AxialSigmaM(model.Profile().noise, PixelAmplitude(wall, i, TestSurfaces()));
+      const double sigma_m = AxialSigmaM(
+          model.Profile().noise, PixelAmplitude(wall, i, TestSurfaces(), model.Profile().noise));
       sum2 += (range_error_m / sigma_m) * (range_error_m / sigma_m);
       ++n;
     }
@@ -228,7 +234,9 @@ TEST(ToFModel, DropoutRisesWithDarknessDistanceAndIncidence) {
 // the dropout is soft, not a threshold.
 TEST(ToFModel, DropoutIsSoftAroundA50) {
   const core::Intrinsics K;
-  const ToFModel model(OnlyEffects(false, true, false), TestSurfaces());
+  SensorProfile profile = OnlyEffects(false, true, false);
+  profile.noise.illumination_falloff = 0;  // a uniform amplitude over the whole image
+  const ToFModel model(profile, TestSurfaces());
   const ToFNoiseParams& noise = model.Profile().noise;
   for (double x : {-2.0, 0.0, 2.0}) {
     // a wall whose amplitude is the same at every pixel: cos = a r^2 / reflectivity, at a depth
@@ -438,6 +446,25 @@ TEST(ToFModel, PointsAreValidAndReprojectOntoTheirTruthPixel) {
               static_cast<std::uint8_t>(surfaces[clean.object_id[i]].semantic));
 }
 
+// The field of view dims towards its corners: a carries cos^n of the angle off the axis, on top
+// of the 1 / range^2 (sensor_profile.h, illumination_falloff).
+TEST(ToFModel, IlluminationFallsOffTowardsTheCorners) {
+  const core::Intrinsics K;
+  const ToFModel model(SensorProfile{}, TestSurfaces());
+  const ToFOutput out = model.Apply(Wall(K, 1.0f, 1.0f, kGrey), false, 1, 0);
+  const double c_a = model.Profile().noise.confidence_amplitude;
+  auto amplitude_at = [&](std::size_t pixel) {
+    for (std::size_t k = 0; k < out.points.size(); ++k)
+      if (out.truth.points[k].pixel == pixel) return -c_a * std::log(1.0 - out.points[k].confidence);
+    return 0.0;
+  };
+  const std::size_t centre = 86 * 224 + 112, corner = 0;  // near (cx, cy), and pixel (0, 0)
+  const double n = model.Profile().noise.illumination_falloff;
+  // fronto-parallel wall: range = |ray| z, so a ~ |ray|^-2 |ray|^-n
+  const double expected = std::pow(RayLengths()[centre] / RayLengths()[corner], 2 + n);
+  EXPECT_NEAR(amplitude_at(corner) / amplitude_at(centre), expected, 0.02 * expected);
+}
+
 // Confidence follows the amplitude: C = 1 - exp(-a / confidence_amplitude).
 TEST(ToFModel, ConfidenceFollowsTheAmplitude) {
   const core::Intrinsics K;
@@ -445,7 +472,8 @@ TEST(ToFModel, ConfidenceFollowsTheAmplitude) {
   const DepthImage clean = Wall(K, 2.0f, 0.5f, kGrey);
   const ToFOutput out = model.Apply(clean, false, 1, 0);
   for (std::size_t k = 0; k < out.points.size(); k += 97) {
-    const double a = PixelAmplitude(clean, out.truth.points[k].pixel, TestSurfaces());
+    const double a =
+        PixelAmplitude(clean, out.truth.points[k].pixel, TestSurfaces(), model.Profile().noise);
     EXPECT_NEAR(out.points[k].confidence, Confidence(model.Profile().noise, a), 1e-4);  // header
   }
   const float near_c = model.Apply(Wall(K, 1.0f, 1.0f, kGrey), false, 1, 0).points[0].confidence;
