@@ -80,9 +80,14 @@ PclCloud::Ptr GravityFrameCandidates(const std::vector<PointXYZC>& points,
                                      const std::vector<std::int32_t>& indices,
                                      const Eigen::Matrix3f& R, const RansacParams& params) {
   auto cloud = std::make_shared<PclCloud>();
-  cloud->reserve(indices.size());
-  for (std::int32_t i : indices) {
-    const PointXYZC& p = points[i];
+  // a deterministic stride sample when there are more than max_points
+  const std::size_t stride =
+      params.max_points > 0 ? std::max<std::size_t>(1, (indices.size() + params.max_points - 1) /
+                                                           params.max_points)
+                            : 1;
+  cloud->reserve(indices.size() / stride + 1);
+  for (std::size_t k = 0; k < indices.size(); k += stride) {
+    const PointXYZC& p = points[indices[k]];
     const Eigen::Vector3f q = R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m);
     if (q.y() < params.y_filter_m) cloud->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
   }
@@ -134,9 +139,9 @@ PlaneResult FitFloorPlane(const PclCloud::Ptr& cloud, const RansacParams& params
 
 // PIPELINE.md step 5 (Listing 4.3): points whose (row, disparity) lies on the floor line, in
 // the input's order.
-std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, std::size_t point_count,
-                                         const HoughLine& line, const MaskParams& mask,
-                                         const VDisparityParams& vd) {
+std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
+                                         std::size_t point_count, const HoughLine& line,
+                                         const MaskParams& mask) {
   std::vector<std::uint8_t> on_line(point_count, 0);
   for (int row = 0; row < organized.height_px; ++row) {
     // the line's disparity band on this row
@@ -145,7 +150,7 @@ std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, std::s
     const float hi = static_cast<float>(line_x + mask.half_width_bins);
     const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
     for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
-      const int index = DisparityIndex(organized.z_m[px], vd);
+      const int index = map.index[px];
       if (index >= 0 && index >= lo && index <= hi) on_line[organized.point[px]] = 1;
     }
   }
@@ -239,10 +244,9 @@ OrganizedCloud Organize(const std::vector<PointXYZC>& points, const Intrinsics& 
     const PointXYZC& p = points[i];
     if (!IsFinite(p) || !(p.z_m > 0)) continue;
     // Eq. 4.1-4.3, to the nearest pixel
-    const auto pixel = Project(K, Eigen::Vector3d(p.x_m, p.y_m, p.z_m));
-    if (!pixel) continue;
-    const int u = static_cast<int>(std::lround(pixel->x()));
-    const int v = static_cast<int>(std::lround(pixel->y()));
+    const Eigen::Vector2d d = Distort(K, {p.x_m / p.z_m, p.y_m / p.z_m});
+    const int u = static_cast<int>(std::floor(K.fx_px * d.x() + K.cx_px + 0.5));
+    const int v = static_cast<int>(std::floor(K.fy_px * d.y() + K.cy_px + 0.5));
     if (u < 0 || v < 0 || u >= w || v >= h) continue;
     // turned to the display orientation (§4.4.1); the nearest point wins a shared pixel
     const auto [col, row] = ToDisplay(u, v, w, h, rotation);
@@ -277,24 +281,19 @@ OrganizedCloud OrganizeFrame(const SensorFrame& frame) {
   return out;
 }
 
-int DisparityIndex(float z_m, const VDisparityParams& params) {
-  if (!(z_m >= params.min_depth_m)) return -1;  // NaN and z < 0.2 m are skipped (Listing 4.2)
-  // in float, as the OpenCL kernel computes it (0.2f / 0.2f is exactly 1)
-  const float d = std::clamp(static_cast<float>(params.focal_baseline_m) / z_m, 0.0f, 1.0f);
-  return static_cast<int>(std::floor(d * static_cast<float>(params.bins - 1)));
-}
-
 VDisparityMap ComputeVDisparity(const OrganizedCloud& organized, const VDisparityParams& params) {
   VDisparityMap map;
   map.rows = organized.height_px;
   map.bins = params.bins;
   map.counts.assign(static_cast<std::size_t>(map.rows) * map.bins, 0);
+  map.index.assign(organized.z_m.size(), -1);
   for (int row = 0; row < organized.height_px; ++row) {
     std::uint8_t* line = map.counts.data() + static_cast<std::size_t>(row) * map.bins;
-    const float* z = organized.z_m.data() + static_cast<std::size_t>(row) * organized.width_px;
-    for (int col = 0; col < organized.width_px; ++col) {
+    const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
+    for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
       // Eq. 4.4 and Listing 4.2, counting with saturation instead of the listing's wrap
-      const int index = DisparityIndex(z[col], params);
+      const int index = DisparityIndex(organized.z_m[px], params);
+      map.index[px] = static_cast<std::int16_t>(index);
       if (index >= 0 && line[index] < 255) ++line[index];
     }
   }
@@ -406,8 +405,8 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
     }
     // step 5: the disparity mask gives the floor candidates
     t = Clock::now();
-    r.candidates = MaskCandidates(r.organized, frame.points.size(), *r.line.chosen, params.mask,
-                                  params.vdisparity);
+    r.candidates = MaskCandidates(r.organized, r.vdisparity, frame.points.size(), *r.line.chosen,
+                                  params.mask);
     r.times.filter_ms = MsSince(t);
   } else {
     r.candidates = AllValid(r.labels);

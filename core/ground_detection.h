@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -46,12 +47,18 @@ struct VDisparityParams {
 };
 
 // Listing 4.2: index = floor(clamp(0.2 / z, 0, 1) * 255); -1 for z < 0.2 m or NaN.
-int DisparityIndex(float z_m, const VDisparityParams& params);
+inline int DisparityIndex(float z_m, const VDisparityParams& params) {
+  if (!(z_m >= params.min_depth_m)) return -1;  // NaN and z < 0.2 m are skipped (Listing 4.2)
+  // in float, as the OpenCL kernel computes it (0.2f / 0.2f is exactly 1)
+  const float d = std::min(static_cast<float>(params.focal_baseline_m) / z_m, 1.0f);
+  return static_cast<int>(d * static_cast<float>(params.bins - 1));  // floor: d >= 0
+}
 
 struct VDisparityMap {
   int rows = 0;
   int bins = 256;
   std::vector<std::uint8_t> counts;  // rows x bins, saturating at 255 (the listing would wrap)
+  std::vector<std::int16_t> index;   // per organized pixel its disparity index, -1 where none
   std::uint8_t At(int row, int bin) const { return counts[static_cast<std::size_t>(row) * bins + bin]; }
 };
 VDisparityMap ComputeVDisparity(const OrganizedCloud& organized, const VDisparityParams& params);
@@ -117,6 +124,8 @@ struct MaskParams {
 struct RansacParams {
   double distance_threshold_m = 0.03;  // RANSAC inlier distance (PCL SACSegmentation)
   int max_iterations = 200;
+  int max_points = 3000;  // a deterministic stride sample of the input caps the cost of RANSAC
+                          // (not in the thesis; the 30 % rule applies to the sample)
   double min_inlier_fraction = 0.3;    // the plane must hold >= 30 % of its input (§3.2.2)
   double min_height_m = 0.8;           // plane 0.8-1.3 m below the device (§3.1)
   double max_height_m = 1.3;

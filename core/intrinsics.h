@@ -29,7 +29,17 @@ struct Intrinsics {
 };
 
 // Normalised undistorted image coordinates (X/Z, Y/Z) -> distorted normalised coordinates.
-Eigen::Vector2d Distort(const Intrinsics& K, const Eigen::Vector2d& undistorted);
+// Inline: it runs for every point of every frame.
+inline Eigen::Vector2d Distort(const Intrinsics& K, const Eigen::Vector2d& u) {
+  const double x = u.x(), y = u.y();
+  const double r2 = x * x + y * y;
+  // Eq. 4.3 divided by r_u: r_d / r_u = 1 + k1 r^2 + k2 r^4 + k3 r^6
+  const double radial = 1.0 + r2 * (K.k1 + r2 * (K.k2 + r2 * K.k3));
+  // Brown's tangential terms
+  const double dx = 2.0 * K.p1 * x * y + K.p2 * (r2 + 2.0 * x * x);
+  const double dy = K.p1 * (r2 + 2.0 * y * y) + 2.0 * K.p2 * x * y;
+  return {x * radial + dx, y * radial + dy};
+}
 
 // Inverse of Distort by fixed-point iteration with a Newton polish; accurate to 1e-12.
 Eigen::Vector2d Undistort(const Intrinsics& K, const Eigen::Vector2d& distorted);

@@ -45,7 +45,8 @@ std::optional<Regression> Compare(const std::string& scene, const std::string& m
                                   double base, double tolerance) {
   Regression r{scene, method, metric.name, value, base, tolerance, metric.higher_is_better};
   if (!value) return r;
-  const bool worse = metric.higher_is_better ? *value < base - tolerance : *value > base + tolerance;
+  const bool worse =
+      metric.higher_is_better ? *value < base - tolerance : *value > base + tolerance;
   return worse ? std::optional<Regression>(r) : std::nullopt;
 }
 
@@ -54,9 +55,9 @@ std::optional<Regression> Compare(const std::string& scene, const std::string& m
 const std::vector<BaselineMetric>& BaselineMetrics() {
   // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame
   static const std::vector<BaselineMetric> metrics = {
-      {"floor_iou", true, 0.01},          {"floor_f1", true, 0.01},
-      {"obstacle_recall", true, 0.01},    {"obstacle_recall_2m", true, 0.01},
-      {"cph_error_m", false, 0.02},       {"missed_warnings", false, 1},
+      {"floor_iou", true, 0.01},       {"floor_f1", true, 0.01},
+      {"obstacle_recall", true, 0.01}, {"obstacle_recall_2m", true, 0.01},
+      {"cph_error_m", false, 0.02},    {"missed_warnings", false, 1},
       {"false_warnings", false, 1},
   };
   return metrics;
@@ -108,7 +109,8 @@ Baseline BaselineFromJson(const json& j) {
     for (const auto& [method, metrics] : methods.items())
       for (const auto& [name, value] : metrics.items()) {
         if (!FindMetric(name))
-          throw std::runtime_error("baseline: " + scene + "." + method + ": unknown metric " + name);
+          throw std::runtime_error("baseline: " + scene + "." + method + ": unknown metric " +
+                                   name);
         b.values[scene][method][name] =
             value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
       }
@@ -118,8 +120,8 @@ Baseline BaselineFromJson(const json& j) {
 std::string Regression::Message() const {
   const std::string what = scene + " " + method + " " + metric + " ";
   if (!value) return what + "is undefined, baseline " + Num(baseline);
-  return what + Num(*value) + (higher_is_better ? " < baseline " : " > baseline ") +
-         Num(baseline) + (higher_is_better ? " - " : " + ") + Num(tolerance);
+  return what + Num(*value) + (higher_is_better ? " < baseline " : " > baseline ") + Num(baseline) +
+         (higher_is_better ? " - " : " + ") + Num(tolerance);
 }
 
 std::string BaselineComparison::BriefReport() const {
@@ -164,7 +166,8 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
         const auto tol = b.tolerance.find(name);
         const double tolerance = tol != b.tolerance.end() ? tol->second : metric->tolerance;
         ++c.compared;
-        if (auto r = Compare(s.scene, method, *metric, MetricByName(metrics, name), *base, tolerance))
+        if (auto r =
+                Compare(s.scene, method, *metric, MetricByName(metrics, name), *base, tolerance))
           c.regressions.push_back(*r);
       }
     }

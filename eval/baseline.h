@@ -27,8 +27,7 @@ struct Baseline {
   int seeds = 1;
   std::map<std::string, double> tolerance;  // per metric name
   // scene -> method -> metric -> value (empty optional: undefined in the baseline run)
-  std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>>
-      values;
+  std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>> values;
 };
 
 // The baseline of a report, with the default tolerances.

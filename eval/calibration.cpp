@@ -12,15 +12,16 @@ namespace vwc::eval {
 
 namespace {
 
-constexpr double kThesisK = 0.1478;     // §3.1, fitted on the Phab 2 Pro
+constexpr double kThesisK = 0.1478;      // §3.1, fitted on the Phab 2 Pro
 constexpr double kThesisDDeg = 163.223;  // §3.1
 
 std::string HoughLines(double k, double d_deg) {
   char text[200];
-  std::snprintf(text, sizeof(text),
-                "hough_k: %.6g          # Eq. 3.1 slope, fitted by `vwc calibrate` (thesis: 0.1478)\n"
-                "hough_d_deg: %.7g     # Eq. 3.1 offset, deg (thesis: 163.223)\n",
-                k, d_deg);
+  std::snprintf(
+      text, sizeof(text),
+      "hough_k: %.6g          # Eq. 3.1 slope, fitted by `vwc calibrate` (thesis: 0.1478)\n"
+      "hough_d_deg: %.7g     # Eq. 3.1 offset, deg (thesis: 163.223)\n",
+      k, d_deg);
   return text;
 }
 
@@ -81,8 +82,10 @@ nlohmann::json CalibrationResult::ToJson(bool with_samples) const {
   j["frames_without_line"] = frames_without_line;
   j["samples"] = nlohmann::json::array();
   for (const CalibrationSample& s : samples)
-    j["samples"].push_back(
-        {{"frame", s.frame}, {"tilt_deg", s.tilt_deg}, {"theta_deg", s.theta_deg}, {"votes", s.votes}});
+    j["samples"].push_back({{"frame", s.frame},
+                            {"tilt_deg", s.tilt_deg},
+                            {"theta_deg", s.theta_deg},
+                            {"votes", s.votes}});
   return j;
 }
 
@@ -96,9 +99,9 @@ std::optional<core::HoughLine> StrongestFloorLine(const core::SensorFrame& frame
   line.k = 0;
   line.d_deg = 0.5 * (o.theta_min_deg + o.theta_max_deg);
   line.window_deg = 0.5 * (o.theta_max_deg - o.theta_min_deg);
-  const core::LineSearchResult r = core::FindFloorLine(map, core::TiltDeg(frame.gravity_camera),
-                                                       frame.intrinsics, frame.display_rotation,
-                                                       line, o.vdisparity);
+  const core::LineSearchResult r =
+      core::FindFloorLine(map, core::TiltDeg(frame.gravity_camera), frame.intrinsics,
+                          frame.display_rotation, line, o.vdisparity);
   // the strongest line inside them, whatever its border crossings (lines come strongest first)
   for (const core::HoughLine& l : r.lines)
     if (l.theta_deg >= o.theta_min_deg && l.theta_deg <= o.theta_max_deg) return l;

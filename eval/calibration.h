@@ -37,9 +37,9 @@ struct CalibrationSample {
 };
 
 struct LinearFit {
-  double k = 0;       // slope, deg per deg of tilt
-  double d_deg = 0;   // offset
-  double r2 = 0;      // coefficient of determination
+  double k = 0;      // slope, deg per deg of tilt
+  double d_deg = 0;  // offset
+  double r2 = 0;     // coefficient of determination
   int samples = 0;
 };
 // Least squares fit of y = k x + d. Needs two distinct x; otherwise samples < 2 and k = d = 0.

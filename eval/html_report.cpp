@@ -26,20 +26,28 @@ std::string Opt(const std::optional<double>& x, const char* format = "%.3f") {
 std::string Escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
 
 const char* MethodColour(core::Method m) {
   switch (m) {
-    case core::Method::kVDisparity: return "#d95f02";
-    case core::Method::kRansac: return "#7570b3";
-    default: return "#1b9e77";
+    case core::Method::kVDisparity:
+      return "#d95f02";
+    case core::Method::kRansac:
+      return "#7570b3";
+    default:
+      return "#1b9e77";
   }
 }
 
@@ -68,9 +76,8 @@ std::string Legend(const std::vector<core::Method>& methods) {
 std::string MetricCells(const Counts& c) {
   const Metrics m = MetricsOf(c);
   std::string row;
-  for (const std::optional<double>& x :
-       {m.floor_iou, m.floor_precision, m.floor_recall, m.floor_f1, m.obstacle_recall,
-        m.obstacle_recall_2m, m.cph_error_m})
+  for (const std::optional<double>& x : {m.floor_iou, m.floor_precision, m.floor_recall, m.floor_f1,
+                                         m.obstacle_recall, m.obstacle_recall_2m, m.cph_error_m})
     row += "<td>" + Opt(x) + "</td>";
   for (std::int64_t x : {m.missed_warnings, m.false_warnings, m.warning_frames_gt})
     row += "<td>" + std::to_string(x) + "</td>";
@@ -83,8 +90,9 @@ const char* kMetricHeader =
     "<th>false warnings</th><th>warning frames (truth)</th><th>ms / frame</th>";
 
 std::string SummaryTable(const Report& r) {
-  std::string out = "<h2>Summary (pooled over every scene)</h2>\n<table><tr><th class=l>method</th>" +
-                    std::string(kMetricHeader) + "</tr>\n";
+  std::string out =
+      "<h2>Summary (pooled over every scene)</h2>\n<table><tr><th class=l>method</th>" +
+      std::string(kMetricHeader) + "</tr>\n";
   const std::vector<Counts> pooled = SummaryCounts(r);
   for (std::size_t m = 0; m < r.methods.size(); ++m)
     out += "<tr><td class=l>" + Name(r.methods[m]) + "</td>" + MetricCells(pooled[m]) + "</tr>\n";
@@ -92,8 +100,10 @@ std::string SummaryTable(const Report& r) {
 }
 
 std::string SceneTable(const Report& r) {
-  std::string out = "<h2>Per scene</h2>\n<table><tr><th class=l>scene</th><th>frames</th>"
-                    "<th class=l>method</th>" + std::string(kMetricHeader) + "</tr>\n";
+  std::string out =
+      "<h2>Per scene</h2>\n<table><tr><th class=l>scene</th><th>frames</th>"
+      "<th class=l>method</th>" +
+      std::string(kMetricHeader) + "</tr>\n";
   for (const SceneReport& s : r.scenes)
     for (const MethodResult& m : s.methods)
       out += "<tr><td class=l>" + Escape(s.scene) + "</td><td>" + std::to_string(s.Frames()) +
@@ -105,8 +115,8 @@ std::string SceneTable(const Report& r) {
 
 // Per scene floor IoU, one bar per method.
 std::string IouBars(const Report& r) {
-  const int group = 14 * static_cast<int>(r.methods.size()) + 18, height = 220, top = 10,
-            left = 40, plot = 160;
+  const int group = 14 * static_cast<int>(r.methods.size()) + 18, height = 220, top = 10, left = 40,
+            plot = 160;
   const int width = left + group * static_cast<int>(r.scenes.size()) + 10;
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
                     "\" height=\"" + std::to_string(height + 60) + "\" font-size=\"10\">\n";
@@ -142,16 +152,15 @@ std::string IouOverTime(const SceneReport& s, const std::vector<core::Method>& m
   const int width = 300, height = 120, pad = 22;
   std::size_t frames = 1;
   for (const auto& v : series.floor_iou) frames = std::max(frames, v.size());
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
-                    "\" height=\"" + std::to_string(height) + "\" font-size=\"10\">" +
-                    "<rect x=\"" + std::to_string(pad) + "\" y=\"4\" width=\"" +
-                    std::to_string(width - pad - 4) + "\" height=\"" +
-                    std::to_string(height - pad - 4) + "\" fill=\"none\" stroke=\"#ccc\"/>" +
-                    "<text x=\"2\" y=\"12\">1</text><text x=\"2\" y=\"" +
-                    std::to_string(height - pad) + "\">0</text><text x=\"" + std::to_string(pad) +
-                    "\" y=\"" + std::to_string(height - 6) + "\">" + Escape(s.scene) + ", seed " +
-                    std::to_string(series.seed) + ", frames 0-" + std::to_string(frames - 1) +
-                    "</text>\n";
+  std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
+      "\" height=\"" + std::to_string(height) + "\" font-size=\"10\">" + "<rect x=\"" +
+      std::to_string(pad) + "\" y=\"4\" width=\"" + std::to_string(width - pad - 4) +
+      "\" height=\"" + std::to_string(height - pad - 4) + "\" fill=\"none\" stroke=\"#ccc\"/>" +
+      "<text x=\"2\" y=\"12\">1</text><text x=\"2\" y=\"" + std::to_string(height - pad) +
+      "\">0</text><text x=\"" + std::to_string(pad) + "\" y=\"" + std::to_string(height - 6) +
+      "\">" + Escape(s.scene) + ", seed " + std::to_string(series.seed) + ", frames 0-" +
+      std::to_string(frames - 1) + "</text>\n";
   const double sx = static_cast<double>(width - pad - 4) / std::max<std::size_t>(1, frames - 1);
   const double sy = height - pad - 8;
   for (std::size_t m = 0; m < series.floor_iou.size() && m < methods.size(); ++m) {
@@ -164,7 +173,8 @@ std::string IouOverTime(const SceneReport& s, const std::vector<core::Method>& m
         pen = false;
         continue;
       }
-      path += (pen ? " L" : " M") + Fmt("%.1f", pad + sx * i) + "," + Fmt("%.1f", 8 + sy * (1 - *y));
+      path +=
+          (pen ? " L" : " M") + Fmt("%.1f", pad + sx * i) + "," + Fmt("%.1f", 8 + sy * (1 - *y));
       pen = true;
     }
     svg += "<path d=\"" + path + "\" fill=\"none\" stroke-width=\"1.3\" stroke=\"" +
@@ -186,15 +196,22 @@ std::string Charts(const Report& r) {
 std::string ClaimsTable(const Report& r) {
   std::string out =
       "<h2>§5.1 of the thesis, claim by claim</h2>\n<p>Pooled floor IoU per scene. A method "
-      "<i>fails</i> below IoU " + Fmt("%.2f", ClaimRules{}.fail_iou) + "; <i>similar</i> means "
-      "within " + Fmt("%.2f", ClaimRules{}.similar_iou) + "; <i>steps are obstacles</i> means at "
-      "least " + Fmt("%.0f", 100 * ClaimRules{}.steps_obstacle) + " % of the step points are "
+      "<i>fails</i> below IoU " +
+      Fmt("%.2f", ClaimRules{}.fail_iou) +
+      "; <i>similar</i> means "
+      "within " +
+      Fmt("%.2f", ClaimRules{}.similar_iou) +
+      "; <i>steps are obstacles</i> means at "
+      "least " +
+      Fmt("%.0f", 100 * ClaimRules{}.steps_obstacle) +
+      " % of the step points are "
       "labelled obstacle by the combined method. The scenes are not tuned until a claim holds.</p>"
       "\n<table><tr><th class=l>scene</th><th class=l>claim (§5.1)</th><th>combined</th>"
       "<th>vdisparity</th><th>ransac</th><th>steps as obstacle</th><th class=l>verdict</th></tr>\n";
   for (const Claim& c : ThesisClaims(r)) {
-    const char* css = c.verdict == Verdict::kHolds ? "holds"
-                      : c.verdict == Verdict::kDoesNotHold ? "fails" : "na";
+    const char* css = c.verdict == Verdict::kHolds         ? "holds"
+                      : c.verdict == Verdict::kDoesNotHold ? "fails"
+                                                           : "na";
     out += "<tr><td class=l>" + c.scene + "</td><td class=l>" + Escape(c.claim) + "</td><td>" +
            Opt(c.combined_iou) + "</td><td>" + Opt(c.vdisparity_iou) + "</td><td>" +
            Opt(c.ransac_iou) + "</td><td>" + Opt(c.steps_obstacle_fraction) +
@@ -218,7 +235,9 @@ std::string StageTables(const Report& r) {
   std::string out =
       "<h2>Tables 5.1 and 5.2: time per stage</h2>\n<p>Medians per frame of the combined method "
       "(milliseconds), measured in this run by the code of <code>vwc bench</code> (eval/bench.h) "
-      "with " + std::to_string(r.run.jobs) + " job(s) in parallel; the phone's figures as the "
+      "with " +
+      std::to_string(r.run.jobs) +
+      " job(s) in parallel; the phone's figures as the "
       "thesis prints them. Timing: differs from run to run.</p>\n<table><tr><th class=l>stage</th>";
   for (const SceneReport& s : r.scenes) out += "<th>" + Escape(s.scene) + "</th>";
   out += "<th>phone (Lenovo Phab 2 Pro)</th></tr>\n<tr><td class=l>valid points</td>";
@@ -226,12 +245,14 @@ std::string StageTables(const Report& r) {
   out += "<td>11.9k-13.6k</td></tr>\n";
   for (const PhoneFigure& f : PhoneFigures()) {
     out += "<tr><td class=l>" + std::string(f.label) + "</td>";
-    for (const SceneReport& s : r.scenes) out += "<td>" + Fmt("%.3f", StageMs(s.stages, f.row)) + "</td>";
+    for (const SceneReport& s : r.scenes)
+      out += "<td>" + Fmt("%.3f", StageMs(s.stages, f.row)) + "</td>";
     out += "<td>" + std::string(f.phone) + "</td></tr>\n";
   }
   out += "<tr><td class=l>FPS (complete)</td>";
   for (const SceneReport& s : r.scenes)
-    out += "<td>" + Fmt("%.0f", s.stages.complete_ms > 0 ? 1000 / s.stages.complete_ms : 0) + "</td>";
+    out +=
+        "<td>" + Fmt("%.0f", s.stages.complete_ms > 0 ? 1000 / s.stages.complete_ms : 0) + "</td>";
   out += "<td>&asymp; 7</td></tr>\n<tr><td class=l>CPH input points (Table 5.2)</td>";
   for (const SceneReport& s : r.scenes) out += "<td>" + Fmt("%.0f", s.stages.cph_points) + "</td>";
   out += "<td>2.7k-16.4k</td></tr>\n<tr><td class=l>CPH FPS (Table 5.2)</td>";
@@ -256,7 +277,8 @@ std::string WorstFrames(const Report& r) {
       const WorstFrame& w = *m.worst;
       out += "<div class=\"frame\"><b>" + Name(m.method) + "</b>: seed " + std::to_string(w.seed) +
              ", frame " + std::to_string(w.frame) + ", IoU " + Fmt("%.3f", w.floor_iou) + "<br>\n";
-      if (!w.overlay_png.empty()) out += "<img src=\"" + Escape(w.overlay_png) + "\" alt=\"overlay\">\n";
+      if (!w.overlay_png.empty())
+        out += "<img src=\"" + Escape(w.overlay_png) + "\" alt=\"overlay\">\n";
       if (!w.vdisparity_png.empty())
         out += "<img src=\"" + Escape(w.vdisparity_png) + "\" alt=\"v-disparity\">\n";
       out += CphSvg(w) + "</div>\n";
@@ -269,8 +291,8 @@ std::string WorstFrames(const Report& r) {
 std::string Header(const Report& r) {
   std::string methods;
   for (core::Method m : r.methods) methods += (methods.empty() ? "" : ", ") + Name(m);
-  return "<h1>Virtual White Cane: evaluation report</h1>\n<p>" +
-         std::to_string(r.scenes.size()) + " scene(s); methods " + methods + "; " +
+  return "<h1>Virtual White Cane: evaluation report</h1>\n<p>" + std::to_string(r.scenes.size()) +
+         " scene(s); methods " + methods + "; " +
          (r.frames_limit > 0 ? "first " + std::to_string(r.frames_limit) + " frames"
                              : std::string("every frame")) +
          " of each scene; seed " + std::to_string(r.seed) + " (" + std::to_string(r.seeds) +
@@ -283,8 +305,9 @@ std::string Protocol(const Report& r) {
   std::string out = "<h2>Protocol</h2>\n<ul>\n";
   const nlohmann::ordered_json protocol = ProtocolJson(r.protocol);
   for (const auto& [key, value] : protocol.items())
-    out += "<li><b>" + key + "</b>: " + Escape(value.is_string() ? value.get<std::string>()
-                                                                 : value.dump()) + "</li>\n";
+    out += "<li><b>" + key +
+           "</b>: " + Escape(value.is_string() ? value.get<std::string>() : value.dump()) +
+           "</li>\n";
   return out + "</ul>\n";
 }
 
@@ -299,7 +322,8 @@ std::string CphSvg(const WorstFrame& w, int size_px) {
   auto at = [&](double beta_deg, double r_m) {
     const double rel = (beta_deg - heading) * kDegToRad;
     const double rr = std::min(r_m, range_m);
-    return Fmt("%.1f", c + scale * rr * std::sin(rel)) + "," + Fmt("%.1f", c - scale * rr * std::cos(rel));
+    return Fmt("%.1f", c + scale * rr * std::sin(rel)) + "," +
+           Fmt("%.1f", c - scale * rr * std::cos(rel));
   };
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(size_px) +
                     "\" height=\"" + std::to_string(size_px) + "\" font-size=\"9\">\n";
@@ -319,13 +343,14 @@ std::string CphSvg(const WorstFrame& w, int size_px) {
       const std::string p = at(k * sector_deg + sector_deg / 2, d[k]);
       const std::size_t comma = p.find(',');
       out += "<circle cx=\"" + p.substr(0, comma) + "\" cy=\"" + p.substr(comma + 1) + "\" r=\"" +
-             Fmt("%.1f", radius) + "\" fill=\"" + colour + "\"><title>sector " +
-             std::to_string(k) + ": " + Fmt("%.2f", d[k]) + " m</title></circle>\n";
+             Fmt("%.1f", radius) + "\" fill=\"" + colour + "\"><title>sector " + std::to_string(k) +
+             ": " + Fmt("%.2f", d[k]) + " m</title></circle>\n";
     }
     return out;
   };
   svg += dots(w.true_m, "#1f5fbf", 3.2) + dots(w.cph_m, "#d62728", 2.2);
-  svg += "<circle cx=\"" + Fmt("%.1f", c) + "\" cy=\"" + Fmt("%.1f", c) + "\" r=\"3\" fill=\"#000\"/>\n";
+  svg += "<circle cx=\"" + Fmt("%.1f", c) + "\" cy=\"" + Fmt("%.1f", c) +
+         "\" r=\"3\" fill=\"#000\"/>\n";
   return svg + "</svg>\n";
 }
 

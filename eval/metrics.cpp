@@ -119,8 +119,8 @@ FrameTruth MakeFrameTruth(const core::SensorFrame& frame, const renderer::Ground
   FrameTruth t;
   // the true histogram, in the frame the pipeline's CPH uses (core::RotationGlCamera)
   const Eigen::Matrix3d R_gl_camera = core::RotationGlCamera(frame);
-  t.cph = ComputeTruePolarHistogram(truth.clean, truth.semantic, rays, R_gl_camera, max_range_m,
-                                    cph);
+  t.cph =
+      ComputeTruePolarHistogram(truth.clean, truth.semantic, rays, R_gl_camera, max_range_m, cph);
   // every point's scored class
   t.points.reserve(truth.points.size());
   for (const renderer::PointTruth& p : truth.points)

@@ -16,10 +16,10 @@ namespace vwc::eval {
 
 // How points and frames are scored; written into every report.
 struct ProtocolParams {
-  double near_radius_m = 2.0;        // obstacle recall "within 2 m of the user" (issue 4 §1),
-                                     // ground distance from the device
-  core::TactileParams tactile;       // the front sector and the 1 m of the tactile module (§3.3.2)
-  double warning_margin_m = 0.25;    // a false warning: the truth is clear beyond 1 m + this
+  double near_radius_m = 2.0;      // obstacle recall "within 2 m of the user" (issue 4 §1),
+                                   // ground distance from the device
+  core::TactileParams tactile;     // the front sector and the 1 m of the tactile module (§3.3.2)
+  double warning_margin_m = 0.25;  // a false warning: the truth is clear beyond 1 m + this
 
   bool IsValid(std::string* error) const;
 };
@@ -28,7 +28,7 @@ struct ProtocolParams {
 struct ErrorHistogram {
   static constexpr double kResolutionM = 0.005;  // bin width: medians resolved to 5 mm
   static constexpr double kMaxM = 10.0;          // larger errors land in the last bin
-  std::vector<std::int64_t> counts;  // counts[b]: |errors| in [b, b + 1) * kResolutionM
+  std::vector<std::int64_t> counts;              // counts[b]: |errors| in [b, b + 1) * kResolutionM
 
   void Add(double error_m);
   void Merge(const ErrorHistogram& other);
@@ -76,7 +76,7 @@ struct ScoredTruth {
 struct FrameTruth {
   std::vector<ScoredTruth> points;  // parallel to the frame's points
   TruePolarHistogram cph;
-  double heading_deg = 0;   // the tactile heading (core::DeviceStateOf)
+  double heading_deg = 0;     // the tactile heading (core::DeviceStateOf)
   bool asks_warning = false;  // a true obstacle within 1 m in the front sector
   bool clear = true;          // nothing within 1 m + margin in the front sector
 };

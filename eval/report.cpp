@@ -241,12 +241,8 @@ SceneReport SceneFrom(const json& j, const std::vector<core::Method>& methods) {
 json RunJson(const Report& r) {
   json stages = json::object();
   for (const SceneReport& s : r.scenes) stages[s.scene] = ToJson(s.stages);
-  return {{"wall_s", r.run.wall_s},
-          {"peak_rss_mb", r.run.peak_rss_mb},
-          {"jobs", r.run.jobs},
-          {"shard", r.run.shard},
-          {"sources", r.run.sources},
-          {"stages", stages}};
+  return {{"wall_s", r.run.wall_s}, {"peak_rss_mb", r.run.peak_rss_mb}, {"jobs", r.run.jobs},
+          {"shard", r.run.shard},   {"sources", r.run.sources},         {"stages", stages}};
 }
 
 ProtocolParams ProtocolFrom(const json& j) {

@@ -48,7 +48,7 @@ struct SeedSeries {
 
 struct SceneReport {
   std::string scene;
-  std::vector<std::uint64_t> seeds;  // the seeds pooled here, ascending
+  std::vector<std::uint64_t> seeds;   // the seeds pooled here, ascending
   std::vector<MethodResult> methods;  // in Report::methods order
   std::vector<SeedSeries> series;     // ascending seed
   StageMedians stages;  // timing: Tables 5.1/5.2 rows of the combined method (first seed here)
@@ -66,10 +66,10 @@ struct RunInfo {
 
 struct Report {
   ProtocolParams protocol;
-  nlohmann::json params;             // the full parameter set (pipeline, tactile, sensor, ...)
-  std::uint64_t seed = 1;            // the first seed
-  int seeds = 1;                     // seeds seed .. seed + seeds - 1
-  int frames_limit = 0;              // --frames (0: whole scenes)
+  nlohmann::json params;   // the full parameter set (pipeline, tactile, sensor, ...)
+  std::uint64_t seed = 1;  // the first seed
+  int seeds = 1;           // seeds seed .. seed + seeds - 1
+  int frames_limit = 0;    // --frames (0: whole scenes)
   std::vector<core::Method> methods;
   std::vector<std::string> scene_order;  // every scene of the sweep, in report order
   std::vector<SceneReport> scenes;       // the ones this report holds, in scene_order

@@ -15,7 +15,8 @@ namespace {
 void CheckSameSweep(const Report& a, const Report& b) {
   auto fail = [](const char* what) {
     throw std::runtime_error(std::string("report merge: the reports are not shards of one sweep "
-                                         "(their ") + what + " differ)");
+                                         "(their ") +
+                             what + " differ)");
   };
   if (ProtocolJson(a.protocol) != ProtocolJson(b.protocol)) fail("protocols");
   if (a.params != b.params) fail("parameters");
@@ -62,8 +63,8 @@ void CheckSeeds(const SceneReport& s, const Report& sweep) {
                                std::to_string(s.seeds[j]) + " twice or out of the sweep");
   if (s.seeds.size() != static_cast<std::size_t>(sweep.seeds))
     throw std::runtime_error("report merge: scene " + s.scene + " misses seeds (" +
-                             std::to_string(s.seeds.size()) + " of " +
-                             std::to_string(sweep.seeds) + "): a shard is missing");
+                             std::to_string(s.seeds.size()) + " of " + std::to_string(sweep.seeds) +
+                             "): a shard is missing");
 }
 
 std::string Cell(const std::optional<double>& x) {
@@ -75,11 +76,10 @@ std::string Cell(const std::optional<double>& x) {
 
 std::string Row(const std::string& scene, core::Method method, const Counts& c) {
   const Metrics m = MetricsOf(c);
-  std::string row = scene + "," + std::string(core::MethodName(method)) + "," +
-                    std::to_string(c.frames);
-  for (const std::optional<double>& x :
-       {m.floor_iou, m.floor_precision, m.floor_recall, m.floor_f1, m.obstacle_recall,
-        m.obstacle_recall_2m, m.cph_error_m})
+  std::string row =
+      scene + "," + std::string(core::MethodName(method)) + "," + std::to_string(c.frames);
+  for (const std::optional<double>& x : {m.floor_iou, m.floor_precision, m.floor_recall, m.floor_f1,
+                                         m.obstacle_recall, m.obstacle_recall_2m, m.cph_error_m})
     row += "," + Cell(x);
   for (std::int64_t x : {m.missed_warnings, m.false_warnings, m.warning_frames_gt})
     row += "," + std::to_string(x);

@@ -101,8 +101,8 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
   for (int i = 0; i < frames; ++i) {
     // render once, then the truth the methods are scored against
     const renderer::SimFrame f = sim.Frame(i);
-    const FrameTruth truth = MakeFrameTruth(f.frame, f.truth, rays, profile.max_range_m,
-                                            o.pipeline.cph, o.protocol);
+    const FrameTruth truth =
+        MakeFrameTruth(f.frame, f.truth, rays, profile.max_range_m, o.pipeline.cph, o.protocol);
     for (std::size_t m = 0; m < methods; ++m) {
       // the device pipeline, scored
       const core::FrameResult r = core::RunPipeline(f.frame, params[m]);
@@ -151,14 +151,13 @@ std::vector<UnitResult> RunUnits(const std::vector<scenes::Scene>& scenes,
         const std::size_t finished = ++done;
         if (!o.progress) continue;
         std::lock_guard lock(mutex);
-        std::fprintf(stderr, "eval: %-16s seed %llu: %4lld frames in %5.1f s  (%zu/%zu, %.0f s)\n",
-                     scenes[units[k].scene].name.c_str(),
-                     static_cast<unsigned long long>(units[k].seed),
-                     static_cast<long long>(results[k].counts.empty()
-                                                ? 0
-                                                : results[k].counts.front().frames),
-                     std::chrono::duration<double>(Clock::now() - unit_start).count(), finished,
-                     units.size(), std::chrono::duration<double>(Clock::now() - start).count());
+        std::fprintf(
+            stderr, "eval: %-16s seed %llu: %4lld frames in %5.1f s  (%zu/%zu, %.0f s)\n",
+            scenes[units[k].scene].name.c_str(), static_cast<unsigned long long>(units[k].seed),
+            static_cast<long long>(results[k].counts.empty() ? 0
+                                                             : results[k].counts.front().frames),
+            std::chrono::duration<double>(Clock::now() - unit_start).count(), finished,
+            units.size(), std::chrono::duration<double>(Clock::now() - start).count());
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -203,7 +202,8 @@ std::vector<SceneReport> PoolScenes(const std::vector<scenes::Scene>& scenes,
     // only the pictures of the frames that stayed the worst
     for (Picture& p : candidates)
       if (std::any_of(report.methods.begin(), report.methods.end(), [&p](const MethodResult& mr) {
-            return mr.worst && (p.path == mr.worst->overlay_png || p.path == mr.worst->vdisparity_png);
+            return mr.worst &&
+                   (p.path == mr.worst->overlay_png || p.path == mr.worst->vdisparity_png);
           }))
         pictures.push_back(std::move(p));
     out.push_back(std::move(report));
@@ -279,8 +279,8 @@ EvalOutput RunEvaluation(const std::vector<scenes::Scene>& scenes, const EvalOpt
   // this shard's (scene, seed) units, on the threads
   const std::vector<Unit> units = ShardUnits(static_cast<int>(scenes.size()), o);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : cores,
-                                             static_cast<int>(units.size())));
+  const int jobs =
+      std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : cores, static_cast<int>(units.size())));
   std::vector<UnitResult> results = RunUnits(scenes, units, o, hooks, jobs);
   report.scenes = PoolScenes(scenes, units, results, o, out.pictures);
   // how the run went

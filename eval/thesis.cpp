@@ -59,13 +59,14 @@ Claim Check(const std::string& scene, const SceneIous& i, const ClaimRules& rule
     claim.verdict = Decide(all, all && *i.v < rules.fail_iou && *i.c >= *i.r);
   } else if (scene == "thin_poles") {
     claim.claim = "all three similar";
-    const bool similar = all && std::max({*i.c, *i.v, *i.r}) - std::min({*i.c, *i.v, *i.r}) <=
-                                    rules.similar_iou;
+    const bool similar =
+        all && std::max({*i.c, *i.v, *i.r}) - std::min({*i.c, *i.v, *i.r}) <= rules.similar_iou;
     claim.verdict = Decide(all, similar);
   } else {
     claim.claim = "steps are obstacles";
     claim.steps_obstacle_fraction = i.steps;
-    claim.measured = "step points labelled obstacle by combined: " + Num(i.steps) + "; " + claim.measured;
+    claim.measured =
+        "step points labelled obstacle by combined: " + Num(i.steps) + "; " + claim.measured;
     claim.verdict = Decide(i.steps.has_value(), i.steps && *i.steps >= rules.steps_obstacle);
   }
   return claim;
@@ -75,15 +76,18 @@ Claim Check(const std::string& scene, const SceneIous& i, const ClaimRules& rule
 
 const char* VerdictText(Verdict v) {
   switch (v) {
-    case Verdict::kHolds: return "holds";
-    case Verdict::kDoesNotHold: return "does not hold";
-    default: return "not run";
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kDoesNotHold:
+      return "does not hold";
+    default:
+      return "not run";
   }
 }
 
 std::vector<std::string> ThesisScenes() {
-  return {"carpet_far",  "office_clutter", "large_table", "rolled_device",
-          "thin_poles",  "stairs_down",    "stairs_up"};
+  return {"carpet_far", "office_clutter", "large_table", "rolled_device",
+          "thin_poles", "stairs_down",    "stairs_up"};
 }
 
 std::vector<Claim> ThesisClaims(const Report& report, const ClaimRules& rules) {

@@ -13,10 +13,10 @@ namespace vwc::eval {
 
 // What "fails", "similar" and "steps are obstacles" mean in numbers (the thesis gives none).
 struct ClaimRules {
-  double fail_iou = 0.5;          // a method "fails" on a scene below this pooled floor IoU
-  double similar_iou = 0.05;      // "all similar": the three IoUs within this of each other
-  double steps_obstacle = 0.9;    // "steps are obstacles": this fraction of step points, at least,
-                                  // labelled obstacle by the thesis method
+  double fail_iou = 0.5;        // a method "fails" on a scene below this pooled floor IoU
+  double similar_iou = 0.05;    // "all similar": the three IoUs within this of each other
+  double steps_obstacle = 0.9;  // "steps are obstacles": this fraction of step points, at least,
+                                // labelled obstacle by the thesis method
 };
 
 enum class Verdict { kHolds, kDoesNotHold, kNotRun };

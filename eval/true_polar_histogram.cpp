@@ -40,8 +40,7 @@ int TrueSectorOf(double x_gl, double z_gl, int angle_bins) {
 TruePolarHistogram ComputeTruePolarHistogram(const renderer::DepthImage& clean,
                                              const std::vector<std::uint8_t>& semantic,
                                              const RayTable& rays,
-                                             const Eigen::Matrix3d& R_gl_camera,
-                                             double max_range_m,
+                                             const Eigen::Matrix3d& R_gl_camera, double max_range_m,
                                              const core::PolarHistogramParams& params) {
   TruePolarHistogram truth;
   truth.nearest_m.assign(params.angle_bins, std::numeric_limits<double>::infinity());

@@ -25,10 +25,10 @@ RayTable MakeRayTable(const core::Intrinsics& intrinsics);
 
 // What the clean geometry says around the device in one frame.
 struct TruePolarHistogram {
-  std::vector<double> nearest_m;       // per sector, ground distance of the nearest true
-                                       // obstacle, +inf where there is none
-  std::vector<float> ground_range_m;   // per native pixel, ground distance |(x, z)| of its clean
-                                       // hit in the translated OpenGL frame, NaN without a hit
+  std::vector<double> nearest_m;      // per sector, ground distance of the nearest true
+                                      // obstacle, +inf where there is none
+  std::vector<float> ground_range_m;  // per native pixel, ground distance |(x, z)| of its clean
+                                      // hit in the translated OpenGL frame, NaN without a hit
 };
 
 // Every pixel whose clean ray hits a non-walkable surface (scenes::IsWalkable false, class not
@@ -37,8 +37,7 @@ struct TruePolarHistogram {
 TruePolarHistogram ComputeTruePolarHistogram(const renderer::DepthImage& clean,
                                              const std::vector<std::uint8_t>& semantic,
                                              const RayTable& rays,
-                                             const Eigen::Matrix3d& R_gl_camera,
-                                             double max_range_m,
+                                             const Eigen::Matrix3d& R_gl_camera, double max_range_m,
                                              const core::PolarHistogramParams& params);
 
 // Sector k = floor(beta / (360 / bins)) of a translated OpenGL point, beta = atan2(z, x) wrapped

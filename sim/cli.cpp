@@ -10,10 +10,10 @@ int RunCli(int argc, char** argv) {
   CLI::App app{"vwc: the Virtual White Cane workbench (simulated ToF sensor, device pipeline, "
                "evaluation)"};
   app.require_subcommand(1);
-  const std::vector<Command> commands = {AddScenesCommand(app), AddRenderCommand(app),
-                                         AddRunCommand(app), AddBenchCommand(app),
-                                         AddEvalCommand(app), AddReportCommand(app),
-                                         AddCalibrateCommand(app)};
+  const std::vector<Command> commands = {
+      AddScenesCommand(app), AddRenderCommand(app), AddRunCommand(app),       AddBenchCommand(app),
+      AddEvalCommand(app),   AddReportCommand(app), AddCalibrateCommand(app),
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

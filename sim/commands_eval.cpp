@@ -67,8 +67,9 @@ std::vector<core::Method> ParseMethods(const std::string& text) {
   std::string name;
   while (std::getline(ss, name, ',')) {
     const auto m = core::MethodFromName(name);
-    if (!m) throw std::runtime_error("--methods: unknown method '" + name +
-                                     "' (combined, vdisparity, ransac)");
+    if (!m)
+      throw std::runtime_error("--methods: unknown method '" + name +
+                               "' (combined, vdisparity, ransac)");
     methods.push_back(*m);
   }
   return methods;
@@ -231,7 +232,8 @@ int RunCalibrate(const CalibrateCliOptions& o) {
     std::printf("vwc calibrate %s: %s\n", o.scene.c_str(), r.BriefReport().c_str());
   // where the profile takes them
   if (!o.no_write) {
-    const std::string text = eval::WithHoughCalibration(ReadText(o.profile_file), r.fit.k, r.fit.d_deg);
+    const std::string text =
+        eval::WithHoughCalibration(ReadText(o.profile_file), r.fit.k, r.fit.d_deg);
     WriteFileAtomic(o.profile_file, text);
     std::fprintf(stderr, "calibrate: hough_k, hough_d_deg written to %s\n", o.profile_file.c_str());
   }
@@ -244,12 +246,15 @@ Command AddEvalCommand(CLI::App& app) {
   auto o = std::make_shared<EvalCliOptions>();
   CLI::App* cmd = app.add_subcommand(
       "eval", "Score every method on every scene against the ground truth; write report/");
-  cmd->add_option("scenes", o->scenes, "Library scenes or scene files (default: the whole library)");
-  cmd->add_option("--methods", o->methods, "Comma-separated: combined,vdisparity,ransac (default all)");
+  cmd->add_option("scenes", o->scenes,
+                  "Library scenes or scene files (default: the whole library)");
+  cmd->add_option("--methods", o->methods,
+                  "Comma-separated: combined,vdisparity,ransac (default all)");
   cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (the first seed)");
-  cmd->add_option("--seeds", o->seeds, "Number of seeds: seed, seed+1, ...")->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds", o->seeds, "Number of seeds: seed, seed+1, ...")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", o->shard, "Run the deterministic slice i/N of the (scene, seed) list");
   cmd->add_option("--report", o->report_dir, "Report folder (replaced whole on success)");
@@ -257,7 +262,8 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("--write-baseline", o->write_baseline, "Write this run's figures as a baseline");
   cmd->add_option("--window", o->window, "Hough window: thesis (Eq. 3.1, default) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
-  cmd->add_option("--noise", o->noise, "Sensor noise on or off")->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--noise", o->noise, "Sensor noise on or off")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--thesis", o->thesis,
                 "The thesis side by side: §5.1 claims and Tables 5.1/5.2 (default scenes: §5.1's)");
   return {cmd, [o] { return RunEval(*o); }};
@@ -269,8 +275,11 @@ Command AddReportCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("report", "Work with evaluation reports");
   cmd->require_subcommand(1);
   CLI::App* merge = cmd->add_subcommand(
-      "merge", "Merge the report.json of shards (vwc eval --shard i/N) into the whole sweep's report");
-  merge->add_option("reports", *inputs, "report.json of every shard")->required()->check(CLI::ExistingFile);
+      "merge",
+      "Merge the report.json of shards (vwc eval --shard i/N) into the whole sweep's report");
+  merge->add_option("reports", *inputs, "report.json of every shard")
+      ->required()
+      ->check(CLI::ExistingFile);
   merge->add_option("--report", *report_dir, "Report folder (replaced whole on success)");
   return {cmd, [inputs, report_dir] { return RunMerge(*inputs, *report_dir); }};
 }
@@ -281,12 +290,14 @@ Command AddCalibrateCommand(CLI::App& app) {
       "calibrate", "Fit Eq. 3.1 (Hough angle = k * tilt + d) over the tilt sweep (§3.1)");
   cmd->add_option("--scene", o->scene, "The empty-room tilt sweep (library scene or file)");
   cmd->add_flag("--json", o->json, "Print {\"k\", \"d\", \"r2\", \"thesis\"}");
-  cmd->add_flag("--samples", o->samples, "With --json: the (tilt, angle) sample of every frame too");
+  cmd->add_flag("--samples", o->samples,
+                "With --json: the (tilt, angle) sample of every frame too");
   cmd->add_option("--noise", o->noise, "Sensor noise on (like the phone) or off")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
   cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CLI::PositiveNumber);
-  cmd->add_option("--profile-file", o->profile_file, "The profile YAML that takes hough_k, hough_d_deg");
+  cmd->add_option("--profile-file", o->profile_file,
+                  "The profile YAML that takes hough_k, hough_d_deg");
   cmd->add_flag("--no-write", o->no_write, "Only print the fit");
   return {cmd, [o] { return RunCalibrate(*o); }};
 }

@@ -16,14 +16,14 @@ using testing::SceneOf;
 
 Report TwoScenes(std::int64_t carpet_tp) {
   // floor IoU 90 / 100 on both scenes (TP 90, FP 5, FN 5), unless carpet_far's TP is changed
-  return ReportOf({SceneOf("carpet_far", 1,
-                           {CountsOf(carpet_tp, 5, 5, 50), CountsOf(90, 5, 5, 50),
-                            CountsOf(90, 5, 5, 50)},
-                           AllMethods()),
-                   SceneOf("stairs_up", 1,
-                           {CountsOf(90, 5, 5, 50), CountsOf(90, 5, 5, 50), CountsOf(90, 5, 5, 50)},
-                           AllMethods())},
-                  AllMethods());
+  return ReportOf(
+      {SceneOf("carpet_far", 1,
+               {CountsOf(carpet_tp, 5, 5, 50), CountsOf(90, 5, 5, 50), CountsOf(90, 5, 5, 50)},
+               AllMethods()),
+       SceneOf("stairs_up", 1,
+               {CountsOf(90, 5, 5, 50), CountsOf(90, 5, 5, 50), CountsOf(90, 5, 5, 50)},
+               AllMethods())},
+      AllMethods());
 }
 
 TEST(Baseline, SameRunPasses) {

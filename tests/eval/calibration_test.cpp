@@ -75,9 +75,8 @@ TEST(StrongestFloorLine, NothingWithoutAFloor) {
 
 TEST(WithHoughCalibration, ReplacesOrAddsTheKeys) {
   // added after max_range_m, every other line kept
-  const std::string added =
-      WithHoughCalibration("name: phab2pro\nmax_range_m: 4.0   # far\nnoise:\n  dropout: true\n",
-                           0.15, 163.5);
+  const std::string added = WithHoughCalibration(
+      "name: phab2pro\nmax_range_m: 4.0   # far\nnoise:\n  dropout: true\n", 0.15, 163.5);
   EXPECT_EQ(added.find("name: phab2pro\nmax_range_m: 4.0   # far\nhough_k: 0.15 "), 0u) << added;
   EXPECT_NE(added.find("hough_d_deg: 163.5 "), std::string::npos);
   EXPECT_NE(added.find("noise:\n  dropout: true\n"), std::string::npos);

@@ -23,8 +23,8 @@ nlohmann::ordered_json ReadReport(const fs::path& dir) {
 }
 
 // Skips when the renderer cannot open an OpenGL context on this machine.
-#define SKIP_WITHOUT_GL(result)                                               \
-  if ((result).output.find("GlRenderer") != std::string::npos)               \
+#define SKIP_WITHOUT_GL(result)                                \
+  if ((result).output.find("GlRenderer") != std::string::npos) \
     GTEST_SKIP() << "no OpenGL context: " << (result).output;
 
 TEST(EvalCommand, WritesTheThreeReportFilesAndPictures) {
@@ -51,37 +51,41 @@ TEST(EvalCommand, WritesTheThreeReportFilesAndPictures) {
 TEST(EvalCommand, PlantedRegressionExitsThreeNamingTheScene) {
   const fs::path tmp = TempDir("eval_baseline");
   // a baseline no pipeline can meet: floor IoU 1.5 on thin_poles, combined
-  const nlohmann::json planted = {{"frames_limit", 2},
-                                  {"seed", 1},
-                                  {"seeds", 1},
-                                  {"tolerance", {{"floor_iou", 0.01}}},
-                                  {"scenes", {{"thin_poles", {{"combined", {{"floor_iou", 1.5}}}}}}}};
+  const nlohmann::json planted = {
+      {"frames_limit", 2},
+      {"seed", 1},
+      {"seeds", 1},
+      {"tolerance", {{"floor_iou", 0.01}}},
+      {"scenes", {{"thin_poles", {{"combined", {{"floor_iou", 1.5}}}}}}}};
   std::ofstream(tmp / "planted.json") << planted.dump();
-  const sim::Result r = RunVwc("eval thin_poles --frames 2 --methods combined --report " +
-                               (tmp / "r").string() + " --baseline " + (tmp / "planted.json").string());
+  const sim::Result r =
+      RunVwc("eval thin_poles --frames 2 --methods combined --report " + (tmp / "r").string() +
+             " --baseline " + (tmp / "planted.json").string());
   SKIP_WITHOUT_GL(r);
   EXPECT_EQ(r.status, 3) << r.output;  // DESIGN.md: 3 regression below baseline
   EXPECT_NE(r.output.find("thin_poles combined floor_iou"), std::string::npos) << r.output;
   // the run's own baseline passes
-  const sim::Result own = RunVwc("eval thin_poles --frames 2 --methods combined --report " +
-                                 (tmp / "r").string() + " --write-baseline " +
-                                 (tmp / "own.json").string());
+  const sim::Result own =
+      RunVwc("eval thin_poles --frames 2 --methods combined --report " + (tmp / "r").string() +
+             " --write-baseline " + (tmp / "own.json").string());
   ASSERT_EQ(own.status, 0) << own.output;
-  const sim::Result again = RunVwc("eval thin_poles --frames 2 --methods combined --report " +
-                                   (tmp / "r").string() + " --baseline " + (tmp / "own.json").string());
+  const sim::Result again =
+      RunVwc("eval thin_poles --frames 2 --methods combined --report " + (tmp / "r").string() +
+             " --baseline " + (tmp / "own.json").string());
   EXPECT_EQ(again.status, 0) << again.output;
 }
 
 TEST(ReportMergeCommand, ShardsMergeIntoTheUnshardedReport) {
   const fs::path tmp = TempDir("eval_merge");
-  const std::string run = "eval thin_poles stairs_up --frames 2 --seeds 2 --methods combined,ransac";
+  const std::string run =
+      "eval thin_poles stairs_up --frames 2 --seeds 2 --methods combined,ransac";
   const sim::Result whole = RunVwc(run + " --report " + (tmp / "whole").string());
   SKIP_WITHOUT_GL(whole);
   ASSERT_EQ(whole.status, 0) << whole.output;
   for (int i = 0; i < 2; ++i) {
     const std::string shard = std::to_string(i) + "/2";
-    const sim::Result r =
-        RunVwc(run + " --shard " + shard + " --report " + (tmp / ("s" + std::to_string(i))).string());
+    const sim::Result r = RunVwc(run + " --shard " + shard + " --report " +
+                                 (tmp / ("s" + std::to_string(i))).string());
     ASSERT_EQ(r.status, 0) << r.output;
   }
   const sim::Result merged =
@@ -94,14 +98,17 @@ TEST(ReportMergeCommand, ShardsMergeIntoTheUnshardedReport) {
             ReadAll(tmp / "whole" / "report.csv").substr(0, 200));
   // the worst frames' pictures came along
   const nlohmann::ordered_json j = ReadReport(tmp / "merged");
-  EXPECT_TRUE(fs::exists(tmp / "merged" /
-                         j["scenes"][1]["methods"]["ransac"]["worst_frame"]["overlay_png"].get<std::string>()));
+  EXPECT_TRUE(fs::exists(
+      tmp / "merged" /
+      j["scenes"][1]["methods"]["ransac"]["worst_frame"]["overlay_png"].get<std::string>()));
 }
 
 TEST(ReportMergeCommand, MissingShardIsAnError) {
   const fs::path tmp = TempDir("eval_merge_missing");
-  const sim::Result r = RunVwc("eval thin_poles --frames 1 --seeds 2 --methods combined --shard 0/2 "
-                               "--report " + (tmp / "s0").string());
+  const sim::Result r = RunVwc(
+      "eval thin_poles --frames 1 --seeds 2 --methods combined --shard 0/2 "
+      "--report " +
+      (tmp / "s0").string());
   SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;
   const sim::Result merged = RunVwc("report merge " + (tmp / "s0" / "report.json").string() +
@@ -112,8 +119,8 @@ TEST(ReportMergeCommand, MissingShardIsAnError) {
 }
 
 TEST(EvalCommand, BadInputIsOneMessageAndStatusOne) {
-  const sim::Result scene = RunVwc("eval no_such_scene --frames 1 --report " +
-                                   (TempDir("eval_bad") / "r").string());
+  const sim::Result scene =
+      RunVwc("eval no_such_scene --frames 1 --report " + (TempDir("eval_bad") / "r").string());
   EXPECT_EQ(scene.status, 1);
   EXPECT_NE(scene.output.find("no_such_scene"), std::string::npos) << scene.output;
   const sim::Result methods = RunVwc("eval thin_poles --methods combined,hough");
@@ -128,8 +135,7 @@ TEST(CalibrateCommand, PrintsTheFitAndWritesTheProfile) {
   const fs::path tmp = TempDir("calibrate");
   const fs::path profile = tmp / "phab2pro.yaml";
   std::ofstream(profile) << "name: phab2pro\nmax_range_m: 4.0\n";
-  const sim::Result r =
-      RunVwc("calibrate --frames 40 --json --profile-file " + profile.string());
+  const sim::Result r = RunVwc("calibrate --frames 40 --json --profile-file " + profile.string());
   SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;
   // issue 4 §4: {"k", "d", "r2", "thesis": {"k": 0.1478, "d": 163.223}} on stdout's first line

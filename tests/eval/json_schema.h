@@ -35,15 +35,18 @@ class SchemaValidator {
     return root_.at("$defs").at(ref.substr(prefix.size()));
   }
 
-  std::string CheckType(const nlohmann::json& x, const nlohmann::json& s, const std::string& at) const {
+  std::string CheckType(const nlohmann::json& x, const nlohmann::json& s,
+                        const std::string& at) const {
     if (!s.contains("type")) return "";
-    const nlohmann::json types = s["type"].is_array() ? s["type"] : nlohmann::json::array({s["type"]});
+    const nlohmann::json types =
+        s["type"].is_array() ? s["type"] : nlohmann::json::array({s["type"]});
     for (const auto& t : types)
       if (HasType(x, t.get<std::string>())) return "";
     return at + ": expected type " + s["type"].dump() + ", got " + x.dump().substr(0, 60);
   }
 
-  std::string CheckNumber(const nlohmann::json& x, const nlohmann::json& s, const std::string& at) const {
+  std::string CheckNumber(const nlohmann::json& x, const nlohmann::json& s,
+                          const std::string& at) const {
     if (!x.is_number()) return "";
     const double v = x.get<double>();
     if (s.contains("minimum") && v < s["minimum"].get<double>()) return at + ": below minimum";
@@ -53,7 +56,8 @@ class SchemaValidator {
     return "";
   }
 
-  std::string CheckObject(const nlohmann::json& x, const nlohmann::json& s, const std::string& at) const {
+  std::string CheckObject(const nlohmann::json& x, const nlohmann::json& s,
+                          const std::string& at) const {
     if (!x.is_object()) return "";
     if (s.contains("required"))
       for (const auto& key : s["required"])
@@ -72,7 +76,8 @@ class SchemaValidator {
     return "";
   }
 
-  std::string Check(const nlohmann::json& x, const nlohmann::json& schema, const std::string& at) const {
+  std::string Check(const nlohmann::json& x, const nlohmann::json& schema,
+                    const std::string& at) const {
     const nlohmann::json& s = Resolve(schema);
     if (s.contains("allOf"))
       for (const auto& sub : s["allOf"])

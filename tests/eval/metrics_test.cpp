@@ -17,7 +17,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A frame's truth by hand: point i is floor where `floor[i]`, an obstacle otherwise.
 FrameTruth TruthOf(const std::vector<bool>& floor) {
   FrameTruth t;
-  for (bool f : floor) t.points.push_back({f ? TruthKind::kFloor : TruthKind::kObstacle, false, false});
+  for (bool f : floor)
+    t.points.push_back({f ? TruthKind::kFloor : TruthKind::kObstacle, false, false});
   t.cph.nearest_m.assign(72, kInf);
   t.heading_deg = 270;  // looking along -z (core/warnings.h)
   return t;
@@ -35,9 +36,9 @@ core::FrameResult ResultOf(const std::vector<PointLabel>& labels) {
 TEST(FloorMetrics, PerfectPredictionScoresOne) {
   // every floor point called floor, every obstacle an obstacle
   const FrameTruth truth = TruthOf({true, true, false, true, false});
-  const core::FrameResult r = ResultOf(
-      {PointLabel::kFloor, PointLabel::kFloor, PointLabel::kObstacle, PointLabel::kFloor,
-       PointLabel::kObstacle});
+  const core::FrameResult r =
+      ResultOf({PointLabel::kFloor, PointLabel::kFloor, PointLabel::kObstacle, PointLabel::kFloor,
+                PointLabel::kObstacle});
   const Metrics m = MetricsOf(ScoreFrame(r, truth, {}, {}).counts);
   EXPECT_DOUBLE_EQ(*m.floor_iou, 1.0);
   EXPECT_DOUBLE_EQ(*m.floor_precision, 1.0);
@@ -49,9 +50,9 @@ TEST(FloorMetrics, PerfectPredictionScoresOne) {
 TEST(FloorMetrics, InvertedPredictionScoresZero) {
   // floor called obstacle and obstacles called floor
   const FrameTruth truth = TruthOf({true, true, false, true, false});
-  const core::FrameResult r = ResultOf(
-      {PointLabel::kObstacle, PointLabel::kObstacle, PointLabel::kFloor, PointLabel::kObstacle,
-       PointLabel::kFloor});
+  const core::FrameResult r =
+      ResultOf({PointLabel::kObstacle, PointLabel::kObstacle, PointLabel::kFloor,
+                PointLabel::kObstacle, PointLabel::kFloor});
   const Metrics m = MetricsOf(ScoreFrame(r, truth, {}, {}).counts);
   EXPECT_DOUBLE_EQ(*m.floor_iou, 0.0);
   EXPECT_DOUBLE_EQ(*m.floor_precision, 0.0);
@@ -64,10 +65,10 @@ TEST(FloorMetrics, HandCountedConfusionMatrix) {
   // 10 points: truth F F F F O O O O O -, prediction F F F O F F O O O F (- = no return)
   const FrameTruth truth =
       TruthOf({true, true, true, true, false, false, false, false, false, true});
-  const core::FrameResult r = ResultOf(
-      {PointLabel::kFloor, PointLabel::kFloor, PointLabel::kFloor, PointLabel::kObstacle,
-       PointLabel::kFloor, PointLabel::kFloor, PointLabel::kObstacle, PointLabel::kObstacle,
-       PointLabel::kObstacle, PointLabel::kNoReturn});
+  const core::FrameResult r =
+      ResultOf({PointLabel::kFloor, PointLabel::kFloor, PointLabel::kFloor, PointLabel::kObstacle,
+                PointLabel::kFloor, PointLabel::kFloor, PointLabel::kObstacle,
+                PointLabel::kObstacle, PointLabel::kObstacle, PointLabel::kNoReturn});
   const Counts c = ScoreFrame(r, truth, {}, {}).counts;
   // counted by hand: TP 3, FN 1, FP 2, TN 3; the point without a return is not scored
   EXPECT_EQ(c.floor_tp, 3);
@@ -97,7 +98,8 @@ TEST(FloorMetrics, ExcludedPointsAreNotScored) {
 
 TEST(FloorMetrics, UndefinedRatiosAreEmpty) {
   // no floor in the truth and none predicted: IoU 0 / 0 is not a number, it is absent
-  const Metrics m = MetricsOf(ScoreFrame(ResultOf({PointLabel::kObstacle}), TruthOf({false}), {}, {}).counts);
+  const Metrics m =
+      MetricsOf(ScoreFrame(ResultOf({PointLabel::kObstacle}), TruthOf({false}), {}, {}).counts);
   EXPECT_FALSE(m.floor_iou.has_value());
   EXPECT_FALSE(m.obstacle_recall_2m.has_value());
   EXPECT_DOUBLE_EQ(*m.obstacle_recall, 1.0);

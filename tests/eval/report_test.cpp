@@ -60,10 +60,9 @@ TEST(ReportJson, HasTheIssueShape) {
   for (const char* key : {"protocol", "params", "seed", "scenes", "summary"})
     EXPECT_TRUE(j.contains(key)) << key;
   const auto& combined = j["scenes"][0]["methods"]["combined"];
-  for (const char* key :
-       {"floor_iou", "floor_precision", "floor_recall", "floor_f1", "obstacle_recall",
-        "obstacle_recall_2m", "cph_error_m", "missed_warnings", "false_warnings",
-        "warning_frames_gt", "ms_per_frame"}) {
+  for (const char* key : {"floor_iou", "floor_precision", "floor_recall", "floor_f1",
+                          "obstacle_recall", "obstacle_recall_2m", "cph_error_m", "missed_warnings",
+                          "false_warnings", "warning_frames_gt", "ms_per_frame"}) {
     EXPECT_TRUE(combined.contains(key)) << key;
     EXPECT_TRUE(j["summary"]["ransac"].contains(key)) << key;
   }
@@ -89,10 +88,14 @@ TEST(ReportJson, WithoutTimingDropsOnlyTiming) {
 // The sweep of two scenes x two seeds, as shard i of 2 (units in order: A1 A2 B1 B2).
 Report Shard(int i) {
   const std::vector<SceneReport> units = {
-      SceneOf("a", 1, {CountsOf(10, 1, 2, 3), CountsOf(9, 1, 2, 3), CountsOf(8, 1, 2, 3)}, AllMethods()),
-      SceneOf("a", 2, {CountsOf(20, 2, 1, 3), CountsOf(19, 1, 2, 3), CountsOf(18, 1, 2, 3)}, AllMethods()),
-      SceneOf("b", 1, {CountsOf(30, 1, 2, 3), CountsOf(29, 1, 2, 3), CountsOf(28, 1, 2, 3)}, AllMethods()),
-      SceneOf("b", 2, {CountsOf(40, 1, 2, 3), CountsOf(39, 1, 2, 3), CountsOf(38, 1, 2, 3)}, AllMethods())};
+      SceneOf("a", 1, {CountsOf(10, 1, 2, 3), CountsOf(9, 1, 2, 3), CountsOf(8, 1, 2, 3)},
+              AllMethods()),
+      SceneOf("a", 2, {CountsOf(20, 2, 1, 3), CountsOf(19, 1, 2, 3), CountsOf(18, 1, 2, 3)},
+              AllMethods()),
+      SceneOf("b", 1, {CountsOf(30, 1, 2, 3), CountsOf(29, 1, 2, 3), CountsOf(28, 1, 2, 3)},
+              AllMethods()),
+      SceneOf("b", 2, {CountsOf(40, 1, 2, 3), CountsOf(39, 1, 2, 3), CountsOf(38, 1, 2, 3)},
+              AllMethods())};
   Report r = ReportOf({units[i], units[i + 2]}, AllMethods());
   r.seeds = 2;
   r.scene_order = {"a", "b"};
@@ -115,15 +118,16 @@ TEST(MergeReports, PoolsTheShardsCounts) {
   EXPECT_EQ(a.methods[0].worst->seed, 2u);
   EXPECT_EQ(a.methods[0].counts.cph_error.Total(), 4);
   // shard order does not matter
-  EXPECT_EQ(WithoutTiming(ToJson(merged)), WithoutTiming(ToJson(MergeReports({Shard(0), Shard(1)}))));
+  EXPECT_EQ(WithoutTiming(ToJson(merged)),
+            WithoutTiming(ToJson(MergeReports({Shard(0), Shard(1)}))));
 }
 
 TEST(MergeReports, RejectsMissingRepeatedAndForeignShards) {
-  EXPECT_THROW(MergeReports({Shard(0)}), std::runtime_error);             // seed 2 missing
-  EXPECT_THROW(MergeReports({Shard(0), Shard(0)}), std::runtime_error);   // seed 1 twice
+  EXPECT_THROW(MergeReports({Shard(0)}), std::runtime_error);            // seed 2 missing
+  EXPECT_THROW(MergeReports({Shard(0), Shard(0)}), std::runtime_error);  // seed 1 twice
   Report foreign = Shard(1);
   foreign.params["pipeline"]["cph"]["angle_bins"] = 36;
-  EXPECT_THROW(MergeReports({Shard(0), foreign}), std::runtime_error);    // another sweep
+  EXPECT_THROW(MergeReports({Shard(0), foreign}), std::runtime_error);  // another sweep
 }
 
 TEST(ReportCsv, OneRowPerSceneAndMethodPlusTheSummary) {
@@ -149,7 +153,8 @@ TEST(ReportHtml, IsOnePageWithTheTablesAndPictures) {
 Report WithIous(const std::string& scene, int c, int v, int r) {
   // IoU = TP / 100 with TP + FP + FN = 100
   auto counts = [](int tp) { return CountsOf(tp, (100 - tp) / 2, 100 - tp - (100 - tp) / 2, 10); };
-  return ReportOf({SceneOf(scene, 1, {counts(c), counts(v), counts(r)}, AllMethods())}, AllMethods());
+  return ReportOf({SceneOf(scene, 1, {counts(c), counts(v), counts(r)}, AllMethods())},
+                  AllMethods());
 }
 
 Verdict VerdictOf(const Report& report, const std::string& scene) {

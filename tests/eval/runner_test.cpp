@@ -24,14 +24,14 @@ const std::vector<scenes::Scene>& Scenes() {
 }
 
 // Runs, or skips the test when no OpenGL context can be opened here.
-#define RUN_OR_SKIP(out, options, hooks)                                       \
-  EvalOutput out;                                                              \
-  try {                                                                        \
-    out = RunEvaluation(Scenes(), options, hooks);                             \
-  } catch (const std::runtime_error& e) {                                      \
-    if (std::string(e.what()).find("GlRenderer") != std::string::npos)         \
-      GTEST_SKIP() << "no OpenGL context: " << e.what();                       \
-    throw;                                                                     \
+#define RUN_OR_SKIP(out, options, hooks)                               \
+  EvalOutput out;                                                      \
+  try {                                                                \
+    out = RunEvaluation(Scenes(), options, hooks);                     \
+  } catch (const std::runtime_error& e) {                              \
+    if (std::string(e.what()).find("GlRenderer") != std::string::npos) \
+      GTEST_SKIP() << "no OpenGL context: " << e.what();               \
+    throw;                                                             \
   }
 
 std::string Bytes(const Report& r) { return WithoutTiming(ToJson(r)).dump(); }

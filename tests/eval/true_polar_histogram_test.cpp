@@ -43,7 +43,7 @@ struct TinyImage {
 
 TEST(TruePolarHistogram, HandPlacedPixelsLandInTheirSectors) {
   TinyImage img;
-  img.Set(0, 0.5f, SemanticClass::kFloor);     // (-0.5, 0, -0.5): walkable, not an obstacle
+  img.Set(0, 0.5f, SemanticClass::kFloor);      // (-0.5, 0, -0.5): walkable, not an obstacle
   img.Set(1, 2.0f, SemanticClass::kFurniture);  // (0, 0, -2): straight ahead, beta = 270
   img.Set(2, 1.0f, SemanticClass::kWall);       // (1, 0, -1): beta = 315, r = sqrt(2)
   const TruePolarHistogram h = ComputeTruePolarHistogram(
@@ -76,8 +76,9 @@ TEST(TruePolarHistogram, KeepsTheNearestAndOnlyWithinMaxRange) {
   // beyond the sensor's 4 m range nothing counts
   TinyImage far;
   far.Set(1, 4.5f, SemanticClass::kWall);
-  EXPECT_TRUE(std::isinf(
-      ComputeTruePolarHistogram(far.clean, far.semantic, rays, LevelCamera(), 4.0, {}).nearest_m[54]));
+  EXPECT_TRUE(
+      std::isinf(ComputeTruePolarHistogram(far.clean, far.semantic, rays, LevelCamera(), 4.0, {})
+                     .nearest_m[54]));
 }
 
 TEST(TruePolarHistogram, SectorsAgreeWithTheCph) {
@@ -100,8 +101,8 @@ TEST(TruePolarHistogram, RayCastSceneSeesTheBoxNotTheFloor) {
   // a floor and a 1 m wide box whose front face is 2 m ahead of a camera 1 m up, tilted 30 deg
   scenes::Scene scene;
   scene.materials = scenes::BuiltinMaterials();
-  scenes::SceneObject floor{1, "floor", SemanticClass::kFloor, 0,
-                            scenes::MakeFloor({{-5, -1, 5, 8}}), {}};
+  scenes::SceneObject floor{
+      1, "floor", SemanticClass::kFloor, 0, scenes::MakeFloor({{-5, -1, 5, 8}}), {}};
   scenes::BoxSpec box_spec;
   box_spec.center_bottom_m = {0, 2.25, 0};
   box_spec.size_m = {1.0, 0.5, 0.8};
@@ -177,9 +178,8 @@ TEST(FrameTruth, ScoresPointsByTheirSurface) {
 TEST(FrameTruth, TactileVerdictAtOneMetreAndTheMargin) {
   // straight ahead at 0.9 m: a warning; at 1.1 m: none, but not clear (<= 1 m + 0.25 m);
   // at 2.5 m: clear
-  for (const auto& [z_m, asks, clear] :
-       std::vector<std::tuple<float, bool, bool>>{{0.9f, true, false}, {1.1f, false, false},
-                                                  {2.5f, false, true}}) {
+  for (const auto& [z_m, asks, clear] : std::vector<std::tuple<float, bool, bool>>{
+           {0.9f, true, false}, {1.1f, false, false}, {2.5f, false, true}}) {
     TinyFrame f;
     f.Add(1, z_m, SemanticClass::kPerson);
     const FrameTruth t = f.Truth();
