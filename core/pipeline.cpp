@@ -1,6 +1,6 @@
 #include "core/pipeline.h"
 
-#include <chrono>
+#include "core/runtime.h"
 
 namespace vwc::core {
 
@@ -15,16 +15,9 @@ DeviceState DeviceStateOf(const SensorFrame& frame, const Eigen::Matrix3d& R_gl_
 }
 
 FrameResult RunPipeline(const SensorFrame& frame, const PipelineParams& params) {
-  FrameResult result;
-  // Ground Detection worker: floor and obstacles (§3.2)
-  result.ground = DetectGround(frame, params.ground);
-  // Warning worker: the Conservative Polar Histogram of the obstacles (§3.3.1)
-  const auto start = std::chrono::steady_clock::now();
-  result.cph = ComputePolarHistogram(result.ground.obstacles_gl, params.cph);
-  result.cph_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  result.device = DeviceStateOf(frame, result.ground.R_gl_camera);
-  return result;
+  // the lockstep driver without warning modules: the same stage code as the runtime (§3.4)
+  LockstepDriver driver({}, DetectGroundStage(params.ground), params.cph);
+  return driver.Step(frame);
 }
 
 }  // namespace vwc::core

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/pipeline.h"
+#include "core/runtime.h"
 #include "core/warnings.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
@@ -85,15 +86,15 @@ int Run(const RunOptions& o) {
   core::TactileWarning tactile;
   RecordingSink sink;
   core::AcousticWarning acoustic(&sink);
+  // the batch driver: ground detection, the CPH, then each warning module in turn (§3.4.3)
+  core::LockstepDriver driver({&tactile, &acoustic}, core::DetectGroundStage(params.ground),
+                              params.cph);
   json summary = json::array();
   const int n = source->Count();
   for (int i = 0; i < n; ++i) {
     const SourceFrame f = source->Frame(i);
-    // ground detection and the CPH, then each warning module in turn (§3.4.3)
-    const core::FrameResult r = core::RunPipeline(f.frame, params);
     sink.events.clear();
-    tactile.Warn(r.cph.centroids, r.device);
-    acoustic.Warn(r.cph.centroids, r.device);
+    const core::FrameResult r = driver.Step(f.frame);
     json j = FrameJson(r, true);
     j["index"] = i;
     j["timestamp"] = f.frame.timestamp_s;
