@@ -267,7 +267,8 @@ std::string WorstFrames(const Report& r) {
   std::string out =
       "<h2>Worst frames</h2>\n<p>Per scene and method the frame with the lowest floor IoU: the "
       "labelled image (floor green, obstacles red, no return dark, §5.1), the v-disparity map "
-      "(Hough lines grey, the accepted window orange, the chosen line green), and the CPH seen "
+      "(Hough lines grey, the accepted window's border-crossing bounds blue, the chosen line "
+      "green), and the CPH seen "
       "from above with the heading up (red: the pipeline's nearest obstacle per 5&deg; sector; "
       "blue: the true one; grey rings every metre; the tactile sector shaded).</p>\n";
   for (const SceneReport& s : r.scenes) {

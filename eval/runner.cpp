@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -132,6 +133,18 @@ std::vector<Unit> ShardUnits(int scenes, const EvalOptions& o) {
   return units;
 }
 
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+void PrintProgress(const std::string& scene, std::uint64_t seed, const UnitResult& u, double unit_s,
+                   std::size_t finished, std::size_t units, double total_s) {
+  const long long frames = u.counts.empty() ? 0 : u.counts.front().frames;
+  std::fprintf(stderr, "eval: %-16s seed %llu: %4lld frames in %5.1f s  (%zu/%zu, %.0f s)\n",
+               scene.c_str(), static_cast<unsigned long long>(seed), frames, unit_s, finished,
+               units, total_s);
+}
+
 // Runs the units on `jobs` threads; results land at their unit's index, whatever the thread.
 std::vector<UnitResult> RunUnits(const std::vector<scenes::Scene>& scenes,
                                  const std::vector<Unit>& units, const EvalOptions& o,
@@ -151,13 +164,8 @@ std::vector<UnitResult> RunUnits(const std::vector<scenes::Scene>& scenes,
         const std::size_t finished = ++done;
         if (!o.progress) continue;
         std::lock_guard lock(mutex);
-        std::fprintf(
-            stderr, "eval: %-16s seed %llu: %4lld frames in %5.1f s  (%zu/%zu, %.0f s)\n",
-            scenes[units[k].scene].name.c_str(), static_cast<unsigned long long>(units[k].seed),
-            static_cast<long long>(results[k].counts.empty() ? 0
-                                                             : results[k].counts.front().frames),
-            std::chrono::duration<double>(Clock::now() - unit_start).count(), finished,
-            units.size(), std::chrono::duration<double>(Clock::now() - start).count());
+        PrintProgress(scenes[units[k].scene].name, units[k].seed, results[k], Seconds(unit_start),
+                      finished, units.size(), Seconds(start));
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -209,6 +217,14 @@ std::vector<SceneReport> PoolScenes(const std::vector<scenes::Scene>& scenes,
     out.push_back(std::move(report));
   }
   return out;
+}
+
+// Scene names key the report: each scene once.
+void CheckSceneNames(const std::vector<scenes::Scene>& scenes) {
+  std::set<std::string> names;
+  for (const scenes::Scene& s : scenes)
+    if (!names.insert(s.name).second)
+      throw std::invalid_argument("scene " + s.name + " named twice (scene names key the report)");
 }
 
 }  // namespace
@@ -268,6 +284,7 @@ EvalOutput RunEvaluation(const std::vector<scenes::Scene>& scenes, const EvalOpt
                          const PictureHooks& hooks) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("eval options: " + why);
+  CheckSceneNames(scenes);
   const auto start = Clock::now();
   EvalOutput out;
   Report& report = out.report;
@@ -286,7 +303,7 @@ EvalOutput RunEvaluation(const std::vector<scenes::Scene>& scenes, const EvalOpt
   // how the run went
   report.run.jobs = jobs;
   report.run.shard = std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
-  report.run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  report.run.wall_s = Seconds(start);
   report.run.peak_rss_mb = PeakRssMb();
   return out;
 }

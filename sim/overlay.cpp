@@ -48,11 +48,14 @@ std::string OverlayPng(const core::GroundDetectionResult& r, int scale) {
 std::string VDisparityPng(const core::GroundDetectionResult& r, int scale) {
   const core::VDisparityMap& m = r.vdisparity;
   if (m.rows == 0) return Encode(cv::Mat(1, 256, CV_8UC3, cv::Scalar(0, 0, 0)), scale);
-  // counts as grey levels, stretched so that sparse rows show
+  // counts as grey levels on a log scale, so that sparse rows show (1 -> 64, 255 -> 255)
   cv::Mat grey(m.rows, m.bins, CV_8U);
   for (int row = 0; row < m.rows; ++row)
-    for (int bin = 0; bin < m.bins; ++bin)
-      grey.at<uchar>(row, bin) = static_cast<uchar>(std::min(255, m.At(row, bin) * 8));
+    for (int bin = 0; bin < m.bins; ++bin) {
+      const int c = m.At(row, bin);
+      grey.at<uchar>(row, bin) =
+          c == 0 ? 0 : static_cast<uchar>(64 + 191 * std::log(c) / std::log(255.0));
+    }
   cv::Mat img;
   cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
   cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_NEAREST);
@@ -61,7 +64,9 @@ std::string VDisparityPng(const core::GroundDetectionResult& r, int scale) {
     l.rho_px *= s;
     return l;
   };
-  for (const core::HoughLine& l : r.line.lines) DrawLine(img, scaled(l), {110, 110, 110}, 1);
+  // the ten strongest Hough lines, thin and grey, so that the map stays visible beneath
+  for (std::size_t i = 0; i < std::min<std::size_t>(10, r.line.lines.size()); ++i)
+    DrawLine(img, scaled(r.line.lines[i]), {90, 90, 90}, 1);
   // the window: its border-crossing bounds on the top and bottom rows
   const core::LineWindow& w = r.line.window;
   const double bottom = img.rows - 1;
