@@ -127,6 +127,11 @@ add_executable(vwc sim/main.cpp)
 target_link_libraries(vwc PRIVATE vwc_sim)
 vwc_target_policy(vwc)
 
+# --- benchmarks: Google Benchmark of the stages (`vwc bench` is the Table 5.1 view) -----------
+add_executable(vwc_benchmarks eval/stage_benchmarks.cpp)
+target_link_libraries(vwc_benchmarks PRIVATE vwc_renderer benchmark::benchmark)
+vwc_target_policy(vwc_benchmarks)
+
 # --- tests: one executable per folder, so the folders build and fail independently -------------
 enable_testing()
 include(GoogleTest)

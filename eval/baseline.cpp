@@ -39,6 +39,12 @@ std::string Num(double x) {
   return s;
 }
 
+// "--frames 8 --seed 1 --seeds 1" ("--frames all" for whole scenes).
+std::string SweepText(int frames, std::uint64_t seed, int seeds) {
+  return "--frames " + (frames > 0 ? std::to_string(frames) : std::string("all")) + " --seed " +
+         std::to_string(seed) + " --seeds " + std::to_string(seeds);
+}
+
 // One metric of one scene and method against its baseline value.
 std::optional<Regression> Compare(const std::string& scene, const std::string& method,
                                   const BaselineMetric& metric, std::optional<double> value,
@@ -139,11 +145,9 @@ std::string BaselineComparison::FullReport() const {
 
 BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
   if (b.frames_limit != report.frames_limit || b.seed != report.seed || b.seeds != report.seeds)
-    throw std::runtime_error(
-        "baseline: written for --frames " + std::to_string(b.frames_limit) + " --seed " +
-        std::to_string(b.seed) + " --seeds " + std::to_string(b.seeds) + ", this run is --frames " +
-        std::to_string(report.frames_limit) + " --seed " + std::to_string(report.seed) +
-        " --seeds " + std::to_string(report.seeds));
+    throw std::runtime_error("baseline: written for " + SweepText(b.frames_limit, b.seed, b.seeds) +
+                             ", this run is " +
+                             SweepText(report.frames_limit, report.seed, report.seeds));
   BaselineComparison c;
   for (const SceneReport& s : report.scenes) {
     const auto scene = b.values.find(s.scene);

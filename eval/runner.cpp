@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
-#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -270,6 +269,10 @@ nlohmann::json SweepParams(const std::vector<scenes::Scene>& scenes, const EvalO
   // the pipeline's parameters; the method varies, k and d are per sensor below
   nlohmann::json pipeline = ToJson(o.pipeline);
   pipeline.erase("method");
+  pipeline["line"].erase("k");
+  pipeline["line"].erase("d_deg");
+  pipeline["line"]["eq_3_1"] =
+      "k, d_deg per scene from its sensor: sensors.<name>.hough_k, hough_d_deg";
   nlohmann::json sensors = nlohmann::json::object();
   for (const scenes::Scene& s : scenes)
     if (!sensors.contains(s.sensor))

@@ -1,0 +1,102 @@
+// Google Benchmark of the simulator's and the pipeline's stages, on frames of a library scene
+// rendered once. `vwc bench` gives the Table 5.1 view; this gives per-stage statistics:
+//   build/vwc_benchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/pipeline.h"
+#include "renderer/gl_renderer.h"
+#include "renderer/simulator.h"
+#include "scenes/scene_file.h"
+
+namespace vwc::eval {
+namespace {
+
+constexpr int kFrames = 20;  // spread over the scene
+
+// office_clutter, rendered once for every benchmark (the thesis's Table 5.1 scene type).
+struct Fixture {
+  scenes::Scene scene = scenes::LoadScene("office_clutter");
+  renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor);
+  std::vector<renderer::SimFrame> frames;
+
+  Fixture() {
+    renderer::Simulator sim(scene, profile, {});
+    for (int i = 0; i < kFrames; ++i) frames.push_back(sim.Frame(i * sim.FrameCount() / kFrames));
+  }
+  static Fixture& Get() {
+    static Fixture fixture;
+    return fixture;
+  }
+};
+
+core::PipelineParams Params(core::Method method) {
+  const Fixture& f = Fixture::Get();
+  core::PipelineParams p;
+  p.ground.method = method;
+  p.ground.line.k = f.profile.hough_k;
+  p.ground.line.d_deg = f.profile.hough_d_deg;
+  return p;
+}
+
+void BM_GlRender(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  renderer::GlRenderer gl(f.scene, f.profile);
+  int i = 0;
+  for (auto _ : state) {
+    const renderer::SimFrame& frame = f.frames[i++ % kFrames];
+    benchmark::DoNotOptimize(gl.Render(frame.pose.T_world_camera, frame.frame.timestamp_s));
+  }
+}
+BENCHMARK(BM_GlRender)->Unit(benchmark::kMillisecond);
+
+void BM_ToFModel(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  const renderer::ToFModel tof(f.profile, renderer::SurfaceTable(f.scene));
+  int i = 0;
+  for (auto _ : state) {
+    const renderer::SimFrame& frame = f.frames[i % kFrames];
+    benchmark::DoNotOptimize(tof.Apply(frame.truth.clean, true, 1, i++));
+  }
+}
+BENCHMARK(BM_ToFModel)->Unit(benchmark::kMillisecond);
+
+void BM_Organize(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(core::OrganizeFrame(f.frames[i++ % kFrames].frame));
+}
+BENCHMARK(BM_Organize)->Unit(benchmark::kMicrosecond);
+
+void BM_DetectGround(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  const core::PipelineParams p = Params(static_cast<core::Method>(state.range(0)));
+  state.SetLabel(std::string(core::MethodName(p.ground.method)));
+  int i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(core::DetectGround(f.frames[i++ % kFrames].frame, p.ground));
+}
+BENCHMARK(BM_DetectGround)
+    ->Arg(static_cast<int>(core::Method::kCombined))
+    ->Arg(static_cast<int>(core::Method::kVDisparity))
+    ->Arg(static_cast<int>(core::Method::kRansac))
+    ->Unit(benchmark::kMillisecond);
+
+void BM_PolarHistogram(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  std::vector<std::vector<Eigen::Vector3f>> obstacles;
+  for (const renderer::SimFrame& frame : f.frames)
+    obstacles.push_back(
+        core::DetectGround(frame.frame, Params(core::Method::kCombined).ground).obstacles_gl);
+  int i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(core::ComputePolarHistogram(obstacles[i++ % kFrames]));
+}
+BENCHMARK(BM_PolarHistogram)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace vwc::eval
+
+BENCHMARK_MAIN();
