@@ -117,10 +117,14 @@ add_library(vwc_sim
   sim/overlay.cpp
   sim/report_json.cpp
   sim/commands_eval.cpp
+  sim/audio_render.cpp
+  sim/audio_sink.cpp
+  sim/commands_audio.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} PNG::PNG opencv_imgcodecs)
+  PRIVATE nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} PNG::PNG opencv_imgcodecs
+  PkgConfig::OPENAL)
 vwc_target_policy(vwc_sim)
 
 add_executable(vwc sim/main.cpp)
@@ -162,9 +166,11 @@ vwc_test_suite(vwc_renderer_tests LIBS vwc_renderer LABELS gl SOURCES
   tests/renderer/tof_model_test.cpp
   tests/renderer/simulator_test.cpp
 )
-vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} SOURCES
+vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES}
+  PkgConfig::SNDFILE SOURCES
   tests/sim/render_command_test.cpp
   tests/sim/run_command_test.cpp
+  tests/sim/audio_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

@@ -32,10 +32,14 @@ bool IsFinite(const PointXYZC& p) {
 // Native pixel (u, v) of a W x H image to the display orientation (clockwise rotation).
 std::array<int, 2> ToDisplay(int u, int v, int w, int h, DisplayRotation r) {
   switch (r) {
-    case DisplayRotation::kRot90: return {h - 1 - v, u};
-    case DisplayRotation::kRot180: return {w - 1 - u, h - 1 - v};
-    case DisplayRotation::kRot270: return {v, w - 1 - u};
-    default: return {u, v};
+    case DisplayRotation::kRot90:
+      return {h - 1 - v, u};
+    case DisplayRotation::kRot180:
+      return {w - 1 - u, h - 1 - v};
+    case DisplayRotation::kRot270:
+      return {v, w - 1 - u};
+    default:
+      return {u, v};
   }
 }
 
@@ -46,10 +50,14 @@ bool Transposed(DisplayRotation r) {
 // Focal length and principal point along the display's rows (row = "v" of the display image).
 std::array<double, 2> RowFocalAndCentre(const Intrinsics& K, DisplayRotation r) {
   switch (r) {
-    case DisplayRotation::kRot90: return {K.fx_px, K.cx_px};
-    case DisplayRotation::kRot180: return {K.fy_px, K.height_px - 1 - K.cy_px};
-    case DisplayRotation::kRot270: return {K.fx_px, K.width_px - 1 - K.cx_px};
-    default: return {K.fy_px, K.cy_px};
+    case DisplayRotation::kRot90:
+      return {K.fx_px, K.cx_px};
+    case DisplayRotation::kRot180:
+      return {K.fy_px, K.height_px - 1 - K.cy_px};
+    case DisplayRotation::kRot270:
+      return {K.fx_px, K.width_px - 1 - K.cx_px};
+    default:
+      return {K.fy_px, K.cy_px};
   }
 }
 
@@ -63,7 +71,8 @@ double FloorIndexAtRow(double row, double tilt_deg, double height_m, double f, d
 
 // The slope of that line, as OpenCV's theta: x = a y + b has its normal at 180 - atan(a).
 double FloorThetaDeg(double tilt_deg, double height_m, double f, const VDisparityParams& vd) {
-  const double a = vd.focal_baseline_m * (vd.bins - 1) * std::cos(tilt_deg * kDegToRad) / (f * height_m);
+  const double a =
+      vd.focal_baseline_m * (vd.bins - 1) * std::cos(tilt_deg * kDegToRad) / (f * height_m);
   return 180.0 - std::atan(a) / kDegToRad;
 }
 
@@ -82,9 +91,9 @@ PclCloud::Ptr GravityFrameCandidates(const std::vector<PointXYZC>& points,
   auto cloud = std::make_shared<PclCloud>();
   // a deterministic stride sample when there are more than max_points
   const std::size_t stride =
-      params.max_points > 0 ? std::max<std::size_t>(1, (indices.size() + params.max_points - 1) /
-                                                           params.max_points)
-                            : 1;
+      params.max_points > 0
+          ? std::max<std::size_t>(1, (indices.size() + params.max_points - 1) / params.max_points)
+          : 1;
   cloud->reserve(indices.size() / stride + 1);
   for (std::size_t k = 0; k < indices.size(); k += stride) {
     const PointXYZC& p = points[indices[k]];
@@ -203,9 +212,12 @@ std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
 
 std::string_view MethodName(Method m) {
   switch (m) {
-    case Method::kVDisparity: return "vdisparity";
-    case Method::kRansac: return "ransac";
-    default: return "combined";
+    case Method::kVDisparity:
+      return "vdisparity";
+    case Method::kRansac:
+      return "ransac";
+    default:
+      return "combined";
   }
 }
 
@@ -217,12 +229,18 @@ std::optional<Method> MethodFromName(std::string_view name) {
 
 std::string_view VerdictName(PlaneVerdict v) {
   switch (v) {
-    case PlaneVerdict::kAccepted: return "accepted";
-    case PlaneVerdict::kNoLine: return "no_line";
-    case PlaneVerdict::kTooFewPoints: return "too_few_points";
-    case PlaneVerdict::kNotDominantY: return "not_dominant_y";
-    case PlaneVerdict::kOutsideHeight: return "outside_0.8_1.3_m";
-    case PlaneVerdict::kTooFewInliers: return "under_30_percent_inliers";
+    case PlaneVerdict::kAccepted:
+      return "accepted";
+    case PlaneVerdict::kNoLine:
+      return "no_line";
+    case PlaneVerdict::kTooFewPoints:
+      return "too_few_points";
+    case PlaneVerdict::kNotDominantY:
+      return "not_dominant_y";
+    case PlaneVerdict::kOutsideHeight:
+      return "outside_0.8_1.3_m";
+    case PlaneVerdict::kTooFewInliers:
+      return "under_30_percent_inliers";
   }
   return "unknown";
 }
@@ -272,8 +290,8 @@ OrganizedCloud OrganizeFrame(const SensorFrame& frame) {
   for (std::size_t i = 0; i < frame.points.size(); ++i) {
     const PointXYZC& p = frame.points[i];
     if (!IsFinite(p) || !(p.z_m > 0)) continue;
-    const auto [col, row] = ToDisplay(static_cast<int>(i % w), static_cast<int>(i / w), w, h,
-                                      frame.display_rotation);
+    const auto [col, row] =
+        ToDisplay(static_cast<int>(i % w), static_cast<int>(i / w), w, h, frame.display_rotation);
     const std::size_t px = static_cast<std::size_t>(row) * out.width_px + col;
     out.z_m[px] = p.z_m;
     out.point[px] = static_cast<std::int32_t>(i);
@@ -342,8 +360,10 @@ LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg, const 
   const double lo = std::max(0.0, result.window.theta_min_deg - 5.0);
   const double hi = std::min(180.0, result.window.theta_max_deg + 5.0);
   std::vector<cv::Vec3f> lines;
-  cv::HoughLines(edges, lines, params.hough_rho_px, params.hough_theta_deg * kDegToRad,
-                 params.hough_votes, 0, 0, lo * kDegToRad, hi * kDegToRad);
+  const int votes =
+      std::max(5, static_cast<int>(std::lround(params.hough_votes_per_row * map.rows)));
+  cv::HoughLines(edges, lines, params.hough_rho_px, params.hough_theta_deg * kDegToRad, votes, 0, 0,
+                 lo * kDegToRad, hi * kDegToRad);
   for (const cv::Vec3f& l : lines)
     result.lines.push_back({l[0], l[1] / kDegToRad, static_cast<int>(l[2])});
   std::stable_sort(result.lines.begin(), result.lines.end(),
@@ -363,7 +383,8 @@ Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {
   // gravity alone: y_G up, -z_G the optical axis projected on the ground
   const Eigen::Vector3d up = -frame.gravity_camera.normalized();
   Eigen::Vector3d forward = Eigen::Vector3d::UnitZ() - up.z() * up;
-  if (forward.norm() < 1e-6) forward = Eigen::Vector3d::UnitY() - up.y() * up;  // looking straight down
+  if (forward.norm() < 1e-6)
+    forward = Eigen::Vector3d::UnitY() - up.y() * up;  // looking straight down
   forward.normalize();
   const Eigen::Vector3d z_gl = -forward;
   const Eigen::Vector3d x_gl = up.cross(z_gl);
@@ -405,8 +426,8 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
     }
     // step 5: the disparity mask gives the floor candidates
     t = Clock::now();
-    r.candidates = MaskCandidates(r.organized, r.vdisparity, frame.points.size(), *r.line.chosen,
-                                  params.mask);
+    r.candidates =
+        MaskCandidates(r.organized, r.vdisparity, frame.points.size(), *r.line.chosen, params.mask);
     r.times.filter_ms = MsSince(t);
   } else {
     r.candidates = AllValid(r.labels);
@@ -419,7 +440,8 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
   } else {
     // step 6: RANSAC in the gravity frame
     t = Clock::now();
-    const PclCloud::Ptr cloud = GravityFrameCandidates(frame.points, r.candidates, R, params.ransac);
+    const PclCloud::Ptr cloud =
+        GravityFrameCandidates(frame.points, r.candidates, R, params.ransac);
     r.times.transform_ms = MsSince(t);
     t = Clock::now();
     r.plane = FitFloorPlane(cloud, params.ransac);

@@ -28,10 +28,10 @@ std::optional<Method> MethodFromName(std::string_view name);
 
 // The cloud reprojected into the image (Eq. 4.1-4.3), turned to the display orientation.
 struct OrganizedCloud {
-  int width_px = 0;   // display orientation (172 in portrait)
-  int height_px = 0;  // display orientation (224 in portrait)
-  std::vector<float> z_m;          // depth per pixel, NaN where no point landed
-  std::vector<std::int32_t> point; // index of the point in the input cloud, -1 where none
+  int width_px = 0;                 // display orientation (172 in portrait)
+  int height_px = 0;                // display orientation (224 in portrait)
+  std::vector<float> z_m;           // depth per pixel, NaN where no point landed
+  std::vector<std::int32_t> point;  // index of the point in the input cloud, -1 where none
 };
 OrganizedCloud Organize(const std::vector<PointXYZC>& points, const Intrinsics& intrinsics,
                         DisplayRotation rotation);
@@ -59,7 +59,9 @@ struct VDisparityMap {
   int bins = 256;
   std::vector<std::uint8_t> counts;  // rows x bins, saturating at 255 (the listing would wrap)
   std::vector<std::int16_t> index;   // per organized pixel its disparity index, -1 where none
-  std::uint8_t At(int row, int bin) const { return counts[static_cast<std::size_t>(row) * bins + bin]; }
+  std::uint8_t At(int row, int bin) const {
+    return counts[static_cast<std::size_t>(row) * bins + bin];
+  }
 };
 VDisparityMap ComputeVDisparity(const OrganizedCloud& organized, const VDisparityParams& params);
 
@@ -72,18 +74,19 @@ enum class WindowMode {
 
 struct LineSearchParams {
   WindowMode mode = WindowMode::kThesis;
-  double k = 0.1478;              // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
-  double d_deg = 163.223;         // Eq. 3.1 offset (§3.1)
-  double window_deg = 1.0;        // accepted deviation from Eq. 3.1 (§3.1)
-  double min_height_m = 0.8;      // floor at least 0.8 m below the device (§3.1)
-  double max_height_m = 1.3;      // and at most 1.3 m (§3.1)
-  double border_tolerance_bins = 4.0;  // slack on the border crossings (noise, rounding)
+  double k = 0.1478;                   // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
+  double d_deg = 163.223;              // Eq. 3.1 offset (§3.1)
+  double window_deg = 1.0;             // accepted deviation from Eq. 3.1 (§3.1)
+  double min_height_m = 0.8;           // floor at least 0.8 m below the device (§3.1)
+  double max_height_m = 1.3;           // and at most 1.3 m (§3.1)
+  double border_tolerance_bins = 6.0;  // slack on the border crossings (noise, rounding)
   double geometric_margin_deg = 0.5;   // slack on the geometric window
-  double canny_low = 40;          // Canny hysteresis thresholds on the v-disparity image
-  double canny_high = 120;        //   (not given in the thesis)
-  int hough_votes = 25;           // minimum Hough accumulator votes (not given in the thesis)
-  double hough_rho_px = 1.0;      // accumulator resolution in rho
-  double hough_theta_deg = 0.25;  // accumulator resolution in theta
+  double canny_low = 15;   // Canny hysteresis thresholds on the v-disparity image (not given
+  double canny_high = 45;  //   in the thesis; low enough for a sparse or rolled floor band)
+  double hough_votes_per_row = 0.134;  // minimum Hough votes as a fraction of the image rows
+                                       //   (30 of the Phab 2 Pro's 224; not given in the thesis)
+  double hough_rho_px = 1.0;           // accumulator resolution in rho
+  double hough_theta_deg = 0.25;       // accumulator resolution in theta
 };
 
 // A line in OpenCV's (rho, theta) convention over the v-disparity image (x = disparity index,
@@ -102,15 +105,16 @@ struct LineWindow {
 };
 
 struct LineSearchResult {
-  std::vector<std::uint8_t> edges;   // Canny output, rows x bins
-  std::vector<HoughLine> lines;      // every Hough line, strongest first
-  LineWindow window;                 // what was accepted
-  std::vector<HoughLine> accepted;   // lines inside the window, strongest first
-  std::optional<HoughLine> chosen;   // the floor line: the strongest accepted one
+  std::vector<std::uint8_t> edges;  // Canny output, rows x bins
+  std::vector<HoughLine> lines;     // every Hough line, strongest first
+  LineWindow window;                // what was accepted
+  std::vector<HoughLine> accepted;  // lines inside the window, strongest first
+  std::optional<HoughLine> chosen;  // the floor line: the strongest accepted one
 };
 
-LineWindow ComputeLineWindow(double tilt_deg, const Intrinsics& intrinsics, DisplayRotation rotation,
-                             int rows, const LineSearchParams& params, const VDisparityParams& vd);
+LineWindow ComputeLineWindow(double tilt_deg, const Intrinsics& intrinsics,
+                             DisplayRotation rotation, int rows, const LineSearchParams& params,
+                             const VDisparityParams& vd);
 LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg,
                                const Intrinsics& intrinsics, DisplayRotation rotation,
                                const LineSearchParams& params, const VDisparityParams& vd);
@@ -126,8 +130,8 @@ struct RansacParams {
   int max_iterations = 200;
   int max_points = 3000;  // a deterministic stride sample of the input caps the cost of RANSAC
                           // (not in the thesis; the 30 % rule applies to the sample)
-  double min_inlier_fraction = 0.3;    // the plane must hold >= 30 % of its input (§3.2.2)
-  double min_height_m = 0.8;           // plane 0.8-1.3 m below the device (§3.1)
+  double min_inlier_fraction = 0.3;  // the plane must hold >= 30 % of its input (§3.2.2)
+  double min_height_m = 0.8;         // plane 0.8-1.3 m below the device (§3.1)
   double max_height_m = 1.3;
   double height_tolerance_m = 0.001;  // float rounding at the 0.8 and 1.3 m bounds
   double y_filter_m = -0.5;  // Y filter: candidates higher than this (device frame, y up) are
@@ -140,11 +144,11 @@ struct ClassifyParams {
 
 enum class PlaneVerdict {
   kAccepted,
-  kNoLine,            // the v-disparity found no floor line: everything is an obstacle (Fig. 3.1)
-  kTooFewPoints,      // nothing (or fewer than 3 points) to fit
-  kNotDominantY,      // the normal is not mostly vertical (a wall)
-  kOutsideHeight,     // not 0.8-1.3 m below the device
-  kTooFewInliers,     // under 30 % of the input
+  kNoLine,         // the v-disparity found no floor line: everything is an obstacle (Fig. 3.1)
+  kTooFewPoints,   // nothing (or fewer than 3 points) to fit
+  kNotDominantY,   // the normal is not mostly vertical (a wall)
+  kOutsideHeight,  // not 0.8-1.3 m below the device
+  kTooFewInliers,  // under 30 % of the input
 };
 std::string_view VerdictName(PlaneVerdict v);
 
@@ -182,7 +186,7 @@ struct GroundDetectionResult {
   LineSearchResult line;
   std::vector<std::int32_t> candidates;  // indices into the input cloud
   PlaneResult plane;
-  std::vector<PointLabel> labels;        // per input point
+  std::vector<PointLabel> labels;             // per input point
   std::vector<Eigen::Vector3f> obstacles_gl;  // obstacle points, translated OpenGL world frame
   Eigen::Matrix3d R_gl_camera = Eigen::Matrix3d::Identity();
   StageTimes times;
@@ -192,6 +196,7 @@ struct GroundDetectionResult {
 // known (keeps the world heading), else from gravity alone (heading of the camera's own axis).
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame);
 
-GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params = {});
+GroundDetectionResult DetectGround(const SensorFrame& frame,
+                                   const GroundDetectionParams& params = {});
 
 }  // namespace vwc::core

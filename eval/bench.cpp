@@ -16,13 +16,23 @@ using Clock = std::chrono::steady_clock;
 
 void StageSamples::Add(const core::FrameResult& r) {
   const core::StageTimes& t = r.ground.times;
-  vdisparity.push_back(t.vdisparity_ms);
-  hough.push_back(t.hough_ms);
-  filter.push_back(t.filter_ms);
+  // which stages ran: without a floor line there is no mask and no RANSAC (Fig. 3.1)
+  const core::Method method = r.ground.method;
+  const bool has_line = r.ground.line.chosen.has_value();
+  const bool masked = method != core::Method::kRansac && has_line;
+  const bool fitted =
+      method == core::Method::kRansac || (method == core::Method::kCombined && has_line);
   // the rows as Table 5.1 defines them: "complete" includes the transformations
-  vdisparity_complete.push_back(t.organize_ms + t.vdisparity_ms + t.hough_ms + t.filter_ms);
-  ransac.push_back(t.ransac_ms);
-  ransac_transformations.push_back(t.transform_ms + t.ransac_ms + t.classify_ms);
+  if (method != core::Method::kRansac) {
+    vdisparity.push_back(t.vdisparity_ms);
+    hough.push_back(t.hough_ms);
+    vdisparity_complete.push_back(t.organize_ms + t.vdisparity_ms + t.hough_ms + t.filter_ms);
+  }
+  if (masked) filter.push_back(t.filter_ms);
+  if (fitted) {
+    ransac.push_back(t.ransac_ms);
+    ransac_transformations.push_back(t.transform_ms + t.ransac_ms + t.classify_ms);
+  }
   cph.push_back(r.cph_ms);
   complete.push_back(t.total_ms + r.cph_ms);
   // the sizes the thesis reports beside its times (Tables 5.1, 5.2)

@@ -17,7 +17,8 @@ struct StageSamples {
   std::vector<double> cph_points;  // obstacle points the CPH bins (Table 5.2's "points")
   std::vector<double> points;      // valid points of the frame (Table 5.1's "points")
 
-  // Records one frame's stage times, in the rows as Table 5.1 defines them.
+  // Records one frame's stage times, in the rows as Table 5.1 defines them. A stage that did not
+  // run gives no sample (no floor line: no mask, no RANSAC; RANSAC alone: no v-disparity).
   void Add(const core::FrameResult& result);
   void Append(const StageSamples& other);
 };
@@ -27,7 +28,7 @@ struct StageMedians {
   double vdisparity_ms = 0, hough_ms = 0, filter_ms = 0, vdisparity_complete_ms = 0;
   double ransac_ms = 0, ransac_transformations_ms = 0, cph_ms = 0, complete_ms = 0, peer_ms = 0;
   double points = 0, cph_points = 0;
-  int frames = 0;
+  int frames = 0;  // frames timed (samples of "complete")
 };
 StageMedians Medians(const StageSamples& samples);
 

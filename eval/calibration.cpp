@@ -16,12 +16,14 @@ constexpr double kThesisK = 0.1478;      // §3.1, fitted on the Phab 2 Pro
 constexpr double kThesisDDeg = 163.223;  // §3.1
 
 std::string HoughLines(double k, double d_deg) {
-  char text[200];
-  std::snprintf(
-      text, sizeof(text),
-      "hough_k: %.6g          # Eq. 3.1 slope, fitted by `vwc calibrate` (thesis: 0.1478)\n"
-      "hough_d_deg: %.7g     # Eq. 3.1 offset, deg (thesis: 163.223)\n",
-      k, d_deg);
+  // the file's layout: values, then comments from column 25
+  char k_text[64], d_text[64], text[300];
+  std::snprintf(k_text, sizeof(k_text), "hough_k: %.6g", k);
+  std::snprintf(d_text, sizeof(d_text), "hough_d_deg: %.7g", d_deg);
+  std::snprintf(text, sizeof(text),
+                "%-23s # Eq. 3.1 slope, fitted by `vwc calibrate` (§3.1; thesis: 0.1478)\n"
+                "%-23s # Eq. 3.1 offset, deg, fitted likewise (thesis: 163.223)\n",
+                k_text, d_text);
   return text;
 }
 

@@ -23,7 +23,7 @@ json ToJson(const core::PipelineParams& p) {
         {"geometric_margin_deg", g.line.geometric_margin_deg},
         {"canny_low", g.line.canny_low},
         {"canny_high", g.line.canny_high},
-        {"hough_votes", g.line.hough_votes},
+        {"hough_votes_per_row", g.line.hough_votes_per_row},
         {"hough_rho_px", g.line.hough_rho_px},
         {"hough_theta_deg", g.line.hough_theta_deg}}},
       {"mask", {{"half_width_bins", g.mask.half_width_bins}}},

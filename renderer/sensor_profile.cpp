@@ -92,7 +92,12 @@ std::filesystem::path FindProfile(const std::string& name_or_path) {
 SensorProfile Phab2ProProfile() { return SensorProfile{}; }
 
 SensorProfile LoadSensorProfile(const std::string& name_or_path) {
-  if (name_or_path == kBuiltinName) return Phab2ProProfile();
+  // the built-in camera is data too: profiles/phab2pro.yaml carries its calibrated Eq. 3.1
+  // (`vwc calibrate` writes it); without that file, the struct defaults
+  if (name_or_path == kBuiltinName) {
+    const std::filesystem::path file = std::filesystem::path(VWC_PROFILE_DIR) / "phab2pro.yaml";
+    return std::filesystem::exists(file) ? ReadProfile(YamlNode::Load(file)) : Phab2ProProfile();
+  }
   return ReadProfile(YamlNode::Load(FindProfile(name_or_path)));
 }
 

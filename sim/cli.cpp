@@ -12,7 +12,7 @@ int RunCli(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Command> commands = {
       AddScenesCommand(app), AddRenderCommand(app), AddRunCommand(app),       AddBenchCommand(app),
-      AddEvalCommand(app),   AddReportCommand(app), AddCalibrateCommand(app),
+      AddEvalCommand(app),   AddReportCommand(app), AddCalibrateCommand(app), AddAudioCommand(app),
   };
   try {
     app.parse(argc, argv);

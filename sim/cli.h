@@ -22,5 +22,6 @@ Command AddBenchCommand(CLI::App& app);
 Command AddEvalCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
 Command AddCalibrateCommand(CLI::App& app);
+Command AddAudioCommand(CLI::App& app);
 
 }  // namespace vwc::sim

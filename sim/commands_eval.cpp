@@ -256,7 +256,8 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("--seeds", o->seeds, "Number of seeds: seed, seed+1, ...")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CLI::PositiveNumber);
-  cmd->add_option("--shard", o->shard, "Run the deterministic slice i/N of the (scene, seed) list");
+  cmd->add_option("--shard", o->shard,
+                  "Run the deterministic slice i/N (0 <= i < N) of the (scene, seed) list");
   cmd->add_option("--report", o->report_dir, "Report folder (replaced whole on success)");
   cmd->add_option("--baseline", o->baseline, "Compare with a baseline; exit 3 on a regression");
   cmd->add_option("--write-baseline", o->write_baseline, "Write this run's figures as a baseline");

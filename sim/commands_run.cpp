@@ -47,17 +47,7 @@ std::unique_ptr<FrameSource> Open(const RunOptions& o) {
                      o.size);
   }
   if (o.source.empty()) throw InputError("give a scene, a frames folder, or --cloud FILE.pcd");
-  if (fs::is_directory(o.source)) return OpenFramesDir(o.source, o.frames);
-  return OpenScene(o.source, {o.seed, true, o.frames});
-}
-
-core::PipelineParams Params(const RunOptions& o, const FrameSource& source) {
-  core::PipelineParams p;
-  p.ground.method = *core::MethodFromName(o.method);
-  p.ground.line = source.LineSearch();
-  if (o.window == "geometric") p.ground.line.mode = core::WindowMode::kGeometric;
-  if (o.window == "thesis") p.ground.line.mode = core::WindowMode::kThesis;
-  return p;
+  return OpenSceneOrFrames(o.source, {o.seed, true, o.frames});
 }
 
 std::string FrameFile(const char* stem, int index, const char* ext) {
@@ -81,7 +71,7 @@ std::vector<std::uint8_t> LabelBytes(const std::vector<core::PointLabel>& labels
 int Run(const RunOptions& o) {
   if (!core::MethodFromName(o.method)) throw InputError("--method: unknown method " + o.method);
   std::unique_ptr<FrameSource> source = Open(o);
-  const core::PipelineParams params = Params(o, *source);
+  const core::PipelineParams params = PipelineParamsFor(o.method, *source, o.window);
   StagedDir staged(o.out_dir);
   core::TactileWarning tactile;
   RecordingSink sink;

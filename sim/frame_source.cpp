@@ -56,7 +56,8 @@ class DirSource : public FrameSource {
   }
   core::LineSearchParams LineSearch() const override {
     // a folder from the simulated phab2pro uses its calibration; any other camera is geometric
-    if (dir_.header.profile.name == "phab2pro") return ThesisWindow(renderer::Phab2ProProfile());
+    if (dir_.header.profile.name == "phab2pro")
+      return ThesisWindow(renderer::LoadSensorProfile("phab2pro"));
     core::LineSearchParams p;
     p.mode = core::WindowMode::kGeometric;
     return p;
@@ -109,6 +110,25 @@ std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path, SceneSou
 
 std::unique_ptr<FrameSource> OpenFramesDir(const std::filesystem::path& dir, int max_frames) {
   return std::make_unique<DirSource>(ReadFramesDir(dir), max_frames);
+}
+
+std::unique_ptr<FrameSource> OpenSceneOrFrames(const std::string& source,
+                                               SceneSourceOptions options) {
+  if (std::filesystem::is_directory(source)) return OpenFramesDir(source, options.max_frames);
+  return OpenScene(source, options);
+}
+
+core::PipelineParams PipelineParamsFor(const std::string& method, const FrameSource& source,
+                                       const std::string& window) {
+  const std::optional<core::Method> m = core::MethodFromName(method);
+  if (!m) throw InputError("--method: unknown method " + method);
+  core::PipelineParams p;
+  p.ground.method = *m;
+  // the line search the source's camera calls for, unless the window is chosen
+  p.ground.line = source.LineSearch();
+  if (window == "geometric") p.ground.line.mode = core::WindowMode::kGeometric;
+  if (window == "thesis") p.ground.line.mode = core::WindowMode::kThesis;
+  return p;
 }
 
 core::Intrinsics ParseIntrinsicsOption(const std::string& text) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/ground_detection.h"
+#include "core/pipeline.h"
 #include "core/sensor_frame.h"
 #include "renderer/simulator.h"
 #include "renderer/tof_model.h"
@@ -44,6 +45,17 @@ std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path, SceneSou
 
 // A folder written by `vwc render`.
 std::unique_ptr<FrameSource> OpenFramesDir(const std::filesystem::path& dir, int max_frames = 0);
+
+// `source` as `vwc run` and `vwc audio` take it: a folder written by `vwc render`, else a library
+// name or scene file (options.max_frames caps either).
+std::unique_ptr<FrameSource> OpenSceneOrFrames(const std::string& source,
+                                               SceneSourceOptions options);
+
+// The pipeline parameters for `method` (combined, vdisparity or ransac) on this source's camera:
+// its line search, the mode replaced by `window` (thesis | geometric) unless that is empty.
+// Throws InputError naming an unknown method.
+core::PipelineParams PipelineParamsFor(const std::string& method, const FrameSource& source,
+                                       const std::string& window = "");
 
 // "fx,fy,cx,cy[,k1,k2,p1,p2,k3]" -> intrinsics. Throws InputError naming the option.
 core::Intrinsics ParseIntrinsicsOption(const std::string& text);

@@ -16,8 +16,8 @@ intrinsics:             # core/intrinsics.h: pinhole with Brown distortion (Eq. 
   k3: 2.74844
 min_range_m: 0.2        # saturation below 0.2 m (§4.4.1)
 max_range_m: 4.0        # nothing comes back from beyond this
-hough_k: 0.1478         # Eq. 3.1 floor-line angle = k * tilt + d (§3.1)
-hough_d_deg: 163.223
+hough_k: 0.157727       # Eq. 3.1 slope, fitted by `vwc calibrate` (§3.1; thesis: 0.1478)
+hough_d_deg: 163.2587   # Eq. 3.1 offset, deg, fitted likewise (thesis: 163.223)
 noise:                  # renderer/tof_model.h
   axial_noise: true
   dropout: true

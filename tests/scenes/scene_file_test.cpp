@@ -393,16 +393,23 @@ void ExpectSameProfile(const renderer::SensorProfile& a, const renderer::SensorP
     EXPECT_DOUBLE_EQ(x, y);
 }
 
-TEST(LoadSensorProfile, BuiltInAndItsYamlFileAreTheStructDefaults) {
+TEST(LoadSensorProfile, BuiltInIsItsYamlFileOverTheStructDefaults) {
   const renderer::SensorProfile defaults;  // sensor_profile.h: in-class defaults
   ExpectSameProfile(renderer::Phab2ProProfile(), defaults);
-  ExpectSameProfile(renderer::LoadSensorProfile("phab2pro"), defaults);
-  // renderer/profiles/phab2pro.yaml writes the same values out
-  ExpectSameProfile(
-      renderer::LoadSensorProfile((kSourceDir / "renderer/profiles/phab2pro.yaml").string()),
-      defaults);
+  // renderer/profiles/phab2pro.yaml writes the same values out, but for Eq. 3.1, which
+  // `vwc calibrate` fits on the simulated camera (§3.1)
+  const renderer::SensorProfile file =
+      renderer::LoadSensorProfile((kSourceDir / "renderer/profiles/phab2pro.yaml").string());
+  renderer::SensorProfile expected = defaults;
+  expected.hough_k = file.hough_k;
+  expected.hough_d_deg = file.hough_d_deg;
+  ExpectSameProfile(file, expected);
+  ExpectSameProfile(renderer::LoadSensorProfile("phab2pro"), expected);  // the name reads the file
   // relative names are looked up in the profile folder, with or without .yaml
-  ExpectSameProfile(renderer::LoadSensorProfile("phab2pro.yaml"), defaults);
+  ExpectSameProfile(renderer::LoadSensorProfile("phab2pro.yaml"), expected);
+  // a fitted Eq. 3.1 stays near the thesis's (k = 0.1478, d = 163.223 deg on the real phone)
+  EXPECT_NEAR(file.hough_k, 0.1478, 0.05);
+  EXPECT_NEAR(file.hough_d_deg, 163.223, 3.0);
 }
 
 TEST(LoadSensorProfile, BadFilesGiveOneLocatedMessage) {

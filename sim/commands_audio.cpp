@@ -1,0 +1,221 @@
+// `vwc audio`: hear what the user would hear walking through a scene (§3.3.2): the scene through
+// the device pipeline at 5 FPS of simulated time, its radar bursts rendered binaurally by an
+// OpenAL Soft loopback device into a WAV file, and the vibration as a track beside it.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <utility>
+
+#include "core/runtime.h"
+#include "core/warnings.h"
+#include "sim/atomic_output.h"
+#include "sim/audio_render.h"
+#include "sim/audio_sink.h"
+#include "sim/cli.h"
+#include "sim/frame_source.h"
+#include "sim/pcd_reader.h"
+
+namespace vwc::sim {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct AudioOptions {
+  std::string source;  // scene name, scene file or frames folder
+  std::string out;     // the WAV file
+  std::string method = "combined";
+  double seconds = 0;  // 0: the whole scene
+  std::uint64_t seed = 1;
+  std::string hrtf;  // empty: OpenAL Soft's choice for the rate
+  bool no_hrtf = false;
+  int rate_hz = 48000;
+  std::string format = "s16";
+  bool vibration_audio = false;
+  bool json = false;
+};
+
+// What one run made, for the summary.
+struct AudioRun {
+  std::string source;
+  double duration_s = 0;
+  std::size_t sound_events = 0;
+  std::size_t vibration_changes = 0;
+  AudioDeviceInfo device;
+  double frames_s = 0, audio_s = 0, total_s = 0;  // wall-clock times
+  fs::path csv, json_track;
+};
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// The vibration track beside the WAV: preview.wav -> preview.vibration.csv / .json.
+fs::path TrackPath(const fs::path& wav, const char* ext) {
+  return wav.parent_path() / (wav.stem().string() + ".vibration." + ext);
+}
+
+// Fails before any work when the WAV cannot be written where asked.
+void CheckWritable(const fs::path& out) {
+  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  if (fs::is_directory(out)) throw InputError("-o " + out.string() + ": is a folder");
+  if (!fs::is_directory(dir))
+    throw InputError("-o " + out.string() + ": no folder " + dir.string());
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError("-o " + out.string() + ": folder " + dir.string() + " is not writable");
+}
+
+// At most `seconds` of the source at 5 FPS (0: all of it).
+int MaxFrames(double seconds, double frame_period_s) {
+  if (seconds <= 0) return 0;
+  return std::max(1, static_cast<int>(std::ceil(seconds / frame_period_s - 1e-9)));
+}
+
+// The sound's defaults (sim/audio_render.h), the output as asked.
+AudioSinkParams SinkParams(const AudioOptions& o) {
+  AudioSinkParams p;
+  p.output.rate_hz = o.rate_hz;
+  p.output.hrtf = !o.no_hrtf;
+  p.output.hrtf_name = o.hrtf;
+  return p;
+}
+
+void PrintSummary(const AudioOptions& o, const AudioRun& r) {
+  const double factor = r.total_s > 0 ? r.duration_s / r.total_s : 0;
+  if (o.json) {
+    const json j = {
+        {"source", r.source},
+        {"output", o.out},
+        {"vibration_csv", r.csv.string()},
+        {"vibration_json", r.json_track.string()},
+        {"duration_s", r.duration_s},
+        {"sound_events", r.sound_events},
+        {"vibration_changes", r.vibration_changes},
+        {"rate_hz", r.device.rate_hz},
+        {"format", o.format},
+        {"hrtf", r.device.hrtf ? json(r.device.hrtf_name) : json(nullptr)},
+        {"method", o.method},
+        {"seed", o.seed},
+        {"wall_s", {{"frames", r.frames_s}, {"audio_and_files", r.audio_s}, {"total", r.total_s}}},
+        {"realtime_factor", factor}};
+    std::cout << j.dump() << std::endl;
+    return;
+  }
+  std::printf("vwc audio: %s, %.1f s, %zu sound events, %zu vibration changes -> %s\n",
+              r.source.c_str(), r.duration_s, r.sound_events, r.vibration_changes, o.out.c_str());
+  std::printf(
+      "  %d Hz %s, %s; rendered in %.3f s (frames + pipeline %.3f s, audio + files %.3f s): "
+      "%.0fx real time\n",
+      r.device.rate_hz, o.format.c_str(),
+      r.device.hrtf ? ("HRTF " + r.device.hrtf_name).c_str() : "no HRTF (panning)", r.total_s,
+      r.frames_s, r.audio_s, factor);
+}
+
+// The frames through the driver, the sink rendering alongside; the simulated times of the first
+// and the last frame.
+std::pair<double, double> PlayThrough(FrameSource& source, core::LockstepDriver& driver,
+                                      LoopbackSink& sink) {
+  double first_s = 0, last_s = 0;
+  for (int i = 0; i < source.Count(); ++i) {
+    const SourceFrame f = source.Frame(i);
+    // the preview starts with the first frame, rendered on the sink's thread as frames come
+    if (i == 0) first_s = f.frame.timestamp_s, sink.RenderAhead(first_s);
+    const core::FrameResult r = driver.Step(f.frame);
+    // the listener follows the device every frame
+    sink.MoveListener(r.device);
+    last_s = f.frame.timestamp_s;
+  }
+  return {first_s, last_s};
+}
+
+// The WAV and the vibration track beside it, each whole or not at all.
+void WriteOutputs(const AudioOptions& o, const StereoAudio& audio,
+                  const std::vector<core::VibrationChange>& changes, double first_s,
+                  AudioRun& run) {
+  const fs::path out(o.out);
+  WriteFileAtomic(out,
+                  WavBytes(audio, o.format == "float" ? SampleFormat::kFloat : SampleFormat::kS16));
+  run.csv = TrackPath(out, "csv");
+  run.json_track = TrackPath(out, "json");
+  json track = VibrationJson(changes, first_s, run.duration_s);
+  track["source"] = run.source, track["method"] = o.method, track["seed"] = o.seed;
+  WriteFileAtomic(run.csv, VibrationCsv(changes, first_s));
+  WriteFileAtomic(run.json_track, track.dump(2) + "\n");
+}
+
+int Run(const AudioOptions& o) {
+  const Clock::time_point start = Clock::now();
+  const core::AcousticParams acoustic;                    // the radar's defaults (core/warnings.h)
+  const double frame_period_s = acoustic.cycle_period_s;  // one warning cycle per frame, 5 FPS
+  // everything that can be checked before the work: the output, the audio device, the source
+  CheckWritable(o.out);
+  LoopbackSink sink(SinkParams(o));
+  std::unique_ptr<FrameSource> source =
+      OpenSceneOrFrames(o.source, {o.seed, true, MaxFrames(o.seconds, frame_period_s)});
+  const core::PipelineParams params = PipelineParamsFor(o.method, *source);
+  if (source->Count() == 0) throw InputError(o.source + ": no frames");
+  // the batch driver: ground detection, the CPH, then each warning module in turn (§3.4.3)
+  core::TactileWarning tactile;
+  core::AcousticWarning acoustic_warning(&sink, acoustic);
+  core::LockstepDriver driver({&tactile, &acoustic_warning}, core::DetectGroundStage(params.ground),
+                              params.cph);
+  AudioRun run;
+  run.source = source->Name();
+  const auto [first_s, last_s] = PlayThrough(*source, driver, sink);
+  run.frames_s = Seconds(start);
+  // the preview: from the first frame to the end of the last warning cycle
+  const Clock::time_point audio_start = Clock::now();
+  run.duration_s = last_s - first_s + frame_period_s;
+  StereoAudio audio = sink.Render(first_s, first_s + run.duration_s);
+  // the vibrator, heard if asked for, and as a track
+  const std::vector<core::VibrationChange> changes = tactile.Changes();
+  if (o.vibration_audio) MixRumble(changes, first_s, audio.rate_hz, RumbleParams{}, audio.samples);
+  WriteOutputs(o, audio, changes, first_s, run);
+  run.audio_s = Seconds(audio_start);
+  run.total_s = Seconds(start);
+  run.sound_events = sink.EventCount();
+  run.vibration_changes = changes.size();
+  run.device = sink.Info();
+  PrintSummary(o, run);
+  return 0;
+}
+
+}  // namespace
+
+Command AddAudioCommand(CLI::App& app) {
+  auto o = std::make_shared<AudioOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "audio",
+      "Render a scene's acoustic warnings into a binaural WAV preview (HRTF, OpenAL Soft)");
+  cmd->add_option("source", o->source, "Library scene, scene file, or frames folder")->required();
+  cmd->add_option("-o,--out", o->out,
+                  "The WAV file (written whole or not at all); the vibration "
+                  "track goes beside it as NAME.vibration.csv and .json")
+      ->required();
+  cmd->add_option("--method", o->method, "combined (the thesis), vdisparity or ransac")
+      ->check(CLI::IsMember({"combined", "vdisparity", "ransac"}));
+  cmd->add_option("--seconds", o->seconds, "Only the first S seconds of the scene")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");
+  CLI::Option* hrtf = cmd->add_option(
+      "--hrtf", o->hrtf, "HRTF data set by name, e.g. default-48000 (OpenAL Soft's list)");
+  cmd->add_flag("--no-hrtf", o->no_hrtf, "Plain stereo panning instead of HRTF")->excludes(hrtf);
+  cmd->add_option("--rate", o->rate_hz, "Sample rate: 44100 or 48000")
+      ->check(CLI::IsMember({44100, 48000}));
+  cmd->add_option("--format", o->format, "Samples: s16 (16-bit PCM) or float (32-bit)")
+      ->check(CLI::IsMember({"s16", "float"}));
+  cmd->add_flag("--vibration-audio", o->vibration_audio,
+                "Mix the vibrator into the preview as a low rumble on both channels");
+  cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
+  return {cmd, [o] { return Run(*o); }};
+}
+
+}  // namespace vwc::sim
