@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Builds and runs every test (GoogleTest through CTest; the GL tests run on OSMesa, no GPU needed),
-# then the evaluation's baseline check on a shortened run (the first 8 frames of every scene).
+# Builds and runs every test: the evaluation's baseline check on a shortened run (the first 8
+# frames of every scene, exit 3 on a regression), then GoogleTest through CTest (the GL and audio
+# tests run on OSMesa and OpenAL's loopback device, no GPU or sound card needed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh build
+baseline=0
+build/vwc eval --frames 8 --baseline eval/baseline_ci.json --report build/ci_report || baseline=$?
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
-build/vwc eval --frames 8 --baseline eval/baseline_ci.json --report build/ci_report
+if ((baseline)); then
+  echo "baseline check failed (exit $baseline): see above" >&2
+  exit "$baseline"
+fi
