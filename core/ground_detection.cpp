@@ -82,56 +82,46 @@ bool InsideWindow(const HoughLine& line, const LineWindow& w, int rows) {
          top >= w.top_min && top <= w.top_max && bottom >= w.bottom_min && bottom <= w.bottom_max;
 }
 
-using PclCloud = pcl::PointCloud<pcl::PointXYZ>;
-
 // Candidates in the gravity frame (y up, device at the origin), after the Y filter (§4.3.3).
-PclCloud::Ptr GravityFrameCandidates(const std::vector<PointXYZC>& points,
-                                     const std::vector<std::int32_t>& indices,
-                                     const Eigen::Matrix3f& R, const RansacParams& params) {
-  auto cloud = std::make_shared<PclCloud>();
+std::vector<Eigen::Vector3f> GravityFrameCandidates(const std::vector<PointXYZC>& points,
+                                                    const std::vector<std::int32_t>& indices,
+                                                    const Eigen::Matrix3f& R,
+                                                    const RansacParams& params) {
+  std::vector<Eigen::Vector3f> cloud;
   // a deterministic stride sample when there are more than max_points
   const std::size_t stride =
       params.max_points > 0
           ? std::max<std::size_t>(1, (indices.size() + params.max_points - 1) / params.max_points)
           : 1;
-  cloud->reserve(indices.size() / stride + 1);
+  cloud.reserve(indices.size() / stride + 1);
   for (std::size_t k = 0; k < indices.size(); k += stride) {
     const PointXYZC& p = points[indices[k]];
     const Eigen::Vector3f q = R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m);
-    if (q.y() < params.y_filter_m) cloud->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+    if (q.y() < params.y_filter_m) cloud.push_back(q);
   }
   return cloud;
 }
 
 // §3.2.2, §4.3.3: the plane with the most inliers, if it is the floor.
-PlaneResult FitFloorPlane(const PclCloud::Ptr& cloud, const RansacParams& params) {
+PlaneResult FitFloorPlane(const std::vector<Eigen::Vector3f>& cloud, const RansacParams& params) {
   PlaneResult result;
-  result.input_points = static_cast<int>(cloud->size());
-  if (cloud->size() < 3) {
+  result.input_points = static_cast<int>(cloud.size());
+  if (cloud.size() < 3) {
     result.verdict = PlaneVerdict::kTooFewPoints;
     return result;
   }
-  // PCL's RANSAC plane segmentation, as on the device (deterministic seed by default)
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setModelType(pcl::SACMODEL_PLANE);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(params.distance_threshold_m);
-  seg.setMaxIterations(params.max_iterations);
-  seg.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
-  if (coefficients.values.size() != 4 || inliers.indices.empty()) {
+  const PclPlane plane = SegmentPlanePcl(cloud, params.distance_threshold_m, params.max_iterations);
+  if (plane.coefficients.size() != 4 || plane.inliers == 0) {
     result.verdict = PlaneVerdict::kTooFewPoints;
     return result;
   }
   // the normal points up (n_y > 0), |n| = 1
-  Eigen::Vector4f c(coefficients.values[0], coefficients.values[1], coefficients.values[2],
-                    coefficients.values[3]);
+  Eigen::Vector4f c(plane.coefficients[0], plane.coefficients[1], plane.coefficients[2],
+                    plane.coefficients[3]);
   c /= c.head<3>().norm();
   if (c.y() < 0) c = -c;
   result.coefficients = c;
-  result.inliers = static_cast<int>(inliers.indices.size());
+  result.inliers = plane.inliers;
   result.height_m = c.w();  // the device (origin) is d above the plane n.p + d = 0
   // the three checks of §4.3.3: dominant y, 0.8-1.3 m below the device, >= 30 % inliers
   if (!(std::abs(c.y()) > std::abs(c.x()) && std::abs(c.y()) > std::abs(c.z())))
@@ -375,6 +365,23 @@ LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg, const 
   return result;
 }
 
+PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double distance_threshold_m,
+                         int max_iterations) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->reserve(points.size());
+  for (const Eigen::Vector3f& p : points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(distance_threshold_m);
+  seg.setMaxIterations(max_iterations);
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  return {coefficients.values, static_cast<int>(inliers.indices.size())};
+}
+
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {
   if (frame.has_pose) {
     // the pose keeps the world heading: G <- W <- D <- C (core/frames.h)
@@ -440,7 +447,7 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
   } else {
     // step 6: RANSAC in the gravity frame
     t = Clock::now();
-    const PclCloud::Ptr cloud =
+    const std::vector<Eigen::Vector3f> cloud =
         GravityFrameCandidates(frame.points, r.candidates, R, params.ransac);
     r.times.transform_ms = MsSince(t);
     t = Clock::now();

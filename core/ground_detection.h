@@ -192,6 +192,16 @@ struct GroundDetectionResult {
   StageTimes times;
 };
 
+// PCL's RANSAC plane segmentation (SACSegmentation, SACMODEL_PLANE, SAC_RANSAC), as on the
+// device (§4.3.3), over x y z points; deterministic (PCL's fixed default seed). The coefficients
+// are PCL's (a, b, c, d), empty when no plane was found.
+struct PclPlane {
+  std::vector<float> coefficients;
+  int inliers = 0;
+};
+PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double distance_threshold_m,
+                         int max_iterations);
+
 // The gravity-aligned frame with OpenGL axes (y up) for a camera: from the device pose when it is
 // known (keeps the world heading), else from gravity alone (heading of the camera's own axis).
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame);

@@ -1,10 +1,5 @@
 #include "eval/bench.h"
 
-#include <pcl/ModelCoefficients.h>
-#include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -79,18 +74,10 @@ StageMedians Medians(const StageSamples& s) {
 
 double PclRansacFullCloudMs(const core::SensorFrame& frame, const core::RansacParams& params) {
   const auto start = Clock::now();
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->reserve(frame.points.size());
-  for (const core::PointXYZC& p : frame.points) cloud->push_back({p.x_m, p.y_m, p.z_m});
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setModelType(pcl::SACMODEL_PLANE);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(params.distance_threshold_m);
-  seg.setMaxIterations(params.max_iterations);
-  seg.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
+  std::vector<Eigen::Vector3f> cloud;
+  cloud.reserve(frame.points.size());
+  for (const core::PointXYZC& p : frame.points) cloud.emplace_back(p.x_m, p.y_m, p.z_m);
+  core::SegmentPlanePcl(cloud, params.distance_threshold_m, params.max_iterations);
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 

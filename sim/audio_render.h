@@ -37,8 +37,8 @@ std::vector<float> SynthesizeBurst(const BurstParams& params, double duration_s,
 // within near_m. exponent 1 is the inverse-distance law of a point source in free field
 // (-6 dB per doubling, 20 log10(3) = 9.54 dB between 1 m and 3 m); 2 doubles the contrast.
 struct DistanceGainParams {
-  double near_m = 0.5;    // full level within half a metre: the nearest a walking user lets
-                          // an obstacle come (the CPH sees from 0.2 m, PIPELINE.md Eq. 3.3)
+  double near_m = 0.5;    // full level within half a metre: nearer obstacles (the CPH sees
+                          // from 0.2 m, Eq. 3.3) get no louder than the burst's -6 dBFS peak
   double far_m = 10.0;    // farther obstacles all sound like 10 m (-26 dB)
   double exponent = 1.0;  // inverse distance
 };
