@@ -124,15 +124,15 @@ void PrintSummary(const AudioOptions& o, const AudioRun& r) {
 std::pair<double, double> PlayThrough(FrameSource& source, core::LockstepDriver& driver,
                                       LoopbackSink& sink) {
   double first_s = 0, last_s = 0;
-  for (int i = 0; i < source.Count(); ++i) {
-    const SourceFrame f = source.Frame(i);
+  // the next frames render on a second thread while the pipeline runs on this one
+  ForEachFrame(source, [&](SourceFrame& f) {
     // the preview starts with the first frame, rendered on the sink's thread as frames come
-    if (i == 0) first_s = f.frame.timestamp_s, sink.RenderAhead(first_s);
+    if (f.index == 0) first_s = f.frame.timestamp_s, sink.RenderAhead(first_s);
     const core::FrameResult r = driver.Step(f.frame);
     // the listener follows the device every frame
     sink.MoveListener(r.device);
     last_s = f.frame.timestamp_s;
-  }
+  });
   return {first_s, last_s};
 }
 

@@ -1,7 +1,12 @@
 #include "sim/frame_source.h"
 
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "renderer/sensor_profile.h"
 #include "scenes/scene_file.h"
@@ -24,7 +29,8 @@ class SceneSource : public FrameSource {
  public:
   SceneSource(scenes::Scene scene, SceneSourceOptions options)
       : scene_(std::move(scene)),
-        sim_(scene_, renderer::LoadSensorProfile(scene_.sensor), {options.seed, options.noise, 0.2}),
+        sim_(scene_, renderer::LoadSensorProfile(scene_.sensor),
+             {options.seed, options.noise, 0.2}),
         count_(options.max_frames > 0 ? std::min(options.max_frames, sim_.FrameCount())
                                       : sim_.FrameCount()) {}
   std::string Name() const override { return scene_.name; }
@@ -104,7 +110,62 @@ std::vector<double> ParseNumbers(const std::string& text, const std::string& opt
 
 }  // namespace
 
-std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path, SceneSourceOptions options) {
+void ForEachFrame(FrameSource& source, const std::function<void(SourceFrame&)>& use, int ahead) {
+  const int n = source.Count();
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<SourceFrame> ready;
+  std::exception_ptr failure;
+  bool stop = false, done = false;
+  // the producer: renders frames in order, never more than `ahead` waiting
+  std::thread producer([&] {
+    try {
+      for (int i = 0; i < n; ++i) {
+        SourceFrame f = source.Frame(i);
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return stop || static_cast<int>(ready.size()) < ahead; });
+        if (stop) return;
+        ready.push_back(std::move(f));
+        changed.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      failure = std::current_exception();
+    }
+    std::lock_guard lock(mutex);
+    done = true;
+    changed.notify_all();
+  });
+  // the consumer: every frame in order, then the producer is joined whatever happens
+  auto finish = [&] {
+    {
+      std::lock_guard lock(mutex);
+      stop = true;
+    }
+    changed.notify_all();
+    producer.join();
+  };
+  try {
+    for (int i = 0; i < n; ++i) {
+      std::unique_lock lock(mutex);
+      changed.wait(lock, [&] { return !ready.empty() || done; });
+      if (ready.empty()) break;  // the producer failed
+      SourceFrame f = std::move(ready.front());
+      ready.pop_front();
+      changed.notify_all();
+      lock.unlock();
+      use(f);
+    }
+  } catch (...) {
+    finish();
+    throw;
+  }
+  finish();
+  if (failure) std::rethrow_exception(failure);
+}
+
+std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path,
+                                       SceneSourceOptions options) {
   return std::make_unique<SceneSource>(scenes::LoadScene(name_or_path), options);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +41,11 @@ struct SceneSourceOptions {
   int max_frames = 0;  // 0: the whole scene
 };
 
+// Calls `use` on every frame of the source in order, while one producer thread renders the next
+// frames (up to `ahead`): the simulated sensor and the pipeline overlap on two cores. The source
+// is only touched by the producer thread (its GL context is made current there).
+void ForEachFrame(FrameSource& source, const std::function<void(SourceFrame&)>& use, int ahead = 2);
+
 // A library name or scene file played through the simulated sensor.
 std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path, SceneSourceOptions options);
 
@@ -64,7 +70,8 @@ Eigen::Vector3d ParseGravityOption(const std::string& text);
 
 // A PCD from any depth camera: organized clouds keep their grid, unorganized ones are organized
 // by the intrinsics (image size from `size` "WxH", else about twice the principal point).
-std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd, core::Intrinsics intrinsics,
+std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd,
+                                       core::Intrinsics intrinsics,
                                        const Eigen::Vector3d& gravity_camera,
                                        const std::string& size = "");
 
