@@ -173,20 +173,6 @@ std::vector<SeedSeries> SeriesFrom(const json& j, const std::vector<core::Method
   return out;
 }
 
-json ToJson(const StageMedians& m) {
-  return {{"frames", m.frames},
-          {"points", m.points},
-          {"cph_points", m.cph_points},
-          {"ms",
-           {{"vdisparity", m.vdisparity_ms},
-            {"hough", m.hough_ms},
-            {"filter", m.filter_ms},
-            {"vdisparity_complete", m.vdisparity_complete_ms},
-            {"ransac", m.ransac_ms},
-            {"ransac_transformations", m.ransac_transformations_ms},
-            {"cph", m.cph_ms},
-            {"complete", m.complete_ms}}}};
-}
 
 StageMedians StagesFrom(const json& j) {
   StageMedians m;
@@ -255,6 +241,21 @@ ProtocolParams ProtocolFrom(const json& j) {
 }
 
 }  // namespace
+
+nlohmann::json ToJson(const StageMedians& m) {
+  return {{"frames", m.frames},
+          {"points", m.points},
+          {"cph_points", m.cph_points},
+          {"ms",
+           {{"vdisparity", m.vdisparity_ms},
+            {"hough", m.hough_ms},
+            {"filter", m.filter_ms},
+            {"vdisparity_complete", m.vdisparity_complete_ms},
+            {"ransac", m.ransac_ms},
+            {"ransac_transformations", m.ransac_transformations_ms},
+            {"cph", m.cph_ms},
+            {"complete", m.complete_ms}}}};
+}
 
 bool WorseThan(const WorstFrame& a, const WorstFrame& b) {
   if (a.floor_iou != b.floor_iou) return a.floor_iou < b.floor_iou;

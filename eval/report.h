@@ -82,6 +82,9 @@ std::vector<Counts> SummaryCounts(const Report& report);
 // The protocol as words and numbers, as it is written into every report.
 nlohmann::ordered_json ProtocolJson(const ProtocolParams& protocol);
 
+// The Tables 5.1/5.2 rows of a bench measurement: {"frames", "points", "cph_points", "ms": {...}}.
+nlohmann::json ToJson(const StageMedians& medians);
+
 // Keys in the order above (report.json is read by people too).
 nlohmann::ordered_json ToJson(const Report& report);
 // Reads a report written by ToJson. Throws std::runtime_error naming the missing field.

@@ -6,6 +6,7 @@
 
 #include "core/pipeline.h"
 #include "eval/bench.h"
+#include "eval/report.h"
 #include "sim/cli.h"
 #include "sim/frame_source.h"
 
@@ -68,15 +69,7 @@ int Run(const BenchOptions& o) {
       {"method", o.method},
       {"frames", frames.size()},
       {"points_mean", frames.empty() ? 0.0 : points / frames.size()},
-      {"ms",
-       {{"vdisparity", m.vdisparity_ms},
-        {"hough", m.hough_ms},
-        {"filter", m.filter_ms},
-        {"vdisparity_complete", m.vdisparity_complete_ms},
-        {"ransac", m.ransac_ms},
-        {"ransac_transformations", m.ransac_transformations_ms},
-        {"cph", m.cph_ms},
-        {"complete", m.complete_ms}}},
+      {"ms", eval::ToJson(m)["ms"]},
       {"fps", m.complete_ms > 0 ? 1000.0 / m.complete_ms : 0.0},
       {"peak_rss_mb", eval::PeakRssMb()},
       {"peer", {{"ransac_full_cloud_ms", m.peer_ms}}},
