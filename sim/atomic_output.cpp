@@ -15,8 +15,8 @@ namespace {
 fs::path WithSuffix(const fs::path& p, const std::string& tag) {
   fs::path clean = p;
   if (!clean.has_filename()) clean = clean.parent_path();  // "out/" -> "out"
-  return clean.parent_path() / (clean.filename().string() + "." + tag + "-" +
-                                std::to_string(::getpid()));
+  return clean.parent_path() /
+         (clean.filename().string() + "." + tag + "-" + std::to_string(::getpid()));
 }
 
 }  // namespace
@@ -48,6 +48,12 @@ void StagedDir::Commit() {
   if (ec) throw std::runtime_error(final_.string() + ": cannot write: " + ec.message());
   committed_ = true;
   if (had_old) fs::remove_all(old, ec);
+}
+
+void WriteFile(const fs::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
 void WriteFileAtomic(const fs::path& path, std::string_view bytes) {

@@ -25,6 +25,10 @@ class StagedDir {
   bool committed_ = false;
 };
 
+// Writes a file directly: for files inside a StagedDir, which appears whole on Commit().
+// Throws std::runtime_error naming the file.
+void WriteFile(const std::filesystem::path& path, std::string_view bytes);
+
 // Writes a file through a temporary name and a rename. Throws std::runtime_error naming the file.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 

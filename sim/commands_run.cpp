@@ -1,7 +1,6 @@
 // `vwc run`: the device pipeline over a scene, a folder of rendered frames, or a PCD.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/pipeline.h"
@@ -9,6 +8,7 @@
 #include "core/warnings.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
+#include "sim/frame_io.h"
 #include "sim/frame_source.h"
 #include "sim/overlay.h"
 #include "sim/pcd_reader.h"
@@ -50,18 +50,6 @@ std::unique_ptr<FrameSource> Open(const RunOptions& o) {
   return OpenSceneOrFrames(o.source, {o.seed, true, o.frames});
 }
 
-std::string FrameFile(const char* stem, int index, const char* ext) {
-  char name[64];
-  std::snprintf(name, sizeof(name), "%s_%04d.%s", stem, index, ext);
-  return name;
-}
-
-void Write(const fs::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
-}
-
 std::vector<std::uint8_t> LabelBytes(const std::vector<core::PointLabel>& labels) {
   std::vector<std::uint8_t> out(labels.size());
   for (std::size_t i = 0; i < labels.size(); ++i) out[i] = static_cast<std::uint8_t>(labels[i]);
@@ -89,12 +77,13 @@ int Run(const RunOptions& o) {
     j["index"] = i;
     j["timestamp"] = f.frame.timestamp_s;
     j["warnings"] = {{"vibration", tactile.IsOn()}, {"sound_events", json::array()}};
-    for (const core::SoundEvent& e : sink.events) j["warnings"]["sound_events"].push_back(ToJson(e));
-    Write(staged.Path() / FrameFile("frame", i, "json"), j.dump());
+    for (const core::SoundEvent& e : sink.events)
+      j["warnings"]["sound_events"].push_back(ToJson(e));
+    WriteFile(staged.Path() / FrameFileName("frame", i, "json"), j.dump());
     // the pictures: labelled image in the thesis's colours, and the v-disparity map
-    Write(staged.Path() / FrameFile("overlay", i, "png"), OverlayPng(r.ground));
+    WriteFile(staged.Path() / FrameFileName("overlay", i, "png"), OverlayPng(r.ground));
     if (params.ground.method != core::Method::kRansac)
-      Write(staged.Path() / FrameFile("vdisparity", i, "png"), VDisparityPng(r.ground));
+      WriteFile(staged.Path() / FrameFileName("vdisparity", i, "png"), VDisparityPng(r.ground));
     // a PCD input gets its own points back with their labels
     if (!o.cloud.empty())
       WriteLabelledPcd(o.cloud, LabelBytes(r.ground.labels),
@@ -110,10 +99,12 @@ int Run(const RunOptions& o) {
   json changes = json::array();
   for (const core::VibrationChange& c : tactile.Changes())
     changes.push_back({{"time_s", c.time_s}, {"on", c.on}});
-  const json run = {{"source", source->Name()}, {"params", ToJson(params)},
-                    {"seed", o.seed},           {"frames", summary},
+  const json run = {{"source", source->Name()},
+                    {"params", ToJson(params)},
+                    {"seed", o.seed},
+                    {"frames", summary},
                     {"vibration_changes", changes}};
-  Write(staged.Path() / "run.json", run.dump(2));
+  WriteFile(staged.Path() / "run.json", run.dump(2));
   staged.Commit();
   return 0;
 }

@@ -14,19 +14,26 @@ namespace vwc::sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace {
-
-std::string FrameFile(const char* stem, int index, const char* ext) {
+std::string FrameFileName(const char* stem, int index, const char* ext) {
   char name[64];
   std::snprintf(name, sizeof(name), "%s_%04d.%s", stem, index, ext);
   return name;
 }
 
+namespace {
+
 json IntrinsicsJson(const core::Intrinsics& K) {
-  return {{"width_px", K.width_px}, {"height_px", K.height_px}, {"fx_px", K.fx_px},
-          {"fy_px", K.fy_px},       {"cx_px", K.cx_px},         {"cy_px", K.cy_px},
-          {"k1", K.k1},             {"k2", K.k2},               {"p1", K.p1},
-          {"p2", K.p2},             {"k3", K.k3}};
+  return {{"width_px", K.width_px},
+          {"height_px", K.height_px},
+          {"fx_px", K.fx_px},
+          {"fy_px", K.fy_px},
+          {"cx_px", K.cx_px},
+          {"cy_px", K.cy_px},
+          {"k1", K.k1},
+          {"k2", K.k2},
+          {"p1", K.p1},
+          {"p2", K.p2},
+          {"k3", K.k3}};
 }
 
 json MatrixJson(const Eigen::Matrix4d& T) {
@@ -76,12 +83,6 @@ std::vector<float> MeasuredDepth(const renderer::SimFrame& f) {
   return z;
 }
 
-void WriteFile(const fs::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
-}
-
 }  // namespace
 
 FrameWriter::FrameWriter(fs::path dir, FramesHeader header)
@@ -92,29 +93,29 @@ void FrameWriter::Add(const renderer::SimFrame& f) {
   const int w = clean.width_px, h = clean.height_px;
   const int i = f.index;
   // the sensor data, then the ground truth beside it
-  WriteFile(dir_ / FrameFile("cloud", i, "pcd"), CloudPcd(f.frame.points));
-  WriteFile(dir_ / FrameFile("truth", i, "pcd"), TruthPcd(f.truth.points));
-  WriteFile(dir_ / FrameFile("depth", i, "png"),
+  WriteFile(dir_ / FrameFileName("cloud", i, "pcd"), CloudPcd(f.frame.points));
+  WriteFile(dir_ / FrameFileName("truth", i, "pcd"), TruthPcd(f.truth.points));
+  WriteFile(dir_ / FrameFileName("depth", i, "png"),
             EncodePngGray16(w, h, DepthToMillimetres(MeasuredDepth(f))));
-  WriteFile(dir_ / FrameFile("truth_depth", i, "png"),
+  WriteFile(dir_ / FrameFileName("truth_depth", i, "png"),
             EncodePngGray16(w, h, DepthToMillimetres(clean.z_m)));
-  WriteFile(dir_ / FrameFile("labels", i, "png"),
+  WriteFile(dir_ / FrameFileName("labels", i, "png"),
             EncodePngIndexed(w, h, f.truth.semantic, ClassPalette()));
-  WriteFile(dir_ / FrameFile("objects", i, "png"), EncodePngGray16(w, h, clean.object_id));
-  const json entry = {{"index", i},
-                      {"timestamp", f.frame.timestamp_s},
-                      {"pose", MatrixJson(f.frame.T_world_device)},
-                      {"gravity",
-                       {f.frame.gravity_camera.x(), f.frame.gravity_camera.y(),
-                        f.frame.gravity_camera.z()}},
-                      {"display_rotation", static_cast<int>(f.frame.display_rotation)},
-                      {"points", f.frame.points.size()},
-                      {"cloud", FrameFile("cloud", i, "pcd")},
-                      {"truth", FrameFile("truth", i, "pcd")},
-                      {"depth", FrameFile("depth", i, "png")},
-                      {"truth_depth", FrameFile("truth_depth", i, "png")},
-                      {"labels", FrameFile("labels", i, "png")},
-                      {"objects", FrameFile("objects", i, "png")}};
+  WriteFile(dir_ / FrameFileName("objects", i, "png"), EncodePngGray16(w, h, clean.object_id));
+  const json entry = {
+      {"index", i},
+      {"timestamp", f.frame.timestamp_s},
+      {"pose", MatrixJson(f.frame.T_world_device)},
+      {"gravity",
+       {f.frame.gravity_camera.x(), f.frame.gravity_camera.y(), f.frame.gravity_camera.z()}},
+      {"display_rotation", static_cast<int>(f.frame.display_rotation)},
+      {"points", f.frame.points.size()},
+      {"cloud", FrameFileName("cloud", i, "pcd")},
+      {"truth", FrameFileName("truth", i, "pcd")},
+      {"depth", FrameFileName("depth", i, "png")},
+      {"truth_depth", FrameFileName("truth_depth", i, "png")},
+      {"labels", FrameFileName("labels", i, "png")},
+      {"objects", FrameFileName("objects", i, "png")}};
   frames_json_ += (count_++ ? ",\n    " : "\n    ") + entry.dump();
 }
 
@@ -207,8 +208,8 @@ std::vector<renderer::PointTruth> ReadTruth(const fs::path& path, std::size_t ex
   for (const char* f : {"pixel", "object", "class", "walkable", "flying"})
     if (!pcd.Has(f)) throw InputError(path.string() + ": field " + f + " missing");
   if (pcd.points != expected)
-    throw InputError(path.string() + ": " + std::to_string(pcd.points) +
-                     " points, its cloud has " + std::to_string(expected));
+    throw InputError(path.string() + ": " + std::to_string(pcd.points) + " points, its cloud has " +
+                     std::to_string(expected));
   std::vector<renderer::PointTruth> truth(pcd.points);
   for (std::size_t i = 0; i < pcd.points; ++i) {
     truth[i].pixel = static_cast<std::uint32_t>(pcd.columns.at("pixel")[i]);

@@ -19,6 +19,9 @@
 
 namespace vwc::sim {
 
+// Per-frame file names: "<stem>_NNNN.<ext>" (cloud_0003.pcd, overlay_0003.png, ...).
+std::string FrameFileName(const char* stem, int index, const char* ext);
+
 struct FramesHeader {
   std::string scene;
   std::uint64_t seed = 1;
