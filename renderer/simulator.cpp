@@ -34,16 +34,21 @@ SimFrame Simulator::Frame(int index) {
   // where the phone is, as motion tracking reports it
   out.pose = scene_.trajectory.At(t_s);
   // what the camera sees, then what the sensor makes of it
-  const DepthImage clean = renderer_->Render(out.pose.T_world_camera, t_s);
-  ToFOutput tof = tof_.Apply(clean, options_.noise, options_.seed, static_cast<std::uint64_t>(index));
+  DepthImage clean = renderer_->Render(out.pose.T_world_camera, t_s);
+  const auto frame_index = static_cast<std::uint64_t>(index);
+  if (options_.truth) {
+    ToFOutput tof = tof_.Apply(std::move(clean), options_.noise, options_.seed, frame_index);
+    out.frame.points = std::move(tof.points);
+    out.truth = std::move(tof.truth);
+  } else {
+    out.frame.points = tof_.Points(clean, options_.noise, options_.seed, frame_index);
+  }
   // the frame as the Tango service delivers it
   out.frame.timestamp_s = t_s;
-  out.frame.points = std::move(tof.points);
   out.frame.T_world_device = out.pose.T_world_device.matrix();
   out.frame.gravity_camera = GravityInCamera(out.pose.T_world_camera);
   out.frame.intrinsics = profile_.intrinsics;
   out.frame.display_rotation = out.pose.display_rotation;
-  out.truth = std::move(tof.truth);
   return out;
 }
 

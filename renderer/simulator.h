@@ -15,6 +15,7 @@ struct SimulatorOptions {
   std::uint64_t seed = 1;  // all noise comes from this seed
   bool noise = true;       // off: clean depth (range limits and specular holes still apply)
   double period_s = 0.2;   // 5 FPS (§3.1)
+  bool truth = true;       // off: SimFrame::truth stays empty (nothing to score, e.g. vwc audio)
 };
 
 struct SimFrame {

@@ -288,26 +288,10 @@ void ToFModel::CheckImage(const DepthImage& clean) const {
                                 " has no entry in the surface table");
 }
 
-ToFOutput ToFModel::Apply(const DepthImage& clean, bool noise_on, std::uint64_t seed,
-                          std::uint64_t frame_index) const {
-  ToFOutput out;
-  Apply(clean, noise_on, seed, frame_index, out);
-  return out;
-}
-
-void ToFModel::Apply(const DepthImage& clean, bool noise_on, std::uint64_t seed,
-                     std::uint64_t frame_index, ToFOutput& out) const {
+template <typename Emit>
+void ToFModel::ForEachReturn(const DepthImage& clean, bool noise_on, std::uint64_t seed,
+                             std::uint64_t frame_index, Emit&& emit) const {
   CheckImage(clean);
-  const std::size_t n = clean.PixelCount();
-  out.points.clear();
-  out.points.reserve(n);
-  out.truth.points.clear();
-  out.truth.points.reserve(n);
-  out.truth.clean = clean;
-  // the class image (kNone where nothing is hit)
-  out.truth.semantic.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    out.truth.semantic[i] = static_cast<std::uint8_t>(objects_[clean.object_id[i]].truth.semantic);
   // one pass over the pixels, row-major: a measurement or a hole
   const CounterRng rng(seed, frame_index);
   Measurement m;
@@ -317,12 +301,39 @@ void ToFModel::Apply(const DepthImage& clean, bool noise_on, std::uint64_t seed,
       const std::size_t i = clean.Index(u, v);
       // the point z * ray with its confidence
       const Eigen::Vector3f p = m.z_m * rays_[i];
-      out.points.push_back(core::PointXYZC{p.x(), p.y(), p.z(), m.response.confidence});
-      // its ground truth
-      PointTruth& truth = out.truth.points.emplace_back(objects_[clean.object_id[i]].truth);
-      truth.pixel = static_cast<std::uint32_t>(i);
-      truth.flying = m.flying;
+      emit(i, core::PointXYZC{p.x(), p.y(), p.z(), m.response.confidence}, m.flying);
     }
+}
+
+ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
+                          std::uint64_t frame_index) const {
+  ToFOutput out;
+  const std::size_t n = clean.PixelCount();
+  out.points.reserve(n);
+  out.truth.points.reserve(n);
+  // every return with its ground truth
+  ForEachReturn(clean, noise_on, seed, frame_index,
+                [&](std::size_t i, const core::PointXYZC& p, bool flying) {
+                  out.points.push_back(p);
+                  PointTruth& truth = out.truth.points.emplace_back(objects_[clean.object_id[i]].truth);
+                  truth.pixel = static_cast<std::uint32_t>(i);
+                  truth.flying = flying;
+                });
+  // the class image (kNone where nothing is hit)
+  out.truth.semantic.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out.truth.semantic[i] = static_cast<std::uint8_t>(objects_[clean.object_id[i]].truth.semantic);
+  out.truth.clean = std::move(clean);
+  return out;
+}
+
+std::vector<core::PointXYZC> ToFModel::Points(const DepthImage& clean, bool noise_on,
+                                              std::uint64_t seed, std::uint64_t frame_index) const {
+  std::vector<core::PointXYZC> points;
+  points.reserve(clean.PixelCount());
+  ForEachReturn(clean, noise_on, seed, frame_index,
+                [&](std::size_t, const core::PointXYZC& p, bool) { points.push_back(p); });
+  return points;
 }
 
 }  // namespace vwc::renderer

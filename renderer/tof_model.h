@@ -83,12 +83,11 @@ class ToFModel {
   // Same inputs and seed -> identical output. Points come in row-major pixel order. Throws
   // std::invalid_argument when the image does not match the intrinsics or holds an object id
   // beyond the surface table.
-  ToFOutput Apply(const DepthImage& clean, bool noise_on, std::uint64_t seed,
+  ToFOutput Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
                   std::uint64_t frame_index) const;
-  // The same into `out`, reusing its buffers: no allocation once they have grown to a frame
-  // (per-frame allocation of ~1.5 MB costs page faults on some systems).
-  void Apply(const DepthImage& clean, bool noise_on, std::uint64_t seed, std::uint64_t frame_index,
-             ToFOutput& out) const;
+  // The same points without their ground truth (what a pipeline run with nothing to score needs).
+  std::vector<core::PointXYZC> Points(const DepthImage& clean, bool noise_on, std::uint64_t seed,
+                                      std::uint64_t frame_index) const;
 
   const SensorProfile& Profile() const { return profile_; }
 
@@ -119,6 +118,10 @@ class ToFModel {
   bool Measure(const DepthImage& clean, int u, int v, bool noise_on, const CounterRng& rng,
                Measurement& m) const;
   void CheckImage(const DepthImage& clean) const;
+  // emit(pixel, point, flying) for every pixel that returns, in row-major order
+  template <typename Emit>
+  void ForEachReturn(const DepthImage& clean, bool noise_on, std::uint64_t seed,
+                     std::uint64_t frame_index, Emit&& emit) const;
 
   SensorProfile profile_;
   std::vector<ObjectResponse> objects_;    // by object id

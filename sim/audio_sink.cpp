@@ -404,9 +404,11 @@ std::size_t LoopbackSink::EventCount() const {
   return events_.size();
 }
 
-void LoopbackSink::RenderAhead(double from_s) {
+void LoopbackSink::RenderAhead(double from_s, double expected_to_s) {
   if (thread_.joinable() || !first_) throw std::logic_error("RenderAhead: only once, first");
   ahead_ = std::make_unique<Stream>(std::move(first_), from_s);
+  ahead_->audio.samples.reserve(
+      static_cast<std::size_t>(2 * SampleAt(expected_to_s, from_s, ahead_->audio.rate_hz)));
   thread_ = std::thread([this] { AheadLoop(); });
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <utility>
@@ -122,12 +123,15 @@ void PrintSummary(const AudioOptions& o, const AudioRun& r) {
 // The frames through the driver, the sink rendering alongside; the simulated times of the first
 // and the last frame.
 std::pair<double, double> PlayThrough(FrameSource& source, core::LockstepDriver& driver,
-                                      LoopbackSink& sink) {
+                                      LoopbackSink& sink, double frame_period_s) {
   double first_s = 0, last_s = 0;
   // the next frames render on a second thread while the pipeline runs on this one
   ForEachFrame(source, [&](SourceFrame& f) {
     // the preview starts with the first frame, rendered on the sink's thread as frames come
-    if (f.index == 0) first_s = f.frame.timestamp_s, sink.RenderAhead(first_s);
+    if (f.index == 0) {
+      first_s = f.frame.timestamp_s;
+      sink.RenderAhead(first_s, first_s + source.Count() * frame_period_s);
+    }
     const core::FrameResult r = driver.Step(f.frame);
     // the listener follows the device every frame
     sink.MoveListener(r.device);
@@ -157,9 +161,13 @@ int Run(const AudioOptions& o) {
   const double frame_period_s = acoustic.cycle_period_s;  // one warning cycle per frame, 5 FPS
   // everything that can be checked before the work: the output, the audio device, the source
   CheckWritable(o.out);
-  LoopbackSink sink(SinkParams(o));
+  // the audio device opens on a second thread while the scene loads and its renderer starts
+  std::future<std::unique_ptr<LoopbackSink>> opening = std::async(
+      std::launch::async, [&o] { return std::make_unique<LoopbackSink>(SinkParams(o)); });
   std::unique_ptr<FrameSource> source =
-      OpenSceneOrFrames(o.source, {o.seed, true, MaxFrames(o.seconds, frame_period_s)});
+      OpenSceneOrFrames(o.source, {o.seed, true, MaxFrames(o.seconds, frame_period_s), false});
+  const std::unique_ptr<LoopbackSink> sink_owner = opening.get();
+  LoopbackSink& sink = *sink_owner;
   const core::PipelineParams params = PipelineParamsFor(o.method, *source);
   if (source->Count() == 0) throw InputError(o.source + ": no frames");
   // the batch driver: ground detection, the CPH, then each warning module in turn (§3.4.3)
@@ -169,7 +177,7 @@ int Run(const AudioOptions& o) {
                               params.cph);
   AudioRun run;
   run.source = source->Name();
-  const auto [first_s, last_s] = PlayThrough(*source, driver, sink);
+  const auto [first_s, last_s] = PlayThrough(*source, driver, sink, frame_period_s);
   run.frames_s = Seconds(start);
   // the preview: from the first frame to the end of the last warning cycle
   const Clock::time_point audio_start = Clock::now();

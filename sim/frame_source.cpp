@@ -30,7 +30,7 @@ class SceneSource : public FrameSource {
   SceneSource(scenes::Scene scene, SceneSourceOptions options)
       : scene_(std::move(scene)),
         sim_(scene_, renderer::LoadSensorProfile(scene_.sensor),
-             {options.seed, options.noise, 0.2}),
+             {options.seed, options.noise, 0.2, options.truth}),
         count_(options.max_frames > 0 ? std::min(options.max_frames, sim_.FrameCount())
                                       : sim_.FrameCount()) {}
   std::string Name() const override { return scene_.name; }

@@ -39,6 +39,7 @@ struct SceneSourceOptions {
   std::uint64_t seed = 1;
   bool noise = true;
   int max_frames = 0;  // 0: the whole scene
+  bool truth = true;   // off: frames come without ground truth (nothing to score)
 };
 
 // Calls `use` on every frame of the source in order, while one producer thread renders the next

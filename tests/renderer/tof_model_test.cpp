@@ -398,11 +398,17 @@ TEST(ToFModel, DeterministicPerSeedAndFrame) {
   EXPECT_TRUE(SameBytes(a, ToFModel(SensorProfile{}, TestSurfaces()).Apply(clean, true, 42, 3)));
   EXPECT_FALSE(SameBytes(a, model.Apply(clean, true, 43, 3)));  // another seed
   EXPECT_FALSE(SameBytes(a, model.Apply(clean, true, 42, 4)));  // another frame
-  // the buffer-reusing overload gives the same bytes, whatever the buffer held before
-  ToFOutput reused = model.Apply(Wall(K, 2.0f, 1.0f, kGrey), true, 1, 0);
-  model.Apply(clean, true, 42, 3, reused);
-  EXPECT_TRUE(SameBytes(a, reused));
-  EXPECT_EQ(reused.truth.semantic, a.truth.semantic);
+}
+
+// Points is Apply without the truth: the same points, byte for byte.
+TEST(ToFModel, PointsWithoutTruthAreApplysPoints) {
+  const core::Intrinsics K;
+  const DepthImage clean = Mixed(K);
+  const ToFModel model(SensorProfile{}, TestSurfaces());
+  const std::vector<core::PointXYZC> points = model.Points(clean, true, 42, 3);
+  const ToFOutput full = model.Apply(clean, true, 42, 3);
+  ASSERT_EQ(points.size(), full.points.size());
+  EXPECT_EQ(std::memcmp(points.data(), full.points.data(), points.size() * sizeof(points[0])), 0);
 }
 
 // --- the output contract
