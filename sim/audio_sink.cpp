@@ -309,7 +309,11 @@ ALuint AlScene::NextSource() {
 // One render of the timeline through one loopback device: the steps are taken as they are
 // recorded, kept in RendersBefore order, and rendered up to a horizon.
 struct LoopbackSink::Stream {
-  Stream(std::unique_ptr<AlScene> scene, double from) : al(std::move(scene)), from_s(from) {
+  // Mixed after a burst's last sample: the HRTF's tail (57 samples at 48 kHz) with a margin.
+  static constexpr double kTailS = 0.02;
+
+  Stream(std::unique_ptr<AlScene> scene, double from, bool skip)
+      : al(std::move(scene)), from_s(from), skip_silence(skip) {
     audio.rate_hz = al->Info().rate_hz;
   }
 
@@ -336,17 +340,24 @@ struct LoopbackSink::Stream {
       // mix up to the step, then take it
       const TimelineStep& step = pending[next];
       RenderTo(step.sample);
-      if (step.kind == TimelineStep::Kind::kListener)
+      if (step.kind == TimelineStep::Kind::kListener) {
         al->Listen(poses[step.index]);
-      else
-        al->Start(events[step.index]);
+      } else {
+        // the burst sounds, with its tail, until here
+        const core::SoundEvent& e = events[step.index];
+        al->Start(e);
+        audible_until =
+            std::max(audible_until, step.sample + SampleAt(e.duration_s + kTailS, 0, audio.rate_hz));
+      }
     }
     RenderTo(horizon);
   }
 
+  // Mixes up to `sample`; what lies past the last audible sample stays zero unmixed.
   void RenderTo(std::int64_t sample) {
     if (sample <= rendered) return;
-    al->RenderInto(audio.samples.data() + 2 * rendered, sample - rendered);
+    const std::int64_t mixed_to = skip_silence ? std::clamp(audible_until, rendered, sample) : sample;
+    if (mixed_to > rendered) al->RenderInto(audio.samples.data() + 2 * rendered, mixed_to - rendered);
     rendered = sample;
   }
 
@@ -358,6 +369,8 @@ struct LoopbackSink::Stream {
   std::vector<core::SoundEvent> events;
   std::vector<TimelineStep> pending;  // in RendersBefore order, from `next` on
   std::size_t next = 0;
+  bool skip_silence = true;
+  std::int64_t audible_until = 0;  // no burst or tail sounds from this sample on
 };
 
 LoopbackSink::LoopbackSink(AudioSinkParams params)
@@ -406,7 +419,7 @@ std::size_t LoopbackSink::EventCount() const {
 
 void LoopbackSink::RenderAhead(double from_s, double expected_to_s) {
   if (thread_.joinable() || !first_) throw std::logic_error("RenderAhead: only once, first");
-  ahead_ = std::make_unique<Stream>(std::move(first_), from_s);
+  ahead_ = std::make_unique<Stream>(std::move(first_), from_s, params_.skip_silence);
   ahead_->audio.samples.reserve(
       static_cast<std::size_t>(2 * SampleAt(expected_to_s, from_s, ahead_->audio.rate_hz)));
   thread_ = std::thread([this] { AheadLoop(); });
@@ -451,7 +464,7 @@ StereoAudio LoopbackSink::Render(double from_s, double to_s) {
     std::unique_ptr<AlScene> al =
         first_ ? std::move(first_)
                : std::make_unique<AlScene>(OpenLoopbackDevice(params_.output), params_, true);
-    stream = std::make_unique<Stream>(std::move(al), from_s);
+    stream = std::make_unique<Stream>(std::move(al), from_s, params_.skip_silence);
   }
   // the rest of the records, up to the end
   {

@@ -50,6 +50,12 @@ struct SoundParams {
 struct AudioSinkParams {
   AudioOutputParams output;
   SoundParams sound;
+  // The loopback device mixes only while a burst or its HRTF tail can sound (the tail is 57
+  // samples at 48 kHz, measured; 20 ms are mixed after each burst's end) and leaves the silence
+  // between as zeros: the same samples, byte for byte, for a fraction of the work (OpenAL Soft's
+  // HRTF mixing costs about 4 ms per second of audio even with nothing playing). false: every
+  // sample is mixed (the reference the tests compare with).
+  bool skip_silence = true;
 };
 
 // The HRTF data sets OpenAL Soft offers (alcGetStringiSOFT(ALC_HRTF_SPECIFIER_SOFT)), e.g.

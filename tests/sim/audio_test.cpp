@@ -300,6 +300,26 @@ TEST(LoopbackSink, RenderingAheadGivesTheSameSamples) {
   EXPECT_EQ(ahead.Render(0, 2.0).samples, batch.Render(0, 2.0).samples);
 }
 
+// AudioSinkParams::skip_silence: leaving the silence unmixed changes no sample, with HRTF and
+// without, whatever the gaps (shorter and longer than the 20 ms tail) and the listener's turns.
+TEST(LoopbackSink, SkippingTheSilenceGivesTheSameSamples) {
+  auto render = [](bool hrtf, bool skip) {
+    AudioSinkParams params;
+    params.output.hrtf = hrtf;
+    params.skip_silence = skip;
+    LoopbackSink sink(params);
+    for (int i = 0; i < 12; ++i) {
+      // bursts 10 ms to 300 ms apart, two of them overlapping, from all around; turning
+      const double t = 0.025 * i * i, heading = 200 + 15 * i;
+      sink.Play(Burst(std::cos(i), std::sin(i) - 1, t, heading), Device(t, heading));
+      if (i % 4 == 1) sink.Play(Burst(-1, -2, t + 0.01, heading), Device(t, heading));
+      sink.MoveListener(Device(t + 0.05, heading + 40));
+    }
+    return sink.Render(0, 4.0).samples;
+  };
+  for (bool hrtf : {true, false}) EXPECT_EQ(render(hrtf, true), render(hrtf, false)) << hrtf;
+}
+
 TEST(LoopbackSink, BurstInThePastStartsAtTheListenersLatestPose) {
   LoopbackSink sink;
   sink.MoveListener(Device(0.5));
