@@ -63,6 +63,18 @@ void BM_ToFModel(benchmark::State& state) {
 }
 BENCHMARK(BM_ToFModel)->Unit(benchmark::kMillisecond);
 
+// The points alone, without the ground truth (what a pipeline run with nothing to score needs).
+void BM_ToFPoints(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  const renderer::ToFModel tof(f.profile, renderer::SurfaceTable(f.scene));
+  int i = 0;
+  for (auto _ : state) {
+    const renderer::SimFrame& frame = f.frames[i % kFrames];
+    benchmark::DoNotOptimize(tof.Points(frame.truth.clean, true, 1, i++));
+  }
+}
+BENCHMARK(BM_ToFPoints)->Unit(benchmark::kMillisecond);
+
 void BM_Organize(benchmark::State& state) {
   Fixture& f = Fixture::Get();
   int i = 0;

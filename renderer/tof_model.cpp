@@ -13,24 +13,34 @@ namespace vwc::renderer {
 
 namespace {
 
-// One random stream per effect (CounterRng keys streams 0..7 per pixel): switching one effect
-// off leaves the others' numbers as they were.
-constexpr std::uint64_t kAxialStream = 0;
-constexpr std::uint64_t kDropoutStream = 1;
-constexpr std::uint64_t kFlyingChanceStream = 2;
-constexpr std::uint64_t kFlyingMixStream = 3;
+// The random blocks of a pixel (CounterRng::Bits): block 0 feeds dropout and axial noise, whose
+// draws every returning pixel needs, block 1 the flying pixels, hashed at edge pixels only.
+constexpr std::uint64_t kDropoutAxialBlock = 0;
+constexpr std::uint64_t kFlyingBlock = 1;
 
 // The response table: nodes at the floats 2^-24 .. 2^6 whose low 18 mantissa bits are zero,
-// 32 per octave; between two nodes the float's bits are linear in the amplitude.
-constexpr float kFirstNodeAmplitude = 0x1p-24f;
-constexpr float kLastNodeAmplitude = 0x1p+6f;
+// 32 per octave; between two nodes the float's bits are linear in the amplitude. The last node
+// is repeated once, so that an amplitude clamped onto it still has a next node.
 constexpr int kNodeShift = 23 - 5;
-constexpr std::uint32_t kFirstNodeBits = std::bit_cast<std::uint32_t>(kFirstNodeAmplitude);
-constexpr std::uint32_t kLastNode =
-    (std::bit_cast<std::uint32_t>(kLastNodeAmplitude) - kFirstNodeBits) >> kNodeShift;
+constexpr std::int32_t kNodeMask = (1 << kNodeShift) - 1;
+constexpr float kNodeFraction = 1.0f / (1 << kNodeShift);  // of the low bits, per unit
+constexpr std::uint32_t kFirstNodeBits = std::bit_cast<std::uint32_t>(0x1p-24f);
+constexpr std::int32_t kLastNodeOffset =
+    static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(0x1p+6f) - kFirstNodeBits);
+constexpr std::int32_t kLastNode = kLastNodeOffset >> kNodeShift;
 
-// A standard normal deviate from a uniform one in (0, 1): the normal quantile by Acklam's
-// rational approximation (relative error < 1.2e-9), one uniform per deviate.
+// The normal quantile table: nodes at the same 32 floats per octave of p, from 2^-33 (the least
+// p that 31 random bits give) to 1/2 (whose node has no rise).
+constexpr std::uint32_t kFirstQuantileBits = std::bit_cast<std::uint32_t>(0x1p-33f);
+constexpr std::uint32_t kLastQuantileNode =
+    (std::bit_cast<std::uint32_t>(0x1p-1f) - kFirstQuantileBits) >> kNodeShift;
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+// The reflectivity of what sends no light back (no surface, a specular hole).
+constexpr float kNoLight = std::numeric_limits<float>::quiet_NaN();
+
+// The standard normal quantile, for the table: Acklam's rational approximation (relative error
+// < 1.2e-9), refined by one Halley step on the exact CDF to double precision.
 double NormalQuantile(double p) {
   static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
                                  -2.759285104469687e+02, 1.383577518672690e+02,
@@ -44,17 +54,52 @@ double NormalQuantile(double p) {
   static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
                                  2.445134137142996e+00, 3.754408661907416e+00};
   constexpr double kTail = 0.02425;
-  // central region: rational function of (p - 1/2)
+  double x = 0;
   if (p > kTail && p < 1 - kTail) {
+    // central region: rational function of (p - 1/2)
     const double q = p - 0.5, r = q * q;
-    return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-           (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  } else {
+    // tails: rational function of sqrt(-2 ln p), odd in p - 1/2
+    const double q = std::sqrt(-2 * std::log(std::min(p, 1 - p)));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    x = p < 0.5 ? x : -x;
   }
-  // tails: rational function of sqrt(-2 ln p), odd in p - 1/2
-  const double q = std::sqrt(-2 * std::log(std::min(p, 1 - p)));
-  const double x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-                   ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  return p < 0.5 ? x : -x;
+  // Halley's step on Phi(x) - p
+  const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
+  const double u = e * std::sqrt(2 * M_PI) * std::exp(x * x / 2);
+  return x - u / (1 + x * u / 2);
+}
+
+// The least float >= x, and the greatest <= x.
+float RoundedUp(double x) {
+  const float f = static_cast<float>(x);
+  return f >= x ? f : std::nextafter(f, kInfinity);
+}
+float RoundedDown(double x) {
+  const float f = static_cast<float>(x);
+  return f <= x ? f : std::nextafter(f, -kInfinity);
+}
+
+// Linear interpolation from lo to hi.
+float Lerp(float lo, float hi, float t) { return lo + t * (hi - lo); }
+
+// Where an amplitude falls in the response table: node and fraction t of the way to the next.
+struct TablePosition {
+  std::int32_t node = 0;
+  float t = 0;
+};
+TablePosition AmplitudePosition(float amplitude) {
+  // the float's bits past the first node, clamped to the table: an amplitude below it onto the
+  // first node, above it onto the last, which is repeated (a NaN or a < 0 onto either end:
+  // callers mask those with a > 0)
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(amplitude);
+  const std::int32_t offset =
+      std::clamp(static_cast<std::int32_t>(bits - kFirstNodeBits), 0, kLastNodeOffset);
+  return TablePosition{offset >> kNodeShift,
+                       static_cast<float>(offset & kNodeMask) * kNodeFraction};
 }
 
 void Require(bool condition, const char* field, const char* rule) {
@@ -132,60 +177,180 @@ std::vector<Surface> SurfaceTable(const scenes::Scene& scene) {
 ToFModel::ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces)
     : profile_(profile) {
   CheckProfile(profile_);
-  // per object id: reflectivity, whether light comes back, and the truth of its points
-  objects_.resize(std::max<std::size_t>(surfaces.size(), 1));
+  // per object id: the reflectivity of a surface that sends light back, and the truth of its points
+  const std::size_t ids = std::max<std::size_t>(surfaces.size(), 1);
+  light_reflectivity_.assign(ids, kNoLight);
+  truth_.assign(ids, PointTruth{});
   for (std::size_t id = 1; id < surfaces.size(); ++id) {
     const Surface& s = surfaces[id];
-    ObjectResponse& o = objects_[id];
-    o.reflectivity = static_cast<float>(s.reflectivity);
-    o.sends_light = !(profile_.noise.specular_holes && s.specular);
-    o.truth = PointTruth{0, static_cast<std::uint16_t>(id), s.semantic,
-                         scenes::IsWalkable(s.semantic), false};
+    const bool specular_hole = profile_.noise.specular_holes && s.specular;
+    light_reflectivity_[id] = specular_hole ? kNoLight : static_cast<float>(s.reflectivity);
+    truth_[id] = PointTruth{0, static_cast<std::uint16_t>(id), s.semantic,
+                            scenes::IsWalkable(s.semantic), false};
   }
   // the distorted camera's ray of every native pixel, row-major
   const core::Intrinsics& K = profile_.intrinsics;
   const std::size_t n = static_cast<std::size_t>(K.width_px) * K.height_px;
   rays_.reserve(n);
-  ray_length_.reserve(n);
   inverse_ray_length_.reserve(n);
+  amplitude_scale_.reserve(n);
   for (int v = 0; v < K.height_px; ++v)
     for (int u = 0; u < K.width_px; ++u) {
-      rays_.push_back(core::PixelRay(K, Eigen::Vector2d(u, v)).cast<float>());
-      ray_length_.push_back(rays_.back().norm());
-      inverse_ray_length_.push_back(1.0f / ray_length_.back());
-      // cos of the angle off the axis is 1 / |ray| for a ray (x, y, 1)
-      illumination_.push_back(std::pow(inverse_ray_length_.back(),
-                                       static_cast<float>(profile.noise.illumination_falloff)));
+      const Eigen::Vector3d ray = core::PixelRay(K, Eigen::Vector2d(u, v));
+      rays_.push_back(ray.cast<float>());
+      inverse_ray_length_.push_back(static_cast<float>(1 / ray.norm()));
+      // cos of the angle off the axis is 1 / |ray| for a ray (x, y, 1); r^2 = z^2 |ray|^2
+      const double illumination = std::pow(ray.norm(), -profile_.noise.illumination_falloff);
+      amplitude_scale_.push_back(static_cast<float>(illumination / ray.squaredNorm()));
     }
-  // the amplitude response at every table node
-  const std::uint32_t last_bits = std::bit_cast<std::uint32_t>(kLastNodeAmplitude);
-  for (std::uint32_t bits = kFirstNodeBits; bits <= last_bits; bits += 1u << kNodeShift) {
-    const double a = std::bit_cast<float>(bits);
-    response_.push_back(Response{static_cast<float>(ReturnProbability(profile_.noise, a)),
-                                 static_cast<float>(AxialSigmaM(profile_.noise, a)),
+  // the amplitude response at every table node, the last one twice
+  for (std::int32_t k = 0; k <= kLastNode + 1; ++k) {
+    const double a = std::bit_cast<float>(kFirstNodeBits + (std::min(k, kLastNode) << kNodeShift));
+    return_probability_.push_back(static_cast<float>(ReturnProbability(profile_.noise, a)));
+    response_.push_back(Response{static_cast<float>(AxialSigmaM(profile_.noise, a)),
                                  static_cast<float>(Confidence(profile_.noise, a))});
   }
+  // -Q(p) at every quantile node, and its rise to the next
+  for (std::uint32_t k = 0; k <= kLastQuantileNode; ++k) {
+    const double p = std::bit_cast<float>(kFirstQuantileBits + (k << kNodeShift));
+    normal_quantile_.push_back(QuantileNode{static_cast<float>(-NormalQuantile(p)), 0});
+  }
+  for (std::uint32_t k = 0; k < kLastQuantileNode; ++k)
+    normal_quantile_[k].rise = normal_quantile_[k + 1].magnitude - normal_quantile_[k].magnitude;
+  // the range limits as floats, rounded inwards: a float depth compares with them as with the
+  // limits themselves (none: only z > 0 and finite)
+  const bool limits = profile_.noise.range_limits;
+  near_limit_m_ = limits ? RoundedUp(profile_.min_range_m) : 0.0f;
+  far_limit_m_ = limits ? RoundedDown(profile_.max_range_m) : kInfinity;
+  // the flying chance as a threshold on 32 random bits (2^32 at probability 1: always)
+  flying_threshold_ = static_cast<std::int64_t>(profile_.noise.flying_probability * 0x1p32);
 }
 
-inline ToFModel::Response ToFModel::ResponseAt(float amplitude) const {
-  // no light: no return, no confidence
-  if (!(amplitude > 0)) return Response{0, std::numeric_limits<float>::infinity(), 0};
-  // the node below the amplitude (the last node counts as the end of the one before)
-  const float a = std::clamp(amplitude, kFirstNodeAmplitude, kLastNodeAmplitude);
-  const std::uint32_t offset = std::bit_cast<std::uint32_t>(a) - kFirstNodeBits;
-  const std::uint32_t k = std::min(offset >> kNodeShift, kLastNode - 1);
-  // the fraction of the way to the next node, and linear interpolation between the two
-  const float t = static_cast<float>(offset - (k << kNodeShift)) * (1.0f / (1u << kNodeShift));
-  const Response& lo = response_[k];
-  const Response& hi = response_[k + 1];
-  return Response{lo.return_probability + t * (hi.return_probability - lo.return_probability),
-                  lo.sigma_m + t * (hi.sigma_m - lo.sigma_m),
-                  lo.confidence + t * (hi.confidence - lo.confidence)};
+ToFModel::RowScratch::RowScratch(std::size_t width)
+    : amplitude(width),
+      return_threshold(width),
+      sends_light(width),
+      maybe_edge(width),
+      pixel(width),
+      survivor_amplitude(width),
+      axial_bits(width),
+      z_m(width),
+      confidence(width),
+      flying(width),
+      point(width) {}
+
+inline ToFModel::Effects ToFModel::EffectsOf(bool noise_on) const {
+  const ToFNoiseParams& noise = profile_.noise;
+  return Effects{noise_on, noise_on && noise.dropout, noise_on && noise.flying_pixels,
+                 noise_on && noise.axial_noise};
+}
+
+inline float ToFModel::NormalDeviate(std::uint32_t bits) const {
+  // the low 31 bits: a lower-tail probability p, uniform in (0, 1/2]
+  const float p =
+      (static_cast<float>(static_cast<std::int32_t>(bits & 0x7fffffffu)) + 0.5f) * 0x1p-32f;
+  // -Q(p) between the two nodes around p
+  const std::uint32_t offset = std::bit_cast<std::uint32_t>(p) - kFirstQuantileBits;
+  const QuantileNode& node = normal_quantile_[offset >> kNodeShift];
+  const float t = static_cast<float>(static_cast<std::int32_t>(offset) & kNodeMask) * kNodeFraction;
+  const float magnitude = node.magnitude + t * node.rise;
+  // the top bit: which side of the mean
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(magnitude) ^ (bits & 0x80000000u));
 }
 
 inline bool ToFModel::SendsLightBack(const DepthImage& clean, std::size_t i) const {
   // a surface that is not a specular hole
-  return HasSurface(clean, i) && objects_[clean.object_id[i]].sends_light;
+  return HasSurface(clean, i) && !std::isnan(light_reflectivity_[clean.object_id[i]]);
+}
+
+// The per-pixel and per-survivor loops below are written for the vectoriser: selects instead of
+// branches, and "ivdep": no pixel's result depends on another's.
+template <bool kNoise>
+inline void ToFModel::RowAmplitudes(const DepthImage& clean, int v, RowScratch& row) const {
+  const std::size_t first = clean.Index(0, v), width = row.amplitude.size();
+#pragma GCC ivdep
+  for (std::size_t u = 0; u < width; ++u) {
+    const std::size_t i = first + u;
+    const float z_m = clean.z_m[i];
+    // cos(incidence) clamped to [0, 1] (a NaN to 0)
+    const float cos_raw = clean.cos_incidence[i];
+    const float cos_positive = cos_raw > 0.0f ? cos_raw : 0.0f;
+    const float cos_incidence = cos_positive < 1.0f ? cos_positive : 1.0f;
+    // a = reflectivity * cos(incidence) * cos^n(off axis) / (z |ray|)^2
+    const float reflectivity = light_reflectivity_[clean.object_id[i]];
+    const float a = reflectivity * cos_incidence * amplitude_scale_[i] / (z_m * z_m);
+    row.amplitude[u] = a;
+    // P(return) between the table nodes around a, in units of 2^-24
+    const TablePosition at = AmplitudePosition(a);
+    row.return_threshold[u] =
+        Lerp(return_probability_[at.node], return_probability_[at.node + 1], at.t) * 0x1p24f;
+    // light comes back from a surface that is not a specular hole (kNoLight and a NaN depth
+    // fail every comparison); with the noise on, only with some amplitude
+    row.sends_light[u] =
+        !std::isnan(reflectivity) & (z_m > 0) & (z_m < kInfinity) & (!kNoise | (a > 0));
+  }
+}
+
+inline void ToFModel::RowEdges(const DepthImage& clean, int v, RowScratch& row) const {
+  const std::size_t first = clean.Index(0, v), width = row.maybe_edge.size();
+  // on the image's border every pixel may be an edge
+  std::fill(row.maybe_edge.begin(), row.maybe_edge.end(), 1);
+  if (v == 0 || v + 1 >= clean.height_px) return;
+  // inside it, a pixel with a jump above the threshold to a 4-neighbour (a NaN is no "<=")
+  const float threshold_m = static_cast<float>(profile_.noise.flying_threshold_m);
+#pragma GCC ivdep
+  for (std::size_t u = 1; u + 1 < width; ++u) {
+    const std::size_t i = first + u;
+    const float z_m = clean.z_m[i];
+    const bool smooth = (std::abs(clean.z_m[i - 1] - z_m) <= threshold_m) &
+                        (std::abs(clean.z_m[i + 1] - z_m) <= threshold_m) &
+                        (std::abs(clean.z_m[i - width] - z_m) <= threshold_m) &
+                        (std::abs(clean.z_m[i + width] - z_m) <= threshold_m);
+    row.maybe_edge[u] = !smooth;
+  }
+}
+
+template <bool kNoise, bool kDropout>
+inline void ToFModel::RowSurvivors(const DepthImage& clean, int v, const CounterRng& rng,
+                                   RowScratch& row) const {
+  const std::size_t first = clean.Index(0, v), width = row.amplitude.size();
+  // every pixel is written at the end of the list, the survivors advance it: no branch
+  std::size_t count = 0;
+  for (std::size_t u = 0; u < width; ++u) {
+    const std::size_t i = first + u;
+    const std::uint64_t bits = kNoise ? rng.Bits(i, kDropoutAxialBlock) : 0;
+    // dropout: returns when the stream's top 24 bits, over 2^24, are below P(return)
+    const float draw = static_cast<float>(static_cast<std::int32_t>(High32(bits) >> 8));
+    const bool returns = !kDropout | (draw < row.return_threshold[u]);
+    row.pixel[count] = static_cast<std::uint32_t>(i);
+    row.survivor_amplitude[count] = row.amplitude[u];
+    row.axial_bits[count] = Low32(bits);
+    count += row.sends_light[u] & returns;
+  }
+  row.survivors = count;
+}
+
+template <bool kAxial>
+inline void ToFModel::SurvivorResponses(const DepthImage& clean, RowScratch& row) const {
+  const std::size_t survivors = row.survivors;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < survivors; ++k) {
+    // sigma(a) and C(a) between the table nodes around a
+    const float a = row.survivor_amplitude[k];
+    const TablePosition at = AmplitudePosition(a);
+    const Response& lo = response_[at.node];
+    const Response& hi = response_[at.node + 1];
+    // no light, no confidence
+    row.confidence[k] = static_cast<float>(a > 0) * Lerp(lo.confidence, hi.confidence, at.t);
+    // the clean depth, plus the axial noise: Gaussian in range along the ray, seen in depth
+    const std::uint32_t i = row.pixel[k];
+    if constexpr (kAxial)
+      row.z_m[k] = clean.z_m[i] + Lerp(lo.sigma_m, hi.sigma_m, at.t) *
+                                      NormalDeviate(row.axial_bits[k]) * inverse_ray_length_[i];
+    else
+      row.z_m[k] = clean.z_m[i];
+    row.flying[k] = 0;
+  }
 }
 
 inline bool ToFModel::FlyingPartner(const DepthImage& clean, int u, int v,
@@ -194,13 +359,6 @@ inline bool ToFModel::FlyingPartner(const DepthImage& clean, int u, int v,
   const float z_m = clean.z_m[i];
   const float threshold_m = static_cast<float>(profile_.noise.flying_threshold_m);
   const int w = clean.width_px;
-  const bool interior = u > 0 && u + 1 < w && v > 0 && v + 1 < clean.height_px;
-  // inside the image, no jump above the threshold: not an edge (a NaN neighbour is no "<=")
-  if (interior && (std::abs(clean.z_m[i - 1] - z_m) <= threshold_m) &
-                      (std::abs(clean.z_m[i + 1] - z_m) <= threshold_m) &
-                      (std::abs(clean.z_m[i - w] - z_m) <= threshold_m) &
-                      (std::abs(clean.z_m[i + w] - z_m) <= threshold_m))
-    return false;
   // the 4-neighbours inside the image
   std::size_t neighbours[4];
   int count = 0;
@@ -223,54 +381,42 @@ inline bool ToFModel::FlyingPartner(const DepthImage& clean, int u, int v,
   return found;
 }
 
-inline bool ToFModel::ApplyNoise(const DepthImage& clean, int u, int v, const CounterRng& rng,
-                                 Measurement& m) const {
-  const ToFNoiseParams& noise = profile_.noise;
-  const std::size_t i = clean.Index(u, v);
-  // no light, no return
-  if (!(m.amplitude > 0)) return false;
-  // dropout: soft threshold on the amplitude
-  if (noise.dropout && rng.Uniform(i, kDropoutStream) >= m.response.return_probability)
-    return false;
-  // flying pixel: an edge pixel mixes its depth uniformly with the neighbour's
-  if (noise.flying_pixels) {
+inline void ToFModel::SurvivorFlying(const DepthImage& clean, int v, const CounterRng& rng,
+                                     RowScratch& row) const {
+  const std::size_t first = clean.Index(0, v);
+  for (std::size_t k = 0; k < row.survivors; ++k) {
+    // an edge pixel, with the flying chance
+    const std::size_t i = row.pixel[k];
     float partner_z_m = 0;
-    if (FlyingPartner(clean, u, v, partner_z_m) &&
-        rng.Uniform(i, kFlyingChanceStream) < noise.flying_probability) {
-      const double mix = rng.Uniform(i, kFlyingMixStream);
-      m.z_m = static_cast<float>(m.z_m + mix * (partner_z_m - m.z_m));
-      m.flying = true;
-    }
+    if (!row.maybe_edge[i - first] ||
+        !FlyingPartner(clean, static_cast<int>(i - first), v, partner_z_m))
+      continue;
+    const std::uint64_t bits = rng.Bits(i, kFlyingBlock);
+    if (!(High32(bits) < flying_threshold_)) continue;
+    // its depth mixed uniformly with the neighbour's (on top of its axial noise)
+    row.z_m[k] += UnitUniform(Low32(bits)) * (partner_z_m - clean.z_m[i]);
+    row.flying[k] = 1;
   }
-  // axial noise: Gaussian in range along the ray, converted to depth
-  if (noise.axial_noise) {
-    const double range_noise_m = m.response.sigma_m * NormalQuantile(rng.Uniform(i, kAxialStream));
-    m.z_m = static_cast<float>(m.z_m + range_noise_m * inverse_ray_length_[i]);
-  }
-  return true;
 }
 
-inline bool ToFModel::Measure(const DepthImage& clean, int u, int v, bool noise_on,
-                              const CounterRng& rng, Measurement& m) const {
-  const std::size_t i = clean.Index(u, v);
-  // no surface, or a specular hole: no light comes back
-  if (!SendsLightBack(clean, i)) return false;
-  // amplitude from the range r = z * |ray|, and the sensor's response to it
-  const double range_m = clean.z_m[i] * ray_length_[i];
-  const double amplitude =
-      Amplitude(objects_[clean.object_id[i]].reflectivity, clean.cos_incidence[i], range_m) *
-      illumination_[i];
-  m.z_m = clean.z_m[i];
-  m.amplitude = static_cast<float>(amplitude);
-  m.response = ResponseAt(m.amplitude);
-  m.flying = false;
-  // dropout, flying pixels and axial noise
-  if (noise_on && !ApplyNoise(clean, u, v, rng, m)) return false;
-  // range limits on the measured depth: saturation below min_range_m (§4.4.1), too far beyond
-  if (profile_.noise.range_limits && (m.z_m < profile_.min_range_m || m.z_m > profile_.max_range_m))
-    return false;
-  // a depth at or behind the camera cannot be measured
-  return m.z_m > 0 && std::isfinite(m.z_m);
+inline void ToFModel::RowReturns(RowScratch& row) const {
+  // every survivor is written at the end of the returns, those in range advance it: no branch
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < row.survivors; ++k) {
+    // range limits on the measured depth: saturation below min_range_m (§4.4.1), too far beyond
+    // it; a depth at or behind the camera cannot be measured (a NaN fails every comparison)
+    const float z_m = row.z_m[k];
+    const bool in_range =
+        (z_m >= near_limit_m_) & (z_m <= far_limit_m_) & (z_m > 0) & (z_m < kInfinity);
+    // the point z * ray with its confidence
+    const std::uint32_t i = row.pixel[k];
+    const Eigen::Vector3f p = z_m * rays_[i];
+    row.point[count] = core::PointXYZC{p.x(), p.y(), p.z(), row.confidence[k]};
+    row.pixel[count] = i;
+    row.flying[count] = row.flying[k];
+    count += in_range;
+  }
+  row.returns = count;
 }
 
 void ToFModel::CheckImage(const DepthImage& clean) const {
@@ -282,27 +428,47 @@ void ToFModel::CheckImage(const DepthImage& clean) const {
     throw std::invalid_argument("ToFModel: depth image is not " + std::to_string(K.width_px) +
                                 " x " + std::to_string(K.height_px) + " with every channel filled");
   // every object id in the surface table
-  const std::uint16_t max_id = *std::max_element(clean.object_id.begin(), clean.object_id.end());
-  if (max_id >= objects_.size())
+  std::uint16_t max_id = 0;
+  for (const std::uint16_t id : clean.object_id) max_id = std::max(max_id, id);
+  if (max_id >= truth_.size())
     throw std::invalid_argument("ToFModel: object id " + std::to_string(max_id) +
                                 " has no entry in the surface table");
 }
 
-template <typename Emit>
-void ToFModel::ForEachReturn(const DepthImage& clean, bool noise_on, std::uint64_t seed,
-                             std::uint64_t frame_index, Emit&& emit) const {
+template <typename EmitRow>
+void ToFModel::ForEachRow(const DepthImage& clean, bool noise_on, std::uint64_t seed,
+                          std::uint64_t frame_index, EmitRow&& emit_row) const {
   CheckImage(clean);
-  // one pass over the pixels, row-major: a measurement or a hole
   const CounterRng rng(seed, frame_index);
-  Measurement m;
-  for (int v = 0; v < clean.height_px; ++v)
-    for (int u = 0; u < clean.width_px; ++u) {
-      if (!Measure(clean, u, v, noise_on, rng, m)) continue;
-      const std::size_t i = clean.Index(u, v);
-      // the point z * ray with its confidence
-      const Eigen::Vector3f p = m.z_m * rays_[i];
-      emit(i, core::PointXYZC{p.x(), p.y(), p.z(), m.response.confidence}, m.flying);
+  const Effects effects = EffectsOf(noise_on);
+  RowScratch row(clean.width_px);
+  for (int v = 0; v < clean.height_px; ++v) {
+    // per pixel: amplitude, P(return), and whether light comes back
+    if (effects.noise)
+      RowAmplitudes<true>(clean, v, row);
+    else
+      RowAmplitudes<false>(clean, v, row);
+    // the pixels that pass dropout
+    if (effects.dropout)
+      RowSurvivors<true, true>(clean, v, rng, row);
+    else if (effects.noise)
+      RowSurvivors<true, false>(clean, v, rng, row);
+    else
+      RowSurvivors<false, false>(clean, v, rng, row);
+    // their confidence and depth with axial noise
+    if (effects.axial)
+      SurvivorResponses<true>(clean, row);
+    else
+      SurvivorResponses<false>(clean, row);
+    // flying pixels at the edges
+    if (effects.flying) {
+      RowEdges(clean, v, row);
+      SurvivorFlying(clean, v, rng, row);
     }
+    // those in range, with their points
+    RowReturns(row);
+    emit_row(row);
+  }
 }
 
 ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
@@ -311,18 +477,27 @@ ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
   const std::size_t n = clean.PixelCount();
   out.points.reserve(n);
   out.truth.points.reserve(n);
-  // every return with its ground truth
-  ForEachReturn(clean, noise_on, seed, frame_index,
-                [&](std::size_t i, const core::PointXYZC& p, bool flying) {
-                  out.points.push_back(p);
-                  PointTruth& truth = out.truth.points.emplace_back(objects_[clean.object_id[i]].truth);
-                  truth.pixel = static_cast<std::uint32_t>(i);
-                  truth.flying = flying;
-                });
+  // every return with its ground truth: the pixel's surface, flagged when flying
+  const std::uint16_t* object_id = clean.object_id.data();
+  const PointTruth* surface_truth = truth_.data();
+  ForEachRow(clean, noise_on, seed, frame_index, [&](const RowScratch& row) {
+    out.points.insert(out.points.end(), row.point.begin(), row.point.begin() + row.returns);
+    const std::size_t first = out.truth.points.size();
+    out.truth.points.resize(first + row.returns);
+    PointTruth* truth = out.truth.points.data() + first;
+    const std::uint32_t* pixel = row.pixel.data();
+    const std::int32_t* flying = row.flying.data();
+    for (std::size_t k = 0; k < row.returns; ++k) {
+      truth[k] = surface_truth[object_id[pixel[k]]];
+      truth[k].pixel = pixel[k];
+      truth[k].flying = flying[k] != 0;
+    }
+  });
   // the class image (kNone where nothing is hit)
   out.truth.semantic.resize(n);
+  std::uint8_t* semantic = out.truth.semantic.data();
   for (std::size_t i = 0; i < n; ++i)
-    out.truth.semantic[i] = static_cast<std::uint8_t>(objects_[clean.object_id[i]].truth.semantic);
+    semantic[i] = static_cast<std::uint8_t>(surface_truth[object_id[i]].semantic);
   out.truth.clean = std::move(clean);
   return out;
 }
@@ -331,8 +506,9 @@ std::vector<core::PointXYZC> ToFModel::Points(const DepthImage& clean, bool nois
                                               std::uint64_t seed, std::uint64_t frame_index) const {
   std::vector<core::PointXYZC> points;
   points.reserve(clean.PixelCount());
-  ForEachReturn(clean, noise_on, seed, frame_index,
-                [&](std::size_t, const core::PointXYZC& p, bool) { points.push_back(p); });
+  ForEachRow(clean, noise_on, seed, frame_index, [&](const RowScratch& row) {
+    points.insert(points.end(), row.point.begin(), row.point.begin() + row.returns);
+  });
   return points;
 }
 

@@ -21,11 +21,26 @@
 //   point       (X, Y, Z) = z_measured * ray (depth-camera frame: x right, y down, z forward)
 //
 // Noise off: the clean depth of every pixel that sends light back, within the range limits.
-// P(return), sigma(a) and C depend on the amplitude alone: ToFModel tabulates them at 32
-// amplitudes per octave (2^-24 .. 2^6, clamped outside) and interpolates linearly, so a pixel
-// costs a table lookup instead of log, exp and sqrt (relative error < 1e-4).
-// Randomness: CounterRng(seed, frame_index), one stream per effect keyed by the pixel index, so
-// the output does not depend on the order of the work and one effect off leaves the others alone.
+// Per-pixel arithmetic is in float (the depth noise is millimetres). P(return), sigma(a) and C
+// depend on the amplitude alone: ToFModel tabulates them at 32 amplitudes per octave
+// (2^-24 .. 2^6, clamped outside) and interpolates linearly, so a pixel costs a table lookup
+// instead of log, exp and sqrt (relative error < 1e-4).
+// Randomness: CounterRng(seed, frame_index) gives every pixel two 64-bit blocks of random bits
+// (CounterRng::Bits, keyed by the pixel index), each split into two independent 32-bit streams,
+// one stream per effect:
+//   block 0, High32  dropout: the pixel returns when the stream's top 24 bits, over 2^24, are
+//                    below P(return)
+//   block 0, Low32   axial noise N: its top bit picks the side of the mean, its other 31 bits a
+//                    lower-tail probability p uniform in (0, 1/2], and |N| = -Q(p), Q the
+//                    standard normal quantile, tabulated at 32 values of p per octave
+//                    (2^-33 .. 2^-1) and linear in p between them: the CDF of N is exact at the
+//                    nodes and within 2e-5 of the normal's between them; |N| <= 6.34
+//   block 1, High32  flying chance: an edge pixel mixes when the stream is below
+//                    flying_probability * 2^32
+//   block 1, Low32   flying mix: UnitUniform, the fraction of the way from the pixel's clean
+//                    depth to the neighbour's (the axial noise adds on top)
+// Block 1 is only hashed at edge pixels. So the output does not depend on the order of the work,
+// and one effect off leaves the others' numbers alone.
 #pragma once
 
 #include <Eigen/Core>
@@ -71,8 +86,10 @@ struct ToFOutput {
 };
 
 // The sensor: the profile's noise applied to clean depth images. Holds the per-pixel rays of
-// the distorted camera (computed once), so applying it costs one pass over the pixels. Apply is
-// const and keeps no state: one model may serve several threads.
+// the distorted camera and the response tables (computed once); applying it works row by row, a
+// pass over the row's pixels (amplitude, dropout), then passes over the pixels that survive
+// (noise, flying pixels, range limits). Apply is const and keeps no state: one model may serve
+// several threads.
 class ToFModel {
  public:
   // Throws std::invalid_argument on an impossible parameter (naming the field).
@@ -94,42 +111,75 @@ class ToFModel {
  private:
   // The sensor's response to an amplitude, tabulated once from the functions below.
   struct Response {
-    float return_probability = 0;
     float sigma_m = 0;  // axial sigma, along the ray
     float confidence = 0;
   };
-  // What the per-pixel pass needs of an object id, derived once from the surface table.
-  struct ObjectResponse {
-    float reflectivity = 0;
-    bool sends_light = false;  // a surface, and not a specular hole
-    PointTruth truth;          // id, class and walkable; pixel and flying are set per point
+  // A node of the normal quantile table: -Q(p) at the node's p and its rise to the next node.
+  struct QuantileNode {
+    float magnitude = 0;
+    float rise = 0;
   };
-  struct Measurement {
-    float z_m = 0;        // measured depth along the optical axis
-    float amplitude = 0;  // a of the pixel's own surface
-    Response response;
+  // The effects one call applies (noise_on and the profile's switches).
+  struct Effects {
+    bool noise = false;
+    bool dropout = false;
     bool flying = false;
+    bool axial = false;
   };
-  Response ResponseAt(float amplitude) const;
+  // The working arrays of one call, reused row after row: per pixel of the row; per survivor, a
+  // pixel that sends light back and passed dropout, in row order; per return, a survivor whose
+  // measured depth is in range (the survivors' arrays compacted).
+  struct RowScratch {
+    explicit RowScratch(std::size_t width);
+    std::vector<float> amplitude;           // per pixel
+    std::vector<float> return_threshold;    // per pixel: P(return) * 2^24
+    std::vector<std::int32_t> sends_light;  // per pixel: 1 where light comes back
+    std::vector<std::int32_t> maybe_edge;   // per pixel: 0 where no jump can make it fly
+    std::size_t survivors = 0;
+    std::size_t returns = 0;
+    std::vector<std::uint32_t> pixel;  // per survivor, then return: its index in the image
+    std::vector<float> survivor_amplitude;
+    std::vector<std::uint32_t> axial_bits;  // its axial-noise stream (block 0, Low32)
+    std::vector<float> z_m;                 // its measured depth
+    std::vector<float> confidence;
+    std::vector<std::int32_t> flying;    // per survivor, then return: 1 where the depth is mixed
+    std::vector<core::PointXYZC> point;  // per return
+  };
+  Effects EffectsOf(bool noise_on) const;
+  float NormalDeviate(std::uint32_t bits) const;
   bool SendsLightBack(const DepthImage& clean, std::size_t i) const;
+  template <bool kNoise>
+  void RowAmplitudes(const DepthImage& clean, int v, RowScratch& row) const;
+  template <bool kNoise, bool kDropout>
+  void RowSurvivors(const DepthImage& clean, int v, const CounterRng& rng, RowScratch& row) const;
+  template <bool kAxial>
+  void SurvivorResponses(const DepthImage& clean, RowScratch& row) const;
+  void RowEdges(const DepthImage& clean, int v, RowScratch& row) const;
   bool FlyingPartner(const DepthImage& clean, int u, int v, float& partner_z_m) const;
-  bool ApplyNoise(const DepthImage& clean, int u, int v, const CounterRng& rng,
-                  Measurement& m) const;
-  bool Measure(const DepthImage& clean, int u, int v, bool noise_on, const CounterRng& rng,
-               Measurement& m) const;
+  void SurvivorFlying(const DepthImage& clean, int v, const CounterRng& rng, RowScratch& row) const;
+  void RowReturns(RowScratch& row) const;
   void CheckImage(const DepthImage& clean) const;
-  // emit(pixel, point, flying) for every pixel that returns, in row-major order
-  template <typename Emit>
-  void ForEachReturn(const DepthImage& clean, bool noise_on, std::uint64_t seed,
-                     std::uint64_t frame_index, Emit&& emit) const;
+  // emit_row(row) for every row of the image, top to bottom, with the row's returns in order
+  template <typename EmitRow>
+  void ForEachRow(const DepthImage& clean, bool noise_on, std::uint64_t seed,
+                  std::uint64_t frame_index, EmitRow&& emit_row) const;
 
   SensorProfile profile_;
-  std::vector<ObjectResponse> objects_;    // by object id
-  std::vector<Eigen::Vector3f> rays_;      // PixelRay of every native pixel, row-major
-  std::vector<float> ray_length_;          // |ray|: range = z * |ray|
+  // by object id
+  std::vector<float> light_reflectivity_;  // NaN: no surface, or a specular hole
+  std::vector<PointTruth> truth_;          // id, class and walkable; pixel and flying per point
+  // per native pixel, row-major
+  std::vector<Eigen::Vector3f> rays_;      // PixelRay of the distorted camera
   std::vector<float> inverse_ray_length_;  // 1 / |ray|: depth = range / |ray|
-  std::vector<float> illumination_;        // cos^n of the ray's angle off the optical axis
-  std::vector<Response> response_;         // at 32 amplitudes per octave (ResponseAt)
+  std::vector<float> amplitude_scale_;     // cos^n off axis / |ray|^2: a = refl * cos * it / z^2
+  // at 32 amplitudes per octave, 2^-24 .. 2^6 (the last one repeated)
+  std::vector<float> return_probability_;
+  std::vector<Response> response_;
+  // at 32 probabilities per octave, 2^-33 .. 2^-1 (NormalDeviate)
+  std::vector<QuantileNode> normal_quantile_;
+  float near_limit_m_ = 0;             // min_range_m rounded up to a float (range_limits off: 0)
+  float far_limit_m_ = 0;              // max_range_m rounded down (range_limits off: infinity)
+  std::int64_t flying_threshold_ = 0;  // flying_probability * 2^32
 };
 
 // The model's axial sigma (along the ray) at an amplitude; infinite at a <= 0.
