@@ -16,7 +16,7 @@ find_package(MPI COMPONENTS C REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY IOXML FiltersCore)
 find_package(PCL REQUIRED COMPONENTS common io sample_consensus segmentation)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -119,11 +119,12 @@ add_library(vwc_sim
   sim/commands_eval.cpp
   sim/audio_render.cpp
   sim/audio_sink.cpp
+  sim/prefault.cpp
   sim/commands_audio.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} PNG::PNG opencv_imgcodecs
+  PRIVATE nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} PNG::PNG
   PkgConfig::OPENAL)
 vwc_target_policy(vwc_sim)
 

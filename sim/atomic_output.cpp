@@ -56,20 +56,29 @@ void WriteFile(const fs::path& path, std::string_view bytes) {
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
-void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
+void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream&)>& write) {
   const fs::path tmp = WithSuffix(path, "tmp");
-  {
+  std::error_code ec;
+  try {
+    // the whole file under the temporary name
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    write(out);
+    out.close();
     if (!out) throw std::runtime_error(path.string() + ": write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
+    // then in place
+    fs::rename(tmp, path, ec);
+    if (ec) throw std::runtime_error(path.string() + ": cannot write: " + ec.message());
+  } catch (...) {
     fs::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write: " + ec.message());
+    throw;
   }
+}
+
+void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
+  WriteFileAtomic(path, [&](std::ostream& out) {
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  });
 }
 
 }  // namespace vwc::sim

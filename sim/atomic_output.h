@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <string_view>
 
 namespace vwc::sim {
@@ -29,7 +31,11 @@ class StagedDir {
 // Throws std::runtime_error naming the file.
 void WriteFile(const std::filesystem::path& path, std::string_view bytes);
 
-// Writes a file through a temporary name and a rename. Throws std::runtime_error naming the file.
+// Writes a file through a temporary name and a rename. Throws std::runtime_error naming the file
+// (and leaves no temporary behind).
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
+// The same with the bytes streamed by `write` (a large file need not be built in memory first).
+void WriteFileAtomic(const std::filesystem::path& path,
+                     const std::function<void(std::ostream&)>& write);
 
 }  // namespace vwc::sim

@@ -5,6 +5,7 @@
 #include <AL/alext.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -15,7 +16,10 @@
 #include <mutex>
 #include <optional>
 #include <span>
+#include <sstream>
 #include <thread>
+
+#include "sim/prefault.h"
 
 namespace vwc::sim {
 
@@ -309,11 +313,12 @@ ALuint AlScene::NextSource() {
 // One render of the timeline through one loopback device: the steps are taken as they are
 // recorded, kept in RendersBefore order, and rendered up to a horizon.
 struct LoopbackSink::Stream {
-  // Mixed after a burst's last sample: the HRTF's tail (57 samples at 48 kHz) with a margin.
-  static constexpr double kTailS = 0.02;
+  // Mixed after a burst's last sample: OpenAL Soft 1.19's HRTF tail is at most HRIR_LENGTH +
+  // HRTF_HISTORY_LENGTH = 128 + 64 samples (4.4 ms at 44.1 kHz; 57 samples measured with KEMAR).
+  static constexpr double kTailS = 0.005;
 
   Stream(std::unique_ptr<AlScene> scene, double from, bool skip)
-      : al(std::move(scene)), from_s(from), skip_silence(skip) {
+      : al(std::move(scene)), from_s(from), skip_silence(skip && al->Info().hrtf) {
     audio.rate_hz = al->Info().rate_hz;
   }
 
@@ -420,8 +425,10 @@ std::size_t LoopbackSink::EventCount() const {
 void LoopbackSink::RenderAhead(double from_s, double expected_to_s) {
   if (thread_.joinable() || !first_) throw std::logic_error("RenderAhead: only once, first");
   ahead_ = std::make_unique<Stream>(std::move(first_), from_s, params_.skip_silence);
-  ahead_->audio.samples.reserve(
+  std::vector<float>& samples = ahead_->audio.samples;
+  samples.reserve(
       static_cast<std::size_t>(2 * SampleAt(expected_to_s, from_s, ahead_->audio.rate_hz)));
+  Prefault(samples.data(), samples.capacity() * sizeof(float));
   thread_ = std::thread([this] { AheadLoop(); });
 }
 
@@ -585,58 +592,89 @@ void PutLe(std::string& out, std::uint32_t value, int bytes) {
   for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
 }
 
+std::uint16_t ByteSwapped(std::uint16_t v) { return __builtin_bswap16(v); }
+std::uint32_t ByteSwapped(std::uint32_t v) { return __builtin_bswap32(v); }
+
+// Little-endian 16 and 32 bits at `out` (a plain store on a little-endian machine).
+void PutLe16(std::uint16_t value, char* out) {
+  if constexpr (std::endian::native != std::endian::little) value = ByteSwapped(value);
+  std::memcpy(out, &value, 2);
+}
+void PutLe32(std::uint32_t value, char* out) {
+  if constexpr (std::endian::native != std::endian::little) value = ByteSwapped(value);
+  std::memcpy(out, &value, 4);
+}
+
 std::uint32_t FloatBits(float v) {
   std::uint32_t bits = 0;
   std::memcpy(&bits, &v, sizeof(bits));
   return bits;
 }
 
-// 16-bit PCM: clipped to [-1, 1], rounded to the nearest step.
+// 16-bit PCM: clipped to [-1, 1], rounded to the nearest step, halves away from zero (as
+// std::lround; the sum is exact in double, so truncating it rounds; no libm call per sample).
 std::int16_t Pcm16(float v) {
-  return static_cast<std::int16_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f));
+  const float x = std::clamp(v, -1.0f, 1.0f) * 32767.0f;
+  return static_cast<std::int16_t>(x >= 0.0f ? double(x) + 0.5 : double(x) - 0.5);
+}
+
+// The samples as little-endian s16 or float bytes, in chunks of 64 KiB.
+void PutSamples(const std::vector<float>& samples, bool is_float, std::ostream& out) {
+  const std::size_t bytes_per_sample = is_float ? 4 : 2, chunk = 32768 / bytes_per_sample * 2;
+  std::vector<char> bytes(chunk * bytes_per_sample);
+  for (std::size_t first = 0; first < samples.size(); first += chunk) {
+    const std::size_t n = std::min(chunk, samples.size() - first);
+    char* at = bytes.data();
+    for (std::size_t k = first; k < first + n; ++k, at += bytes_per_sample) {
+      if (is_float)
+        PutLe32(FloatBits(samples[k]), at);
+      else
+        PutLe16(static_cast<std::uint16_t>(Pcm16(samples[k])), at);
+    }
+    out.write(bytes.data(), static_cast<std::streamsize>(n * bytes_per_sample));
+  }
 }
 
 }  // namespace
 
-std::string WavBytes(const StereoAudio& audio, SampleFormat format) {
+void WriteWav(std::ostream& stream, const StereoAudio& audio, SampleFormat format) {
   const bool is_float = format == SampleFormat::kFloat;
   const std::uint32_t channels = 2, bytes_per_sample = is_float ? 4 : 2;
   const auto data_bytes = static_cast<std::uint32_t>(audio.samples.size() * bytes_per_sample);
   const std::uint32_t fmt_bytes = is_float ? 18 : 16;
   const std::uint32_t fact_bytes = is_float ? 12 : 0;
-  std::string out;
-  out.reserve(44 + fact_bytes + data_bytes);
+  std::string header;
   // RIFF header
-  out += "RIFF";
-  PutLe(out, 4 + (8 + fmt_bytes) + fact_bytes + (8 + data_bytes), 4);
-  out += "WAVE";
+  header += "RIFF";
+  PutLe(header, 4 + (8 + fmt_bytes) + fact_bytes + (8 + data_bytes), 4);
+  header += "WAVE";
   // fmt: PCM (1) or IEEE float (3), stereo
-  out += "fmt ";
-  PutLe(out, fmt_bytes, 4);
-  PutLe(out, is_float ? 3 : 1, 2);
-  PutLe(out, channels, 2);
-  PutLe(out, static_cast<std::uint32_t>(audio.rate_hz), 4);
-  PutLe(out, static_cast<std::uint32_t>(audio.rate_hz) * channels * bytes_per_sample, 4);
-  PutLe(out, channels * bytes_per_sample, 2);
-  PutLe(out, 8 * bytes_per_sample, 2);
-  if (is_float) PutLe(out, 0, 2);  // cbSize
+  header += "fmt ";
+  PutLe(header, fmt_bytes, 4);
+  PutLe(header, is_float ? 3 : 1, 2);
+  PutLe(header, channels, 2);
+  PutLe(header, static_cast<std::uint32_t>(audio.rate_hz), 4);
+  PutLe(header, static_cast<std::uint32_t>(audio.rate_hz) * channels * bytes_per_sample, 4);
+  PutLe(header, channels * bytes_per_sample, 2);
+  PutLe(header, 8 * bytes_per_sample, 2);
+  if (is_float) PutLe(header, 0, 2);  // cbSize
   // fact: the frame count, required for non-PCM data
   if (is_float) {
-    out += "fact";
-    PutLe(out, 4, 4);
-    PutLe(out, static_cast<std::uint32_t>(audio.Frames()), 4);
+    header += "fact";
+    PutLe(header, 4, 4);
+    PutLe(header, static_cast<std::uint32_t>(audio.Frames()), 4);
   }
   // the samples, little-endian
-  out += "data";
-  PutLe(out, data_bytes, 4);
-  std::size_t at = out.size();
-  out.resize(at + data_bytes);
-  for (float v : audio.samples) {
-    const std::uint32_t bits = is_float ? FloatBits(v) : static_cast<std::uint16_t>(Pcm16(v));
-    for (std::uint32_t b = 0; b < bytes_per_sample; ++b)
-      out[at++] = static_cast<char>((bits >> (8 * b)) & 0xff);
-  }
-  return out;
+  header += "data";
+  PutLe(header, data_bytes, 4);
+  stream.write(header.data(), static_cast<std::streamsize>(header.size()));
+  PutSamples(audio.samples, is_float, stream);
+}
+
+std::string WavBytes(const StereoAudio& audio, SampleFormat format) {
+  std::ostringstream out;
+  WriteWav(out, audio, format);
+  return std::move(out).str();
 }
 
 }  // namespace vwc::sim

@@ -16,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -50,10 +51,12 @@ struct SoundParams {
 struct AudioSinkParams {
   AudioOutputParams output;
   SoundParams sound;
-  // The loopback device mixes only while a burst or its HRTF tail can sound (the tail is 57
-  // samples at 48 kHz, measured; 20 ms are mixed after each burst's end) and leaves the silence
-  // between as zeros: the same samples, byte for byte, for a fraction of the work (OpenAL Soft's
-  // HRTF mixing costs about 4 ms per second of audio even with nothing playing). false: every
+  // With HRTF the loopback device mixes only while a burst or its HRTF tail can sound and leaves
+  // the silence between as zeros: the same samples, byte for byte, for a fraction of the work
+  // (OpenAL Soft's HRTF mixing costs about 4 ms per second of audio even with nothing playing).
+  // The tail is a finite filter, at most 192 samples in OpenAL Soft 1.19; 5 ms are mixed after
+  // each burst's end. Plain panning is mixed throughout: its output filters decay to exact zeros
+  // only after a time we cannot bound (measured: more than 5 ms, less than 20 ms). false: every
   // sample is mixed (the reference the tests compare with).
   bool skip_silence = true;
 };
@@ -153,6 +156,8 @@ enum class SampleFormat { kS16, kFloat };
 
 // A canonical RIFF/WAVE file: PCM 16-bit (rounded, clipped to [-1, 1]) or IEEE float 32-bit
 // (format 3, with its fact chunk). No timestamps or other variable chunks: same audio, same bytes.
+void WriteWav(std::ostream& out, const StereoAudio& audio, SampleFormat format);
+// The same file in memory.
 std::string WavBytes(const StereoAudio& audio, SampleFormat format);
 
 }  // namespace vwc::sim

@@ -145,8 +145,8 @@ void WriteOutputs(const AudioOptions& o, const StereoAudio& audio,
                   const std::vector<core::VibrationChange>& changes, double first_s,
                   AudioRun& run) {
   const fs::path out(o.out);
-  WriteFileAtomic(out,
-                  WavBytes(audio, o.format == "float" ? SampleFormat::kFloat : SampleFormat::kS16));
+  const SampleFormat format = o.format == "float" ? SampleFormat::kFloat : SampleFormat::kS16;
+  WriteFileAtomic(out, [&](std::ostream& file) { WriteWav(file, audio, format); });
   run.csv = TrackPath(out, "csv");
   run.json_track = TrackPath(out, "json");
   json track = VibrationJson(changes, first_s, run.duration_s);

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
+
+#include "sim/png_io.h"
 
 namespace vwc::sim {
 
@@ -13,12 +14,18 @@ namespace {
 // Brightness falls with depth so that the shape stays readable (1 at 0.2 m, 0.35 at 5 m).
 double Shade(float z_m) { return std::clamp(1.0 - 0.13 * (z_m - 0.2), 0.35, 1.0); }
 
+// An OpenCV BGR image as an RGB PNG (libpng, sim/png_io.h: no OpenCV codecs to load).
+std::string EncodeBgr(const cv::Mat& bgr) {
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  const std::vector<std::uint8_t> bytes(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
+  return EncodePngRgb(rgb.cols, rgb.rows, bytes);
+}
+
 std::string Encode(const cv::Mat& bgr, int scale) {
   cv::Mat big;
   cv::resize(bgr, big, cv::Size(), scale, scale, cv::INTER_NEAREST);
-  std::vector<unsigned char> png;
-  cv::imencode(".png", big, png);
-  return std::string(png.begin(), png.end());
+  return EncodeBgr(big);
 }
 
 void DrawLine(cv::Mat& img, const core::HoughLine& line, const cv::Scalar& color, int thickness) {
@@ -76,9 +83,7 @@ std::string VDisparityPng(const core::GroundDetectionResult& r, int scale) {
   cv::line(img, cv::Point2d(w.top_max * s, 0), cv::Point2d(w.bottom_max * s, bottom), orange, 1,
            cv::LINE_AA);
   if (r.line.chosen) DrawLine(img, scaled(*r.line.chosen), {0, 220, 0}, 2);
-  std::vector<unsigned char> png;
-  cv::imencode(".png", img, png);
-  return std::string(png.begin(), png.end());
+  return EncodeBgr(img);
 }
 
 }  // namespace vwc::sim

@@ -301,10 +301,12 @@ TEST(LoopbackSink, RenderingAheadGivesTheSameSamples) {
 }
 
 // AudioSinkParams::skip_silence: leaving the silence unmixed changes no sample, with HRTF and
-// without, whatever the gaps (shorter and longer than the 20 ms tail) and the listener's turns.
+// without, at both rates, whatever the gaps (shorter and longer than the 5 ms tail) and the
+// listener's turns.
 TEST(LoopbackSink, SkippingTheSilenceGivesTheSameSamples) {
-  auto render = [](bool hrtf, bool skip) {
+  auto render = [](int rate_hz, bool hrtf, bool skip) {
     AudioSinkParams params;
+    params.output.rate_hz = rate_hz;
     params.output.hrtf = hrtf;
     params.skip_silence = skip;
     LoopbackSink sink(params);
@@ -317,7 +319,9 @@ TEST(LoopbackSink, SkippingTheSilenceGivesTheSameSamples) {
     }
     return sink.Render(0, 4.0).samples;
   };
-  for (bool hrtf : {true, false}) EXPECT_EQ(render(hrtf, true), render(hrtf, false)) << hrtf;
+  EXPECT_EQ(render(48000, true, true), render(48000, true, false));
+  EXPECT_EQ(render(44100, true, true), render(44100, true, false));
+  EXPECT_EQ(render(48000, false, true), render(48000, false, false));
 }
 
 TEST(LoopbackSink, BurstInThePastStartsAtTheListenersLatestPose) {
