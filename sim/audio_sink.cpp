@@ -222,6 +222,8 @@ AlScene::AlScene(ALCdevice* device, const AudioSinkParams& params, bool loopback
   // our own gain law instead of OpenAL's distance models
   alDistanceModel(AL_NONE);
   Listen(core::DeviceState{});
+  // the constructing thread lets go of the context (it may end before the scene is used)
+  if (Extensions().set_thread_context) Extensions().set_thread_context(nullptr);
 }
 
 AlScene::~AlScene() {
