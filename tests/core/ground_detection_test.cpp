@@ -84,6 +84,23 @@ TEST(VDisparity, IndexFollowsListing4_2) {
   EXPECT_EQ(DisparityIndex(std::numeric_limits<float>::quiet_NaN(), vd), -1);
 }
 
+// The map's per-pixel index (computed in a vectorised pass) is DisparityIndex of every pixel,
+// over a sweep of depths and the values that are skipped.
+TEST(VDisparity, MapIndexIsDisparityIndexOfEveryPixel) {
+  const VDisparityParams vd;
+  OrganizedCloud o;
+  o.height_px = 1;
+  for (float z = 0.0f; z < 12.0f; z += 0.0137f) o.z_m.push_back(z);
+  for (float z : {0.19999999f, 0.2f, 0.20000001f, -1.0f, std::numeric_limits<float>::infinity(),
+                  std::numeric_limits<float>::quiet_NaN()})
+    o.z_m.push_back(z);
+  o.width_px = static_cast<int>(o.z_m.size());
+  o.point.assign(o.z_m.size(), 0);
+  const VDisparityMap map = ComputeVDisparity(o, vd);
+  for (std::size_t px = 0; px < o.z_m.size(); ++px)
+    EXPECT_EQ(map.index[px], DisparityIndex(o.z_m[px], vd)) << o.z_m[px];
+}
+
 TEST(VDisparity, CountsSaturateInsteadOfWrapping) {
   OrganizedCloud o;
   o.width_px = 300;  // 300 equal depths in one row: more than a uchar holds
