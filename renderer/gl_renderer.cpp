@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <future>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -345,20 +346,26 @@ struct GlRenderer::Impl {
 
 GlRenderer::Impl::Impl(const scenes::Scene& scene, const core::Intrinsics& K, double supersampling)
     : width_px(K.width_px), height_px(K.height_px) {
-  // the render that covers the distorted view, and where each native pixel looks in it
-  const std::vector<Eigen::Vector3d> rays = NativeRays(K);
-  layout = MakeLayout(K, rays, supersampling);
-  clip_from_camera = ClipFromCamera(layout);
-  lookups = MakeLookups(rays, layout);
-  readback.resize(std::size_t(layout.width_px) * layout.height_px);
+  // the render that covers the distorted view, and where each native pixel looks in it: on a
+  // second thread while the context starts and its program compiles (llvmpipe's JIT)
+  std::future<void> tables = std::async(std::launch::async, [&] {
+    const std::vector<Eigen::Vector3d> rays = NativeRays(K);
+    layout = MakeLayout(K, rays, supersampling);
+    clip_from_camera = ClipFromCamera(layout);
+    lookups = MakeLookups(rays, layout);
+    readback.resize(std::size_t(layout.width_px) * layout.height_px);
+  });
   try {
     // the context, the pipeline and the geometry
     CreateContext();
     CreateProgram();
+    tables.get();
     CreateFramebuffer();
     UploadScene(scene);
     if (const GLenum error = gl.glGetError(); error != GL_NO_ERROR)
       throw std::runtime_error("GlRenderer: GL error " + std::to_string(error) + " in setup");
+    // the constructing thread lets go of the context: Render makes it current where it runs
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   } catch (...) {
     // a half-built renderer releases its context before the exception leaves
     Release();

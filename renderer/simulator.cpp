@@ -17,11 +17,17 @@ Eigen::Vector3d GravityInCamera(const Eigen::Isometry3d& T_world_camera) {
 
 Simulator::Simulator(const scenes::Scene& scene, const SensorProfile& profile,
                      SimulatorOptions options)
+    : Simulator(scene, profile, options, std::async(std::launch::async, [&scene, &profile] {
+                  return std::make_unique<GlRenderer>(scene, profile);
+                })) {}
+
+Simulator::Simulator(const scenes::Scene& scene, const SensorProfile& profile,
+                     SimulatorOptions options, std::future<std::unique_ptr<GlRenderer>> renderer)
     : scene_(scene),
       profile_(profile),
       options_(options),
       tof_(profile, SurfaceTable(scene)),
-      renderer_(std::make_unique<GlRenderer>(scene, profile)) {}
+      renderer_(renderer.get()) {}
 
 Simulator::~Simulator() = default;
 

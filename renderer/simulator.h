@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <future>
 #include <memory>
 
 #include "core/sensor_frame.h"
@@ -29,6 +30,7 @@ class GlRenderer;
 
 class Simulator {
  public:
+  // The GL renderer starts on a second thread while the sensor model builds its tables.
   Simulator(const scenes::Scene& scene, const SensorProfile& profile, SimulatorOptions options);
   ~Simulator();
 
@@ -43,6 +45,9 @@ class Simulator {
   SimulatorOptions options_;
   ToFModel tof_;
   std::unique_ptr<GlRenderer> renderer_;
+
+  Simulator(const scenes::Scene& scene, const SensorProfile& profile, SimulatorOptions options,
+            std::future<std::unique_ptr<GlRenderer>> renderer);
 };
 
 }  // namespace vwc::renderer

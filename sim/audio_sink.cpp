@@ -125,6 +125,9 @@ std::vector<ALCint> ContextAttributes(ALCdevice* device, const AudioOutputParams
                        Join(names) + ")");
     a.insert(a.end(), {ALC_HRTF_ID_SOFT, static_cast<ALCint>(it - names.begin())});
   }
+  // a pool of 64 mono sources (the radar plays one or two at once; OpenAL Soft allocates 256
+  // voices by default) and no effect sends (no reverb is used)
+  a.insert(a.end(), {ALC_MONO_SOURCES, 64, ALC_STEREO_SOURCES, 0, ALC_MAX_AUXILIARY_SENDS, 0});
   // levels exactly as mixed: no output limiter
   if (alcIsExtensionPresent(device, "ALC_SOFT_output_limiter"))
     a.insert(a.end(), {ALC_OUTPUT_LIMITER_SOFT, ALC_FALSE});
