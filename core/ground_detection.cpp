@@ -149,7 +149,9 @@ PlaneResult FitFloorPlane(const std::vector<Eigen::Vector3f>& cloud, const Ransa
 std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
                                          std::size_t point_count, const HoughLine& line,
                                          const MaskParams& mask) {
-  std::vector<std::uint8_t> on_line(point_count, 0);
+  // on_line[i + 1]: point i lies on the line; slot 0 takes the pixels without a point. A point
+  // has at most one pixel (Organize), so every pixel stores its flag without a branch.
+  std::vector<std::uint8_t> on_line(point_count + 1, 0);
   for (int row = 0; row < organized.height_px; ++row) {
     // the line's disparity band on this row
     const double line_x = line.XAtRow(row);
@@ -158,12 +160,18 @@ std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const 
     const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
     for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
       const int index = map.index[px];
-      if (index >= 0 && index >= lo && index <= hi) on_line[organized.point[px]] = 1;
+      const bool in_band = (index >= 0) & (index >= lo) & (index <= hi);
+      on_line[static_cast<std::size_t>(organized.point[px] + 1)] = in_band;
     }
   }
-  std::vector<std::int32_t> candidates;
-  for (std::size_t i = 0; i < point_count; ++i)
-    if (on_line[i]) candidates.push_back(static_cast<std::int32_t>(i));
+  // the points on the line, in the input's order
+  std::vector<std::int32_t> candidates(point_count);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < point_count; ++i) {
+    candidates[count] = static_cast<std::int32_t>(i);
+    count += on_line[i + 1];
+  }
+  candidates.resize(count);
   return candidates;
 }
 

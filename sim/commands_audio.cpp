@@ -30,6 +30,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Frames the renderer may be ahead of the pipeline: enough to even out the three threads
+// (renderer, pipeline, audio) on two cores.
+constexpr int kFramesAhead = 8;
+
 struct AudioOptions {
   std::string source;  // scene name, scene file or frames folder
   std::string out;     // the WAV file
@@ -136,7 +140,7 @@ std::pair<double, double> PlayThrough(FrameSource& source, core::LockstepDriver&
     // the listener follows the device every frame
     sink.MoveListener(r.device);
     last_s = f.frame.timestamp_s;
-  });
+  }, kFramesAhead);
   return {first_s, last_s};
 }
 
