@@ -45,6 +45,10 @@ constexpr int kMarginPx = 2;
 // thread, 0.55-0.63 ms with two) and they compete with the pipeline for the cores. Set during
 // static initialisation, while the process has one thread; a value the user set is kept.
 [[maybe_unused]] const bool kRasteriseOnTheCallingThread = ::setenv("LP_NUM_THREADS", "0", 0) == 0;
+// The shaders are two lines each: LLVM's optimisation passes add about 5 ms to the start of every
+// renderer (llvmpipe compiles its shader variants at the first draw) and nothing per frame
+// (BM_GlRender 0.476 ms with and without them). Kept if the user set GALLIVM_PERF.
+[[maybe_unused]] const bool kQuickShaderCompile = ::setenv("GALLIVM_PERF", "no_opt", 0) == 0;
 
 // The GL entry points the renderer uses.
 #define VWC_GL_FUNCTIONS(X)    \
