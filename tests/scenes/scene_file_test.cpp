@@ -341,6 +341,20 @@ TEST(Library, EverySceneLoadsWithinTheAgreedRanges) {
   }
 }
 
+// scenes/examples: files outside the suite (issue 5's 30 s audio scene), loadable by path.
+TEST(Examples, EveryExampleSceneLoads) {
+  const std::filesystem::path dir = kSourceDir / "scenes" / "examples";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const Scene s = LoadScene(entry.path().string());
+    EXPECT_EQ(s.name, entry.path().stem().string());  // the file is named after its scene
+    ++count;
+  }
+  EXPECT_GE(count, 1);  // at least office_walk_30s
+  // issue 5: the audio goal's scene is 30 s long
+  EXPECT_EQ(LoadScene((dir / "office_walk_30s.yaml").string()).duration_s, 30.0);
+}
+
 TEST(Library, LoadSceneTakesNamesAndPaths) {
   const std::filesystem::path file = LibraryDir() / "empty_room.yaml";
   EXPECT_EQ(LoadScene(file.string()).name, "empty_room");
