@@ -5,7 +5,6 @@
 #include <AL/alext.h>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -593,21 +592,14 @@ const AudioDeviceInfo& LiveSink::Info() const { return scheduler_->al.Info(); }
 
 namespace {
 
+// `bytes` little-endian bytes of value at out, or appended to it.
+void PutLe(char* out, std::uint32_t value, int bytes) {
+  for (int i = 0; i < bytes; ++i) out[i] = static_cast<char>((value >> (8 * i)) & 0xff);
+}
 void PutLe(std::string& out, std::uint32_t value, int bytes) {
-  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
-}
-
-std::uint16_t ByteSwapped(std::uint16_t v) { return __builtin_bswap16(v); }
-std::uint32_t ByteSwapped(std::uint32_t v) { return __builtin_bswap32(v); }
-
-// Little-endian 16 and 32 bits at `out` (a plain store on a little-endian machine).
-void PutLe16(std::uint16_t value, char* out) {
-  if constexpr (std::endian::native != std::endian::little) value = ByteSwapped(value);
-  std::memcpy(out, &value, 2);
-}
-void PutLe32(std::uint32_t value, char* out) {
-  if constexpr (std::endian::native != std::endian::little) value = ByteSwapped(value);
-  std::memcpy(out, &value, 4);
+  char le[4];
+  PutLe(le, value, bytes);
+  out.append(le, static_cast<std::size_t>(bytes));
 }
 
 std::uint32_t FloatBits(float v) {
@@ -630,12 +622,11 @@ void PutSamples(const std::vector<float>& samples, bool is_float, std::ostream& 
   for (std::size_t first = 0; first < samples.size(); first += chunk) {
     const std::size_t n = std::min(chunk, samples.size() - first);
     char* at = bytes.data();
-    for (std::size_t k = first; k < first + n; ++k, at += bytes_per_sample) {
-      if (is_float)
-        PutLe32(FloatBits(samples[k]), at);
-      else
-        PutLe16(static_cast<std::uint16_t>(Pcm16(samples[k])), at);
-    }
+    if (is_float)
+      for (std::size_t k = first; k < first + n; ++k, at += 4) PutLe(at, FloatBits(samples[k]), 4);
+    else
+      for (std::size_t k = first; k < first + n; ++k, at += 2)
+        PutLe(at, static_cast<std::uint16_t>(Pcm16(samples[k])), 2);
     out.write(bytes.data(), static_cast<std::streamsize>(n * bytes_per_sample));
   }
 }
