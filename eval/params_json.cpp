@@ -50,23 +50,18 @@ json ToJson(const core::TactileParams& p) {
   return {{"sector_half_width_deg", p.sector_half_width_deg}, {"distance_m", p.distance_m}};
 }
 
+json ToJson(const core::Intrinsics& K) {
+  return {{"width_px", K.width_px}, {"height_px", K.height_px}, {"fx_px", K.fx_px},
+          {"fy_px", K.fy_px},       {"cx_px", K.cx_px},         {"cy_px", K.cy_px},
+          {"k1", K.k1},             {"k2", K.k2},               {"p1", K.p1},
+          {"p2", K.p2},             {"k3", K.k3}};
+}
+
 json ToJson(const renderer::SensorProfile& s) {
-  const core::Intrinsics& K = s.intrinsics;
   const renderer::ToFNoiseParams& n = s.noise;
   return {
       {"name", s.name},
-      {"intrinsics",
-       {{"width_px", K.width_px},
-        {"height_px", K.height_px},
-        {"fx_px", K.fx_px},
-        {"fy_px", K.fy_px},
-        {"cx_px", K.cx_px},
-        {"cy_px", K.cy_px},
-        {"k1", K.k1},
-        {"k2", K.k2},
-        {"p1", K.p1},
-        {"p2", K.p2},
-        {"k3", K.k3}}},
+      {"intrinsics", ToJson(s.intrinsics)},
       {"min_range_m", s.min_range_m},
       {"max_range_m", s.max_range_m},
       {"hough_k", s.hough_k},

@@ -12,6 +12,8 @@ namespace vwc::eval {
 
 nlohmann::json ToJson(const core::PipelineParams& params);
 nlohmann::json ToJson(const core::TactileParams& params);
+// The camera: image size, focal lengths, principal point and Brown distortion.
+nlohmann::json ToJson(const core::Intrinsics& K);
 // The camera model, range limits, Eq. 3.1 calibration and noise of a sensor profile.
 nlohmann::json ToJson(const renderer::SensorProfile& profile);
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "eval/params_json.h"
 #include "sim/atomic_output.h"
 #include "sim/pcd_reader.h"
 #include "sim/pcd_writer.h"
@@ -21,20 +22,6 @@ std::string FrameFileName(const char* stem, int index, const char* ext) {
 }
 
 namespace {
-
-json IntrinsicsJson(const core::Intrinsics& K) {
-  return {{"width_px", K.width_px},
-          {"height_px", K.height_px},
-          {"fx_px", K.fx_px},
-          {"fy_px", K.fy_px},
-          {"cx_px", K.cx_px},
-          {"cy_px", K.cy_px},
-          {"k1", K.k1},
-          {"k2", K.k2},
-          {"p1", K.p1},
-          {"p2", K.p2},
-          {"k3", K.k3}};
-}
 
 json MatrixJson(const Eigen::Matrix4d& T) {
   json rows = json::array();
@@ -122,7 +109,7 @@ void FrameWriter::Add(const renderer::SimFrame& f) {
 void FrameWriter::Finish() {
   const renderer::SensorProfile& p = header_.profile;
   const json sensor = {{"profile", p.name},
-                       {"intrinsics", IntrinsicsJson(p.intrinsics)},
+                       {"intrinsics", eval::ToJson(p.intrinsics)},
                        {"min_range_m", p.min_range_m},
                        {"max_range_m", p.max_range_m}};
   // one frame per line keeps the file readable and diffable
