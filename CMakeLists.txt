@@ -44,7 +44,7 @@ add_library(vwc_core
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
-  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} opencv_core opencv_imgproc
+  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} opencv_core opencv_imgproc
   Threads::Threads)
 target_include_directories(vwc_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 vwc_target_policy(vwc_core)
@@ -149,13 +149,15 @@ function(vwc_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
 endfunction()
 
-vwc_test_suite(vwc_core_tests LIBS vwc_core SOURCES
+# the core tests also link PCL's segmentation library, to check core's plane fit against it
+vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCES
   tests/core/intrinsics_test.cpp
   tests/core/dependency_test.cpp
   tests/core/ground_detection_test.cpp
   tests/core/polar_histogram_test.cpp
   tests/core/warnings_test.cpp
   tests/core/runtime_test.cpp
+  tests/core/plane_fit_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp

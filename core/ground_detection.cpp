@@ -1,11 +1,9 @@
 #include "core/ground_detection.h"
 
-#include <pcl/ModelCoefficients.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
 
 #include <algorithm>
 #include <array>
@@ -386,16 +384,27 @@ PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double dist
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   cloud->reserve(points.size());
   for (const Eigen::Vector3f& p : points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setModelType(pcl::SACMODEL_PLANE);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(distance_threshold_m);
-  seg.setMaxIterations(max_iterations);
-  seg.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
-  return {coefficients.values, static_cast<int>(inliers.indices.size())};
+  // the steps of pcl::SACSegmentation::segment (SACMODEL_PLANE, SAC_RANSAC, optimised
+  // coefficients, PCL 1.13), taken here so that the binary needs libpcl_sample_consensus only:
+  // libpcl_segmentation pulls in libpcl_features and libpcl_filters, whose 160 000 eager
+  // relocations cost every start of the process about 80 ms
+  // 1. the plane model over every point, PCL's fixed seed (random = false)
+  auto model = std::make_shared<pcl::SampleConsensusModelPlane<pcl::PointXYZ>>(cloud, false);
+  // 2. RANSAC at the threshold; PCL's default probability (0.99) is SACSegmentation's too
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, distance_threshold_m);
+  ransac.setMaxIterations(max_iterations);
+  if (!ransac.computeModel(0)) return {};
+  // 3. the best hypothesis, refined by least squares over its inliers
+  pcl::Indices inliers;
+  ransac.getInliers(inliers);
+  Eigen::VectorXf coefficients(model->getModelSize());
+  ransac.getModelCoefficients(coefficients);
+  Eigen::VectorXf refined(model->getModelSize());
+  model->optimizeModelCoefficients(inliers, coefficients, refined);
+  // 4. the inliers of the refined plane
+  model->selectWithinDistance(refined, distance_threshold_m, inliers);
+  return {std::vector<float>(refined.data(), refined.data() + refined.size()),
+          static_cast<int>(inliers.size())};
 }
 
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {

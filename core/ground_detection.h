@@ -192,9 +192,10 @@ struct GroundDetectionResult {
   StageTimes times;
 };
 
-// PCL's RANSAC plane segmentation (SACSegmentation, SACMODEL_PLANE, SAC_RANSAC), as on the
-// device (§4.3.3), over x y z points; deterministic (PCL's fixed default seed). The coefficients
-// are PCL's (a, b, c, d), empty when no plane was found.
+// PCL's RANSAC plane segmentation as on the device (§4.3.3): the steps of SACSegmentation with
+// SACMODEL_PLANE and SAC_RANSAC (optimised coefficients, then the refined plane's inliers) over
+// x y z points; deterministic (PCL's fixed default seed). The coefficients are PCL's (a, b, c, d),
+// empty when no plane was found.
 struct PclPlane {
   std::vector<float> coefficients;
   int inliers = 0;
