@@ -429,14 +429,16 @@ std::size_t LoopbackSink::EventCount() const {
 void LoopbackSink::RenderAhead(double from_s, double expected_to_s) {
   if (thread_.joinable() || !first_) throw std::logic_error("RenderAhead: only once, first");
   ahead_ = std::make_unique<Stream>(std::move(first_), from_s, params_.skip_silence);
-  std::vector<float>& samples = ahead_->audio.samples;
-  samples.reserve(
-      static_cast<std::size_t>(2 * SampleAt(expected_to_s, from_s, ahead_->audio.rate_hz)));
-  Prefault(samples.data(), samples.capacity() * sizeof(float));
-  thread_ = std::thread([this] { AheadLoop(); });
+  const auto expected_samples =
+      static_cast<std::size_t>(2 * SampleAt(expected_to_s, from_s, ahead_->audio.rate_hz));
+  thread_ = std::thread([this, expected_samples] { AheadLoop(expected_samples); });
 }
 
-void LoopbackSink::AheadLoop() {
+void LoopbackSink::AheadLoop(std::size_t expected_samples) {
+  // the preview's buffer at once, on this thread while the caller goes on with the frames
+  std::vector<float>& samples = ahead_->audio.samples;
+  samples.reserve(expected_samples);
+  Prefault(samples.data(), samples.capacity() * sizeof(float));
   std::unique_lock lock(mutex_);
   double rendered_to_s = -std::numeric_limits<double>::infinity();
   for (;;) {

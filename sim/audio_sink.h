@@ -102,8 +102,9 @@ class LoopbackSink : public core::AudioSink {
   // The listener takes the device's pose at device.time_s (once per frame); the time is also the
   // horizon up to which RenderAhead may render.
   void MoveListener(const core::DeviceState& device);
-  // From now on render on a thread, from_s being the first sample (Render's from_s); the samples
-  // up to expected_to_s are allocated at once (a growing buffer costs a copy and page faults).
+  // From now on render on a thread, from_s being the first sample (Render's from_s); that thread
+  // allocates the samples up to expected_to_s at once (a growing buffer costs a copy and page
+  // faults), so the caller goes on at once.
   void RenderAhead(double from_s, double expected_to_s = 0);
   // Renders (or finishes rendering) everything recorded over the simulated times [from_s, to_s).
   // Repeatable: a later render starts again from a fresh device.
@@ -115,7 +116,7 @@ class LoopbackSink : public core::AudioSink {
  private:
   struct Stream;
 
-  void AheadLoop();
+  void AheadLoop(std::size_t expected_samples);
 
   AudioSinkParams params_;
   AudioDeviceInfo info_;
