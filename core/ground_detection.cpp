@@ -53,6 +53,31 @@ bool Transposed(DisplayRotation r) {
   return r == DisplayRotation::kRot90 || r == DisplayRotation::kRot270;
 }
 
+// Eq. 4.1-4.3 for every point: the native pixel v * w + u nearest to its projection, -1 for a
+// point without a return or off the image. Branch-free, so that the loop vectorises; for
+// col >= 0 truncation is floor, so (int)col is floor(col) wherever the point is kept.
+std::vector<std::int32_t> NativePixels(const std::vector<PointXYZC>& points, const Intrinsics& K) {
+  const int w = K.width_px, h = K.height_px;
+  std::vector<std::int32_t> pixel(points.size());
+  const PointXYZC* p = points.data();
+#pragma GCC ivdep
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // the distorted projection, in float quotients as the device's float cloud gives them
+    const double x = p[i].x_m / p[i].z_m, y = p[i].y_m / p[i].z_m;
+    const Eigen::Vector2d d = Distort(K, {x, y});
+    const double col = K.fx_px * d.x() + K.cx_px + 0.5;
+    const double row = K.fy_px * d.y() + K.cy_px + 0.5;
+    // kept: a finite point in front of the camera whose nearest pixel is on the image
+    const bool keep = std::isfinite(p[i].x_m) & std::isfinite(p[i].y_m) & (p[i].z_m > 0) &
+                      (p[i].z_m <= std::numeric_limits<float>::max()) & (col >= 0) & (col < w) &
+                      (row >= 0) & (row < h);
+    const std::int32_t u = static_cast<std::int32_t>(keep ? col : 0.0);
+    const std::int32_t v = static_cast<std::int32_t>(keep ? row : 0.0);
+    pixel[i] = keep ? v * w + u : -1;
+  }
+  return pixel;
+}
+
 // Focal length and principal point along the display's rows (row = "v" of the display image).
 std::array<double, 2> RowFocalAndCentre(const Intrinsics& K, DisplayRotation r) {
   switch (r) {
@@ -256,25 +281,21 @@ double HoughLine::XAtRow(double row) const {
 
 OrganizedCloud Organize(const std::vector<PointXYZC>& points, const Intrinsics& K,
                         DisplayRotation rotation) {
-  OrganizedCloud out;
   const int w = K.width_px, h = K.height_px;
+  // 1. every point's native pixel, -1 off the image (a branch-free pass the compiler vectorises)
+  const std::vector<std::int32_t> pixel = NativePixels(points, K);
+  // 2. turned to the display orientation (§4.4.1); the nearest point wins a shared pixel
+  OrganizedCloud out;
   out.width_px = Transposed(rotation) ? h : w;
   out.height_px = Transposed(rotation) ? w : h;
   out.z_m.assign(static_cast<std::size_t>(w) * h, std::numeric_limits<float>::quiet_NaN());
   out.point.assign(out.z_m.size(), -1);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const PointXYZC& p = points[i];
-    if (!IsFinite(p) || !(p.z_m > 0)) continue;
-    // Eq. 4.1-4.3, to the nearest pixel
-    const Eigen::Vector2d d = Distort(K, {p.x_m / p.z_m, p.y_m / p.z_m});
-    const int u = static_cast<int>(std::floor(K.fx_px * d.x() + K.cx_px + 0.5));
-    const int v = static_cast<int>(std::floor(K.fy_px * d.y() + K.cy_px + 0.5));
-    if (u < 0 || v < 0 || u >= w || v >= h) continue;
-    // turned to the display orientation (§4.4.1); the nearest point wins a shared pixel
-    const auto [col, row] = ToDisplay(u, v, w, h, rotation);
+    if (pixel[i] < 0) continue;
+    const auto [col, row] = ToDisplay(pixel[i] % w, pixel[i] / w, w, h, rotation);
     const std::size_t px = static_cast<std::size_t>(row) * out.width_px + col;
-    if (out.point[px] < 0 || p.z_m < out.z_m[px]) {
-      out.z_m[px] = p.z_m;
+    if (out.point[px] < 0 || points[i].z_m < out.z_m[px]) {
+      out.z_m[px] = points[i].z_m;
       out.point[px] = static_cast<std::int32_t>(i);
     }
   }

@@ -76,6 +76,60 @@ TEST(Organize, PointsLandOnTheirPixelInDisplayOrientation) {
   EXPECT_NEAR(o.z_m[px], 2.0, 1e-6);
 }
 
+// Organize as Eq. 4.1-4.3 read, one point at a time: the reference for the vectorised pass.
+OrganizedCloud OrganizePointByPoint(const std::vector<PointXYZC>& points, const Intrinsics& K) {
+  OrganizedCloud out;
+  out.width_px = K.width_px, out.height_px = K.height_px;  // no display rotation
+  out.z_m.assign(static_cast<std::size_t>(K.width_px) * K.height_px, NAN);
+  out.point.assign(out.z_m.size(), -1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const PointXYZC& p = points[i];
+    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(p.z_m) || !(p.z_m > 0))
+      continue;
+    const Eigen::Vector2d d = Distort(K, {p.x_m / p.z_m, p.y_m / p.z_m});
+    const double u = std::floor(K.fx_px * d.x() + K.cx_px + 0.5);
+    const double v = std::floor(K.fy_px * d.y() + K.cy_px + 0.5);
+    // on the image (a NaN projection is not)
+    if (!(u >= 0 && v >= 0 && u < K.width_px && v < K.height_px)) continue;
+    const std::size_t px = static_cast<std::size_t>(v) * K.width_px + static_cast<std::size_t>(u);
+    if (out.point[px] < 0 || p.z_m < out.z_m[px]) {
+      out.z_m[px] = p.z_m;
+      out.point[px] = static_cast<std::int32_t>(i);
+    }
+  }
+  return out;
+}
+
+TEST(Organize, MatchesThePointByPointReprojectionExactly) {
+  const Intrinsics K;  // Phab 2 Pro, with distortion
+  std::mt19937 rng(3);
+  // points in and well beyond the field of view, near and far, and some without a return
+  std::uniform_real_distribution<float> lateral(-1.5f, 1.5f), depth(-0.5f, 6.0f);
+  std::vector<PointXYZC> points;
+  for (int i = 0; i < 20000; ++i) points.push_back({lateral(rng), lateral(rng), depth(rng), 1});
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  points.push_back({nan, 0, 1, 1});
+  points.push_back({0, inf, 1, 1});
+  points.push_back({0, 0, inf, 1});
+  points.push_back({0, 0, 0, 1});
+  points.push_back({1e30f, 0, 1e-30f, 1});
+  // and points on half-pixel borders, where floor(x + 0.5) turns over (up to the round trip)
+  for (int u : {0, 1, 111, 223}) {
+    const Eigen::Vector3d ray = PixelRay(K, {u - 0.5, 85.5});
+    points.push_back({float(ray.x()), float(ray.y()), float(ray.z()), 1});
+  }
+  const OrganizedCloud fast = Organize(points, K, DisplayRotation::kRot0);
+  const OrganizedCloud reference = OrganizePointByPoint(points, K);
+  EXPECT_EQ(fast.point, reference.point);
+  // the same depths, NaN where no point landed
+  ASSERT_EQ(fast.z_m.size(), reference.z_m.size());
+  for (std::size_t px = 0; px < fast.z_m.size(); ++px)
+    ASSERT_TRUE(fast.z_m[px] == reference.z_m[px] ||
+                (std::isnan(fast.z_m[px]) && std::isnan(reference.z_m[px])))
+        << "pixel " << px;
+}
+
 TEST(VDisparity, IndexFollowsListing4_2) {
   const VDisparityParams vd;
   EXPECT_EQ(DisparityIndex(0.2f, vd), 255);  // d = 0.2 / 0.2 = 1 -> 255
