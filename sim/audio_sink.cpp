@@ -5,6 +5,7 @@
 #include <AL/alext.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -355,8 +356,8 @@ struct LoopbackSink::Stream {
         // the burst sounds, with its tail, until here
         const core::SoundEvent& e = events[step.index];
         al->Start(e);
-        audible_until =
-            std::max(audible_until, step.sample + SampleAt(e.duration_s + kTailS, 0, audio.rate_hz));
+        audible_until = std::max(audible_until,
+                                 step.sample + SampleAt(e.duration_s + kTailS, 0, audio.rate_hz));
       }
     }
     RenderTo(horizon);
@@ -365,8 +366,10 @@ struct LoopbackSink::Stream {
   // Mixes up to `sample`; what lies past the last audible sample stays zero unmixed.
   void RenderTo(std::int64_t sample) {
     if (sample <= rendered) return;
-    const std::int64_t mixed_to = skip_silence ? std::clamp(audible_until, rendered, sample) : sample;
-    if (mixed_to > rendered) al->RenderInto(audio.samples.data() + 2 * rendered, mixed_to - rendered);
+    const std::int64_t mixed_to =
+        skip_silence ? std::clamp(audible_until, rendered, sample) : sample;
+    if (mixed_to > rendered)
+      al->RenderInto(audio.samples.data() + 2 * rendered, mixed_to - rendered);
     rendered = sample;
   }
 
@@ -614,21 +617,29 @@ std::uint32_t FloatBits(float v) {
 // std::lround; the sum is exact in double, so truncating it rounds; no libm call per sample).
 std::int16_t Pcm16(float v) {
   const float x = std::clamp(v, -1.0f, 1.0f) * 32767.0f;
-  return static_cast<std::int16_t>(x >= 0.0f ? double(x) + 0.5 : double(x) - 0.5);
+  return static_cast<std::int16_t>(double(x) + std::copysign(0.5, double(x)));
 }
 
 // The samples as little-endian s16 or float bytes, in chunks of 64 KiB.
 void PutSamples(const std::vector<float>& samples, bool is_float, std::ostream& out) {
   const std::size_t bytes_per_sample = is_float ? 4 : 2, chunk = 32768 / bytes_per_sample * 2;
+  std::vector<std::int16_t> pcm(chunk);
   std::vector<char> bytes(chunk * bytes_per_sample);
   for (std::size_t first = 0; first < samples.size(); first += chunk) {
     const std::size_t n = std::min(chunk, samples.size() - first);
+    const float* in = samples.data() + first;
     char* at = bytes.data();
-    if (is_float)
-      for (std::size_t k = first; k < first + n; ++k, at += 4) PutLe(at, FloatBits(samples[k]), 4);
-    else
-      for (std::size_t k = first; k < first + n; ++k, at += 2)
-        PutLe(at, static_cast<std::uint16_t>(Pcm16(samples[k])), 2);
+    if (is_float) {
+      for (std::size_t k = 0; k < n; ++k, at += 4) PutLe(at, FloatBits(in[k]), 4);
+    } else {
+      // converted in a loop the compiler vectorises; a little-endian host writes them as they are
+      for (std::size_t k = 0; k < n; ++k) pcm[k] = Pcm16(in[k]);
+      if constexpr (std::endian::native == std::endian::little) {
+        out.write(reinterpret_cast<const char*>(pcm.data()), static_cast<std::streamsize>(n * 2));
+        continue;
+      }
+      for (std::size_t k = 0; k < n; ++k, at += 2) PutLe(at, static_cast<std::uint16_t>(pcm[k]), 2);
+    }
     out.write(bytes.data(), static_cast<std::streamsize>(n * bytes_per_sample));
   }
 }

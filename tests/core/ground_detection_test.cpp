@@ -262,7 +262,7 @@ TEST(GroundDetection, DegenerateCloudsGiveAReasonAndNoCrash) {
     bad.points = {{nan, 0, 1, 1}, {0, inf, 1, 1}, {0, 0, -1, 1}, {0.1f, 0.9f, 1.5f, 1}};
     const GroundDetectionResult r1 = DetectGround(bad, Geometric(m));
     EXPECT_NE(r1.plane.verdict, PlaneVerdict::kAccepted) << MethodName(m);
-    ASSERT_EQ(r1.labels.size(), 4u);  // one label per input point
+    ASSERT_EQ(r1.labels.size(), 4u);                 // one label per input point
     EXPECT_EQ(r1.labels[0], PointLabel::kNoReturn);  // NaN
     EXPECT_EQ(r1.labels[1], PointLabel::kNoReturn);  // inf
     EXPECT_EQ(r1.labels[2], PointLabel::kNoReturn);  // behind the camera
