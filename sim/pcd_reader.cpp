@@ -1,31 +1,19 @@
 #include "sim/pcd_reader.h"
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
-
 #include <algorithm>
-#include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include "scenes/module.h"
 
 namespace vwc::sim {
 
 namespace {
 
-// One scalar of a PCL field at `data` as float.
-float ReadScalar(const std::uint8_t* data, std::uint8_t datatype) {
-  switch (datatype) {
-    case pcl::PCLPointField::INT8: { std::int8_t v; std::memcpy(&v, data, 1); return v; }
-    case pcl::PCLPointField::UINT8: { std::uint8_t v; std::memcpy(&v, data, 1); return v; }
-    case pcl::PCLPointField::INT16: { std::int16_t v; std::memcpy(&v, data, 2); return v; }
-    case pcl::PCLPointField::UINT16: { std::uint16_t v; std::memcpy(&v, data, 2); return v; }
-    case pcl::PCLPointField::INT32: { std::int32_t v; std::memcpy(&v, data, 4); return static_cast<float>(v); }
-    case pcl::PCLPointField::UINT32: { std::uint32_t v; std::memcpy(&v, data, 4); return static_cast<float>(v); }
-    case pcl::PCLPointField::FLOAT32: { float v; std::memcpy(&v, data, 4); return v; }
-    case pcl::PCLPointField::FLOAT64: { double v; std::memcpy(&v, data, 8); return static_cast<float>(v); }
-    default: return 0.0f;
-  }
+// The module's verdict as the exception the callers expect.
+void ThrowIfFailed(PcdStatus status, const std::string& error) {
+  if (status == PcdStatus::kBadInput) throw InputError(error);
+  if (status == PcdStatus::kFailed) throw std::runtime_error(error);
 }
 
 [[noreturn]] void HeaderError(const std::filesystem::path& path, int line, const std::string& key,
@@ -66,8 +54,9 @@ void ValidatePcdHeader(const std::filesystem::path& path) {
   const std::size_t fields = values["FIELDS"].size();
   for (const char* key : {"SIZE", "TYPE", "COUNT"})
     if (values[key].size() != fields)
-      fail(lines[key], key, std::to_string(values[key].size()) + " entries for " +
-                                std::to_string(fields) + " fields");
+      fail(lines[key], key,
+           std::to_string(values[key].size()) + " entries for " + std::to_string(fields) +
+               " fields");
   auto number = [&](const std::string& key, const std::string& text) {
     try {
       std::size_t used = 0;
@@ -103,29 +92,14 @@ void ValidatePcdHeader(const std::filesystem::path& path) {
 }  // namespace
 
 PcdData ReadPcd(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such file");
   ValidatePcdHeader(path);
-  // PCL prints its own complaints; ours is the one message the user sees
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  pcl::PCLPointCloud2 cloud;
-  pcl::PCDReader reader;
-  if (reader.read(path.string(), cloud) < 0)
-    throw InputError(path.string() + ": not a readable PCD file (bad header or truncated data)");
+  // then PCL's reader, in the module vwc_pcd_pcl (sim/pcd_pcl.cpp)
+  using Read = PcdStatus (*)(const char*, PcdData*, std::string*);
+  static const Read read = scenes::ModuleFunction<Read>("vwc_pcd_pcl", "vwc_read_pcd");
   PcdData out;
-  out.width = cloud.width;
-  out.height = cloud.height;
-  out.points = static_cast<std::size_t>(cloud.width) * cloud.height;
-  if (cloud.data.size() < out.points * cloud.point_step)
-    throw InputError(path.string() + ": data shorter than its header says");
-  // every scalar field (COUNT 1) becomes a column
-  for (const pcl::PCLPointField& f : cloud.fields) {
-    if (f.count != 1 || f.name == "_") continue;
-    std::vector<float>& column = out.columns[f.name];
-    column.resize(out.points);
-    for (std::size_t i = 0; i < out.points; ++i)
-      column[i] = ReadScalar(cloud.data.data() + i * cloud.point_step + f.offset, f.datatype);
-  }
+  std::string error;
+  ThrowIfFailed(read(path.c_str(), &out, &error), error);
   return out;
 }
 
@@ -136,30 +110,12 @@ namespace vwc::sim {
 void WriteLabelledPcd(const std::filesystem::path& input, const std::vector<std::uint8_t>& labels,
                       const std::filesystem::path& out) {
   ValidatePcdHeader(input);
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  pcl::PCLPointCloud2 in;
-  if (pcl::PCDReader().read(input.string(), in) < 0)
-    throw InputError(input.string() + ": not a readable PCD file");
-  const std::size_t n = static_cast<std::size_t>(in.width) * in.height;
-  if (labels.size() != n) throw InputError(input.string() + ": label count differs from points");
-  // the same fields, then the label, one byte more per point
-  pcl::PCLPointCloud2 labelled = in;
-  pcl::PCLPointField field;
-  field.name = "label";
-  field.offset = in.point_step;
-  field.datatype = pcl::PCLPointField::UINT8;
-  field.count = 1;
-  labelled.fields.push_back(field);
-  labelled.point_step = in.point_step + 1;
-  labelled.row_step = labelled.point_step * in.width;
-  labelled.data.resize(n * labelled.point_step);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::memcpy(labelled.data.data() + i * labelled.point_step, in.data.data() + i * in.point_step,
-                in.point_step);
-    labelled.data[i * labelled.point_step + in.point_step] = labels[i];
-  }
-  if (pcl::PCDWriter().writeBinary(out.string(), labelled) < 0)
-    throw std::runtime_error(out.string() + ": cannot write");
+  // PCL's reader and writer, in the module vwc_pcd_pcl (sim/pcd_pcl.cpp)
+  using Write =
+      PcdStatus (*)(const char*, const std::vector<std::uint8_t>*, const char*, std::string*);
+  static const Write write = scenes::ModuleFunction<Write>("vwc_pcd_pcl", "vwc_write_labelled_pcd");
+  std::string error;
+  ThrowIfFailed(write(input.c_str(), &labels, out.c_str(), &error), error);
 }
 
 }  // namespace vwc::sim

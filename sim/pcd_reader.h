@@ -2,8 +2,8 @@
 // columns, for frames written by `vwc render` and for real recordings.
 #pragma once
 
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -25,6 +25,9 @@ struct PcdData {
   bool Organized() const { return height > 1; }
   bool Has(const std::string& name) const { return columns.count(name) > 0; }
 };
+
+// How the PCD module (sim/pcd_pcl.cpp) ended: done, the input's fault, or another failure.
+enum class PcdStatus { kOk, kBadInput, kFailed };
 
 // Throws InputError "FILE: what is wrong" for a missing, corrupt or truncated file.
 PcdData ReadPcd(const std::filesystem::path& path);
