@@ -37,6 +37,7 @@ add_library(vwc_core
   core/intrinsics.cpp
   core/sensor_frame.cpp
   core/ground_detection.cpp
+  core/plane_model.cpp
   core/pipeline.cpp
   core/polar_histogram.cpp
   core/warnings.cpp

@@ -3,7 +3,6 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/ransac.h>
-#include <pcl/sample_consensus/sac_model_plane.h>
 
 #include <algorithm>
 #include <array>
@@ -11,6 +10,8 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+
+#include "core/plane_model.h"
 
 namespace vwc::core {
 
@@ -409,8 +410,9 @@ PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double dist
   // coefficients, PCL 1.13), taken here so that the binary needs libpcl_sample_consensus only:
   // libpcl_segmentation pulls in libpcl_features and libpcl_filters, whose 160 000 eager
   // relocations cost every start of the process about 80 ms
-  // 1. the plane model over every point, PCL's fixed seed (random = false)
-  auto model = std::make_shared<pcl::SampleConsensusModelPlane<pcl::PointXYZ>>(cloud, false);
+  // 1. the plane model over every point, PCL's fixed seed (random = false), its inlier count
+  //    vectorised (core/plane_model.h)
+  auto model = std::make_shared<PlaneModel>(cloud, false);
   // 2. RANSAC at the threshold; PCL's default probability (0.99) is SACSegmentation's too
   pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, distance_threshold_m);
   ransac.setMaxIterations(max_iterations);

@@ -35,7 +35,8 @@ StageMedians Medians(const StageSamples& samples);
 // The median of a sample (0 for an empty one; the mean of the middle two for an even count).
 double Median(std::vector<double> values);
 
-// The peer: PCL's RANSAC plane segmentation of the whole cloud, no v-disparity, no checks (ms).
+// The peer: PCL's RANSAC plane segmentation of the whole cloud, no v-disparity, no checks (ms);
+// core::SegmentPlanePcl, with the pipeline's vectorised inlier count (core/plane_model.h).
 double PclRansacFullCloudMs(const core::SensorFrame& frame, const core::RansacParams& params);
 
 // Peak resident memory of this process so far, megabytes (getrusage).

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/ground_detection.h"
+#include "core/plane_model.h"
 
 namespace vwc::core {
 namespace {
@@ -64,6 +65,38 @@ TEST(SegmentPlanePcl, FindsTheFloorOfAFloorAndClutterCloud) {
   // into the band (500 points over 1.5 m of height: about 20)
   EXPECT_GT(plane.inliers, 2950);
   EXPECT_LT(plane.inliers, 3100);
+}
+
+TEST(PlaneModel, CountsTheInliersExactlyAsPcl) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (int i = 0; i < 5000; ++i) cloud->push_back(pcl::PointXYZ(u(rng), u(rng), u(rng)));
+  const PlaneModel ours(cloud, false);
+  const pcl::SampleConsensusModelPlane<pcl::PointXYZ> pcl(cloud, false);
+  int differing_from_naive = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    // a random plane, and 50 points put right at its 3 cm threshold (the thesis's RANSAC
+    // distance), where the order of the float sums decides
+    Eigen::Vector3f n(u(rng), u(rng), u(rng));
+    n.normalize();
+    Eigen::VectorXf c(4);
+    c << n.x(), n.y(), n.z(), 0.3f * u(rng);
+    for (int k = 0; k < 50; ++k) {
+      const Eigen::Vector3f p(u(rng), u(rng), u(rng));
+      const Eigen::Vector3f q = p - (n.dot(p) + c[3] - (k % 2 ? 0.03f : -0.03f)) * n;
+      (*cloud)[k] = pcl::PointXYZ(q.x(), q.y(), q.z());
+    }
+    ASSERT_EQ(ours.countWithinDistance(c, 0.03), pcl.countWithinDistance(c, 0.03)) << trial;
+    // the same count summed left to right differs: the test can tell the orders apart
+    std::size_t naive = 0;
+    for (const pcl::PointXYZ& p : *cloud)
+      naive += std::abs(c[0] * p.x + c[1] * p.y + c[2] * p.z + c[3]) < 0.03;
+    differing_from_naive += naive != pcl.countWithinDistance(c, 0.03);
+  }
+  EXPECT_GT(differing_from_naive, 0);
+  // a model of the wrong size counts nothing, as in PCL
+  EXPECT_EQ(ours.countWithinDistance(Eigen::VectorXf::Zero(3), 0.03), 0u);
 }
 
 }  // namespace
