@@ -6,10 +6,13 @@
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/sac_model_plane.h>
 
+#include <vector>
+
 namespace vwc::core {
 
-// pcl::SampleConsensusModelPlane over every point of a cloud, whose countWithinDistance gives
-// PCL's count exactly, in a loop the compiler vectorises.
+// pcl::SampleConsensusModelPlane over every point of a cloud, whose countWithinDistance and
+// selectWithinDistance give PCL's results exactly, in loops the compiler vectorises. Built on a
+// whole cloud: with as many indices as points it takes them to be 0..N-1 (not for setIndices).
 class PlaneModel : public pcl::SampleConsensusModelPlane<pcl::PointXYZ> {
  public:
   using SampleConsensusModelPlane::SampleConsensusModelPlane;
@@ -19,6 +22,13 @@ class PlaneModel : public pcl::SampleConsensusModelPlane<pcl::PointXYZ> {
   // the threshold (PCL compares in double). Falls back to PCL's count for a subset of indices.
   std::size_t countWithinDistance(const Eigen::VectorXf& coefficients,
                                   double threshold) const override;
+  // The same points as indices, and their distances as PCL keeps them (error_sqr_dists_).
+  void selectWithinDistance(const Eigen::VectorXf& coefficients, double threshold,
+                            pcl::Indices& inliers) override;
+
+ private:
+  // |a x + b y + c z + d| of every point, in the order of PCL's sums.
+  void Distances(const Eigen::VectorXf& coefficients, std::vector<float>& out) const;
 };
 
 }  // namespace vwc::core

@@ -67,13 +67,13 @@ TEST(SegmentPlanePcl, FindsTheFloorOfAFloorAndClutterCloud) {
   EXPECT_LT(plane.inliers, 3100);
 }
 
-TEST(PlaneModel, CountsTheInliersExactlyAsPcl) {
+TEST(PlaneModel, CountsAndSelectsTheInliersExactlyAsPcl) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-3.0f, 3.0f);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   for (int i = 0; i < 5000; ++i) cloud->push_back(pcl::PointXYZ(u(rng), u(rng), u(rng)));
-  const PlaneModel ours(cloud, false);
-  const pcl::SampleConsensusModelPlane<pcl::PointXYZ> pcl(cloud, false);
+  PlaneModel ours(cloud, false);
+  pcl::SampleConsensusModelPlane<pcl::PointXYZ> pcl(cloud, false);
   int differing_from_naive = 0;
   for (int trial = 0; trial < 500; ++trial) {
     // a random plane, and 50 points put right at its 3 cm threshold (the thesis's RANSAC
@@ -88,6 +88,10 @@ TEST(PlaneModel, CountsTheInliersExactlyAsPcl) {
       (*cloud)[k] = pcl::PointXYZ(q.x(), q.y(), q.z());
     }
     ASSERT_EQ(ours.countWithinDistance(c, 0.03), pcl.countWithinDistance(c, 0.03)) << trial;
+    pcl::Indices ours_inliers, pcl_inliers;
+    ours.selectWithinDistance(c, 0.03, ours_inliers);
+    pcl.selectWithinDistance(c, 0.03, pcl_inliers);
+    ASSERT_EQ(ours_inliers, pcl_inliers) << trial;
     // the same count summed left to right differs: the test can tell the orders apart
     std::size_t naive = 0;
     for (const pcl::PointXYZ& p : *cloud)
