@@ -14,7 +14,7 @@ include(cmake/CompilerOptions.cmake)
 # Debian 12 pitfall: PCL's and VTK 9.1's configs reference MPI::MPI_C; find it first.
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY IOXML FiltersCore)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY FiltersCore)
 find_package(PCL REQUIRED COMPONENTS common io sample_consensus segmentation)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(glm REQUIRED)
