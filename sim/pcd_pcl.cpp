@@ -99,10 +99,19 @@ void WriteLabelledWithPcl(const std::filesystem::path& input,
     throw std::runtime_error(out.string() + ": cannot write");
 }
 
-// The message of a failure, and whether it was the input's fault (InputError).
-PcdStatus Failed(const std::exception& e, bool input, std::string* error) {
-  *error = e.what();
-  return input ? PcdStatus::kBadInput : PcdStatus::kFailed;
+// Runs `work`; its exception becomes a status and a message (none crosses the module's edge).
+template <typename Work>
+PcdStatus Guarded(Work&& work, std::string* error) noexcept {
+  try {
+    work();
+    return PcdStatus::kOk;
+  } catch (const InputError& e) {
+    *error = e.what();
+    return PcdStatus::kBadInput;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return PcdStatus::kFailed;
+  }
 }
 
 }  // namespace
@@ -112,25 +121,11 @@ PcdStatus Failed(const std::exception& e, bool input, std::string* error) {
 // The module's entry points (sim/pcd_reader.cpp).
 extern "C" __attribute__((visibility("default"))) vwc::sim::PcdStatus vwc_read_pcd(
     const char* path, vwc::sim::PcdData* out, std::string* error) noexcept {
-  try {
-    *out = vwc::sim::ReadWithPcl(path);
-    return vwc::sim::PcdStatus::kOk;
-  } catch (const vwc::sim::InputError& e) {
-    return vwc::sim::Failed(e, true, error);
-  } catch (const std::exception& e) {
-    return vwc::sim::Failed(e, false, error);
-  }
+  return vwc::sim::Guarded([&] { *out = vwc::sim::ReadWithPcl(path); }, error);
 }
 
 extern "C" __attribute__((visibility("default"))) vwc::sim::PcdStatus vwc_write_labelled_pcd(
     const char* input, const std::vector<std::uint8_t>* labels, const char* out,
     std::string* error) noexcept {
-  try {
-    vwc::sim::WriteLabelledWithPcl(input, *labels, out);
-    return vwc::sim::PcdStatus::kOk;
-  } catch (const vwc::sim::InputError& e) {
-    return vwc::sim::Failed(e, true, error);
-  } catch (const std::exception& e) {
-    return vwc::sim::Failed(e, false, error);
-  }
+  return vwc::sim::Guarded([&] { vwc::sim::WriteLabelledWithPcl(input, *labels, out); }, error);
 }
