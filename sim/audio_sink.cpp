@@ -125,8 +125,9 @@ std::vector<ALCint> ContextAttributes(ALCdevice* device, const AudioOutputParams
                        Join(names) + ")");
     a.insert(a.end(), {ALC_HRTF_ID_SOFT, static_cast<ALCint>(it - names.begin())});
   }
-  // a pool of 64 mono sources (the radar plays one or two at once; OpenAL Soft allocates 256
-  // voices by default) and no effect sends (no reverb is used)
+  // no effect sends (no reverb is used), and 64 mono sources are plenty (the radar plays one or
+  // two at once); OpenAL Soft 1.19 keeps at least its configured 256 sources all the same
+  // (ALSOFT_LOGLEVEL=3: "Max sources: 256 (256 + 0) ... sends: 0")
   a.insert(a.end(), {ALC_MONO_SOURCES, 64, ALC_STEREO_SOURCES, 0, ALC_MAX_AUXILIARY_SENDS, 0});
   // levels exactly as mixed: no output limiter
   if (alcIsExtensionPresent(device, "ALC_SOFT_output_limiter"))
