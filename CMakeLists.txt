@@ -44,6 +44,8 @@ add_library(vwc_core
   core/runtime.cpp
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
+# the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
+set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} opencv_core opencv_imgproc
   Threads::Threads)

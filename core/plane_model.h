@@ -6,8 +6,6 @@
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/sac_model_plane.h>
 
-#include <vector>
-
 namespace vwc::core {
 
 // pcl::SampleConsensusModelPlane over every point of a cloud, whose countWithinDistance and
@@ -25,10 +23,6 @@ class PlaneModel : public pcl::SampleConsensusModelPlane<pcl::PointXYZ> {
   // The same points as indices, and their distances as PCL keeps them (error_sqr_dists_).
   void selectWithinDistance(const Eigen::VectorXf& coefficients, double threshold,
                             pcl::Indices& inliers) override;
-
- private:
-  // |a x + b y + c z + d| of every point, in the order of PCL's sums.
-  void Distances(const Eigen::VectorXf& coefficients, std::vector<float>& out) const;
 };
 
 }  // namespace vwc::core
