@@ -9,8 +9,8 @@ namespace vwc::scenes {
 
 TriangleMesh ImportMesh(const std::filesystem::path& path) {
   // VTK's readers, in the module vwc_mesh_vtk (scenes/mesh_import_vtk.cpp)
-  using Import = bool (*)(const char*, TriangleMesh*, std::string*);
-  static const Import import_mesh = ModuleFunction<Import>("vwc_mesh_vtk", "vwc_import_mesh");
+  static const auto import_mesh =
+      ModuleFunction<decltype(&vwc_import_mesh)>("vwc_mesh_vtk", "vwc_import_mesh");
   TriangleMesh mesh;
   std::string error;
   if (!import_mesh(path.c_str(), &mesh, &error)) throw SceneError(error);

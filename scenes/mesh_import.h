@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "scenes/scene.h"
 
@@ -13,3 +14,9 @@ namespace vwc::scenes {
 TriangleMesh ImportMesh(const std::filesystem::path& path);
 
 }  // namespace vwc::scenes
+
+// The mesh module's entry point, defined in scenes/mesh_import_vtk.cpp and looked up by name at
+// run time (scenes/module.h): the mesh, or false and the message. Declared once here, so that the
+// module and its caller agree on its type.
+extern "C" bool vwc_import_mesh(const char* path, vwc::scenes::TriangleMesh* mesh,
+                                std::string* error) noexcept;

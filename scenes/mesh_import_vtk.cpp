@@ -17,6 +17,7 @@
 #include <cctype>
 #include <string>
 
+#include "scenes/mesh_import.h"
 #include "scenes/scene.h"
 #include "scenes/scene_file.h"
 
@@ -111,7 +112,7 @@ TriangleMesh ImportMeshWithVtk(const std::filesystem::path& path) {
 
 }  // namespace vwc::scenes
 
-// The module's entry point (scenes/mesh_import.cpp): the mesh, or false and the message.
+// The module's entry point (declared in scenes/mesh_import.h).
 extern "C" __attribute__((visibility("default"))) bool vwc_import_mesh(
     const char* path, vwc::scenes::TriangleMesh* mesh, std::string* error) noexcept {
   try {

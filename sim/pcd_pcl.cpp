@@ -118,7 +118,7 @@ PcdStatus Guarded(Work&& work, std::string* error) noexcept {
 
 }  // namespace vwc::sim
 
-// The module's entry points (sim/pcd_reader.cpp).
+// The module's entry points (declared in sim/pcd_reader.h).
 extern "C" __attribute__((visibility("default"))) vwc::sim::PcdStatus vwc_read_pcd(
     const char* path, vwc::sim::PcdData* out, std::string* error) noexcept {
   return vwc::sim::Guarded([&] { *out = vwc::sim::ReadWithPcl(path); }, error);

@@ -95,8 +95,8 @@ PcdData ReadPcd(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such file");
   ValidatePcdHeader(path);
   // then PCL's reader, in the module vwc_pcd_pcl (sim/pcd_pcl.cpp)
-  using Read = PcdStatus (*)(const char*, PcdData*, std::string*);
-  static const Read read = scenes::ModuleFunction<Read>("vwc_pcd_pcl", "vwc_read_pcd");
+  static const auto read =
+      scenes::ModuleFunction<decltype(&vwc_read_pcd)>("vwc_pcd_pcl", "vwc_read_pcd");
   PcdData out;
   std::string error;
   ThrowIfFailed(read(path.c_str(), &out, &error), error);
@@ -111,9 +111,8 @@ void WriteLabelledPcd(const std::filesystem::path& input, const std::vector<std:
                       const std::filesystem::path& out) {
   ValidatePcdHeader(input);
   // PCL's reader and writer, in the module vwc_pcd_pcl (sim/pcd_pcl.cpp)
-  using Write =
-      PcdStatus (*)(const char*, const std::vector<std::uint8_t>*, const char*, std::string*);
-  static const Write write = scenes::ModuleFunction<Write>("vwc_pcd_pcl", "vwc_write_labelled_pcd");
+  static const auto write = scenes::ModuleFunction<decltype(&vwc_write_labelled_pcd)>(
+      "vwc_pcd_pcl", "vwc_write_labelled_pcd");
   std::string error;
   ThrowIfFailed(write(input.c_str(), &labels, out.c_str(), &error), error);
 }

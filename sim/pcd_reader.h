@@ -42,3 +42,13 @@ void WriteLabelledPcd(const std::filesystem::path& input, const std::vector<std:
                       const std::filesystem::path& out);
 
 }  // namespace vwc::sim
+
+// The PCD module's entry points, defined in sim/pcd_pcl.cpp and looked up by name at run time
+// (scenes/module.h): declared once here, so that the module and its caller agree on their types.
+extern "C" {
+vwc::sim::PcdStatus vwc_read_pcd(const char* path, vwc::sim::PcdData* out,
+                                 std::string* error) noexcept;
+vwc::sim::PcdStatus vwc_write_labelled_pcd(const char* input,
+                                           const std::vector<std::uint8_t>* labels, const char* out,
+                                           std::string* error) noexcept;
+}
