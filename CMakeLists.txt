@@ -46,6 +46,10 @@ add_library(vwc_core
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
 set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# multipath's sums over the senders vectorise only when their order may change (deterministic for
+# a build: the same binary gives the same bytes)
+set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} opencv_core opencv_imgproc
   Threads::Threads)
@@ -91,6 +95,7 @@ add_library(vwc_renderer
   renderer/gl_renderer.cpp
   renderer/ray_caster.cpp
   renderer/tof_model.cpp
+  renderer/multipath.cpp
   renderer/simulator.cpp
 )
 target_include_directories(vwc_renderer PUBLIC ${CMAKE_SOURCE_DIR})
@@ -187,6 +192,7 @@ vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
 vwc_test_suite(vwc_renderer_tests LIBS vwc_renderer LABELS gl SOURCES
   tests/renderer/gl_renderer_test.cpp
   tests/renderer/tof_model_test.cpp
+  tests/renderer/tof_effects_test.cpp
   tests/renderer/simulator_test.cpp
 )
 vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig::SNDFILE

@@ -51,14 +51,22 @@ json ToJson(const core::TactileParams& p) {
 }
 
 json ToJson(const core::Intrinsics& K) {
-  return {{"width_px", K.width_px}, {"height_px", K.height_px}, {"fx_px", K.fx_px},
-          {"fy_px", K.fy_px},       {"cx_px", K.cx_px},         {"cy_px", K.cy_px},
-          {"k1", K.k1},             {"k2", K.k2},               {"p1", K.p1},
-          {"p2", K.p2},             {"k3", K.k3}};
+  return {{"width_px", K.width_px},
+          {"height_px", K.height_px},
+          {"fx_px", K.fx_px},
+          {"fy_px", K.fy_px},
+          {"cx_px", K.cx_px},
+          {"cy_px", K.cy_px},
+          {"k1", K.k1},
+          {"k2", K.k2},
+          {"p1", K.p1},
+          {"p2", K.p2},
+          {"k3", K.k3}};
 }
 
 json ToJson(const renderer::SensorProfile& s) {
   const renderer::ToFNoiseParams& n = s.noise;
+  const renderer::PoseNoiseParams& p = s.pose;
   return {
       {"name", s.name},
       {"intrinsics", ToJson(s.intrinsics)},
@@ -68,19 +76,42 @@ json ToJson(const renderer::SensorProfile& s) {
       {"hough_d_deg", s.hough_d_deg},
       {"noise",
        {{"axial_noise", n.axial_noise},
+        {"read_noise", n.read_noise},
         {"dropout", n.dropout},
         {"flying_pixels", n.flying_pixels},
+        {"mixed_pixels", n.mixed_pixels},
+        {"multipath", n.multipath},
+        {"saturation", n.saturation},
+        {"phase_wrapping", n.phase_wrapping},
+        {"ambient_light", n.ambient_light},
         {"range_limits", n.range_limits},
         {"specular_holes", n.specular_holes},
         {"sigma_floor_m", n.sigma_floor_m},
         {"sigma_ref_m", n.sigma_ref_m},
         {"sigma_ref_amplitude", n.sigma_ref_amplitude},
+        {"read_noise_amplitude", n.read_noise_amplitude},
+        {"ambient_klux", n.ambient_klux},
+        {"ambient_amplitude_per_klux", n.ambient_amplitude_per_klux},
+        {"saturation_amplitude", n.saturation_amplitude},
+        {"modulation_frequency_hz", n.modulation_frequency_hz},
+        {"unambiguous_range_m", n.unambiguous_range_m},
         {"dropout_amplitude", n.dropout_amplitude},
         {"dropout_softness", n.dropout_softness},
         {"flying_threshold_m", n.flying_threshold_m},
         {"flying_probability", n.flying_probability},
         {"confidence_amplitude", n.confidence_amplitude},
-        {"illumination_falloff", n.illumination_falloff}}},
+        {"illumination_falloff", n.illumination_falloff},
+        {"multipath_block_px", n.multipath_block_px}}},
+      {"motion", {{"enabled", s.motion.enabled}, {"exposure_s", s.motion.exposure_s}}},
+      {"pose",
+       {{"enabled", p.enabled},
+        {"gravity_noise_deg", p.gravity_noise_deg},
+        {"gravity_bias_deg", p.gravity_bias_deg},
+        {"gravity_bias_time_s", p.gravity_bias_time_s},
+        {"heading_noise_deg", p.heading_noise_deg},
+        {"heading_bias_deg", p.heading_bias_deg},
+        {"heading_bias_time_s", p.heading_bias_time_s},
+        {"latency_s", p.latency_s}}},
   };
 }
 

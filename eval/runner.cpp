@@ -84,7 +84,7 @@ void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hoo
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
-  const renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor);
+  const renderer::SensorProfile profile = ProfileOf(scene, o);
   renderer::Simulator sim(scene, profile, {seed, o.noise, kPeriodS});
   const RayTable rays = MakeRayTable(profile.intrinsics);
   const int frames = o.frames > 0 ? std::min(o.frames, sim.FrameCount()) : sim.FrameCount();
@@ -239,6 +239,11 @@ bool EvalOptions::IsValid(std::string* error) const {
       if (methods[i] == methods[j])
         return fail("methods: " + MethodKey(methods[i]) + " named twice");
   if (frames < 0) return fail("frames must not be negative");
+  if (!sensor_effect_off.empty()) {
+    const std::vector<std::string> effects = renderer::SensorEffectNames();
+    if (std::find(effects.begin(), effects.end(), sensor_effect_off) == effects.end())
+      return fail("sensor_effect_off: unknown effect '" + sensor_effect_off + "'");
+  }
   if (seeds < 1) return fail("seeds must be at least 1");
   if (jobs < 0) return fail("jobs must not be negative");
   if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
@@ -255,6 +260,12 @@ std::vector<scenes::Scene> LoadScenes(const std::vector<std::string>& names) {
       out.push_back(scenes::LoadSceneFile(e.path));
   for (const std::string& name : names) out.push_back(scenes::LoadScene(name));
   return out;
+}
+
+renderer::SensorProfile ProfileOf(const scenes::Scene& scene, const EvalOptions& o) {
+  renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor, o.sensor);
+  if (!o.sensor_effect_off.empty()) profile = renderer::WithoutEffect(profile, o.sensor_effect_off);
+  return profile;
 }
 
 core::LineSearchParams LineSearchFor(const renderer::SensorProfile& profile,
@@ -274,12 +285,16 @@ nlohmann::json SweepParams(const std::vector<scenes::Scene>& scenes, const EvalO
   pipeline["line"]["eq_3_1"] =
       "k, d_deg per scene from its sensor: sensors.<name>.hough_k, hough_d_deg";
   nlohmann::json sensors = nlohmann::json::object();
-  for (const scenes::Scene& s : scenes)
-    if (!sensors.contains(s.sensor))
-      sensors[s.sensor] = ToJson(renderer::LoadSensorProfile(s.sensor));
+  for (const scenes::Scene& s : scenes) {
+    const renderer::SensorProfile profile = ProfileOf(s, o);
+    if (!sensors.contains(profile.name)) sensors[profile.name] = ToJson(profile);
+  }
+  nlohmann::json simulator = {{"noise", o.noise}, {"period_s", kPeriodS}};
+  if (!o.sensor.empty()) simulator["sensor"] = o.sensor;
+  if (!o.sensor_effect_off.empty()) simulator["sensor_effect_off"] = o.sensor_effect_off;
   return {{"pipeline", pipeline},
           {"tactile", ToJson(o.protocol.tactile)},
-          {"simulator", {{"noise", o.noise}, {"period_s", kPeriodS}}},
+          {"simulator", simulator},
           {"sensors", sensors}};
 }
 

@@ -26,6 +26,11 @@ struct EvalOptions {
   std::uint64_t seed = 1;
   int seeds = 1;
   bool noise = true;  // off: the clean returns (range limits and specular holes still apply)
+  // The sensor profile instead of each scene's own (`--sensor`); empty: the scene's.
+  std::string sensor;
+  // One effect of the profile switched off (renderer::SensorEffectNames), for the sensitivity
+  // report (`--ablate-sensor`); empty: none.
+  std::string sensor_effect_off;
   // Threads, each with its own simulator; 0: one per core.
   int jobs = 0;
   // A deterministic slice of the (scene, seed) list: unit u runs when u % shard_count ==
@@ -60,6 +65,9 @@ struct EvalOutput {
 // The scenes of a run: library names or scene files; none: the whole built-in library.
 // Throws scenes::SceneError naming the file and field of a bad scene.
 std::vector<scenes::Scene> LoadScenes(const std::vector<std::string>& names_or_paths);
+
+// The sensor profile a scene is rendered with under these options.
+renderer::SensorProfile ProfileOf(const scenes::Scene& scene, const EvalOptions& options);
 
 // The line search of a sensor: the base parameters with the profile's Eq. 3.1 k and d.
 core::LineSearchParams LineSearchFor(const renderer::SensorProfile& profile,

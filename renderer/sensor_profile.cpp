@@ -32,11 +32,52 @@ core::Intrinsics ReadIntrinsics(const YamlNode& n, core::Intrinsics K) {
 
 // noise: the fields of ToFNoiseParams, each defaulting to the built-in value.
 ToFNoiseParams ReadNoise(const YamlNode& n, ToFNoiseParams p) {
-  n.AllowKeys({"axial_noise", "dropout", "flying_pixels", "range_limits", "specular_holes",
-               "sigma_floor_m", "sigma_ref_m", "sigma_ref_amplitude", "dropout_amplitude",
-               "dropout_softness", "flying_threshold_m", "flying_probability",
-               "confidence_amplitude", "illumination_falloff"});
+  n.AllowKeys({"axial_noise",
+               "read_noise",
+               "dropout",
+               "flying_pixels",
+               "mixed_pixels",
+               "multipath",
+               "saturation",
+               "phase_wrapping",
+               "ambient_light",
+               "range_limits",
+               "specular_holes",
+               "sigma_floor_m",
+               "sigma_ref_m",
+               "sigma_ref_amplitude",
+               "read_noise_amplitude",
+               "ambient_klux",
+               "ambient_amplitude_per_klux",
+               "saturation_amplitude",
+               "modulation_frequency_hz",
+               "unambiguous_range_m",
+               "dropout_amplitude",
+               "dropout_softness",
+               "flying_threshold_m",
+               "flying_probability",
+               "confidence_amplitude",
+               "illumination_falloff",
+               "multipath_block_px"});
   p.axial_noise = n.Bool("axial_noise", p.axial_noise);
+  p.read_noise = n.Bool("read_noise", p.read_noise);
+  p.mixed_pixels = n.Bool("mixed_pixels", p.mixed_pixels);
+  p.multipath = n.Bool("multipath", p.multipath);
+  p.saturation = n.Bool("saturation", p.saturation);
+  p.phase_wrapping = n.Bool("phase_wrapping", p.phase_wrapping);
+  p.ambient_light = n.Bool("ambient_light", p.ambient_light);
+  p.read_noise_amplitude =
+      n.Double("read_noise_amplitude", p.read_noise_amplitude, Bounds::NonNegative());
+  p.ambient_klux = n.Double("ambient_klux", p.ambient_klux, Bounds::Between(0, 200));
+  p.ambient_amplitude_per_klux =
+      n.Double("ambient_amplitude_per_klux", p.ambient_amplitude_per_klux, Bounds::NonNegative());
+  p.saturation_amplitude =
+      n.Double("saturation_amplitude", p.saturation_amplitude, Bounds::Positive());
+  p.modulation_frequency_hz =
+      n.Double("modulation_frequency_hz", p.modulation_frequency_hz, Bounds::Between(1e5, 1e10));
+  p.unambiguous_range_m =
+      n.Double("unambiguous_range_m", p.unambiguous_range_m, Bounds::Between(0.1, 1000));
+  p.multipath_block_px = n.Int("multipath_block_px", p.multipath_block_px, Bounds::Between(1, 64));
   p.dropout = n.Bool("dropout", p.dropout);
   p.flying_pixels = n.Bool("flying_pixels", p.flying_pixels);
   p.range_limits = n.Bool("range_limits", p.range_limits);
@@ -57,10 +98,35 @@ ToFNoiseParams ReadNoise(const YamlNode& n, ToFNoiseParams p) {
   return p;
 }
 
-SensorProfile ReadProfile(const YamlNode& root) {
-  root.AllowKeys(
-      {"name", "intrinsics", "min_range_m", "max_range_m", "hough_k", "hough_d_deg", "noise"});
-  SensorProfile profile = Phab2ProProfile();
+// motion: the fields of MotionParams.
+MotionParams ReadMotion(const YamlNode& n, MotionParams p) {
+  n.AllowKeys({"enabled", "exposure_s"});
+  p.enabled = n.Bool("enabled", p.enabled);
+  p.exposure_s = n.Double("exposure_s", p.exposure_s, Bounds::Between(0, 0.2));
+  return p;
+}
+
+// pose: the fields of PoseNoiseParams.
+PoseNoiseParams ReadPose(const YamlNode& n, PoseNoiseParams p) {
+  n.AllowKeys({"enabled", "gravity_noise_deg", "gravity_bias_deg", "gravity_bias_time_s",
+               "heading_noise_deg", "heading_bias_deg", "heading_bias_time_s", "latency_s"});
+  p.enabled = n.Bool("enabled", p.enabled);
+  p.gravity_noise_deg = n.Double("gravity_noise_deg", p.gravity_noise_deg, Bounds::Between(0, 45));
+  p.gravity_bias_deg = n.Double("gravity_bias_deg", p.gravity_bias_deg, Bounds::Between(0, 45));
+  p.gravity_bias_time_s =
+      n.Double("gravity_bias_time_s", p.gravity_bias_time_s, Bounds::Between(0.01, 1e6));
+  p.heading_noise_deg = n.Double("heading_noise_deg", p.heading_noise_deg, Bounds::Between(0, 90));
+  p.heading_bias_deg = n.Double("heading_bias_deg", p.heading_bias_deg, Bounds::Between(0, 90));
+  p.heading_bias_time_s =
+      n.Double("heading_bias_time_s", p.heading_bias_time_s, Bounds::Between(0.01, 1e6));
+  p.latency_s = n.Double("latency_s", p.latency_s, Bounds::Between(0, 1));
+  return p;
+}
+
+// A profile file over `base`: every field it omits keeps the base's value.
+SensorProfile ReadProfile(const YamlNode& root, SensorProfile profile) {
+  root.AllowKeys({"name", "intrinsics", "min_range_m", "max_range_m", "hough_k", "hough_d_deg",
+                  "noise", "motion", "pose"});
   profile.name = root.String("name", root.File().stem().string());
   if (const auto n = root.Optional("intrinsics"))
     profile.intrinsics = ReadIntrinsics(*n, profile.intrinsics);
@@ -72,6 +138,8 @@ SensorProfile ReadProfile(const YamlNode& root) {
   profile.hough_k = root.Double("hough_k", profile.hough_k);
   profile.hough_d_deg = root.Double("hough_d_deg", profile.hough_d_deg, Bounds::Between(0, 180));
   if (const auto n = root.Optional("noise")) profile.noise = ReadNoise(*n, profile.noise);
+  if (const auto n = root.Optional("motion")) profile.motion = ReadMotion(*n, profile.motion);
+  if (const auto n = root.Optional("pose")) profile.pose = ReadPose(*n, profile.pose);
   return profile;
 }
 
@@ -91,14 +159,51 @@ std::filesystem::path FindProfile(const std::string& name_or_path) {
 
 SensorProfile Phab2ProProfile() { return SensorProfile{}; }
 
+std::vector<std::string> SensorEffectNames() {
+  return {"axial_noise",   "read_noise",   "dropout",        "flying_pixels",
+          "mixed_pixels",  "multipath",    "saturation",     "phase_wrapping",
+          "ambient_light", "range_limits", "specular_holes", "motion",
+          "pose"};
+}
+
+SensorProfile WithoutEffect(SensorProfile profile, const std::string& effect) {
+  ToFNoiseParams& n = profile.noise;
+  // the switch of each effect, by its name
+  const std::pair<const char*, bool*> switches[] = {{"axial_noise", &n.axial_noise},
+                                                    {"read_noise", &n.read_noise},
+                                                    {"dropout", &n.dropout},
+                                                    {"flying_pixels", &n.flying_pixels},
+                                                    {"mixed_pixels", &n.mixed_pixels},
+                                                    {"multipath", &n.multipath},
+                                                    {"saturation", &n.saturation},
+                                                    {"phase_wrapping", &n.phase_wrapping},
+                                                    {"ambient_light", &n.ambient_light},
+                                                    {"range_limits", &n.range_limits},
+                                                    {"specular_holes", &n.specular_holes},
+                                                    {"motion", &profile.motion.enabled},
+                                                    {"pose", &profile.pose.enabled}};
+  for (const auto& [name, flag] : switches)
+    if (effect == name) {
+      *flag = false;
+      return profile;
+    }
+  throw std::invalid_argument("unknown sensor effect '" + effect + "'");
+}
+
 SensorProfile LoadSensorProfile(const std::string& name_or_path) {
   // the built-in camera is data too: profiles/phab2pro.yaml carries its calibrated Eq. 3.1
   // (`vwc calibrate` writes it); without that file, the struct defaults
   if (name_or_path == kBuiltinName) {
     const std::filesystem::path file = std::filesystem::path(VWC_PROFILE_DIR) / "phab2pro.yaml";
-    return std::filesystem::exists(file) ? ReadProfile(YamlNode::Load(file)) : Phab2ProProfile();
+    return std::filesystem::exists(file) ? ReadProfile(YamlNode::Load(file), Phab2ProProfile())
+                                         : Phab2ProProfile();
   }
-  return ReadProfile(YamlNode::Load(FindProfile(name_or_path)));
+  // any other camera starts from the built-in one, with its calibration
+  return ReadProfile(YamlNode::Load(FindProfile(name_or_path)), LoadSensorProfile(kBuiltinName));
+}
+
+SensorProfile LoadSensorProfile(const std::string& scene_sensor, const std::string& override_name) {
+  return LoadSensorProfile(override_name.empty() ? scene_sensor : override_name);
 }
 
 }  // namespace vwc::renderer

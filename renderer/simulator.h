@@ -36,6 +36,10 @@ class Simulator {
 
   int FrameCount() const;
   SimFrame Frame(int index);
+  // The device pose (T_world_device) as Tango reports it at time t: the trajectory's pose
+  // latency_s old, with the pose errors of the profile (PoseNoiseParams) when they are on. The
+  // warning worker's "newest pose" (§4.3.5).
+  Eigen::Matrix4d ReportedDevicePose(double t_s) const;
   const SensorProfile& Profile() const { return profile_; }
   const scenes::Scene& Scene() const { return scene_; }
 
@@ -45,6 +49,10 @@ class Simulator {
   SimulatorOptions options_;
   ToFModel tof_;
   std::unique_ptr<GlRenderer> renderer_;
+  // per frame, the pose error of the delivered pose: tilt about world x, y and yaw about z, rad
+  std::vector<Eigen::Vector3d> pose_error_rad_;
+
+  Eigen::Vector3d PoseErrorAt(double t_s) const;
 
   Simulator(const scenes::Scene& scene, const SensorProfile& profile, SimulatorOptions options,
             std::future<std::unique_ptr<GlRenderer>> renderer);

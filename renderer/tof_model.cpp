@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/intrinsics.h"
+#include "renderer/multipath.h"
 
 namespace vwc::renderer {
 
@@ -36,6 +37,7 @@ constexpr std::uint32_t kLastQuantileNode =
     (std::bit_cast<std::uint32_t>(0x1p-1f) - kFirstQuantileBits) >> kNodeShift;
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
+constexpr double kSpeedOfLight_m_s = 299792458.0;
 // The reflectivity of what sends no light back (no surface, a specular hole).
 constexpr float kNoLight = std::numeric_limits<float>::quiet_NaN();
 
@@ -119,6 +121,14 @@ void CheckProfile(const SensorProfile& profile) {
   Require(n.flying_probability >= 0 && n.flying_probability <= 1, "flying_probability",
           "in [0, 1]");
   Require(n.confidence_amplitude > 0, "confidence_amplitude", "> 0");
+  Require(n.read_noise_amplitude >= 0, "read_noise_amplitude", ">= 0");
+  Require(n.ambient_klux >= 0, "ambient_klux", ">= 0");
+  Require(n.ambient_amplitude_per_klux >= 0, "ambient_amplitude_per_klux", ">= 0");
+  Require(n.saturation_amplitude > 0, "saturation_amplitude", "> 0");
+  Require(n.modulation_frequency_hz > 0, "modulation_frequency_hz", "> 0");
+  Require(n.unambiguous_range_m > 0, "unambiguous_range_m", "> 0");
+  Require(n.multipath_block_px >= 1, "multipath_block_px", ">= 1");
+  Require(profile.motion.exposure_s >= 0, "motion.exposure_s", ">= 0");
   Require(profile.intrinsics.width_px > 0 && profile.intrinsics.height_px > 0, "intrinsics size",
           "> 0");
   Require(profile.min_range_m >= 0, "min_range_m", ">= 0");
@@ -151,6 +161,15 @@ double ReturnProbability(const ToFNoiseParams& noise, double amplitude) {
   // logistic in ln(a), one half at a50
   const double x = std::log(amplitude / noise.dropout_amplitude) / noise.dropout_softness;
   return 1.0 / (1.0 + std::exp(-x));
+}
+
+double EffectiveAmplitude(const ToFNoiseParams& noise, double amplitude, double reflectivity) {
+  // the noise's amplitude terms besides the signal: read noise, the ambient's shot noise
+  const double read = noise.read_noise ? noise.read_noise_amplitude : 0.0;
+  const double ambient = noise.ambient_light
+                             ? reflectivity * noise.ambient_klux * noise.ambient_amplitude_per_klux
+                             : 0.0;
+  return amplitude / (1 + (read + ambient) / amplitude);
 }
 
 double Confidence(const ToFNoiseParams& noise, double amplitude) {
@@ -194,6 +213,7 @@ ToFModel::ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces)
   rays_.reserve(n);
   inverse_ray_length_.reserve(n);
   amplitude_scale_.reserve(n);
+  illumination_.reserve(n);
   for (int v = 0; v < K.height_px; ++v)
     for (int u = 0; u < K.width_px; ++u) {
       const Eigen::Vector3d ray = core::PixelRay(K, Eigen::Vector2d(u, v));
@@ -202,6 +222,7 @@ ToFModel::ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces)
       // cos of the angle off the axis is 1 / |ray| for a ray (x, y, 1); r^2 = z^2 |ray|^2
       const double illumination = std::pow(ray.norm(), -profile_.noise.illumination_falloff);
       amplitude_scale_.push_back(static_cast<float>(illumination / ray.squaredNorm()));
+      illumination_.push_back(static_cast<float>(illumination));
     }
   // the amplitude response at every table node, the last one twice
   for (std::int32_t k = 0; k <= kLastNode + 1; ++k) {
@@ -224,6 +245,18 @@ ToFModel::ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces)
   far_limit_m_ = limits ? RoundedDown(profile_.max_range_m) : kInfinity;
   // the flying chance as a threshold on 32 random bits (2^32 at probability 1: always)
   flying_threshold_ = static_cast<std::int64_t>(profile_.noise.flying_probability * 0x1p32);
+  // the noise terms, saturation and the phase
+  const ToFNoiseParams& noise = profile_.noise;
+  read_amplitude_ = noise.read_noise ? static_cast<float>(noise.read_noise_amplitude) : 0.0f;
+  ambient_per_reflectivity_ =
+      noise.ambient_light
+          ? static_cast<float>(noise.ambient_klux * noise.ambient_amplitude_per_klux)
+          : 0.0f;
+  saturation_amplitude_ =
+      noise.saturation ? static_cast<float>(noise.saturation_amplitude) : kInfinity;
+  wrap_range_m_ = static_cast<float>(noise.unambiguous_range_m);
+  round_trip_turns_per_m_ =
+      static_cast<float>(2 * noise.modulation_frequency_hz / kSpeedOfLight_m_s);
 }
 
 ToFModel::RowScratch::RowScratch(std::size_t width)
@@ -241,8 +274,12 @@ ToFModel::RowScratch::RowScratch(std::size_t width)
 
 inline ToFModel::Effects ToFModel::EffectsOf(bool noise_on) const {
   const ToFNoiseParams& noise = profile_.noise;
-  return Effects{noise_on, noise_on && noise.dropout, noise_on && noise.flying_pixels,
-                 noise_on && noise.axial_noise};
+  return Effects{noise_on,
+                 noise_on && noise.dropout,
+                 noise_on && noise.flying_pixels,
+                 noise_on && noise.axial_noise,
+                 noise_on && noise.phase_wrapping,
+                 noise_on && noise.multipath};
 }
 
 inline float ToFModel::NormalDeviate(std::uint32_t bits) const {
@@ -279,15 +316,19 @@ inline void ToFModel::RowAmplitudes(const DepthImage& clean, int v, RowScratch& 
     // a = reflectivity * cos(incidence) * cos^n(off axis) / (z |ray|)^2
     const float reflectivity = light_reflectivity_[clean.object_id[i]];
     const float a = reflectivity * cos_incidence * amplitude_scale_[i] / (z_m * z_m);
-    row.amplitude[u] = a;
-    // P(return) between the table nodes around a, in units of 2^-24
-    const TablePosition at = AmplitudePosition(a);
+    // the ambient it reflects, and the effective amplitude of the noise budget (a without
+    // read noise and ambient; 0 at a = 0)
+    const float b = reflectivity * ambient_per_reflectivity_;
+    const float a_eff = kNoise ? a / (1 + (read_amplitude_ + b) / a) : a;
+    row.amplitude[u] = a_eff;
+    // P(return) between the table nodes around a_eff, in units of 2^-24
+    const TablePosition at = AmplitudePosition(a_eff);
     row.return_threshold[u] =
         Lerp(return_probability_[at.node], return_probability_[at.node + 1], at.t) * 0x1p24f;
     // light comes back from a surface that is not a specular hole (kNoLight and a NaN depth
-    // fail every comparison); with the noise on, only with some amplitude
-    row.sends_light[u] =
-        !std::isnan(reflectivity) & (z_m > 0) & (z_m < kInfinity) & (!kNoise | (a > 0));
+    // fail every comparison); with the noise on, only with some amplitude and unsaturated
+    row.sends_light[u] = !std::isnan(reflectivity) & (z_m > 0) & (z_m < kInfinity) &
+                         ((!kNoise) | ((a > 0) & (a + b <= saturation_amplitude_)));
   }
 }
 
@@ -331,7 +372,8 @@ inline void ToFModel::RowSurvivors(const DepthImage& clean, int v, const Counter
 }
 
 template <bool kAxial>
-inline void ToFModel::SurvivorResponses(const DepthImage& clean, RowScratch& row) const {
+inline void ToFModel::SurvivorResponses(const float* base_z_m, const std::int32_t* mixed,
+                                        RowScratch& row) const {
   const std::size_t survivors = row.survivors;
 #pragma GCC ivdep
   for (std::size_t k = 0; k < survivors; ++k) {
@@ -342,19 +384,21 @@ inline void ToFModel::SurvivorResponses(const DepthImage& clean, RowScratch& row
     const Response& hi = response_[at.node + 1];
     // no light, no confidence
     row.confidence[k] = static_cast<float>(a > 0) * Lerp(lo.confidence, hi.confidence, at.t);
-    // the clean depth, plus the axial noise: Gaussian in range along the ray, seen in depth
+    // the depth the light measures, plus the axial noise: Gaussian in range along the ray,
+    // seen in depth
     const std::uint32_t i = row.pixel[k];
     if constexpr (kAxial)
-      row.z_m[k] = clean.z_m[i] + Lerp(lo.sigma_m, hi.sigma_m, at.t) *
-                                      NormalDeviate(row.axial_bits[k]) * inverse_ray_length_[i];
+      row.z_m[k] = base_z_m[i] + Lerp(lo.sigma_m, hi.sigma_m, at.t) *
+                                     NormalDeviate(row.axial_bits[k]) * inverse_ray_length_[i];
     else
-      row.z_m[k] = clean.z_m[i];
-    row.flying[k] = 0;
+      row.z_m[k] = base_z_m[i];
+    // mixed by motion over the exposure
+    row.flying[k] = mixed ? mixed[i] : 0;
   }
 }
 
 inline bool ToFModel::FlyingPartner(const DepthImage& clean, int u, int v,
-                                    float& partner_z_m) const {
+                                    std::size_t& partner) const {
   const std::size_t i = clean.Index(u, v);
   const float z_m = clean.z_m[i];
   const float threshold_m = static_cast<float>(profile_.noise.flying_threshold_m);
@@ -374,42 +418,67 @@ inline bool ToFModel::FlyingPartner(const DepthImage& clean, int u, int v,
     const float jump_m = std::abs(clean.z_m[j] - z_m);
     if (jump_m > largest_jump_m && SendsLightBack(clean, j)) {
       largest_jump_m = jump_m;
-      partner_z_m = clean.z_m[j];
+      partner = j;
       found = true;
     }
   }
   return found;
 }
 
-inline void ToFModel::SurvivorFlying(const DepthImage& clean, int v, const CounterRng& rng,
-                                     RowScratch& row) const {
+inline float ToFModel::RawAmplitude(const DepthImage& clean, std::size_t i) const {
+  // a = reflectivity * cos(incidence) * cos^n(off axis) / (z |ray|)^2
+  const float z_m = clean.z_m[i];
+  const float cos_incidence = std::clamp(clean.cos_incidence[i], 0.0f, 1.0f);
+  return light_reflectivity_[clean.object_id[i]] * cos_incidence * amplitude_scale_[i] /
+         (z_m * z_m);
+}
+
+inline void ToFModel::SurvivorFlying(const DepthImage& clean, const float* base_z_m, int v,
+                                     const CounterRng& rng, RowScratch& row) const {
   const std::size_t first = clean.Index(0, v);
   for (std::size_t k = 0; k < row.survivors; ++k) {
     // an edge pixel, with the flying chance
     const std::size_t i = row.pixel[k];
-    float partner_z_m = 0;
-    if (!row.maybe_edge[i - first] ||
-        !FlyingPartner(clean, static_cast<int>(i - first), v, partner_z_m))
+    std::size_t j = 0;
+    if (!row.maybe_edge[i - first] || !FlyingPartner(clean, static_cast<int>(i - first), v, j))
       continue;
     const std::uint64_t bits = rng.Bits(i, kFlyingBlock);
     if (!(High32(bits) < flying_threshold_)) continue;
-    // its depth mixed uniformly with the neighbour's (on top of its axial noise)
-    row.z_m[k] += UnitUniform(Low32(bits)) * (partner_z_m - clean.z_m[i]);
+    // a fraction w of its footprint on the neighbour's surface
+    const float w = UnitUniform(Low32(bits));
+    const float jump_m = clean.z_m[j] - base_z_m[i];
     row.flying[k] = 1;
+    if (!profile_.noise.mixed_pixels) {
+      // the depth mixed uniformly, w of the way (on top of its axial noise)
+      row.z_m[k] += w * jump_m;
+      continue;
+    }
+    // the phasor sum (1 - w) a_own e^{i phi_own} + w a_nb e^{i phi_nb}, relative to its own
+    const double own = (1 - w) * RawAmplitude(clean, i), other = w * RawAmplitude(clean, j);
+    const double psi = 2 * M_PI * round_trip_turns_per_m_ * jump_m / inverse_ray_length_[i];
+    const double phase = std::atan2(other * std::sin(psi), own + other * std::cos(psi));
+    row.z_m[k] +=
+        static_cast<float>(phase / (2 * M_PI * round_trip_turns_per_m_) * inverse_ray_length_[i]);
   }
 }
 
+template <bool kWrap>
 inline void ToFModel::RowReturns(RowScratch& row) const {
   // every survivor is written at the end of the returns, those in range advance it: no branch
   std::size_t count = 0;
   for (std::size_t k = 0; k < row.survivors; ++k) {
+    // the phase wraps at the unambiguous range: r - U floor(r / U), in depth along the ray
+    float z_m = row.z_m[k];
+    const std::uint32_t i = row.pixel[k];
+    if constexpr (kWrap) {
+      const float wrap_z_m = wrap_range_m_ * inverse_ray_length_[i];
+      z_m -= wrap_z_m * std::floor(z_m / wrap_z_m);
+    }
     // range limits on the measured depth: saturation below min_range_m (§4.4.1), too far beyond
     // it; a depth at or behind the camera cannot be measured (a NaN fails every comparison)
-    const float z_m = row.z_m[k];
     const bool in_range =
         (z_m >= near_limit_m_) & (z_m <= far_limit_m_) & (z_m > 0) & (z_m < kInfinity);
     // the point z * ray with its confidence
-    const std::uint32_t i = row.pixel[k];
     const Eigen::Vector3f p = z_m * rays_[i];
     row.point[count] = core::PointXYZC{p.x(), p.y(), p.z(), row.confidence[k]};
     row.pixel[count] = i;
@@ -435,12 +504,75 @@ void ToFModel::CheckImage(const DepthImage& clean) const {
                                 " has no entry in the surface table");
 }
 
+ToFModel::FramePrepass ToFModel::Prepass(const DepthImage& clean, const DepthImage* late,
+                                         const Effects& e) const {
+  FramePrepass out;
+  const bool motion = e.noise && late != nullptr && profile_.motion.enabled;
+  if (!motion && !e.multipath) return out;
+  // the depth over the exposure: the four raw phase images (motion), else the clean one
+  out.z_m = clean.z_m;
+  if (motion) MotionDepths(clean, *late, out);
+  // pulled long by the indirect light (multipath)
+  if (e.multipath) {
+    const MultipathSetup setup{profile_.noise.multipath_block_px,
+                               profile_.noise.modulation_frequency_hz,
+                               profile_.intrinsics.fx_px,
+                               profile_.intrinsics.fy_px,
+                               &rays_,
+                               &illumination_,
+                               &light_reflectivity_};
+    const std::vector<float> shift_m = MultipathRangeShiftM(clean, setup);
+    for (std::size_t i = 0; i < shift_m.size(); ++i)
+      out.z_m[i] += shift_m[i] * inverse_ray_length_[i];
+  }
+  return out;
+}
+
+void ToFModel::MotionDepths(const DepthImage& early, const DepthImage& late,
+                            FramePrepass& out) const {
+  if (late.PixelCount() != early.PixelCount())
+    throw std::invalid_argument("ToFModel: the end-of-exposure image has another size");
+  const std::size_t n = early.PixelCount();
+  out.motion_mixed.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!SendsLightBack(early, i)) continue;
+    // the start and end of the exposure: the same surface moved, or another one
+    const bool late_lit = late.object_id[i] < truth_.size() && SendsLightBack(late, i);
+    const bool same = late_lit && late.object_id[i] == early.object_id[i];
+    const float r0_m = early.z_m[i] / inverse_ray_length_[i];
+    const float a0 = RawAmplitude(early, i);
+    const float r1_m = late_lit ? late.z_m[i] / inverse_ray_length_[i] : r0_m;
+    const float a1 = late_lit ? RawAmplitude(late, i) : 0.0f;
+    // raw image k at k/3 of the exposure: linear along one surface, else the nearer image
+    // (images 0, 1 the start's surface, 2, 3 the end's); psi_k the round-trip phase of
+    // r_k - r_0, and bucket k samples cos(psi_k + k pi / 2): psi_0 = 0
+    auto at = [&](int k, float start, float end) {
+      return same ? start + (k / 3.0f) * (end - start) : (k < 2 ? start : end);
+    };
+    float sin1 = 0, cos1 = 0, sin2 = 0, cos2 = 0, sin3 = 0, cos3 = 0;
+    SinCosTurns(round_trip_turns_per_m_ * (at(1, r0_m, r1_m) - r0_m), sin1, cos1);
+    SinCosTurns(round_trip_turns_per_m_ * (at(2, r0_m, r1_m) - r0_m), sin2, cos2);
+    SinCosTurns(round_trip_turns_per_m_ * (at(3, r0_m, r1_m) - r0_m), sin3, cos3);
+    const float re = a0 + at(2, a0, a1) * cos2;
+    const float im = at(1, a0, a1) * sin1 + at(3, a0, a1) * sin3;
+    // the 4-bucket phase back to a range (Lange 2000, Eq. 2.12)
+    const float delta_m = Atan2(im, re) / (2 * static_cast<float>(M_PI)) / round_trip_turns_per_m_;
+    out.z_m[i] = (r0_m + delta_m) * inverse_ray_length_[i];
+    out.motion_mixed[i] = !same && late_lit;
+  }
+}
+
 template <typename EmitRow>
 void ToFModel::ForEachRow(const DepthImage& clean, bool noise_on, std::uint64_t seed,
-                          std::uint64_t frame_index, EmitRow&& emit_row) const {
+                          std::uint64_t frame_index, const DepthImage* late,
+                          EmitRow&& emit_row) const {
   CheckImage(clean);
   const CounterRng rng(seed, frame_index);
   const Effects effects = EffectsOf(noise_on);
+  // multipath and motion, on the whole image first
+  const FramePrepass prepass = Prepass(clean, late, effects);
+  const float* base_z_m = prepass.z_m.empty() ? clean.z_m.data() : prepass.z_m.data();
+  const std::int32_t* mixed = prepass.motion_mixed.empty() ? nullptr : prepass.motion_mixed.data();
   RowScratch row(clean.width_px);
   for (int v = 0; v < clean.height_px; ++v) {
     // per pixel: amplitude, P(return), and whether light comes back
@@ -457,22 +589,25 @@ void ToFModel::ForEachRow(const DepthImage& clean, bool noise_on, std::uint64_t 
       RowSurvivors<false, false>(clean, v, rng, row);
     // their confidence and depth with axial noise
     if (effects.axial)
-      SurvivorResponses<true>(clean, row);
+      SurvivorResponses<true>(base_z_m, mixed, row);
     else
-      SurvivorResponses<false>(clean, row);
+      SurvivorResponses<false>(base_z_m, mixed, row);
     // flying pixels at the edges
     if (effects.flying) {
       RowEdges(clean, v, row);
-      SurvivorFlying(clean, v, rng, row);
+      SurvivorFlying(clean, base_z_m, v, rng, row);
     }
     // those in range, with their points
-    RowReturns(row);
+    if (effects.wrapping)
+      RowReturns<true>(row);
+    else
+      RowReturns<false>(row);
     emit_row(row);
   }
 }
 
 ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
-                          std::uint64_t frame_index) const {
+                          std::uint64_t frame_index, const DepthImage* late) const {
   ToFOutput out;
   const std::size_t n = clean.PixelCount();
   out.points.reserve(n);
@@ -480,7 +615,7 @@ ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
   // every return with its ground truth: the pixel's surface, flagged when flying
   const std::uint16_t* object_id = clean.object_id.data();
   const PointTruth* surface_truth = truth_.data();
-  ForEachRow(clean, noise_on, seed, frame_index, [&](const RowScratch& row) {
+  ForEachRow(clean, noise_on, seed, frame_index, late, [&](const RowScratch& row) {
     out.points.insert(out.points.end(), row.point.begin(), row.point.begin() + row.returns);
     const std::size_t first = out.truth.points.size();
     out.truth.points.resize(first + row.returns);
@@ -503,10 +638,11 @@ ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
 }
 
 std::vector<core::PointXYZC> ToFModel::Points(const DepthImage& clean, bool noise_on,
-                                              std::uint64_t seed, std::uint64_t frame_index) const {
+                                              std::uint64_t seed, std::uint64_t frame_index,
+                                              const DepthImage* late) const {
   std::vector<core::PointXYZC> points;
   points.reserve(clean.PixelCount());
-  ForEachRow(clean, noise_on, seed, frame_index, [&](const RowScratch& row) {
+  ForEachRow(clean, noise_on, seed, frame_index, late, [&](const RowScratch& row) {
     points.insert(points.end(), row.point.begin(), row.point.begin() + row.returns);
   });
   return points;

@@ -40,7 +40,8 @@ struct AudioOptions {
   std::string method = "combined";
   double seconds = 0;  // 0: the whole scene
   std::uint64_t seed = 1;
-  std::string hrtf;  // empty: OpenAL Soft's choice for the rate
+  std::string sensor;  // --sensor: overrides the scene's profile
+  std::string hrtf;    // empty: OpenAL Soft's choice for the rate
   bool no_hrtf = false;
   int rate_hz = 48000;
   std::string format = "s16";
@@ -130,17 +131,20 @@ std::pair<double, double> PlayThrough(FrameSource& source, core::LockstepDriver&
                                       LoopbackSink& sink, double frame_period_s) {
   double first_s = 0, last_s = 0;
   // the next frames render on a second thread while the pipeline runs on this one
-  ForEachFrame(source, [&](SourceFrame& f) {
-    // the preview starts with the first frame, rendered on the sink's thread as frames come
-    if (f.index == 0) {
-      first_s = f.frame.timestamp_s;
-      sink.RenderAhead(first_s, first_s + source.Count() * frame_period_s);
-    }
-    const core::FrameResult r = driver.Step(f.frame);
-    // the listener follows the device every frame
-    sink.MoveListener(r.device);
-    last_s = f.frame.timestamp_s;
-  }, kFramesAhead);
+  ForEachFrame(
+      source,
+      [&](SourceFrame& f) {
+        // the preview starts with the first frame, rendered on the sink's thread as frames come
+        if (f.index == 0) {
+          first_s = f.frame.timestamp_s;
+          sink.RenderAhead(first_s, first_s + source.Count() * frame_period_s);
+        }
+        const core::FrameResult r = driver.Step(f.frame);
+        // the listener follows the device every frame
+        sink.MoveListener(r.device);
+        last_s = f.frame.timestamp_s;
+      },
+      kFramesAhead);
   return {first_s, last_s};
 }
 
@@ -168,8 +172,8 @@ int Run(const AudioOptions& o) {
   // the audio device opens on a second thread while the scene loads and its renderer starts
   std::future<std::unique_ptr<LoopbackSink>> opening = std::async(
       std::launch::async, [&o] { return std::make_unique<LoopbackSink>(SinkParams(o)); });
-  std::unique_ptr<FrameSource> source =
-      OpenSceneOrFrames(o.source, {o.seed, true, MaxFrames(o.seconds, frame_period_s), false});
+  std::unique_ptr<FrameSource> source = OpenSceneOrFrames(
+      o.source, {o.seed, true, MaxFrames(o.seconds, frame_period_s), false, o.sensor});
   const std::unique_ptr<LoopbackSink> sink_owner = opening.get();
   LoopbackSink& sink = *sink_owner;
   const core::PipelineParams params = PipelineParamsFor(o.method, *source);
@@ -217,6 +221,8 @@ Command AddAudioCommand(CLI::App& app) {
   cmd->add_option("--seconds", o->seconds, "Only the first S seconds of the scene")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");
+  cmd->add_option("--sensor", o->sensor,
+                  "Sensor profile (phab2pro, realistic or a profile file), instead of the scene's");
   CLI::Option* hrtf = cmd->add_option(
       "--hrtf", o->hrtf, "HRTF data set by name, e.g. default-48000 (OpenAL Soft's list)");
   cmd->add_flag("--no-hrtf", o->no_hrtf, "Plain stereo panning instead of HRTF")->excludes(hrtf);

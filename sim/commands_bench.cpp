@@ -47,7 +47,7 @@ void PrintTable(const nlohmann::json& j) {
 int Run(const BenchOptions& o) {
   if (!core::MethodFromName(o.method)) throw std::runtime_error("--method: unknown " + o.method);
   // render first: the timings exclude the simulator
-  std::unique_ptr<FrameSource> source = OpenScene(o.scene, {o.seed, true, o.frames});
+  std::unique_ptr<FrameSource> source = OpenScene(o.scene, {o.seed, true, o.frames, true, {}});
   core::PipelineParams params;
   params.ground.method = *core::MethodFromName(o.method);
   params.ground.line = source->LineSearch();

@@ -41,6 +41,7 @@ struct EvalCliOptions {
   std::string baseline, write_baseline;
   std::string window;  // thesis | geometric; empty: thesis with the profile's k, d
   std::string noise = "on";
+  std::string sensor;  // --sensor: overrides every scene's profile
   bool thesis = false;
 };
 
@@ -91,6 +92,7 @@ eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
   e.frames = o.frames, e.seed = o.seed, e.seeds = o.seeds, e.jobs = o.jobs;
   std::tie(e.shard_index, e.shard_count) = ParseShard(o.shard);
   e.noise = o.noise == "on";
+  e.sensor = o.sensor;
   if (o.window == "geometric") e.pipeline.ground.line.mode = core::WindowMode::kGeometric;
   std::string why;
   if (!e.IsValid(&why)) throw std::runtime_error(why);
@@ -265,6 +267,9 @@ Command AddEvalCommand(CLI::App& app) {
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--noise", o->noise, "Sensor noise on or off")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--sensor", o->sensor,
+                  "Sensor profile (phab2pro, realistic or a profile file) for every scene, "
+                  "instead of each scene's own");
   cmd->add_flag("--thesis", o->thesis,
                 "The thesis side by side: §5.1 claims and Tables 5.1/5.2 (default scenes: §5.1's)");
   return {cmd, [o] { return RunEval(*o); }};

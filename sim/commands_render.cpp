@@ -22,6 +22,7 @@ struct RenderOptions {
   int frames = 0;  // 0: the whole scene
   std::uint64_t seed = 1;
   std::string noise = "on";
+  std::string sensor;  // --sensor: overrides the scene's profile
   bool bench = false;
 };
 
@@ -38,7 +39,7 @@ int FrameCount(const RenderOptions& o, const renderer::Simulator& sim) {
 
 // Renders one scene into `dir`, with progress on stderr.
 void RenderToDir(const RenderOptions& o, const scenes::Scene& scene, const fs::path& dir) {
-  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene.sensor),
+  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene.sensor, o.sensor),
                           {o.seed, o.noise == "on", 0.2});
   FrameWriter writer(dir, {scene.name, o.seed, o.noise == "on", sim.Profile()});
   const int n = FrameCount(o, sim);
@@ -52,20 +53,18 @@ void RenderToDir(const RenderOptions& o, const scenes::Scene& scene, const fs::p
 
 // Renders without writing and prints one JSON line (render + noise, per frame).
 void Bench(const RenderOptions& o, const scenes::Scene& scene) {
-  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene.sensor),
+  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene.sensor, o.sensor),
                           {o.seed, o.noise == "on", 0.2});
   const int n = FrameCount(o, sim);
-  const double pixels = static_cast<double>(sim.Profile().intrinsics.width_px) *
-                        sim.Profile().intrinsics.height_px;
+  const double pixels =
+      static_cast<double>(sim.Profile().intrinsics.width_px) * sim.Profile().intrinsics.height_px;
   double valid = 0;
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < n; ++i) valid += sim.Frame(i).frame.points.size() / pixels;
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json line = {{"scene", scene.name},
-                               {"frames", n},
-                               {"fps", n / elapsed_s},
-                               {"valid_fraction", valid / n}};
+  const nlohmann::json line = {
+      {"scene", scene.name}, {"frames", n}, {"fps", n / elapsed_s}, {"valid_fraction", valid / n}};
   std::cout << line.dump() << std::endl;
 }
 
@@ -94,14 +93,17 @@ int Run(const RenderOptions& o) {
 Command AddRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "Render a scene through the simulated ToF sensor: per frame a PCD, depth and "
-                "label PNGs, and frames.json");
+      "render",
+      "Render a scene through the simulated ToF sensor: per frame a PCD, depth and "
+      "label PNGs, and frames.json");
   cmd->add_option("scene", o->scene, "Library scene name, path to a scene file, or 'all'")
       ->required();
   cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)");
   cmd->add_option("--frames", o->frames, "Render only the first N frames")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
+  cmd->add_option("--sensor", o->sensor,
+                  "Sensor profile (phab2pro, realistic or a profile file), instead of the scene's");
   cmd->add_option("--noise", o->noise, "Sensor noise on or off")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--bench", o->bench,

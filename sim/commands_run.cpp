@@ -30,6 +30,7 @@ struct RunOptions {
   std::string out_dir;
   int frames = 0;
   std::uint64_t seed = 1;
+  std::string sensor;  // --sensor: overrides the scene's profile
 };
 
 // The acoustic module's events, kept for the JSON (the audio sinks come with `vwc audio`).
@@ -47,7 +48,7 @@ std::unique_ptr<FrameSource> Open(const RunOptions& o) {
                      o.size);
   }
   if (o.source.empty()) throw InputError("give a scene, a frames folder, or --cloud FILE.pcd");
-  return OpenSceneOrFrames(o.source, {o.seed, true, o.frames});
+  return OpenSceneOrFrames(o.source, {o.seed, true, o.frames, true, o.sensor});
 }
 
 std::vector<std::uint8_t> LabelBytes(const std::vector<core::PointLabel>& labels) {
@@ -128,6 +129,8 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)")->required();
   cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");
+  cmd->add_option("--sensor", o->sensor,
+                  "Sensor profile (phab2pro, realistic or a profile file), instead of the scene's");
   return {cmd, [o] { return Run(*o); }};
 }
 

@@ -29,7 +29,7 @@ class SceneSource : public FrameSource {
  public:
   SceneSource(scenes::Scene scene, SceneSourceOptions options)
       : scene_(std::move(scene)),
-        sim_(scene_, renderer::LoadSensorProfile(scene_.sensor),
+        sim_(scene_, renderer::LoadSensorProfile(scene_.sensor, options.sensor),
              {options.seed, options.noise, 0.2, options.truth}),
         count_(options.max_frames > 0 ? std::min(options.max_frames, sim_.FrameCount())
                                       : sim_.FrameCount()) {}

@@ -40,6 +40,7 @@ struct SceneSourceOptions {
   bool noise = true;
   int max_frames = 0;  // 0: the whole scene
   bool truth = true;   // off: frames come without ground truth (nothing to score)
+  std::string sensor;  // a sensor profile instead of the scene's (`--sensor`); empty: the scene's
 };
 
 // Calls `use` on every frame of the source in order, while one producer thread renders the next

@@ -35,12 +35,16 @@ std::vector<Surface> TestSurfaces() {
   return s;
 }
 
-// A profile with only the named effects of the noise model switched on.
+// A profile with only the named effects of the noise model switched on (the effects of
+// tof_effects_test.cpp off, mixed pixels mixed uniformly).
 SensorProfile OnlyEffects(bool axial, bool dropout, bool flying) {
   SensorProfile p;  // Phab 2 Pro defaults
   p.noise.axial_noise = axial;
   p.noise.dropout = dropout;
   p.noise.flying_pixels = flying;
+  p.noise.read_noise = p.noise.mixed_pixels = p.noise.multipath = false;
+  p.noise.saturation = p.noise.phase_wrapping = p.noise.ambient_light = false;
+  p.motion.enabled = p.pose.enabled = false;
   return p;
 }
 
@@ -118,14 +122,20 @@ DropoutStats Dropout(const ToFModel& model, const DepthImage& d, int frames) {
 
 // --- the model's functions -------------------------------------------------------------------
 
-// The defaults are the Phab 2 Pro's: sigma about 1 % of depth at 1-3 m on mid-grey (issue 2 §3,
-// pmd's specification of its 224 x 172 ToF sensors).
-TEST(ToFModel, DefaultSigmaIsAboutOnePercentOfDepth) {
+// The defaults are the Phab 2 Pro's as calibrated against real ToF frames (issue 10 §0): on a
+// white wall at 0.5 m within 2x of the Tango Asus Zenfone AR's 0.43-0.70 mm (same REAL3 chip
+// family, data/tof README), and within pmd's datasheet bound of 1 % of the distance on
+// mid-grey at 1-3 m.
+TEST(ToFModel, DefaultSigmaLiesBetweenTheRealFramesAndTheDatasheet) {
   const ToFNoiseParams noise;
+  const double wall_a = Amplitude(0.8, 1.0, 0.5);  // white_wall (scenes/scene.cpp), head on
+  const double wall_sigma_m = AxialSigmaM(noise, EffectiveAmplitude(noise, wall_a, 0.8));
+  EXPECT_GT(wall_sigma_m, 0.43e-3 / 2);
+  EXPECT_LT(wall_sigma_m, 0.70e-3 * 2);
   for (double z_m : {1.0, 2.0, 3.0}) {
-    const double sigma_m = AxialSigmaM(noise, Amplitude(0.5, 1.0, z_m));
-    EXPECT_GT(sigma_m / z_m, 0.008) << z_m;  // issue 2 §3: ~1 %
-    EXPECT_LT(sigma_m / z_m, 0.012) << z_m;
+    const double a = Amplitude(0.5, 1.0, z_m);
+    const double sigma_m = AxialSigmaM(noise, EffectiveAmplitude(noise, a, 0.5));
+    EXPECT_LT(sigma_m / z_m, 0.01) << z_m;  // pmd: depth noise <= 1 % of the distance
   }
 }
 
@@ -461,7 +471,8 @@ TEST(ToFModel, IlluminationFallsOffTowardsTheCorners) {
   const double c_a = model.Profile().noise.confidence_amplitude;
   auto amplitude_at = [&](std::size_t pixel) {
     for (std::size_t k = 0; k < out.points.size(); ++k)
-      if (out.truth.points[k].pixel == pixel) return -c_a * std::log(1.0 - out.points[k].confidence);
+      if (out.truth.points[k].pixel == pixel)
+        return -c_a * std::log(1.0 - out.points[k].confidence);
     return 0.0;
   };
   const std::size_t centre = 86 * 224 + 112, corner = 0;  // near (cx, cy), and pixel (0, 0)

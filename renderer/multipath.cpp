@@ -1,0 +1,219 @@
+#include "renderer/multipath.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace vwc::renderer {
+
+namespace {
+
+constexpr double kSpeedOfLight_m_s = 299792458.0;
+constexpr float kPi = std::numbers::pi_v<float>;
+// the nearest senders: closer than this the point-to-point form 1/d^2 breaks down
+constexpr float kMinDistanceM = 0.05f;
+
+// What a block of pixels sends and receives, structure of arrays.
+struct Blocks {
+  int columns = 0, rows = 0;
+  std::vector<float> x, y, z;     // mean surface point, camera frame
+  std::vector<float> nx, ny, nz;  // mean normal, towards the camera
+  std::vector<float> flux;        // summed Phi of its pixels; 0: no surface
+  std::vector<float> range_m;     // |mean point|
+  std::size_t Size() const { return flux.size(); }
+};
+
+// The receivers' vector irradiance, complex, per block.
+struct VectorIrradiance {
+  std::vector<float> re_x, re_y, re_z, im_x, im_y, im_z;
+};
+
+bool HasLight(const DepthImage& clean, const std::vector<float>& reflectivity, std::size_t i) {
+  const float z_m = clean.z_m[i];
+  return clean.object_id[i] != 0 && z_m > 0 && std::isfinite(z_m) &&
+         !std::isnan(reflectivity[clean.object_id[i]]);
+}
+
+// Per pixel, the surface point z * ray, and its normal from the central differences of its
+// neighbours on the same object (one-sided at an edge; facing the camera where none is left).
+void PointsAndNormals(const DepthImage& clean, const MultipathSetup& s,
+                      std::vector<Eigen::Vector3f>& points, std::vector<Eigen::Vector3f>& normals,
+                      std::vector<char>& lit) {
+  const int w = clean.width_px, h = clean.height_px;
+  const std::size_t n = clean.PixelCount();
+  points.assign(n, Eigen::Vector3f::Zero());
+  normals.assign(n, Eigen::Vector3f::Zero());
+  lit.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    lit[i] = HasLight(clean, *s.reflectivity, i);
+    if (lit[i]) points[i] = clean.z_m[i] * (*s.rays)[i];
+  }
+  // the neighbour on the same surface, else the pixel itself
+  auto same = [&](int u, int v, std::size_t i) {
+    if (u < 0 || v < 0 || u >= w || v >= h) return i;
+    const std::size_t j = clean.Index(u, v);
+    return lit[j] && clean.object_id[j] == clean.object_id[i] ? j : i;
+  };
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = clean.Index(u, v);
+      if (!lit[i]) continue;
+      const Eigen::Vector3f du = points[same(u + 1, v, i)] - points[same(u - 1, v, i)];
+      const Eigen::Vector3f dv = points[same(u, v + 1, i)] - points[same(u, v - 1, i)];
+      Eigen::Vector3f normal = du.cross(dv);
+      // no neighbour on a side: face the camera
+      if (!(normal.squaredNorm() > 0)) normal = -points[i];
+      normal.normalize();
+      normals[i] = normal.dot(points[i]) > 0 ? -normal : normal;
+    }
+}
+
+// Sums the pixels of every block: flux, and flux-weighted point and normal.
+Blocks MakeBlocks(const DepthImage& clean, const MultipathSetup& s,
+                  const std::vector<Eigen::Vector3f>& points,
+                  const std::vector<Eigen::Vector3f>& normals, const std::vector<char>& lit) {
+  Blocks b;
+  const int bpx = s.block_px;
+  b.columns = (clean.width_px + bpx - 1) / bpx;
+  b.rows = (clean.height_px + bpx - 1) / bpx;
+  const std::size_t count = static_cast<std::size_t>(b.columns) * b.rows;
+  for (auto* a : {&b.x, &b.y, &b.z, &b.nx, &b.ny, &b.nz, &b.flux, &b.range_m}) a->assign(count, 0);
+  const float flux_scale = static_cast<float>(1.0 / (s.fx_px * s.fy_px));
+  for (int v = 0; v < clean.height_px; ++v)
+    for (int u = 0; u < clean.width_px; ++u) {
+      const std::size_t i = clean.Index(u, v);
+      if (!lit[i]) continue;
+      // Phi = rho * illumination / (fx fy |ray|^3): the light the pixel's solid angle intercepts
+      const Eigen::Vector3f& ray = (*s.rays)[i];
+      const float ray_norm = ray.norm();
+      const float phi = (*s.reflectivity)[clean.object_id[i]] * (*s.illumination)[i] * flux_scale /
+                        (ray_norm * ray_norm * ray_norm);
+      const std::size_t k = static_cast<std::size_t>(v / bpx) * b.columns + u / bpx;
+      b.flux[k] += phi;
+      b.x[k] += phi * points[i].x(), b.y[k] += phi * points[i].y(), b.z[k] += phi * points[i].z();
+      b.nx[k] += phi * normals[i].x(), b.ny[k] += phi * normals[i].y();
+      b.nz[k] += phi * normals[i].z();
+    }
+  // the weighted means
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!(b.flux[k] > 0)) continue;
+    b.x[k] /= b.flux[k], b.y[k] /= b.flux[k], b.z[k] /= b.flux[k];
+    const float norm = std::sqrt(b.nx[k] * b.nx[k] + b.ny[k] * b.ny[k] + b.nz[k] * b.nz[k]);
+    if (norm > 0) b.nx[k] /= norm, b.ny[k] /= norm, b.nz[k] /= norm;
+    b.range_m[k] = std::sqrt(b.x[k] * b.x[k] + b.y[k] * b.y[k] + b.z[k] * b.z[k]);
+  }
+  return b;
+}
+
+// V_P = sum_Q Phi_Q max(0, cos a_Q) / (pi d^2) e^{i k (r_Q + d)} (Q - P) / d, per receiver P.
+// The inner loop over the senders is written for the vectoriser (plain arrays, selects); this
+// file is compiled with reassociation allowed so that its sums vectorise.
+VectorIrradiance ReceiveAll(const Blocks& b, float k_turns_per_m) {
+  VectorIrradiance out;
+  const std::size_t n = b.Size();
+  for (auto* a : {&out.re_x, &out.re_y, &out.re_z, &out.im_x, &out.im_y, &out.im_z})
+    a->assign(n, 0);
+  const float *x = b.x.data(), *y = b.y.data(), *z = b.z.data();
+  const float *nx = b.nx.data(), *ny = b.ny.data(), *nz = b.nz.data();
+  const float *flux = b.flux.data(), *range_m = b.range_m.data();
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!(flux[p] > 0)) continue;
+    const float px = x[p], py = y[p], pz = z[p];
+    float rx = 0, ry = 0, rz = 0, ix = 0, iy = 0, iz = 0;
+    for (std::size_t q = 0; q < n; ++q) {
+      // the direction from P to Q and its length
+      const float dx = x[q] - px, dy = y[q] - py, dz = z[q] - pz;
+      const float d2_raw = dx * dx + dy * dy + dz * dz;
+      const float d2 =
+          d2_raw > kMinDistanceM * kMinDistanceM ? d2_raw : kMinDistanceM * kMinDistanceM;
+      const float d = std::sqrt(d2);
+      // Q's Lambertian emission towards P: cos a_Q = n_Q . (P - Q) / d
+      const float cos_q = -(nx[q] * dx + ny[q] * dy + nz[q] * dz) / d;
+      // (P itself: d = 0, so cos a_Q = 0 and it sends nothing)
+      const float sends = cos_q > 0 ? cos_q : 0.0f;
+      const float weight = flux[q] * sends / (kPi * d2 * d);  // the 1 / d of (Q - P) / d too
+      // the phase of the path camera -> Q -> P, in turns
+      float sin_phase = 0, cos_phase = 0;
+      SinCosTurns(k_turns_per_m * (range_m[q] + d), sin_phase, cos_phase);
+      const float w_cos = weight * cos_phase, w_sin = weight * sin_phase;
+      rx += w_cos * dx, ry += w_cos * dy, rz += w_cos * dz;
+      ix += w_sin * dx, iy += w_sin * dy, iz += w_sin * dz;
+    }
+    out.re_x[p] = rx, out.re_y[p] = ry, out.re_z[p] = rz;
+    out.im_x[p] = ix, out.im_y[p] = iy, out.im_z[p] = iz;
+  }
+  return out;
+}
+
+// The receivers' field along image row v, per block column: interpolated between the two block
+// rows around it, the blocks without a surface left out (their weight 0). Seven values per block
+// column: the six components of V and the weight.
+constexpr int kFieldValues = 7;
+void FieldRow(const Blocks& b, const VectorIrradiance& V, int block_px, int v,
+              std::vector<float>& row) {
+  const float fv = (v + 0.5f) / block_px - 0.5f;
+  const int v0 = static_cast<int>(FloorSmall(fv));
+  const float tv = fv - v0;
+  row.assign(static_cast<std::size_t>(b.columns) * kFieldValues, 0.0f);
+  for (int dv = 0; dv < 2; ++dv) {
+    const int bv = std::clamp(v0 + dv, 0, b.rows - 1);
+    const float w_row = dv ? tv : 1 - tv;
+    for (int bu = 0; bu < b.columns; ++bu) {
+      const std::size_t k = static_cast<std::size_t>(bv) * b.columns + bu;
+      const float w = b.flux[k] > 0 ? w_row : 0.0f;
+      float* out = &row[static_cast<std::size_t>(bu) * kFieldValues];
+      out[0] += w * V.re_x[k], out[1] += w * V.re_y[k], out[2] += w * V.re_z[k];
+      out[3] += w * V.im_x[k], out[4] += w * V.im_y[k], out[5] += w * V.im_z[k];
+      out[6] += w;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<float> MultipathRangeShiftM(const DepthImage& clean, const MultipathSetup& s) {
+  std::vector<float> shift_m(clean.PixelCount(), 0.0f);
+  // the surface points and normals, the blocks, and what every block receives
+  std::vector<Eigen::Vector3f> points, normals;
+  std::vector<char> lit;
+  PointsAndNormals(clean, s, points, normals, lit);
+  const Blocks blocks = MakeBlocks(clean, s, points, normals, lit);
+  const float k_turns_per_m = static_cast<float>(s.modulation_frequency_hz / kSpeedOfLight_m_s);
+  const VectorIrradiance V = ReceiveAll(blocks, k_turns_per_m);
+  // per pixel: q = (n . V) e^{-i k r} / E_dir, shift = arg(1 + q) / (2 k)
+  std::vector<float> field;
+  for (int v = 0; v < clean.height_px; ++v) {
+    FieldRow(blocks, V, s.block_px, v, field);
+    for (int u = 0; u < clean.width_px; ++u) {
+      const std::size_t i = clean.Index(u, v);
+      if (!lit[i]) continue;
+      // the field between the two block columns around u
+      const float fu = (u + 0.5f) / s.block_px - 0.5f;
+      const int u0 = static_cast<int>(FloorSmall(fu));
+      const float tu = fu - u0;
+      const float* a =
+          &field[static_cast<std::size_t>(std::clamp(u0, 0, blocks.columns - 1)) * kFieldValues];
+      const float* c = &field[static_cast<std::size_t>(std::clamp(u0 + 1, 0, blocks.columns - 1)) *
+                              kFieldValues];
+      float f[kFieldValues];
+      for (int j = 0; j < kFieldValues; ++j) f[j] = (1 - tu) * a[j] + tu * c[j];
+      if (!(f[6] > 0)) continue;
+      // E_dir = illumination cos(theta) / r^2, and n . V over it
+      const float range_m = points[i].norm();
+      const float cos_theta = std::clamp(clean.cos_incidence[i], 0.0f, 1.0f);
+      const float e_dir = (*s.illumination)[i] * cos_theta / (range_m * range_m) * f[6];
+      if (!(e_dir > 0)) continue;
+      const Eigen::Vector3f& n = normals[i];
+      const float e_re = (n.x() * f[0] + n.y() * f[1] + n.z() * f[2]) / e_dir;
+      const float e_im = (n.x() * f[3] + n.y() * f[4] + n.z() * f[5]) / e_dir;
+      float sin_r = 0, cos_r = 0;
+      SinCosTurns(-k_turns_per_m * range_m, sin_r, cos_r);
+      const float q_re = e_re * cos_r - e_im * sin_r, q_im = e_re * sin_r + e_im * cos_r;
+      // the phase of 1 + q over the round trip's 2 k
+      shift_m[i] = Atan2(q_im, 1 + q_re) / (4 * kPi * k_turns_per_m);
+    }
+  }
+  return shift_m;
+}
+
+}  // namespace vwc::renderer
