@@ -113,11 +113,14 @@ add_library(vwc_eval
   eval/thesis.cpp
   eval/html_report.cpp
   eval/calibration.cpp
+  eval/sensor_validation.cpp
 )
 target_include_directories(vwc_eval PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vwc_eval PUBLIC vwc_core vwc_scenes vwc_renderer nlohmann_json::nlohmann_json)
+target_link_libraries(vwc_eval PUBLIC vwc_core vwc_scenes vwc_renderer nlohmann_json::nlohmann_json
+  PRIVATE PNG::PNG)
 target_compile_definitions(vwc_eval PRIVATE
-  VWC_PROFILE_DIR="${CMAKE_SOURCE_DIR}/renderer/profiles")
+  VWC_PROFILE_DIR="${CMAKE_SOURCE_DIR}/renderer/profiles"
+  VWC_TOF_DATA_DIR="${CMAKE_SOURCE_DIR}/eval/data/tof")
 vwc_target_policy(vwc_eval)
 
 # --- sim: the vwc command line (a library so tests can reach it, and a thin main) -------------
@@ -140,6 +143,7 @@ add_library(vwc_sim
   sim/audio_sink.cpp
   sim/prefault.cpp
   sim/commands_audio.cpp
+  sim/commands_validate.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11

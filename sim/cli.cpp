@@ -7,12 +7,14 @@
 namespace vwc::sim {
 
 int RunCli(int argc, char** argv) {
-  CLI::App app{"vwc: the Virtual White Cane workbench (simulated ToF sensor, device pipeline, "
-               "evaluation)"};
+  CLI::App app{
+      "vwc: the Virtual White Cane workbench (simulated ToF sensor, device pipeline, "
+      "evaluation)"};
   app.require_subcommand(1);
   const std::vector<Command> commands = {
-      AddScenesCommand(app), AddRenderCommand(app), AddRunCommand(app),       AddBenchCommand(app),
-      AddEvalCommand(app),   AddReportCommand(app), AddCalibrateCommand(app), AddAudioCommand(app),
+      AddScenesCommand(app),    AddRenderCommand(app), AddRunCommand(app),
+      AddBenchCommand(app),     AddEvalCommand(app),   AddReportCommand(app),
+      AddCalibrateCommand(app), AddAudioCommand(app),  AddValidateCommand(app),
   };
   try {
     app.parse(argc, argv);

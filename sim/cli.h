@@ -23,5 +23,6 @@ Command AddEvalCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
 Command AddCalibrateCommand(CLI::App& app);
 Command AddAudioCommand(CLI::App& app);
+Command AddValidateCommand(CLI::App& app);
 
 }  // namespace vwc::sim
