@@ -208,6 +208,7 @@ vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/report_test.cpp
   tests/eval/calibration_test.cpp
   tests/eval/dependency_test.cpp
+  tests/eval/sensor_validation_test.cpp
 )
 vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
   tests/eval/runner_test.cpp
