@@ -198,6 +198,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/render_command_test.cpp
   tests/sim/run_command_test.cpp
   tests/sim/audio_test.cpp
+  tests/sim/validate_command_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
