@@ -191,6 +191,59 @@ std::string Charts(const Report& r) {
   return out + "</div>\n";
 }
 
+// --- the sensor against real frames ------------------------------------------------------------
+
+// A number of the validation JSON, or a dash for null.
+std::string JsonNumber(const nlohmann::json& x, const char* format) {
+  return x.is_number() ? Fmt(format, x.get<double>()) : "&ndash;";
+}
+std::string JsonVerdict(const nlohmann::json& x) {
+  return x.is_boolean() ? (x.get<bool>() ? "yes" : "<b>no</b>") : "&ndash;";
+}
+std::string JsonBand(const nlohmann::json& b, const char* format) {
+  return b.is_array() ? JsonNumber(b[0], format) + "&ndash;" + JsonNumber(b[1], format) : "&ndash;";
+}
+
+std::string SensorValidationTables(const Report& r) {
+  if (r.sensor_validation.empty()) return "";
+  std::string out =
+      "<h2>The simulated sensor against real frames</h2>\n<p>vwc validate-sensor "
+      "(eval/sensor_validation.h): the std of perpendicular residuals to a plane fitted in "
+      "15 x 15 windows (sigma) and the valid fraction of the fitted plane's pixels (valid), "
+      "measured by the same estimator on the real frame and on simulated frames of a matching "
+      "scene. The real frames are vendor-filtered (Tango confidence filter, libfreenect2's "
+      "filters), so they bound the phone from below rather than equal it. Bands: the wall's sigma "
+      "within 2x the Tango frame's; the floor's sigma within sqrt(L) = 2x the Kinect v2's, and "
+      "its valid fraction between the Kinect's at 2r and at r (a phone with L = 4 times less "
+      "light); the datasheet: sigma &le; 1 % of distance.</p>\n";
+  for (const nlohmann::json& v : r.sensor_validation) {
+    out += "<p>Sensor <b>" + Escape(v.at("sensor").get<std::string>()) + "</b>, seed " +
+           std::to_string(v.at("seed").get<std::uint64_t>()) + ", " +
+           std::to_string(v.at("frames").get<int>()) +
+           " simulated frames per case; the Kinect v2 floor fitted at " +
+           Fmt("%.3f", v.at("kinect_height_m").get<double>()) + " m, tilt " +
+           Fmt("%.1f", v.at("kinect_tilt_deg").get<double>()) + "&deg;.</p>\n";
+    out +=
+        "<table><tr><th class=l>case</th><th>r (m)</th><th>real &sigma; (mm)</th><th>sim "
+        "&sigma; (mm)</th><th>&sigma; band</th><th>inside</th><th>&le; 1 %</th><th>real "
+        "valid</th><th>sim valid</th><th>valid band</th><th>inside</th></tr>\n";
+    for (const nlohmann::json& c : v.at("cases"))
+      out += "<tr><td class=l>" + Escape(c.at("name").get<std::string>()) + "</td><td>" +
+             JsonNumber(c.at("distance_m"), "%.2f") + "</td><td>" +
+             JsonNumber(c.at("real_sigma_mm"), "%.2f") + "</td><td>" +
+             JsonNumber(c.at("sim_sigma_mm"), "%.2f") + "</td><td>" +
+             JsonBand(c.at("sigma_band_mm"), "%.2f") + "</td><td>" +
+             JsonVerdict(c.at("sigma_inside")) + "</td><td>" +
+             JsonVerdict(c.at("sim_within_datasheet")) + "</td><td>" +
+             JsonNumber(c.at("real_valid"), "%.3f") + "</td><td>" +
+             JsonNumber(c.at("sim_valid"), "%.3f") + "</td><td>" +
+             JsonBand(c.at("valid_band"), "%.2f") + "</td><td>" +
+             JsonVerdict(c.at("valid_inside")) + "</td></tr>\n";
+    out += "</table>\n";
+  }
+  return out;
+}
+
 // --- the thesis --------------------------------------------------------------------------------
 
 std::string ClaimsTable(const Report& r) {
@@ -358,8 +411,9 @@ std::string CphSvg(const WorstFrame& w, int size_px) {
 std::string ReportHtml(const Report& r) {
   return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vwc eval report</title>" +
          std::string(kStyle) + "</head><body>\n" + Header(r) + SummaryTable(r) + ClaimsTable(r) +
-         Charts(r) + SceneTable(r) + StageTables(r) + WorstFrames(r) + Protocol(r) +
-         "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) + "</pre>\n</body></html>\n";
+         Charts(r) + SceneTable(r) + StageTables(r) + WorstFrames(r) + SensorValidationTables(r) +
+         Protocol(r) + "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) +
+         "</pre>\n</body></html>\n";
 }
 
 }  // namespace vwc::eval

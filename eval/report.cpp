@@ -173,7 +173,6 @@ std::vector<SeedSeries> SeriesFrom(const json& j, const std::vector<core::Method
   return out;
 }
 
-
 StageMedians StagesFrom(const json& j) {
   StageMedians m;
   m.frames = Field(j, "frames").get<int>();
@@ -335,6 +334,7 @@ json ToJson(const Report& r) {
           {"scenes", scenes},
           {"summary", summary},
           {"thesis", ToJson(ThesisClaims(r, rules), rules)},
+          {"sensor_validation", json(r.sensor_validation)},
           {"run", RunJson(r)}};
 }
 
@@ -347,6 +347,8 @@ Report ReportFromJson(const json& j) {
   r.frames_limit = Field(j, "frames_limit").get<int>();
   for (const json& m : Field(j, "methods")) r.methods.push_back(MethodOf(m.get<std::string>()));
   r.scene_order = Field(j, "scene_order").get<std::vector<std::string>>();
+  // reports written before the sensor validation have none
+  if (j.contains("sensor_validation")) r.sensor_validation = nlohmann::json(j["sensor_validation"]);
   const json& run = Field(j, "run");
   for (const json& s : Field(j, "scenes")) {
     r.scenes.push_back(SceneFrom(s, r.methods));

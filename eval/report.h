@@ -4,8 +4,9 @@
 // report.json: {"protocol", "params", "seed", "seeds", "frames_limit", "methods", "scene_order",
 //   "scenes": [{"scene", "frames", "seeds", "methods": {"combined": {<Metrics>, "counts",
 //   "worst_frame"}, ...}, "floor_iou_series"}], "summary": {"combined": {<Metrics>, "counts"}},
-//   "thesis": {"claims"}, "run": {timing}}. Timing lives in "run" and in the "ms_per_frame" and
-//   "pipeline_ms" fields only (WithoutTiming drops them); everything else is identical for a seed.
+//   "thesis": {"claims"}, "sensor_validation": [{"sensor", "cases": [...]}], "run": {timing}}.
+//   Timing lives in "run" and in the "ms_per_frame" and "pipeline_ms" fields only (WithoutTiming
+//   drops them); everything else is identical for a seed.
 #pragma once
 
 #include <cstdint>
@@ -73,6 +74,9 @@ struct Report {
   std::vector<core::Method> methods;
   std::vector<std::string> scene_order;  // every scene of the sweep, in report order
   std::vector<SceneReport> scenes;       // the ones this report holds, in scene_order
+  // the simulated sensor against real frames, one eval::ValidationJson per sensor profile of the
+  // scenes, by profile name (eval/sensor_validation.h; vwc eval fills it, empty otherwise)
+  nlohmann::json sensor_validation = nlohmann::json::array();
   RunInfo run;
 };
 

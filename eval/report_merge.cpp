@@ -109,6 +109,17 @@ Report MergeReports(const std::vector<Report>& shards) {
     out.scenes.push_back(PoolScene(name, parts, out));
     CheckSeeds(out.scenes.back(), out);
   }
+  // each sensor profile's validation once, in profile-name order (every shard computes the same)
+  std::map<std::string, nlohmann::json> validations;
+  for (const Report& r : shards)
+    for (const nlohmann::json& v : r.sensor_validation) {
+      const auto [it, inserted] = validations.emplace(v.at("sensor").get<std::string>(), v);
+      if (!inserted && it->second != v)
+        throw std::runtime_error("report merge: the shards' sensor validations of " + it->first +
+                                 " differ");
+    }
+  out.sensor_validation = nlohmann::json::array();
+  for (const auto& [name, v] : validations) out.sensor_validation.push_back(v);
   // how the shards ran, summed
   out.run = {};
   out.run.shard = "merged";

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -633,6 +634,20 @@ nlohmann::json ValidationJson(const SensorValidation& v) {
           {"real_tango_valid", v.real_tango_valid},
           {"real_kinect_valid", v.real_kinect_valid},
           {"cases", cases}};
+}
+
+nlohmann::json ValidateSensorsOf(const std::vector<scenes::Scene>& scenes, std::uint64_t seed,
+                                 int frames) {
+  // each profile once, by name
+  std::set<std::string> profiles;
+  for (const scenes::Scene& s : scenes) profiles.insert(s.sensor);
+  nlohmann::json out = nlohmann::json::array();
+  ValidationOptions options;
+  options.seed = seed;
+  options.frames = frames;
+  for (const std::string& name : profiles)
+    out.push_back(ValidationJson(ValidateSensor(renderer::LoadSensorProfile(name), options)));
+  return out;
 }
 
 }  // namespace vwc::eval

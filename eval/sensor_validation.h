@@ -28,6 +28,7 @@
 
 #include "core/intrinsics.h"
 #include "renderer/sensor_profile.h"
+#include "scenes/scene.h"
 
 namespace vwc::eval {
 
@@ -181,5 +182,11 @@ std::string ValidationTable(const SensorValidation& v);
 // {"sensor", "seed", "frames", ..., "cases": [{"name", "distance_m", "real_sigma_mm",
 // "sim_sigma_mm", "real_valid", "sim_valid", ...}]}, null where not measurable.
 nlohmann::json ValidationJson(const SensorValidation& v);
+
+// The report's "sensor_validation": ValidationJson of ValidateSensor for each sensor profile the
+// scenes name, in profile-name order, with `frames` simulated frames per case. Costs about 1 s
+// per profile (reading and fitting the real frames is most of it).
+nlohmann::json ValidateSensorsOf(const std::vector<scenes::Scene>& scenes, std::uint64_t seed,
+                                 int frames);
 
 }  // namespace vwc::eval

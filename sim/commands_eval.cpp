@@ -14,6 +14,7 @@
 #include "eval/html_report.h"
 #include "eval/report.h"
 #include "eval/runner.h"
+#include "eval/sensor_validation.h"
 #include "eval/thesis.h"
 #include "scenes/scene_file.h"
 #include "sim/atomic_output.h"
@@ -28,6 +29,9 @@ using nlohmann::json;
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// simulated frames per case of the report's sensor validation (vwc validate-sensor pools 4)
+constexpr int kValidationFrames = 2;
 
 struct EvalCliOptions {
   std::vector<std::string> scenes;
@@ -163,6 +167,8 @@ int RunEval(const EvalCliOptions& o) {
   hooks.overlay_png = [](const core::GroundDetectionResult& r) { return OverlayPng(r); };
   hooks.vdisparity_png = [](const core::GroundDetectionResult& r) { return VDisparityPng(r); };
   eval::EvalOutput out = eval::RunEvaluation(scenes, options, hooks);
+  // the scenes' sensors against the real frames: 2 frames per case, about 1 s per profile
+  out.report.sensor_validation = eval::ValidateSensorsOf(scenes, o.seed, kValidationFrames);
   // the whole run's time and memory go into the report
   out.report.run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   out.report.run.peak_rss_mb = eval::PeakRssMb();
