@@ -130,6 +130,24 @@ TEST(MergeReports, RejectsMissingRepeatedAndForeignShards) {
   EXPECT_THROW(MergeReports({Shard(0), foreign}), std::runtime_error);  // another sweep
 }
 
+TEST(MergeReports, KeepsEachSensorValidationOnceAndRejectsDisagreeingOnes) {
+  // two shards of one sweep, each with the validation of its scenes' profiles
+  Report a = Shard(0), b = Shard(1);
+  a.sensor_validation = nlohmann::json::array({{{"sensor", "phab2pro"}, {"cases", {1}}}});
+  b.sensor_validation = nlohmann::json::array(
+      {{{"sensor", "other"}, {"cases", {2}}}, {{"sensor", "phab2pro"}, {"cases", {1}}}});
+  const Report merged = MergeReports({a, b});
+  // one entry per profile, by name: "other" before "phab2pro"
+  ASSERT_EQ(merged.sensor_validation.size(), 2u);
+  EXPECT_EQ(merged.sensor_validation[0]["sensor"], "other");
+  EXPECT_EQ(merged.sensor_validation[1]["sensor"], "phab2pro");
+  // it survives the JSON round trip
+  EXPECT_EQ(ReportFromJson(ToJson(merged)).sensor_validation, merged.sensor_validation);
+  // the same profile measured differently: not shards of one sweep
+  b.sensor_validation[1]["cases"] = {3};
+  EXPECT_THROW(MergeReports({a, b}), std::runtime_error);
+}
+
 TEST(ReportCsv, OneRowPerSceneAndMethodPlusTheSummary) {
   const std::string csv = ReportCsv(Sample());
   int lines = 0;
