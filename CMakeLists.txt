@@ -42,6 +42,7 @@ add_library(vwc_core
   core/polar_histogram.cpp
   core/warnings.cpp
   core/runtime.cpp
+  core/virtual_clock_runtime.cpp
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
@@ -106,6 +107,7 @@ add_library(vwc_eval
   eval/params_json.cpp
   eval/true_polar_histogram.cpp
   eval/metrics.cpp
+  eval/timing_metrics.cpp
   eval/runner.cpp
   eval/report.cpp
   eval/report_merge.cpp
@@ -176,6 +178,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/polar_histogram_test.cpp
   tests/core/warnings_test.cpp
   tests/core/runtime_test.cpp
+  tests/core/virtual_clock_runtime_test.cpp
   tests/core/plane_fit_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
@@ -199,6 +202,7 @@ target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>"
 add_dependencies(vwc_sim_tests vwc)
 vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/metrics_test.cpp
+  tests/eval/timing_metrics_test.cpp
   tests/eval/true_polar_histogram_test.cpp
   tests/eval/baseline_test.cpp
   tests/eval/report_test.cpp

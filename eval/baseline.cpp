@@ -18,6 +18,8 @@ std::optional<double> MetricByName(const Metrics& m, const std::string& name) {
   if (name == "cph_error_m") return m.cph_error_m;
   if (name == "missed_warnings") return static_cast<double>(m.missed_warnings);
   if (name == "false_warnings") return static_cast<double>(m.false_warnings);
+  if (name == "timed_missed_warnings") return static_cast<double>(m.timed_missed_warnings);
+  if (name == "min_distance_at_warning_m") return m.timing.distance_min_m;
   return std::nullopt;
 }
 
@@ -59,12 +61,18 @@ std::optional<Regression> Compare(const std::string& scene, const std::string& m
 }  // namespace
 
 const std::vector<BaselineMetric>& BaselineMetrics() {
-  // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame
+  // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame; with the
+  // device's timing the missed warnings by one frame and the closest warning come 2 cm nearer
   static const std::vector<BaselineMetric> metrics = {
-      {"floor_iou", true, 0.01},       {"floor_f1", true, 0.01},
-      {"obstacle_recall", true, 0.01}, {"obstacle_recall_2m", true, 0.01},
-      {"cph_error_m", false, 0.02},    {"missed_warnings", false, 1},
+      {"floor_iou", true, 0.01},
+      {"floor_f1", true, 0.01},
+      {"obstacle_recall", true, 0.01},
+      {"obstacle_recall_2m", true, 0.01},
+      {"cph_error_m", false, 0.02},
+      {"missed_warnings", false, 1},
       {"false_warnings", false, 1},
+      {"timed_missed_warnings", false, 1, true},
+      {"min_distance_at_warning_m", true, 0.02, true},
   };
   return metrics;
 }
@@ -74,6 +82,7 @@ Baseline BaselineOf(const Report& report) {
   b.frames_limit = report.frames_limit;
   b.seed = report.seed;
   b.seeds = report.seeds;
+  b.timing = report.timing_profile;
   for (const BaselineMetric& m : BaselineMetrics()) b.tolerance[m.name] = m.tolerance;
   for (const SceneReport& s : report.scenes)
     for (const MethodResult& mr : s.methods) {
@@ -98,6 +107,7 @@ json ToJson(const Baseline& b) {
           {"frames_limit", b.frames_limit},
           {"seed", b.seed},
           {"seeds", b.seeds},
+          {"timing", b.timing},
           {"tolerance", b.tolerance},
           {"scenes", scenes}};
 }
@@ -107,6 +117,8 @@ Baseline BaselineFromJson(const json& j) {
   b.frames_limit = Field(j, "frames_limit").get<int>();
   b.seed = Field(j, "seed").get<std::uint64_t>();
   b.seeds = Field(j, "seeds").get<int>();
+  // older baselines have no timed metrics
+  if (j.contains("timing")) b.timing = j.at("timing").get<std::string>();
   for (const auto& [name, tol] : Field(j, "tolerance").items()) {
     if (!FindMetric(name)) throw std::runtime_error("baseline: tolerance: unknown metric " + name);
     b.tolerance[name] = tol.get<double>();
@@ -149,6 +161,11 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
                              ", this run is " +
                              SweepText(report.frames_limit, report.seed, report.seeds));
   BaselineComparison c;
+  // the timed metrics hold for the timing profile they were measured with
+  const bool same_timing = b.timing == report.timing_profile;
+  if (!same_timing && !b.timing.empty())
+    c.notes.push_back("timed metrics not compared: baseline timing " + b.timing + ", this run " +
+                      report.timing_profile);
   for (const SceneReport& s : report.scenes) {
     const auto scene = b.values.find(s.scene);
     if (scene == b.values.end()) {
@@ -166,7 +183,7 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
       // every metric the baseline defines, in the bad direction beyond its tolerance
       for (const auto& [name, base] : values->second) {
         const BaselineMetric* metric = FindMetric(name);
-        if (!metric || !base) continue;
+        if (!metric || !base || (metric->timed && !same_timing)) continue;
         const auto tol = b.tolerance.find(name);
         const double tolerance = tol != b.tolerance.end() ? tol->second : metric->tolerance;
         ++c.compared;

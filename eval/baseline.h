@@ -17,7 +17,8 @@ namespace vwc::eval {
 struct BaselineMetric {
   const char* name;
   bool higher_is_better;
-  double tolerance;  // a regression is a change beyond this in the bad direction
+  double tolerance;    // a regression is a change beyond this in the bad direction
+  bool timed = false;  // from the virtual clock: compared only under the same timing profile
 };
 const std::vector<BaselineMetric>& BaselineMetrics();
 
@@ -25,6 +26,7 @@ struct Baseline {
   int frames_limit = 0;  // the sweep it was measured on: a baseline compares only to the same
   std::uint64_t seed = 1;
   int seeds = 1;
+  std::string timing;  // the timing profile of the timed metrics ("" in a baseline without them)
   std::map<std::string, double> tolerance;  // per metric name
   // scene -> method -> metric -> value (empty optional: undefined in the baseline run)
   std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>> values;

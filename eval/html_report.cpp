@@ -111,6 +111,43 @@ std::string SceneTable(const Report& r) {
   return out + "</table>\n";
 }
 
+// The warning timing of one method's counts.
+std::string TimingCells(const Counts& c) {
+  const TimingFigures f = FiguresOf(c.timing);
+  std::string row;
+  for (const std::optional<double>& x :
+       {f.latency_p50_s, f.latency_p95_s, f.latency_max_s, f.distance_min_m, f.distance_p5_m})
+    row += "<td>" + Opt(x) + "</td>";
+  for (std::int64_t x : {c.timing.episodes, c.timing.missed_episodes, c.timing.missed_warnings,
+                         c.timing.frames_dropped})
+    row += "<td>" + std::to_string(x) + "</td>";
+  return row;
+}
+
+// The device's warning timing (issue 10 §2): summary rows, then per scene.
+std::string TimingTable(const Report& r) {
+  const char* header =
+      "<th>latency p50 (s)</th><th>p95 (s)</th><th>max (s)</th><th>distance at warning min "
+      "(m)</th><th>p5 (m)</th><th>episodes</th><th>missed episodes</th><th>missed warnings "
+      "(timed)</th><th>frames dropped</th>";
+  std::string out =
+      "<h2>Warning timing (virtual clock, profile " + Escape(r.timing_profile) +
+      ")</h2>\n<p>From the moment the true nearest obstacle in the tactile sector comes within "
+      "1 m to vibration on, with the device's stage times (params.timing); the distance is the "
+      "true one when the vibration starts. See the protocol's \"timing\".</p>\n<table><tr>"
+      "<th class=l>scene</th><th class=l>method</th>" +
+      std::string(header) + "</tr>\n";
+  const std::vector<Counts> pooled = SummaryCounts(r);
+  for (std::size_t m = 0; m < r.methods.size(); ++m)
+    out += "<tr><td class=l>summary</td><td class=l>" + Name(r.methods[m]) + "</td>" +
+           TimingCells(pooled[m]) + "</tr>\n";
+  for (const SceneReport& s : r.scenes)
+    for (const MethodResult& m : s.methods)
+      out += "<tr><td class=l>" + Escape(s.scene) + "</td><td class=l>" + Name(m.method) + "</td>" +
+             TimingCells(m.counts) + "</tr>\n";
+  return out + "</table>\n";
+}
+
 // --- charts ------------------------------------------------------------------------------------
 
 // Per scene floor IoU, one bar per method.
@@ -358,8 +395,9 @@ std::string CphSvg(const WorstFrame& w, int size_px) {
 std::string ReportHtml(const Report& r) {
   return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vwc eval report</title>" +
          std::string(kStyle) + "</head><body>\n" + Header(r) + SummaryTable(r) + ClaimsTable(r) +
-         Charts(r) + SceneTable(r) + StageTables(r) + WorstFrames(r) + Protocol(r) +
-         "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) + "</pre>\n</body></html>\n";
+         Charts(r) + SceneTable(r) + TimingTable(r) + StageTables(r) + WorstFrames(r) +
+         Protocol(r) + "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) +
+         "</pre>\n</body></html>\n";
 }
 
 }  // namespace vwc::eval

@@ -92,6 +92,7 @@ void Counts::Add(const Counts& o) {
   missed_warnings += o.missed_warnings, false_warnings += o.false_warnings;
   warning_frames_gt += o.warning_frames_gt, warning_frames_on += o.warning_frames_on;
   pipeline_ms += o.pipeline_ms;
+  timing.Add(o.timing);
 }
 
 Metrics MetricsOf(const Counts& c) {
@@ -110,6 +111,8 @@ Metrics MetricsOf(const Counts& c) {
   m.false_warnings = c.false_warnings;
   m.warning_frames_gt = c.warning_frames_gt;
   m.ms_per_frame = c.frames > 0 ? c.pipeline_ms / static_cast<double>(c.frames) : 0.0;
+  m.timed_missed_warnings = c.timing.missed_warnings;
+  m.timing = FiguresOf(c.timing);
   return m;
 }
 
@@ -132,6 +135,7 @@ FrameTruth MakeFrameTruth(const core::SensorFrame& frame, const renderer::Ground
   core::TactileParams wide = protocol.tactile;
   wide.distance_m += protocol.warning_margin_m;
   t.clear = !core::TactileTriggered(centroids, t.heading_deg, wide);
+  t.front_m = FrontDistanceM(centroids, t.heading_deg, protocol.tactile);
   return t;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/pipeline.h"
+#include "eval/timing_metrics.h"
 #include "eval/true_polar_histogram.h"
 #include "renderer/tof_model.h"
 
@@ -50,6 +51,7 @@ struct Counts {
   std::int64_t missed_warnings = 0, false_warnings = 0, warning_frames_gt = 0;
   std::int64_t warning_frames_on = 0;  // frames the tactile module was on
   double pipeline_ms = 0;  // timing: summed time of ground detection + CPH (not compared)
+  TimingCounts timing;     // the virtual-clock runtime's warnings (eval/timing_metrics.h): results
 
   void Add(const Counts& other);
 };
@@ -61,6 +63,8 @@ struct Metrics {
   std::optional<double> steps_obstacle_fraction;
   std::int64_t missed_warnings = 0, false_warnings = 0, warning_frames_gt = 0;
   double ms_per_frame = 0;
+  std::int64_t timed_missed_warnings = 0;  // missed_warnings with the device's timing
+  TimingFigures timing;
 };
 Metrics MetricsOf(const Counts& counts);
 
@@ -79,6 +83,7 @@ struct FrameTruth {
   double heading_deg = 0;     // the tactile heading (core::DeviceStateOf)
   bool asks_warning = false;  // a true obstacle within 1 m in the front sector
   bool clear = true;          // nothing within 1 m + margin in the front sector
+  double front_m = 0;         // the nearest true obstacle in the front sector, +inf: none
 };
 
 // The truth of one simulated frame: per point its scored class, the true polar histogram and

@@ -46,15 +46,32 @@ json ToJson(const core::PipelineParams& p) {
   };
 }
 
+json ToJson(const core::TimingProfile& p) {
+  return {{"name", p.name},
+          {"frame_period_s", p.frame_period_s},
+          {"ground_fixed_s", p.ground_fixed_s},
+          {"ground_per_point_s", p.ground_per_point_s},
+          {"cph_fixed_s", p.cph_fixed_s},
+          {"cph_per_point_s", p.cph_per_point_s},
+          {"poll_interval_s", p.poll_interval_s}};
+}
+
 json ToJson(const core::TactileParams& p) {
   return {{"sector_half_width_deg", p.sector_half_width_deg}, {"distance_m", p.distance_m}};
 }
 
 json ToJson(const core::Intrinsics& K) {
-  return {{"width_px", K.width_px}, {"height_px", K.height_px}, {"fx_px", K.fx_px},
-          {"fy_px", K.fy_px},       {"cx_px", K.cx_px},         {"cy_px", K.cy_px},
-          {"k1", K.k1},             {"k2", K.k2},               {"p1", K.p1},
-          {"p2", K.p2},             {"k3", K.k3}};
+  return {{"width_px", K.width_px},
+          {"height_px", K.height_px},
+          {"fx_px", K.fx_px},
+          {"fy_px", K.fy_px},
+          {"cx_px", K.cx_px},
+          {"cy_px", K.cy_px},
+          {"k1", K.k1},
+          {"k2", K.k2},
+          {"p1", K.p1},
+          {"p2", K.p2},
+          {"k3", K.k3}};
 }
 
 json ToJson(const renderer::SensorProfile& s) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/pipeline.h"
+#include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
 #include "renderer/sensor_profile.h"
 
@@ -12,6 +13,8 @@ namespace vwc::eval {
 
 nlohmann::json ToJson(const core::PipelineParams& params);
 nlohmann::json ToJson(const core::TactileParams& params);
+// The device's stage times of the virtual-clock runtime.
+nlohmann::json ToJson(const core::TimingProfile& profile);
 // The camera: image size, focal lengths, principal point and Brown distortion.
 nlohmann::json ToJson(const core::Intrinsics& K);
 // The camera model, range limits, Eq. 3.1 calibration and noise of a sensor profile.

@@ -99,8 +99,37 @@ Counts CountsFrom(const json& j) {
   return c;
 }
 
-// The metric keys first, then the counts they come from.
-json MetricsJson(const Counts& c) {
+// The warning timing: the figures, then the samples they come from.
+json TimingJson(const TimingCounts& c, const std::string& profile) {
+  const TimingFigures f = FiguresOf(c);
+  return {{"profile", profile},
+          {"warning_latency_s",
+           {{"p50", Opt(f.latency_p50_s)},
+            {"p95", Opt(f.latency_p95_s)},
+            {"max", Opt(f.latency_max_s)}}},
+          {"distance_at_warning_m", {{"min", Opt(f.distance_min_m)}, {"p5", Opt(f.distance_p5_m)}}},
+          {"frames_dropped", c.frames_dropped},
+          {"missed_warnings", c.missed_warnings},
+          {"episodes", c.episodes},
+          {"missed_episodes", c.missed_episodes},
+          {"samples",
+           {{"latency_s", c.latency_s}, {"distance_at_warning_m", c.distance_at_warning_m}}}};
+}
+
+TimingCounts TimingFrom(const json& j) {
+  TimingCounts c;
+  c.frames_dropped = Field(j, "frames_dropped").get<std::int64_t>();
+  c.missed_warnings = Field(j, "missed_warnings").get<std::int64_t>();
+  c.episodes = Field(j, "episodes").get<std::int64_t>();
+  c.missed_episodes = Field(j, "missed_episodes").get<std::int64_t>();
+  const json& samples = Field(j, "samples");
+  c.latency_s = Field(samples, "latency_s").get<std::vector<double>>();
+  c.distance_at_warning_m = Field(samples, "distance_at_warning_m").get<std::vector<double>>();
+  return c;
+}
+
+// The metric keys first, then the counts they come from, then the warning timing.
+json MetricsJson(const Counts& c, const std::string& profile) {
   const Metrics m = MetricsOf(c);
   return {{"floor_iou", Opt(m.floor_iou)},
           {"floor_precision", Opt(m.floor_precision)},
@@ -114,7 +143,8 @@ json MetricsJson(const Counts& c) {
           {"warning_frames_gt", m.warning_frames_gt},
           {"ms_per_frame", m.ms_per_frame},
           {"steps_obstacle_fraction", Opt(m.steps_obstacle_fraction)},
-          {"counts", ToJson(c)}};
+          {"counts", ToJson(c)},
+          {"timing", TimingJson(c.timing, profile)}};
 }
 
 // --- worst frames, series, stages ------------------------------------------------------------
@@ -173,7 +203,6 @@ std::vector<SeedSeries> SeriesFrom(const json& j, const std::vector<core::Method
   return out;
 }
 
-
 StageMedians StagesFrom(const json& j) {
   StageMedians m;
   m.frames = Field(j, "frames").get<int>();
@@ -193,10 +222,11 @@ StageMedians StagesFrom(const json& j) {
 
 // --- scenes and the whole ----------------------------------------------------------------------
 
-json SceneJson(const SceneReport& s, const std::vector<core::Method>& methods) {
+json SceneJson(const SceneReport& s, const std::vector<core::Method>& methods,
+               const std::string& profile) {
   json by_method = json::object();
   for (const MethodResult& m : s.methods) {
-    json j = MetricsJson(m.counts);
+    json j = MetricsJson(m.counts, profile);
     j["worst_frame"] = m.worst ? ToJson(*m.worst) : json();
     by_method[Key(m.method)] = j;
   }
@@ -217,6 +247,7 @@ SceneReport SceneFrom(const json& j, const std::vector<core::Method>& methods) {
     MethodResult r;
     r.method = m;
     r.counts = CountsFrom(Field(mj, "counts"));
+    r.counts.timing = TimingFrom(Field(mj, "timing"));
     if (!Field(mj, "worst_frame").is_null()) r.worst = WorstFrom(mj.at("worst_frame"));
     s.methods.push_back(std::move(r));
   }
@@ -305,6 +336,20 @@ json ProtocolJson(const ProtocolParams& p) {
        "warning; missed_warnings: of those, frames where the tactile module is off; "
        "false_warnings: frames where it is on while the truth is clear within warning_distance_m "
        "+ warning_margin_m in the front sector."},
+      {"timing",
+       "timing: the tactile warning as the device gives it, on a virtual clock with the stage "
+       "times of params.timing (core/virtual_clock_runtime.h): frames every 0.2 s, the ground "
+       "worker takes the newest frame when idle (frames_dropped: those it never took), the "
+       "warning worker polls every poll_interval_s and warns after the CPH time with the newest "
+       "pose (§4.3.5). An episode: a run of frames where the truth asks a warning; its onset is "
+       "where the true front distance crosses warning_distance_m, linear between the first such "
+       "frame and the one before (else the frame's time). warning_latency_s: onset to vibration "
+       "on (0 if already on), per episode, nearest-rank p50/p95/max; missed_episodes: no "
+       "vibration before the next episode's onset or the end. distance_at_warning_m: the true "
+       "front distance at vibration on, linear between the frames around it, min and p5. "
+       "missed_warnings: frames where the truth asks and the timed vibrator is off at the "
+       "frame's capture time. The floor and CPH scores above use every frame, whatever the "
+       "timing."},
       {"pooling",
        "Per scene, counts are summed over every frame and seed and the ratios taken of the sums "
        "(not averaged over frames); the summary sums over every scene. ms_per_frame is the "
@@ -320,10 +365,10 @@ json ProtocolJson(const ProtocolParams& p) {
 json ToJson(const Report& r) {
   json methods = json::array(), scenes = json::array(), summary = json::object();
   for (core::Method m : r.methods) methods.push_back(Key(m));
-  for (const SceneReport& s : r.scenes) scenes.push_back(SceneJson(s, r.methods));
+  for (const SceneReport& s : r.scenes) scenes.push_back(SceneJson(s, r.methods, r.timing_profile));
   const std::vector<Counts> pooled = SummaryCounts(r);
   for (std::size_t m = 0; m < r.methods.size(); ++m)
-    summary[Key(r.methods[m])] = MetricsJson(pooled[m]);
+    summary[Key(r.methods[m])] = MetricsJson(pooled[m], r.timing_profile);
   const ClaimRules rules;
   return {{"protocol", ProtocolJson(r.protocol)},
           {"params", json(r.params)},
@@ -342,6 +387,7 @@ Report ReportFromJson(const json& j) {
   Report r;
   r.protocol = ProtocolFrom(Field(j, "protocol"));
   r.params = nlohmann::json(Field(j, "params"));
+  r.timing_profile = Field(Field(Field(j, "params"), "timing"), "name").get<std::string>();
   r.seed = Field(j, "seed").get<std::uint64_t>();
   r.seeds = Field(j, "seeds").get<int>();
   r.frames_limit = Field(j, "frames_limit").get<int>();

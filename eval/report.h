@@ -3,7 +3,8 @@
 //
 // report.json: {"protocol", "params", "seed", "seeds", "frames_limit", "methods", "scene_order",
 //   "scenes": [{"scene", "frames", "seeds", "methods": {"combined": {<Metrics>, "counts",
-//   "worst_frame"}, ...}, "floor_iou_series"}], "summary": {"combined": {<Metrics>, "counts"}},
+//   "timing", "worst_frame"}, ...}, "floor_iou_series"}], "summary": {"combined": {<Metrics>,
+//   "counts", "timing"}},
 //   "thesis": {"claims"}, "run": {timing}}. Timing lives in "run" and in the "ms_per_frame" and
 //   "pipeline_ms" fields only (WithoutTiming drops them); everything else is identical for a seed.
 #pragma once
@@ -73,6 +74,7 @@ struct Report {
   std::vector<core::Method> methods;
   std::vector<std::string> scene_order;  // every scene of the sweep, in report order
   std::vector<SceneReport> scenes;       // the ones this report holds, in scene_order
+  std::string timing_profile;            // the virtual clock's profile (params.timing.name)
   RunInfo run;
 };
 

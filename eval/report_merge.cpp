@@ -87,6 +87,14 @@ std::string Row(const std::string& scene, core::Method method, const Counts& c) 
   for (std::int64_t x : {c.valid_points, c.excluded_points, c.floor_tp, c.floor_fp, c.floor_fn,
                          c.floor_tn, c.obstacles_near, c.obstacles_near_detected})
     row += "," + std::to_string(x);
+  // the warning timing on the virtual clock
+  const TimingFigures& t = m.timing;
+  for (const std::optional<double>& x :
+       {t.latency_p50_s, t.latency_p95_s, t.latency_max_s, t.distance_min_m, t.distance_p5_m})
+    row += "," + Cell(x);
+  for (std::int64_t x : {c.timing.frames_dropped, c.timing.missed_warnings, c.timing.episodes,
+                         c.timing.missed_episodes})
+    row += "," + std::to_string(x);
   return row + "\n";
 }
 
@@ -126,7 +134,10 @@ std::string ReportCsv(const Report& report) {
       "scene,method,frames,floor_iou,floor_precision,floor_recall,floor_f1,obstacle_recall,"
       "obstacle_recall_2m,cph_error_m,missed_warnings,false_warnings,warning_frames_gt,"
       "ms_per_frame,steps_obstacle_fraction,valid_points,excluded_points,floor_tp,floor_fp,"
-      "floor_fn,floor_tn,obstacles_near,obstacles_near_detected\n";
+      "floor_fn,floor_tn,obstacles_near,obstacles_near_detected,warning_latency_p50_s,"
+      "warning_latency_p95_s,warning_latency_max_s,distance_at_warning_min_m,"
+      "distance_at_warning_p5_m,frames_dropped,timed_missed_warnings,warning_episodes,"
+      "missed_episodes\n";
   // one row per scene and method, then the pooled rows of the summary (scene "summary")
   for (const SceneReport& s : report.scenes)
     for (const MethodResult& m : s.methods) csv += Row(s.scene, m.method, m.counts);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -81,6 +82,13 @@ void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hoo
   }
 }
 
+// What the warning worker needs of a ground result: the obstacle cloud (a copy).
+core::GroundDetectionResult TimedInput(const core::GroundDetectionResult& ground) {
+  core::GroundDetectionResult out;
+  out.obstacles_gl = ground.obstacles_gl;
+  return out;
+}
+
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
@@ -98,11 +106,28 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
   UnitResult u;
   u.counts.resize(methods), u.series.resize(methods);
   std::vector<WorstCandidate> worst(methods);
+  // per method the device's runtime on the virtual clock, with the newest pose from the
+  // trajectory (§4.3.5), and its vibrator
+  const core::PoseAt pose_at = [&scene](double t_s) {
+    return scene.trajectory.At(t_s).T_world_device.matrix();
+  };
+  std::vector<std::unique_ptr<core::TactileWarning>> tactile;
+  std::vector<std::unique_ptr<core::VirtualClockRuntime>> runtimes;
+  for (std::size_t m = 0; m < methods; ++m) {
+    tactile.push_back(std::make_unique<core::TactileWarning>(o.protocol.tactile));
+    runtimes.push_back(std::make_unique<core::VirtualClockRuntime>(
+        std::vector<core::WarningModule*>{tactile.back().get()}, o.timing, o.pipeline.cph,
+        pose_at));
+  }
+  std::vector<TruthSample> truth_series;
+  double end_s = 0;
   for (int i = 0; i < frames; ++i) {
     // render once, then the truth the methods are scored against
     const renderer::SimFrame f = sim.Frame(i);
     const FrameTruth truth =
         MakeFrameTruth(f.frame, f.truth, rays, profile.max_range_m, o.pipeline.cph, o.protocol);
+    truth_series.push_back({f.frame.timestamp_s, truth.asks_warning, truth.front_m});
+    end_s = f.frame.timestamp_s + kPeriodS;
     for (std::size_t m = 0; m < methods; ++m) {
       // the device pipeline, scored
       const core::FrameResult r = core::RunPipeline(f.frame, params[m]);
@@ -111,7 +136,17 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
       u.series[m].push_back(MetricsOf(score.counts).floor_iou);
       if (o.methods[m] == core::Method::kCombined) u.stages.Add(r);
       TrackWorst(score, truth, r, seed, i, worst[m]);
+      // the frame reaches the device's runtime at its timestamp
+      runtimes[m]->Publish(f.frame.timestamp_s, f.frame.points.size(),
+                           {TimedInput(r.ground), r.device}, f.frame.has_pose);
     }
+  }
+  // the warnings as the device would have given them, until the next frame would come
+  for (std::size_t m = 0; m < methods; ++m) {
+    runtimes[m]->AdvanceTo(end_s);
+    u.counts[m].timing =
+        TimingCountsOf(truth_series, tactile[m]->Changes(), runtimes[m]->Stats().frames_dropped,
+                       o.protocol.tactile.distance_m);
   }
   // the worst frames' pictures
   for (std::size_t m = 0; m < methods; ++m) {
@@ -245,6 +280,7 @@ bool EvalOptions::IsValid(std::string* error) const {
     return fail("shard must be i/N with 0 <= i < N");
   std::string why;
   if (!protocol.IsValid(&why)) return fail("protocol: " + why);
+  if (!timing.IsValid(&why)) return fail(why);
   return true;
 }
 
@@ -280,6 +316,7 @@ nlohmann::json SweepParams(const std::vector<scenes::Scene>& scenes, const EvalO
   return {{"pipeline", pipeline},
           {"tactile", ToJson(o.protocol.tactile)},
           {"simulator", {{"noise", o.noise}, {"period_s", kPeriodS}}},
+          {"timing", ToJson(o.timing)},
           {"sensors", sensors}};
 }
 
@@ -293,6 +330,7 @@ EvalOutput RunEvaluation(const std::vector<scenes::Scene>& scenes, const EvalOpt
   Report& report = out.report;
   report.protocol = o.protocol;
   report.params = SweepParams(scenes, o);
+  report.timing_profile = o.timing.name;
   report.seed = o.seed, report.seeds = o.seeds, report.frames_limit = o.frames;
   report.methods = o.methods;
   for (const scenes::Scene& s : scenes) report.scene_order.push_back(s.name);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/pipeline.h"
+#include "core/virtual_clock_runtime.h"
 #include "eval/metrics.h"
 #include "eval/report.h"
 #include "renderer/sensor_profile.h"
@@ -36,6 +37,9 @@ struct EvalOptions {
   // The pipeline's parameters; per scene the Eq. 3.1 k, d come from its sensor profile.
   core::PipelineParams pipeline;
   ProtocolParams protocol;
+  // The device's stage times for the warning timing (core/virtual_clock_runtime.h); the floor
+  // and CPH scores of every frame do not depend on it.
+  core::TimingProfile timing = core::Phab2ProTiming();
 
   bool IsValid(std::string* error) const;
 };

@@ -1,14 +1,17 @@
 #include "sim/cli.h"
 
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 
 #include "scenes/scene_file.h"
 
 namespace vwc::sim {
 
 int RunCli(int argc, char** argv) {
-  CLI::App app{"vwc: the Virtual White Cane workbench (simulated ToF sensor, device pipeline, "
-               "evaluation)"};
+  CLI::App app{
+      "vwc: the Virtual White Cane workbench (simulated ToF sensor, device pipeline, "
+      "evaluation)"};
   app.require_subcommand(1);
   const std::vector<Command> commands = {
       AddScenesCommand(app), AddRenderCommand(app), AddRunCommand(app),       AddBenchCommand(app),
@@ -28,6 +31,13 @@ int RunCli(int argc, char** argv) {
     return 1;
   }
   return 1;
+}
+
+core::TimingProfile TimingOption(const std::string& name) {
+  const std::optional<core::TimingProfile> profile = core::TimingProfileByName(name);
+  if (!profile)
+    throw std::runtime_error("--timing: unknown profile '" + name + "' (phab2pro, desktop, zero)");
+  return *profile;
 }
 
 }  // namespace vwc::sim

@@ -3,6 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+#include "core/virtual_clock_runtime.h"
 
 namespace vwc::sim {
 
@@ -23,5 +26,9 @@ Command AddEvalCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
 Command AddCalibrateCommand(CLI::App& app);
 Command AddAudioCommand(CLI::App& app);
+
+// The --timing option of eval, run and audio: a profile of core/virtual_clock_runtime.h by name.
+// Throws std::runtime_error naming the option for another name.
+core::TimingProfile TimingOption(const std::string& name);
 
 }  // namespace vwc::sim

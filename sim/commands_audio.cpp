@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "core/runtime.h"
+#include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
 #include "sim/atomic_output.h"
 #include "sim/audio_render.h"
@@ -44,6 +45,7 @@ struct AudioOptions {
   bool no_hrtf = false;
   int rate_hz = 48000;
   std::string format = "s16";
+  std::string timing = "phab2pro";  // the device's stage times (core/virtual_clock_runtime.h)
   bool vibration_audio = false;
   bool json = false;
 };
@@ -108,6 +110,7 @@ void PrintSummary(const AudioOptions& o, const AudioRun& r) {
         {"format", o.format},
         {"hrtf", r.device.hrtf ? json(r.device.hrtf_name) : json(nullptr)},
         {"method", o.method},
+        {"timing", o.timing},
         {"seed", o.seed},
         {"wall_s", {{"frames", r.frames_s}, {"audio_and_files", r.audio_s}, {"total", r.total_s}}},
         {"realtime_factor", factor}};
@@ -124,23 +127,34 @@ void PrintSummary(const AudioOptions& o, const AudioRun& r) {
       r.frames_s, r.audio_s, factor);
 }
 
-// The frames through the driver, the sink rendering alongside; the simulated times of the first
-// and the last frame.
-std::pair<double, double> PlayThrough(FrameSource& source, core::LockstepDriver& driver,
-                                      LoopbackSink& sink, double frame_period_s) {
+// The frames through the ground stage and the device's runtime on the virtual clock, the sink
+// rendering alongside; the simulated times of the first and the last frame.
+std::pair<double, double> PlayThrough(FrameSource& source, const core::GroundStage& stage,
+                                      core::VirtualClockRuntime& runtime, LoopbackSink& sink,
+                                      double frame_period_s) {
   double first_s = 0, last_s = 0;
   // the next frames render on a second thread while the pipeline runs on this one
-  ForEachFrame(source, [&](SourceFrame& f) {
-    // the preview starts with the first frame, rendered on the sink's thread as frames come
-    if (f.index == 0) {
-      first_s = f.frame.timestamp_s;
-      sink.RenderAhead(first_s, first_s + source.Count() * frame_period_s);
-    }
-    const core::FrameResult r = driver.Step(f.frame);
-    // the listener follows the device every frame
-    sink.MoveListener(r.device);
-    last_s = f.frame.timestamp_s;
-  }, kFramesAhead);
+  ForEachFrame(
+      source,
+      [&](SourceFrame& f) {
+        // the preview starts with the first frame, rendered on the sink's thread as frames come
+        if (f.index == 0) {
+          first_s = f.frame.timestamp_s;
+          sink.RenderAhead(first_s, first_s + source.Count() * frame_period_s);
+        }
+        // the ground stage, then the frame reaches the runtime at its timestamp (the warning cycles
+        // due before it run first: their bursts start before this frame's pose)
+        core::GroundStageResult ground = stage(f.frame);
+        const core::DeviceState device = ground.device;
+        runtime.Publish(f.frame.timestamp_s, f.frame.points.size(), std::move(ground),
+                        f.frame.has_pose);
+        // the listener follows the device every frame
+        sink.MoveListener(device);
+        last_s = f.frame.timestamp_s;
+      },
+      kFramesAhead);
+  // the warning cycles still under way when the last frame's period ends
+  runtime.AdvanceTo(last_s + frame_period_s);
   return {first_s, last_s};
 }
 
@@ -155,6 +169,8 @@ void WriteOutputs(const AudioOptions& o, const StereoAudio& audio,
   run.json_track = TrackPath(out, "json");
   json track = VibrationJson(changes, first_s, run.duration_s);
   track["source"] = run.source, track["method"] = o.method, track["seed"] = o.seed;
+  // the virtual clock's profile; absent for zero, whose track is the lockstep run's byte for byte
+  if (o.timing != "zero") track["timing"] = o.timing;
   WriteFileAtomic(run.csv, VibrationCsv(changes, first_s));
   WriteFileAtomic(run.json_track, track.dump(2) + "\n");
 }
@@ -174,14 +190,16 @@ int Run(const AudioOptions& o) {
   LoopbackSink& sink = *sink_owner;
   const core::PipelineParams params = PipelineParamsFor(o.method, *source);
   if (source->Count() == 0) throw InputError(o.source + ": no frames");
-  // the batch driver: ground detection, the CPH, then each warning module in turn (§3.4.3)
+  // the device's runtime on the virtual clock: ground detection, then per warning cycle the CPH
+  // and each warning module in turn (§3.4.3), with the newest pose (zero: the lockstep run)
   core::TactileWarning tactile;
   core::AcousticWarning acoustic_warning(&sink, acoustic);
-  core::LockstepDriver driver({&tactile, &acoustic_warning}, core::DetectGroundStage(params.ground),
-                              params.cph);
+  core::VirtualClockRuntime runtime({&tactile, &acoustic_warning}, TimingOption(o.timing),
+                                    params.cph, source->NewestPose());
   AudioRun run;
   run.source = source->Name();
-  const auto [first_s, last_s] = PlayThrough(*source, driver, sink, frame_period_s);
+  const auto [first_s, last_s] =
+      PlayThrough(*source, core::DetectGroundStage(params.ground), runtime, sink, frame_period_s);
   run.frames_s = Seconds(start);
   // the preview: from the first frame to the end of the last warning cycle
   const Clock::time_point audio_start = Clock::now();
@@ -224,6 +242,10 @@ Command AddAudioCommand(CLI::App& app) {
       ->check(CLI::IsMember({44100, 48000}));
   cmd->add_option("--format", o->format, "Samples: s16 (16-bit PCM) or float (32-bit)")
       ->check(CLI::IsMember({"s16", "float"}));
+  cmd->add_option("--timing", o->timing,
+                  "The device's stage times: phab2pro (Tables 5.1/5.2, default: the preview "
+                  "sounds with the phone's delay), desktop, or zero (no delay, as before)")
+      ->check(CLI::IsMember(core::TimingProfileNames()));
   cmd->add_flag("--vibration-audio", o->vibration_audio,
                 "Mix the vibrator into the preview as a low rumble on both channels");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");

@@ -41,6 +41,7 @@ struct EvalCliOptions {
   std::string baseline, write_baseline;
   std::string window;  // thesis | geometric; empty: thesis with the profile's k, d
   std::string noise = "on";
+  std::string timing = "phab2pro";
   bool thesis = false;
 };
 
@@ -92,6 +93,7 @@ eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
   std::tie(e.shard_index, e.shard_count) = ParseShard(o.shard);
   e.noise = o.noise == "on";
   if (o.window == "geometric") e.pipeline.ground.line.mode = core::WindowMode::kGeometric;
+  e.timing = TimingOption(o.timing);
   std::string why;
   if (!e.IsValid(&why)) throw std::runtime_error(why);
   return e;
@@ -124,6 +126,19 @@ void PrintSummary(const eval::Report& r, const fs::path& dir) {
                 num(x.obstacle_recall_2m), num(x.cph_error_m),
                 static_cast<long long>(x.missed_warnings), static_cast<long long>(x.false_warnings),
                 x.ms_per_frame);
+  }
+  // the warning timing on the virtual clock
+  std::printf("timing %-9s %9s %9s %9s %10s %9s %8s %8s\n", r.timing_profile.c_str(), "lat_p50_s",
+              "lat_p95_s", "lat_max_s", "d_min_m", "episodes", "missed", "dropped");
+  for (std::size_t m = 0; m < r.methods.size(); ++m) {
+    const eval::Metrics x = eval::MetricsOf(pooled[m]);
+    const eval::TimingCounts& t = pooled[m].timing;
+    std::printf("%-16s %9.3f %9.3f %9.3f %10.3f %9lld %8lld %8lld\n",
+                std::string(core::MethodName(r.methods[m])).c_str(), num(x.timing.latency_p50_s),
+                num(x.timing.latency_p95_s), num(x.timing.latency_max_s),
+                num(x.timing.distance_min_m), static_cast<long long>(t.episodes),
+                static_cast<long long>(t.missed_warnings),
+                static_cast<long long>(t.frames_dropped));
   }
 }
 
@@ -265,6 +280,12 @@ Command AddEvalCommand(CLI::App& app) {
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--noise", o->noise, "Sensor noise on or off")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--timing", o->timing,
+                  "The device's stage times for the warning timing (virtual clock): phab2pro "
+                  "(Tables 5.1/5.2, default), desktop (measured with vwc bench) or zero (no "
+                  "latency, the lockstep run). Adds warning latency, distance at warning, frames "
+                  "dropped and timed missed warnings; the floor IoU figures do not change")
+      ->check(CLI::IsMember(core::TimingProfileNames()));
   cmd->add_flag("--thesis", o->thesis,
                 "The thesis side by side: §5.1 claims and Tables 5.1/5.2 (default scenes: §5.1's)");
   return {cmd, [o] { return RunEval(*o); }};

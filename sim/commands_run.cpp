@@ -5,6 +5,7 @@
 
 #include "core/pipeline.h"
 #include "core/runtime.h"
+#include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
@@ -30,6 +31,7 @@ struct RunOptions {
   std::string out_dir;
   int frames = 0;
   std::uint64_t seed = 1;
+  std::string timing = "phab2pro";  // the device's stage times (core/virtual_clock_runtime.h)
 };
 
 // The acoustic module's events, kept for the JSON (the audio sinks come with `vwc audio`).
@@ -50,6 +52,13 @@ std::unique_ptr<FrameSource> Open(const RunOptions& o) {
   return OpenSceneOrFrames(o.source, {o.seed, true, o.frames});
 }
 
+// What the warning worker needs of a ground result: the obstacle cloud (a copy).
+core::GroundDetectionResult TimedInput(const core::GroundDetectionResult& ground) {
+  core::GroundDetectionResult out;
+  out.obstacles_gl = ground.obstacles_gl;
+  return out;
+}
+
 std::vector<std::uint8_t> LabelBytes(const std::vector<core::PointLabel>& labels) {
   std::vector<std::uint8_t> out(labels.size());
   for (std::size_t i = 0; i < labels.size(); ++i) out[i] = static_cast<std::uint8_t>(labels[i]);
@@ -64,15 +73,22 @@ int Run(const RunOptions& o) {
   core::TactileWarning tactile;
   RecordingSink sink;
   core::AcousticWarning acoustic(&sink);
-  // the batch driver: ground detection, the CPH, then each warning module in turn (§3.4.3)
-  core::LockstepDriver driver({&tactile, &acoustic}, core::DetectGroundStage(params.ground),
-                              params.cph);
+  // the device's runtime on the virtual clock: ground detection, then per warning cycle the CPH
+  // and each warning module in turn (§3.4.3), with the newest pose (zero: the lockstep run)
+  core::VirtualClockRuntime runtime({&tactile, &acoustic}, TimingOption(o.timing), params.cph,
+                                    source->NewestPose());
   json summary = json::array();
   const int n = source->Count();
+  double end_s = 0;
   for (int i = 0; i < n; ++i) {
     const SourceFrame f = source->Frame(i);
     sink.events.clear();
-    const core::FrameResult r = driver.Step(f.frame);
+    // the frame's pipeline result, and the frame at the runtime: the warnings below are those
+    // the device gave since the previous frame (zero: this frame's own)
+    const core::FrameResult r = core::RunPipeline(f.frame, params);
+    runtime.Publish(f.frame.timestamp_s, f.frame.points.size(), {TimedInput(r.ground), r.device},
+                    f.frame.has_pose);
+    end_s = f.frame.timestamp_s + 0.2;
     json j = FrameJson(r, true);
     j["index"] = i;
     j["timestamp"] = f.frame.timestamp_s;
@@ -96,14 +112,14 @@ int Run(const RunOptions& o) {
     if ((i + 1) % 25 == 0 || i + 1 == n)
       std::fprintf(stderr, "run %s: %d/%d frames\n", source->Name().c_str(), i + 1, n);
   }
+  // the warning cycles still under way after the last frame (5 FPS: 0.2 s, §3.1)
+  runtime.AdvanceTo(end_s);
   json changes = json::array();
   for (const core::VibrationChange& c : tactile.Changes())
     changes.push_back({{"time_s", c.time_s}, {"on", c.on}});
-  const json run = {{"source", source->Name()},
-                    {"params", ToJson(params)},
-                    {"seed", o.seed},
-                    {"frames", summary},
-                    {"vibration_changes", changes}};
+  const json run = {{"source", source->Name()}, {"params", ToJson(params)},
+                    {"seed", o.seed},           {"timing", o.timing},
+                    {"frames", summary},        {"vibration_changes", changes}};
   WriteFile(staged.Path() / "run.json", run.dump(2));
   staged.Commit();
   return 0;
@@ -128,6 +144,10 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)")->required();
   cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");
+  cmd->add_option("--timing", o->timing,
+                  "The device's stage times for the warnings: phab2pro (Tables 5.1/5.2, default), "
+                  "desktop, or zero (every frame's own warning at its capture time, as before)")
+      ->check(CLI::IsMember(core::TimingProfileNames()));
   return {cmd, [o] { return Run(*o); }};
 }
 

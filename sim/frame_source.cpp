@@ -40,6 +40,9 @@ class SceneSource : public FrameSource {
     return {index, std::move(f.frame), std::move(f.truth.points)};
   }
   core::LineSearchParams LineSearch() const override { return ThesisWindow(sim_.Profile()); }
+  core::PoseAt NewestPose() const override {
+    return [this](double t_s) { return scene_.trajectory.At(t_s).T_world_device.matrix(); };
+  }
 
  private:
   scenes::Scene scene_;

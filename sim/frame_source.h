@@ -12,6 +12,7 @@
 #include "core/ground_detection.h"
 #include "core/pipeline.h"
 #include "core/sensor_frame.h"
+#include "core/virtual_clock_runtime.h"
 #include "renderer/simulator.h"
 #include "renderer/tof_model.h"
 #include "scenes/scene.h"
@@ -33,6 +34,9 @@ class FrameSource {
   // The line search this source's camera calls for: the profile's k, d (thesis mode) or the
   // geometric window for a camera without a calibration.
   virtual core::LineSearchParams LineSearch() const = 0;
+  // The device's newest pose at any time (§4.3.5), for the virtual-clock runtime: a scene's
+  // trajectory; empty for recorded frames (the runtime then keeps each frame's capture pose).
+  virtual core::PoseAt NewestPose() const { return {}; }
 };
 
 struct SceneSourceOptions {

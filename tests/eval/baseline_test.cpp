@@ -67,6 +67,27 @@ TEST(Baseline, LowerIsBetterMetricsRegressUpwards) {
   EXPECT_EQ(c.regressions[0].metric, "missed_warnings");
 }
 
+TEST(Baseline, TimedMetricsRegressUnderTheSameTimingOnly) {
+  // the warning comes 5 cm nearer than the baseline's 0.7 m (tolerance 2 cm), and 2 more
+  // frames are missed with the device's timing (tolerance 1)
+  Report run = TwoScenes(90);
+  const Baseline baseline = BaselineOf(run);
+  TimingCounts& t = run.scenes[0].methods[1].counts.timing;
+  t.distance_at_warning_m = {0.65, 0.85};
+  t.missed_warnings += 2;
+  const BaselineComparison c = CompareToBaseline(run, baseline);
+  ASSERT_EQ(c.regressions.size(), 2u) << c.FullReport();
+  // in the baseline's (alphabetical) metric order
+  EXPECT_EQ(c.regressions[0].metric, "min_distance_at_warning_m");
+  EXPECT_EQ(c.regressions[0].method, "vdisparity");
+  EXPECT_EQ(c.regressions[1].metric, "timed_missed_warnings");
+  // under another timing profile the timed figures are not comparable: a note, no regression
+  run.timing_profile = "zero";
+  const BaselineComparison other = CompareToBaseline(run, baseline);
+  EXPECT_TRUE(other.Passed()) << other.FullReport();
+  EXPECT_NE(other.FullReport().find("timed metrics not compared"), std::string::npos);
+}
+
 TEST(Baseline, JsonRoundTrip) {
   const Baseline b = BaselineOf(TwoScenes(90));
   const Baseline back = BaselineFromJson(ToJson(b));

@@ -20,6 +20,10 @@ inline Counts CountsOf(std::int64_t tp, std::int64_t fp, std::int64_t fn, std::i
   c.cph_error.Add(0.04), c.cph_error.Add(0.12);
   c.warning_frames_gt = 2, c.missed_warnings = 1, c.warning_frames_on = 3, c.false_warnings = 1;
   c.pipeline_ms = 1.5 * static_cast<double>(frames);
+  // the warning timing: two warned episodes of three, a frame dropped
+  c.timing.latency_s = {0.1, 0.25}, c.timing.distance_at_warning_m = {0.7, 0.85};
+  c.timing.episodes = 3, c.timing.missed_episodes = 1;
+  c.timing.frames_dropped = 1, c.timing.missed_warnings = 2;
   return c;
 }
 
@@ -57,7 +61,9 @@ inline Report ReportOf(const std::vector<SceneReport>& scenes,
   r.params = {{"pipeline", pipeline},
               {"tactile", ToJson(core::TactileParams{})},
               {"simulator", {{"noise", true}, {"period_s", 0.2}}},
-              {"sensors", {{"phab2pro", ToJson(renderer::Phab2ProProfile())}}}};
+              {"sensors", {{"phab2pro", ToJson(renderer::Phab2ProProfile())}}},
+              {"timing", ToJson(core::Phab2ProTiming())}};
+  r.timing_profile = "phab2pro";
   for (const SceneReport& s : scenes) r.scene_order.push_back(s.scene);
   r.scenes = scenes;
   r.run.wall_s = 1.0, r.run.peak_rss_mb = 100.0;

@@ -72,6 +72,28 @@ TEST(ReportJson, HasTheIssueShape) {
   EXPECT_DOUBLE_EQ(j["summary"]["combined"]["floor_iou"].get<double>(), 150.0 / 200.0);
 }
 
+TEST(ReportJson, EachMethodHasTheTimingOfTheIssue) {
+  // issue 10 §2: "timing": {"profile", "warning_latency_s": {"p50", "p95", "max"},
+  // "distance_at_warning_m": {"min", "p5"}, "frames_dropped", "missed_warnings"}
+  const nlohmann::ordered_json j = ToJson(Sample());
+  const auto& t = j["scenes"][0]["methods"]["combined"]["timing"];
+  EXPECT_EQ(t["profile"], "phab2pro");
+  // the fixture's latencies 0.1 and 0.25 s: nearest rank p50 = the 1st, p95 and max the 2nd
+  EXPECT_DOUBLE_EQ(t["warning_latency_s"]["p50"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(t["warning_latency_s"]["p95"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(t["warning_latency_s"]["max"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(t["distance_at_warning_m"]["min"].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(t["distance_at_warning_m"]["p5"].get<double>(), 0.7);
+  EXPECT_EQ(t["frames_dropped"], 1);
+  EXPECT_EQ(t["missed_warnings"], 2);
+  // the summary pools 2 scenes x the fixture's samples: four latencies, two drops
+  const auto& s = j["summary"]["combined"]["timing"];
+  EXPECT_EQ(s["samples"]["latency_s"].size(), 4u);
+  EXPECT_EQ(s["frames_dropped"], 2);
+  // virtual-clock figures are results: WithoutTiming keeps them
+  EXPECT_EQ(WithoutTiming(j)["scenes"][0]["methods"]["combined"]["timing"], t);
+}
+
 TEST(ReportJson, RoundTripIsExact) {
   const nlohmann::ordered_json j = ToJson(Sample());
   EXPECT_EQ(ToJson(ReportFromJson(j)).dump(), j.dump());

@@ -82,6 +82,42 @@ TEST(Runner, DrawsTheWorstFramesThroughTheHooks) {
   }
 }
 
+TEST(Runner, ZeroTimingIsTheLockstepRunAndTimingLeavesTheScoresAlone) {
+  // wall_approach to its 48th frame (9.6 s): the wall comes within 1 m at about 8.5 s
+  static const std::vector<scenes::Scene> wall = LoadScenes({"wall_approach"});
+  EvalOptions zero;
+  zero.frames = 48, zero.seeds = 1, zero.progress = false;
+  zero.methods = {core::Method::kCombined};
+  zero.timing = core::ZeroTiming();
+  EvalOptions phone = zero;
+  phone.timing = core::Phab2ProTiming();
+  EvalOutput a, b;
+  try {
+    a = RunEvaluation(wall, zero), b = RunEvaluation(wall, phone);
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()).find("GlRenderer") == std::string::npos) throw;
+    GTEST_SKIP() << "no OpenGL context: " << e.what();
+  }
+  const Counts& z = a.report.scenes[0].methods[0].counts;
+  const Counts& p = b.report.scenes[0].methods[0].counts;
+  // zero: the timed vibrator is the lockstep one, frame by frame; nothing dropped
+  EXPECT_GT(z.warning_frames_gt, 0);  // the truth asks near the wall
+  EXPECT_EQ(z.timing.missed_warnings, z.missed_warnings);
+  EXPECT_EQ(z.timing.frames_dropped, 0);
+  EXPECT_GE(z.timing.episodes, 1);
+  // phab2pro: 142 ms < 200 ms, nothing dropped either, but each warning comes later
+  EXPECT_EQ(p.timing.frames_dropped, 0);
+  EXPECT_GE(p.timing.missed_warnings, z.timing.missed_warnings);
+  ASSERT_FALSE(p.timing.latency_s.empty());
+  ASSERT_FALSE(z.timing.latency_s.empty());
+  EXPECT_GT(p.timing.latency_s.back(), z.timing.latency_s.back());
+  // the floor and CPH scores do not depend on the timing
+  EXPECT_EQ(p.floor_tp, z.floor_tp);
+  EXPECT_EQ(p.floor_fp, z.floor_fp);
+  EXPECT_EQ(p.missed_warnings, z.missed_warnings);
+  EXPECT_EQ(p.cph_error.counts, z.cph_error.counts);
+}
+
 TEST(EvalOptions, RejectsImpossibleOptions) {
   EvalOptions o;
   std::string why;
