@@ -61,12 +61,14 @@ TimingProfile Phab2ProTiming() {
 TimingProfile DesktopTiming() {
   TimingProfile p;
   p.name = "desktop";
-  // `build/vwc bench` (Release; office_clutter, 50 frames x 5 runs, 12621 points per frame),
-  // 2026-12-16, on the shared 2-core build machine with a compile running beside it: medians
-  // per frame of the combined method's "complete" row (ground detection) 10.311 ms and of the
-  // "cph" row 0.140 ms. One scene, so no per-point terms (a fixed time each).
-  p.ground_fixed_s = 0.010311;
-  p.cph_fixed_s = 0.000140;
+  // `build/vwc bench --json` (Release; office_clutter, 50 frames x 5 runs, 12621 points per
+  // frame) on the shared 2-core machine, 2026-12-16, four runs at load ~3: "complete" (ground
+  // detection, combined) 2.082, 1.624, 1.670, 1.941 ms, "cph" 0.103, 0.073, 0.078, 0.096 ms per
+  // frame; the medians of the four, 1.805 ms and 0.087 ms. (A fifth run with a compile beside it
+  // gave 10.3 ms and 0.14 ms: the machine's load moves these a lot.) One scene, so no per-point
+  // terms (a fixed time each).
+  p.ground_fixed_s = 0.001805;
+  p.cph_fixed_s = 0.000087;
   p.poll_interval_s = WarningWorkerParams{}.poll_interval_s;
   return p;
 }

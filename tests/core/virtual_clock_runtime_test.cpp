@@ -7,6 +7,9 @@
 #include <cmath>
 #include <vector>
 
+#include "core/ground_detection.h"
+#include "core/pipeline.h"
+
 namespace vwc::core {
 namespace {
 
@@ -168,6 +171,22 @@ TEST(VirtualClockRuntime, WarnsWithTheNewestPose) {
   // yaw +90 (left, counter-clockwise seen from above) turns the axis from -z_G to -x_G: 180 deg
   EXPECT_NEAR(rec.calls[0].heading_deg, 180.0, 1e-9);
   EXPECT_TRUE(tactile.Changes().empty());  // the obstacle is 90 deg off the newest heading
+}
+
+TEST(DeviceStateAt, IsDeviceStateOfAFrameWithThatPose) {
+  // a phone turned 30 deg left and tilted: DeviceStateAt gives what the ground stage gives
+  SensorFrame frame;
+  frame.timestamp_s = 1.4;
+  frame.T_world_device = UprightAtYaw(30.0);
+  frame.T_world_device.topLeftCorner<3, 3>() =
+      frame.T_world_device.topLeftCorner<3, 3>() *
+      Eigen::AngleAxisd(-0.6, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const DeviceState of = DeviceStateOf(frame, RotationGlCamera(frame));
+  const DeviceState at = DeviceStateAt(1.4, frame.T_world_device);
+  EXPECT_EQ(at.time_s, of.time_s);
+  EXPECT_NEAR(at.heading_deg, of.heading_deg, 1e-12);
+  EXPECT_NEAR(at.heading_deg, 270.0 - 30.0, 1e-9);  // 30 deg counter-clockwise from -z_G
+  EXPECT_TRUE(at.T_gl_device.isApprox(of.T_gl_device, 1e-12));
 }
 
 TEST(VirtualClockRuntime, ZeroIsTheLockstepDriver) {

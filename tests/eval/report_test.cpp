@@ -164,6 +164,8 @@ TEST(ReportCsv, OneRowPerSceneAndMethodPlusTheSummary) {
 
 TEST(ReportHtml, IsOnePageWithTheTablesAndPictures) {
   const std::string html = ReportHtml(Sample());
+  // the warning timing table of issue 10 §2, with its profile
+  EXPECT_NE(html.find("Warning timing (virtual clock, profile phab2pro)"), std::string::npos);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_NE(html.find("pictures/carpet_far_overlay.png"), std::string::npos);

@@ -433,6 +433,30 @@ TEST(AudioCommand, RendersAShortSceneWithItsVibrationTrack) {
   EXPECT_FALSE(track["changes"].empty());
 }
 
+TEST(AudioCommand, TimingDelaysTheVibrationAsThePhoneWould) {
+  // large_table: the table is within 1 m ahead at the first frame (t = 0), so the vibrator's
+  // first switch-on is that frame's warning cycle
+  const fs::path dir = TempDir("audio_timing");
+  auto first_on_s = [&dir](const std::string& timing) {
+    const fs::path wav = dir / (timing + ".wav");
+    const Result r =
+        RunVwc("audio large_table --seconds 1 --timing " + timing + " -o " + wav.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    const nlohmann::json track = nlohmann::json::parse(ReadAll(dir / (timing + ".vibration.json")));
+    EXPECT_FALSE(track["changes"].empty()) << timing;
+    return track["changes"].empty() ? -1.0 : track["changes"][0]["time_s"].get<double>();
+  };
+  // zero: at the capture time, as before --timing
+  EXPECT_EQ(first_on_s("zero"), 0.0);
+  // phab2pro: the result at 0.142449 s (Table 5.1), the poll at 0.15 s, then the CPH's
+  // 7.6 ms + 0.686 us per obstacle point (Table 5.2), at most 224 x 172 points: 34 ms
+  const double phone_s = first_on_s("phab2pro");
+  EXPECT_GE(phone_s, 0.15 + 0.0076);
+  EXPECT_LE(phone_s, 0.15 + 0.0076 + 0.686e-6 * 224 * 172);
+  // desktop: the result at 1.8 ms, the poll at 0.05 s, the CPH's 0.087 ms (vwc bench)
+  EXPECT_NEAR(first_on_s("desktop"), 0.05 + 0.000087, 1e-6);
+}
+
 TEST(AudioCommand, BadOutputOrRateIsAClearErrorWithoutAFile) {
   const fs::path dir = TempDir("audio_bad");
   // a folder that does not exist
