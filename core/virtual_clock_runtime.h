@@ -7,7 +7,9 @@
 //     frames published meanwhile overwrite each other (only the newest is taken: dropped frames)
 //   warning worker polls at n * poll_interval_s: a result newer than the last handled ->
 //     busy for CphTimeS(obstacle points), then every WarningModule at the end of the cycle, with
-//     the newest pose at that time (§4.3.5)
+//     the newest pose at that time (§4.3.5); a poll due while a cycle runs is skipped. (The
+//     threaded WarningWorker waits poll_interval_s after each cycle instead, so its polls drift
+//     by the cycle times, at most one CPH time per cycle, under 35 ms.)
 //
 // The `zero` profile runs the LockstepDriver's path (every frame, at its capture time, with its
 // capture pose), so it gives today's results byte for byte.
@@ -30,7 +32,8 @@ namespace vwc::core {
 // How long the device's stages take, in simulated seconds: t = fixed + per point * points.
 struct TimingProfile {
   std::string name = "zero";
-  double frame_period_s = 0.2;    // the provider publishes at 5 FPS (§3.1)
+  double frame_period_s = 0.2;    // the provider publishes at 5 FPS (§3.1); the frames'
+                                  // timestamps drive the clock, this records the rate
   double ground_fixed_s = 0;      // ground stage time per frame (Table 5.1 "complete")
   double ground_per_point_s = 0;  // and per input point (valid return)
   double cph_fixed_s = 0;         // CPH time per warning cycle (Table 5.2)
