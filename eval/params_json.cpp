@@ -46,6 +46,16 @@ json ToJson(const core::PipelineParams& p) {
   };
 }
 
+json ToJson(const core::TimingProfile& p) {
+  return {{"name", p.name},
+          {"frame_period_s", p.frame_period_s},
+          {"ground_fixed_s", p.ground_fixed_s},
+          {"ground_per_point_s", p.ground_per_point_s},
+          {"cph_fixed_s", p.cph_fixed_s},
+          {"cph_per_point_s", p.cph_per_point_s},
+          {"poll_interval_s", p.poll_interval_s}};
+}
+
 json ToJson(const core::TactileParams& p) {
   return {{"sector_half_width_deg", p.sector_half_width_deg}, {"distance_m", p.distance_m}};
 }

@@ -3,10 +3,10 @@
 //
 // report.json: {"protocol", "params", "seed", "seeds", "frames_limit", "methods", "scene_order",
 //   "scenes": [{"scene", "frames", "seeds", "methods": {"combined": {<Metrics>, "counts",
-//   "worst_frame"}, ...}, "floor_iou_series"}], "summary": {"combined": {<Metrics>, "counts"}},
-//   "thesis": {"claims"}, "sensor_validation": [{"sensor", "cases": [...]}], "run": {timing}}.
-//   Timing lives in "run" and in the "ms_per_frame" and "pipeline_ms" fields only (WithoutTiming
-//   drops them); everything else is identical for a seed.
+//   "timing", "worst_frame"}, ...}, "floor_iou_series"}], "summary": {"combined": {<Metrics>,
+//   "counts", "timing"}}, "thesis": {"claims"}, "sensor_validation": [{"sensor", "cases": [...]}],
+//   "run": {timing}}. Timing lives in "run" and in the "ms_per_frame" and "pipeline_ms" fields only
+//   (WithoutTiming drops them); everything else is identical for a seed.
 #pragma once
 
 #include <cstdint>
@@ -77,6 +77,7 @@ struct Report {
   // the simulated sensor against real frames, one eval::ValidationJson per sensor profile of the
   // scenes, by profile name (eval/sensor_validation.h; vwc eval fills it, empty otherwise)
   nlohmann::json sensor_validation = nlohmann::json::array();
+  std::string timing_profile;            // the virtual clock's profile (params.timing.name)
   RunInfo run;
 };
 

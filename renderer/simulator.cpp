@@ -93,8 +93,8 @@ Eigen::Vector3d Simulator::PoseErrorAt(double t_s) const {
 Eigen::Matrix4d Simulator::ReportedDevicePose(double t_s) const {
   // the pose latency_s old, its rotation off by the error (position unchanged)
   const PoseNoiseParams& p = profile_.pose;
-  const double latency_s = p.enabled ? p.latency_s : 0.0;
-  Eigen::Matrix4d T = scene_.trajectory.At(std::max(0.0, t_s - latency_s)).T_world_device.matrix();
+  if (!p.enabled) return scene_.trajectory.At(t_s).T_world_device.matrix();
+  Eigen::Matrix4d T = scene_.trajectory.At(std::max(0.0, t_s - p.latency_s)).T_world_device.matrix();
   T.topLeftCorner<3, 3>() = ErrorRotation(PoseErrorAt(t_s)) * T.topLeftCorner<3, 3>();
   return T;
 }

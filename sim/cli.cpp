@@ -1,6 +1,8 @@
 #include "sim/cli.h"
 
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 
 #include "scenes/scene_file.h"
 
@@ -30,6 +32,13 @@ int RunCli(int argc, char** argv) {
     return 1;
   }
   return 1;
+}
+
+core::TimingProfile TimingOption(const std::string& name) {
+  const std::optional<core::TimingProfile> profile = core::TimingProfileByName(name);
+  if (!profile)
+    throw std::runtime_error("--timing: unknown profile '" + name + "' (phab2pro, desktop, zero)");
+  return *profile;
 }
 
 }  // namespace vwc::sim

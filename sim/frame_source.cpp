@@ -40,6 +40,10 @@ class SceneSource : public FrameSource {
     return {index, std::move(f.frame), std::move(f.truth.points)};
   }
   core::LineSearchParams LineSearch() const override { return ThesisWindow(sim_.Profile()); }
+  core::PoseAt NewestPose() const override {
+    // as Tango reports it: the profile's pose errors and latency (renderer::PoseNoiseParams)
+    return [this](double t_s) { return sim_.ReportedDevicePose(t_s); };
+  }
 
  private:
   scenes::Scene scene_;
