@@ -121,6 +121,7 @@ add_library(vwc_eval
   eval/html_report.cpp
   eval/calibration.cpp
   eval/sensor_validation.cpp
+  eval/sensor_ablation.cpp
 )
 target_include_directories(vwc_eval PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_eval PUBLIC vwc_core vwc_scenes vwc_renderer nlohmann_json::nlohmann_json

@@ -241,6 +241,40 @@ std::string JsonBand(const nlohmann::json& b, const char* format) {
   return b.is_array() ? JsonNumber(b[0], format) + "&ndash;" + JsonNumber(b[1], format) : "&ndash;";
 }
 
+// The sensitivity report: per effect switched off, per method the change in pooled floor IoU
+// and in the missed / false warnings (eval/sensor_ablation.h).
+std::string SensorAblationTable(const Report& r) {
+  if (r.sensor_ablation.is_null()) return "";
+  std::string out =
+      "<h2>Sensor sensitivity</h2>\n<p>vwc eval --ablate-sensor: the sweep again with one effect "
+      "of the sensor profile off at a time. Per method: the pooled floor IoU with the effect off "
+      "minus the IoU with every effect on (positive: the effect hurts the method), and the change "
+      "in missed and false warning frames (lockstep) and in missed warnings with the device's "
+      "timing.</p>\n<table><tr><th class=l>effect off</th>";
+  for (const core::Method m : r.methods)
+    out +=
+        "<th>" + Escape(std::string(core::MethodName(m))) +
+        " &Delta;IoU</th><th>&Delta;missed</th><th>&Delta;false</th><th>&Delta;timed missed</th>";
+  out += "</tr>\n";
+  for (const nlohmann::json& row : r.sensor_ablation.at("effects")) {
+    out += "<tr><td class=l>" + Escape(row.at("effect").get<std::string>()) + "</td>";
+    for (const core::Method m : r.methods) {
+      const std::string key(core::MethodName(m));
+      if (!row.at("active").get<bool>() || !row.at("methods").contains(key)) {
+        out += "<td colspan=4>off in the profile</td>";
+        continue;
+      }
+      const nlohmann::json& f = row.at("methods").at(key);
+      out += "<td>" + JsonNumber(f.at("delta_floor_iou"), "%+.3f") + "</td><td>" +
+             std::to_string(f.at("delta_missed_warnings").get<std::int64_t>()) + "</td><td>" +
+             std::to_string(f.at("delta_false_warnings").get<std::int64_t>()) + "</td><td>" +
+             std::to_string(f.at("delta_timed_missed_warnings").get<std::int64_t>()) + "</td>";
+    }
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
 std::string SensorValidationTables(const Report& r) {
   if (r.sensor_validation.empty()) return "";
   std::string out =
@@ -449,9 +483,8 @@ std::string ReportHtml(const Report& r) {
   return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vwc eval report</title>" +
          std::string(kStyle) + "</head><body>\n" + Header(r) + SummaryTable(r) + ClaimsTable(r) +
          Charts(r) + SceneTable(r) + TimingTable(r) + StageTables(r) + WorstFrames(r) +
-         SensorValidationTables(r) +
-         Protocol(r) + "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) +
-         "</pre>\n</body></html>\n";
+         SensorValidationTables(r) + SensorAblationTable(r) + Protocol(r) +
+         "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) + "</pre>\n</body></html>\n";
 }
 
 }  // namespace vwc::eval

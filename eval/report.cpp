@@ -381,6 +381,7 @@ json ToJson(const Report& r) {
           {"summary", summary},
           {"thesis", ToJson(ThesisClaims(r, rules), rules)},
           {"sensor_validation", json(r.sensor_validation)},
+          {"sensor_ablation", json(r.sensor_ablation)},
           {"run", RunJson(r)}};
 }
 
@@ -396,6 +397,7 @@ Report ReportFromJson(const json& j) {
   r.scene_order = Field(j, "scene_order").get<std::vector<std::string>>();
   // reports written before the sensor validation have none
   if (j.contains("sensor_validation")) r.sensor_validation = nlohmann::json(j["sensor_validation"]);
+  if (j.contains("sensor_ablation")) r.sensor_ablation = nlohmann::json(j["sensor_ablation"]);
   const json& run = Field(j, "run");
   for (const json& s : Field(j, "scenes")) {
     r.scenes.push_back(SceneFrom(s, r.methods));

@@ -77,6 +77,8 @@ struct Report {
   // the simulated sensor against real frames, one eval::ValidationJson per sensor profile of the
   // scenes, by profile name (eval/sensor_validation.h; vwc eval fills it, empty otherwise)
   nlohmann::json sensor_validation = nlohmann::json::array();
+  // the sensitivity report of `--ablate-sensor` (eval/sensor_ablation.h); null when not run
+  nlohmann::json sensor_ablation;
   std::string timing_profile;            // the virtual clock's profile (params.timing.name)
   RunInfo run;
 };

@@ -32,7 +32,7 @@ struct ToFNoiseParams {
   // amplitude a = reflectivity * cos(incidence) / (range / 1 m)^2, dimensionless
   double sigma_floor_m = 0.0003;       // axial sigma left at any signal (timing jitter, 0.1 mm
                                        // depth quantisation of Tango's clouds), m
-  double sigma_ref_m = 0.002;          // shot-noise sigma at sigma_ref_amplitude: calibrated so
+  double sigma_ref_m = 0.0018;         // shot-noise sigma at sigma_ref_amplitude: calibrated so
                                        // that a white wall at 0.5 m gives ~0.6-1 mm (Tango Asus
                                        // Zenfone AR, same REAL3 chip family: 0.43-0.70 mm) ...
   double sigma_ref_amplitude = 0.5;    // ... = mid-grey (0.5) at 1 m, head on; sigma ~ 1/sqrt(a)

@@ -94,7 +94,8 @@ Eigen::Matrix4d Simulator::ReportedDevicePose(double t_s) const {
   // the pose latency_s old, its rotation off by the error (position unchanged)
   const PoseNoiseParams& p = profile_.pose;
   if (!p.enabled) return scene_.trajectory.At(t_s).T_world_device.matrix();
-  Eigen::Matrix4d T = scene_.trajectory.At(std::max(0.0, t_s - p.latency_s)).T_world_device.matrix();
+  Eigen::Matrix4d T =
+      scene_.trajectory.At(std::max(0.0, t_s - p.latency_s)).T_world_device.matrix();
   T.topLeftCorner<3, 3>() = ErrorRotation(PoseErrorAt(t_s)) * T.topLeftCorner<3, 3>();
   return T;
 }

@@ -14,6 +14,7 @@
 #include "eval/html_report.h"
 #include "eval/report.h"
 #include "eval/runner.h"
+#include "eval/sensor_ablation.h"
 #include "eval/sensor_validation.h"
 #include "eval/thesis.h"
 #include "scenes/scene_file.h"
@@ -46,6 +47,7 @@ struct EvalCliOptions {
   std::string window;  // thesis | geometric; empty: thesis with the profile's k, d
   std::string noise = "on";
   std::string sensor;  // --sensor: overrides every scene's profile
+  bool ablate_sensor = false;
   std::string timing = "phab2pro";
   bool thesis = false;
 };
@@ -96,6 +98,9 @@ eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
   e.methods = ParseMethods(o.methods);
   e.frames = o.frames, e.seed = o.seed, e.seeds = o.seeds, e.jobs = o.jobs;
   std::tie(e.shard_index, e.shard_count) = ParseShard(o.shard);
+  // the sensitivity report compares whole sweeps: not a shard of one
+  if (o.ablate_sensor && e.shard_count > 1)
+    throw std::runtime_error("--ablate-sensor: runs the whole sweep; not with --shard");
   e.noise = o.noise == "on";
   e.sensor = o.sensor;
   if (o.window == "geometric") e.pipeline.ground.line.mode = core::WindowMode::kGeometric;
@@ -186,6 +191,12 @@ int RunEval(const EvalCliOptions& o) {
   eval::EvalOutput out = eval::RunEvaluation(scenes, options, hooks);
   // the scenes' sensors against the real frames: 2 frames per case, about 1 s per profile
   out.report.sensor_validation = eval::ValidateSensorsOf(scenes, o.seed, kValidationFrames);
+  // the sensitivity report: the sweep again with each sensor effect off in turn
+  if (o.ablate_sensor) {
+    std::fprintf(stderr, "eval: --ablate-sensor: the sweep once per effect of the sensor\n");
+    out.report.sensor_ablation =
+        eval::ToJson(eval::AblateSensor(scenes, options, out.report), out.report.methods);
+  }
   // the whole run's time and memory go into the report
   out.report.run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   out.report.run.peak_rss_mb = eval::PeakRssMb();
@@ -297,6 +308,10 @@ Command AddEvalCommand(CLI::App& app) {
                   "latency, the lockstep run). Adds warning latency, distance at warning, frames "
                   "dropped and timed missed warnings; the floor IoU figures do not change")
       ->check(CLI::IsMember(core::TimingProfileNames()));
+  cmd->add_flag("--ablate-sensor", o->ablate_sensor,
+                "The sensitivity report: the sweep again with each sensor effect off in turn; the "
+                "change in pooled floor IoU and warnings per method (report.json "
+                "\"sensor_ablation\", report.html)");
   cmd->add_flag("--thesis", o->thesis,
                 "The thesis side by side: §5.1 claims and Tables 5.1/5.2 (default scenes: §5.1's)");
   return {cmd, [o] { return RunEval(*o); }};

@@ -32,7 +32,7 @@ noise:                  # renderer/tof_model.h
   range_limits: true
   specular_holes: true
   sigma_floor_m: 0.0003
-  sigma_ref_m: 0.002
+  sigma_ref_m: 0.0018
   sigma_ref_amplitude: 0.5
   read_noise_amplitude: 0.02
   ambient_klux: 0.0

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "eval/report.h"
+#include "eval/sensor_ablation.h"
+#include "renderer/sensor_profile.h"
 
 namespace vwc::eval {
 namespace {
@@ -116,6 +118,36 @@ TEST(Runner, ZeroTimingIsTheLockstepRunAndTimingLeavesTheScoresAlone) {
   EXPECT_EQ(p.floor_fp, z.floor_fp);
   EXPECT_EQ(p.missed_warnings, z.missed_warnings);
   EXPECT_EQ(p.cph_error.counts, z.cph_error.counts);
+}
+
+// Issue 10 §1: the sensitivity report. One row per effect, in SensorEffectNames order; the
+// effects the phab2pro profile has off (multipath, motion, pose) and ambient light without
+// ambient were not run; each row that ran is that sweep's own report with the effect off.
+TEST(SensorAblation, OneRunPerEffectTheProfileHasOn) {
+  EvalOptions o = Small();
+  o.seeds = 1;
+  o.methods = {core::Method::kRansac};
+  RUN_OR_SKIP(out, o, {});
+  const SensorAblation a = AblateSensor(Scenes(), o, out.report);
+  const std::vector<std::string> names = renderer::SensorEffectNames();
+  ASSERT_EQ(a.rows.size(), names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const AblationRow& row = a.rows[k];
+    EXPECT_EQ(row.effect, names[k]);
+    const bool off_in_profile = row.effect == "multipath" || row.effect == "motion" ||
+                                row.effect == "pose" || row.effect == "ambient_light";
+    EXPECT_EQ(row.active, !off_in_profile) << row.effect;
+    ASSERT_EQ(row.methods.size(), row.active ? 1u : 0u) << row.effect;
+  }
+  // a row is the run with that effect off: dropout off, rerun directly, gives the same IoU
+  EvalOptions no_dropout = o;
+  no_dropout.sensor_effect_off = "dropout";
+  const std::vector<AblationFigures> direct =
+      AblationFiguresOf(RunEvaluation(Scenes(), no_dropout).report);
+  const auto dropout = std::find(names.begin(), names.end(), "dropout") - names.begin();
+  EXPECT_EQ(a.rows[dropout].methods[0].floor_iou, direct[0].floor_iou);
+  // and the full figures are the report's own
+  EXPECT_EQ(a.full[0].floor_iou, AblationFiguresOf(out.report)[0].floor_iou);
 }
 
 TEST(EvalOptions, RejectsImpossibleOptions) {
