@@ -472,7 +472,7 @@ inline void ToFModel::RowReturns(RowScratch& row) const {
     const std::uint32_t i = row.pixel[k];
     if constexpr (kWrap) {
       const float wrap_z_m = wrap_range_m_ * inverse_ray_length_[i];
-      z_m -= wrap_z_m * std::floor(z_m / wrap_z_m);
+      z_m -= wrap_z_m * FloorSmall(z_m / wrap_z_m);
     }
     // range limits on the measured depth: saturation below min_range_m (§4.4.1), too far beyond
     // it; a depth at or behind the camera cannot be measured (a NaN fails every comparison)
