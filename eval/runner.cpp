@@ -89,6 +89,20 @@ core::GroundDetectionResult TimedInput(const core::GroundDetectionResult& ground
   return out;
 }
 
+// The frame's pose and gravity as they truly are (the delivered ones carry the profile's pose
+// errors): the truth is scored in the true frame. Only what MakeFrameTruth reads, no points.
+core::SensorFrame TruePoseOf(const renderer::SimFrame& f) {
+  core::SensorFrame frame;
+  frame.timestamp_s = f.frame.timestamp_s;
+  frame.T_world_device = f.pose.T_world_device.matrix();
+  frame.has_pose = f.frame.has_pose;
+  frame.gravity_camera = f.pose.T_world_camera.linear().transpose() *
+                         Eigen::Vector3d(0, 0, -f.frame.gravity_camera.norm());
+  frame.intrinsics = f.frame.intrinsics;
+  frame.display_rotation = f.frame.display_rotation;
+  return frame;
+}
+
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
@@ -123,8 +137,8 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
   for (int i = 0; i < frames; ++i) {
     // render once, then the truth the methods are scored against
     const renderer::SimFrame f = sim.Frame(i);
-    const FrameTruth truth =
-        MakeFrameTruth(f.frame, f.truth, rays, profile.max_range_m, o.pipeline.cph, o.protocol);
+    const FrameTruth truth = MakeFrameTruth(TruePoseOf(f), f.truth, rays, profile.max_range_m,
+                                            o.pipeline.cph, o.protocol);
     truth_series.push_back({f.frame.timestamp_s, truth.asks_warning, truth.front_m});
     end_s = f.frame.timestamp_s + kPeriodS;
     for (std::size_t m = 0; m < methods; ++m) {
