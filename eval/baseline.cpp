@@ -1,5 +1,6 @@
 #include "eval/baseline.h"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -83,6 +84,7 @@ Baseline BaselineOf(const Report& report) {
   b.seed = report.seed;
   b.seeds = report.seeds;
   b.timing = report.timing_profile;
+  b.sensor_ablation = report.sensor_ablation;
   for (const BaselineMetric& m : BaselineMetrics()) b.tolerance[m.name] = m.tolerance;
   for (const SceneReport& s : report.scenes)
     for (const MethodResult& mr : s.methods) {
@@ -100,16 +102,18 @@ json ToJson(const Baseline& b) {
     for (const auto& [method, metrics] : methods)
       for (const auto& [name, value] : metrics)
         scenes[scene][method][name] = value ? json(*value) : json();
-  return {{"comment",
-           "vwc eval regression baseline: written by `vwc eval --write-baseline`; a run of the "
-           "same frames, seed and seeds fails (exit 3) when a metric is worse than its value by "
-           "more than its tolerance"},
-          {"frames_limit", b.frames_limit},
-          {"seed", b.seed},
-          {"seeds", b.seeds},
-          {"timing", b.timing},
-          {"tolerance", b.tolerance},
-          {"scenes", scenes}};
+  json out = {{"comment",
+               "vwc eval regression baseline: written by `vwc eval --write-baseline`; a run of "
+               "the same frames, seed and seeds fails (exit 3) when a metric is worse than its "
+               "value by more than its tolerance"},
+              {"frames_limit", b.frames_limit},
+              {"seed", b.seed},
+              {"seeds", b.seeds},
+              {"timing", b.timing},
+              {"tolerance", b.tolerance},
+              {"scenes", scenes}};
+  if (!b.sensor_ablation.is_null()) out["sensor_ablation"] = b.sensor_ablation;
+  return out;
 }
 
 Baseline BaselineFromJson(const json& j) {
@@ -119,6 +123,7 @@ Baseline BaselineFromJson(const json& j) {
   b.seeds = Field(j, "seeds").get<int>();
   // older baselines have no timed metrics
   if (j.contains("timing")) b.timing = j.at("timing").get<std::string>();
+  if (j.contains("sensor_ablation")) b.sensor_ablation = j.at("sensor_ablation");
   for (const auto& [name, tol] : Field(j, "tolerance").items()) {
     if (!FindMetric(name)) throw std::runtime_error("baseline: tolerance: unknown metric " + name);
     b.tolerance[name] = tol.get<double>();
@@ -154,6 +159,30 @@ std::string BaselineComparison::FullReport() const {
   for (const std::string& n : notes) out += "  note: " + n + "\n";
   return out;
 }
+
+namespace {
+
+// The sensitivity report against the baseline's: a note per effect and method whose floor IoU
+// change moved by more than kAblationNoteIoU (both must have one).
+void AblationNotes(const Report& report, const Baseline& b, BaselineComparison& c) {
+  if (b.sensor_ablation.is_null() || report.sensor_ablation.is_null()) return;
+  for (const json& now : report.sensor_ablation.at("effects"))
+    for (const json& then : b.sensor_ablation.at("effects")) {
+      if (then.at("effect") != now.at("effect")) continue;
+      for (const auto& [method, f] : now.at("methods").items()) {
+        if (!then.at("methods").contains(method)) continue;
+        const json& d_now = f.at("delta_floor_iou");
+        const json& d_then = then.at("methods").at(method).at("delta_floor_iou");
+        if (d_now.is_null() || d_then.is_null()) continue;
+        if (std::abs(d_now.get<double>() - d_then.get<double>()) > kAblationNoteIoU)
+          c.notes.push_back("sensor_ablation " + now.at("effect").get<std::string>() + " " +
+                            method + ": floor IoU change " + Num(d_now.get<double>()) +
+                            ", baseline " + Num(d_then.get<double>()));
+      }
+    }
+}
+
+}  // namespace
 
 BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
   if (b.frames_limit != report.frames_limit || b.seed != report.seed || b.seeds != report.seeds)
@@ -193,6 +222,7 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
       }
     }
   }
+  AblationNotes(report, b, c);
   return c;
 }
 

@@ -30,7 +30,13 @@ struct Baseline {
   std::map<std::string, double> tolerance;  // per metric name
   // scene -> method -> metric -> value (empty optional: undefined in the baseline run)
   std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>> values;
+  // the sensitivity report of the run (`--ablate-sensor`, eval/sensor_ablation.h); null when it
+  // had none. Its changes are notes, not regressions: it says why a method moved.
+  nlohmann::json sensor_ablation;
 };
+
+// How far an effect's floor IoU change may move from the baseline's before a note says so.
+constexpr double kAblationNoteIoU = 0.02;
 
 // The baseline of a report, with the default tolerances.
 Baseline BaselineOf(const Report& report);

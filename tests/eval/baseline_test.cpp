@@ -113,6 +113,31 @@ TEST(Baseline, ScenesMissingOnEitherSideAreNotes) {
   EXPECT_NE(c.notes[0].find("stairs_up"), std::string::npos);
 }
 
+// The sensitivity report (--ablate-sensor) rides along in the baseline; an effect whose floor
+// IoU change moved by more than kAblationNoteIoU (0.02) is a note, never a regression.
+TEST(Baseline, SensitivityReportChangesAreNotes) {
+  auto ablation = [](double delta) {
+    return nlohmann::json{{"full", nlohmann::json::object()},
+                          {"effects",
+                           {{{"effect", "dropout"},
+                             {"active", true},
+                             {"methods", {{"combined", {{"delta_floor_iou", delta}}}}}}}}};
+  };
+  Report r = TwoScenes(90);
+  r.sensor_ablation = ablation(0.06);
+  const Baseline b = BaselineFromJson(ToJson(BaselineOf(r)));  // written and read back
+  EXPECT_EQ(b.sensor_ablation, r.sensor_ablation);
+  // 0.06 -> 0.07: within 0.02, nothing to say
+  r.sensor_ablation = ablation(0.07);
+  EXPECT_TRUE(CompareToBaseline(r, b).notes.empty());
+  // 0.06 -> 0.10: a note naming the effect and method, and still no regression
+  r.sensor_ablation = ablation(0.10);
+  const BaselineComparison c = CompareToBaseline(r, b);
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_NE(c.notes[0].find("sensor_ablation dropout combined"), std::string::npos);
+  EXPECT_TRUE(c.Passed());
+}
+
 TEST(Baseline, UnknownMetricIsRejected) {
   nlohmann::json j = ToJson(BaselineOf(TwoScenes(90)));
   j["scenes"]["carpet_far"]["combined"]["floor_iuo"] = 0.5;
