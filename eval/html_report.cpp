@@ -261,7 +261,7 @@ std::string SensorAblationTable(const Report& r) {
     for (const core::Method m : r.methods) {
       const std::string key(core::MethodName(m));
       if (!row.at("active").get<bool>() || !row.at("methods").contains(key)) {
-        out += "<td colspan=4>off in the profile</td>";
+        out += "<td colspan=4>not active in the profile</td>";
         continue;
       }
       const nlohmann::json& f = row.at("methods").at(key);
