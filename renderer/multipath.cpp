@@ -34,8 +34,15 @@ bool HasLight(const DepthImage& clean, const std::vector<float>& reflectivity, s
          !std::isnan(reflectivity[clean.object_id[i]]);
 }
 
+// Whether pixel i takes its shift from the even pixel of its 2 x 2 cell: both see the same object.
+bool SharesItsCellsShift(const DepthImage& clean, const std::vector<char>& lit, int u, int v) {
+  const std::size_t i = clean.Index(u, v), sample = clean.Index(u & ~1, v & ~1);
+  return sample != i && lit[sample] && clean.object_id[sample] == clean.object_id[i];
+}
+
 // Per pixel, the surface point z * ray, and its normal from the central differences of its
-// neighbours on the same object (one-sided at an edge; facing the camera where none is left).
+// neighbours on the same object (one-sided at an edge; facing the camera where none is left);
+// the normal only where the pixel computes its own shift (zero elsewhere).
 void PointsAndNormals(const DepthImage& clean, const MultipathSetup& s,
                       std::vector<Eigen::Vector3f>& points, std::vector<Eigen::Vector3f>& normals,
                       std::vector<char>& lit) {
@@ -57,7 +64,7 @@ void PointsAndNormals(const DepthImage& clean, const MultipathSetup& s,
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const std::size_t i = clean.Index(u, v);
-      if (!lit[i]) continue;
+      if (!lit[i] || SharesItsCellsShift(clean, lit, u, v)) continue;
       const Eigen::Vector3f du = points[same(u + 1, v, i)] - points[same(u - 1, v, i)];
       const Eigen::Vector3f dv = points[same(u, v + 1, i)] - points[same(u, v - 1, i)];
       Eigen::Vector3f normal = du.cross(dv);
@@ -68,7 +75,8 @@ void PointsAndNormals(const DepthImage& clean, const MultipathSetup& s,
     }
 }
 
-// Sums the pixels of every block: flux, and flux-weighted point and normal.
+// Sums the pixels of every block: flux, and flux-weighted point and normal (the normals of the
+// pixels that computed one).
 Blocks MakeBlocks(const DepthImage& clean, const MultipathSetup& s,
                   const std::vector<Eigen::Vector3f>& points,
                   const std::vector<Eigen::Vector3f>& normals, const std::vector<char>& lit) {
@@ -187,6 +195,12 @@ std::vector<float> MultipathRangeShiftM(const DepthImage& clean, const Multipath
     for (int u = 0; u < clean.width_px; ++u) {
       const std::size_t i = clean.Index(u, v);
       if (!lit[i]) continue;
+      // the indirect light varies slowly along a surface: a pixel takes the shift of the even
+      // pixel of its 2 x 2 cell (computed before it) when both see the same object
+      if (SharesItsCellsShift(clean, lit, u, v)) {
+        shift_m[i] = shift_m[clean.Index(u & ~1, v & ~1)];
+        continue;
+      }
       // the field between the two block columns around u
       const float fu = (u + 0.5f) / s.block_px - 0.5f;
       const int u0 = static_cast<int>(FloorSmall(fu));

@@ -17,8 +17,11 @@
 // n x n pixels (their mean point, normal and summed flux); the receivers' vector irradiance
 // V = sum_Q ... (Q - P) / d is interpolated bilinearly to every pixel and dotted with the
 // pixel's own normal, so a floor pixel and a wall pixel in one corner block each take the light
-// that reaches their own surface. Not modelled: occlusion between P and Q, surfaces outside the
-// field of view (e.g. a table's underside), specular bounces.
+// that reaches their own surface. The per-pixel step runs on the even pixel of every 2 x 2 cell;
+// the other three take its shift where they see the same object (and compute their own where
+// they do not), a quarter of the work for a field that changes over blocks, not pixels. Not
+// modelled: occlusion between P and Q, surfaces outside the field of view (e.g. a table's
+// underside), specular bounces.
 #pragma once
 
 #include <Eigen/Core>
