@@ -1,23 +1,16 @@
 #include "eval/sensor_ablation.h"
 
-#include "eval/params_json.h"
 #include "renderer/sensor_profile.h"
 
 namespace vwc::eval {
 
 namespace {
 
-// Whether some scene's profile has the effect on: switching it off changes the profile.
+// Whether some scene's profile has the effect acting: switching it off changes the run.
 bool ActiveSomewhere(const std::vector<scenes::Scene>& scenes, const EvalOptions& o,
                      const std::string& effect) {
-  for (const scenes::Scene& s : scenes) {
-    const renderer::SensorProfile profile = ProfileOf(s, o);
-    // ambient light without any ambient changes nothing
-    if (effect == "ambient_light" && profile.noise.ambient_klux == 0) continue;
-    const nlohmann::json on = ToJson(profile),
-                         off = ToJson(renderer::WithoutEffect(profile, effect));
-    if (on != off) return true;
-  }
+  for (const scenes::Scene& s : scenes)
+    if (renderer::EffectActive(ProfileOf(s, o), effect)) return true;
   return false;
 }
 

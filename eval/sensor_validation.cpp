@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 #include <set>
@@ -636,17 +637,21 @@ nlohmann::json ValidationJson(const SensorValidation& v) {
           {"cases", cases}};
 }
 
-nlohmann::json ValidateSensorsOf(const std::vector<scenes::Scene>& scenes, std::uint64_t seed,
+nlohmann::json ValidateSensorsOf(const std::vector<scenes::Scene>& scenes,
+                                 const std::string& sensor_override, std::uint64_t seed,
                                  int frames) {
-  // each profile once, by name
-  std::set<std::string> profiles;
-  for (const scenes::Scene& s : scenes) profiles.insert(s.sensor);
+  // each profile the scenes are rendered with once, by name
+  std::map<std::string, renderer::SensorProfile> profiles;
+  for (const scenes::Scene& s : scenes) {
+    renderer::SensorProfile profile = renderer::LoadSensorProfile(s.sensor, sensor_override);
+    profiles.emplace(profile.name, std::move(profile));
+  }
   nlohmann::json out = nlohmann::json::array();
   ValidationOptions options;
   options.seed = seed;
   options.frames = frames;
-  for (const std::string& name : profiles)
-    out.push_back(ValidationJson(ValidateSensor(renderer::LoadSensorProfile(name), options)));
+  for (const auto& [name, profile] : profiles)
+    out.push_back(ValidationJson(ValidateSensor(profile, options)));
   return out;
 }
 

@@ -184,9 +184,11 @@ std::string ValidationTable(const SensorValidation& v);
 nlohmann::json ValidationJson(const SensorValidation& v);
 
 // The report's "sensor_validation": ValidationJson of ValidateSensor for each sensor profile the
-// scenes name, in profile-name order, with `frames` simulated frames per case. Costs about 1 s
-// per profile (reading and fitting the real frames is most of it).
-nlohmann::json ValidateSensorsOf(const std::vector<scenes::Scene>& scenes, std::uint64_t seed,
+// scenes are rendered with (`sensor_override`, `--sensor`, when given, else each scene's own), in
+// profile-name order, with `frames` simulated frames per case. Costs about 1 s per profile
+// (reading and fitting the real frames is most of it).
+nlohmann::json ValidateSensorsOf(const std::vector<scenes::Scene>& scenes,
+                                 const std::string& sensor_override, std::uint64_t seed,
                                  int frames);
 
 }  // namespace vwc::eval

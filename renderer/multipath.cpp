@@ -8,7 +8,6 @@ namespace vwc::renderer {
 
 namespace {
 
-constexpr double kSpeedOfLight_m_s = 299792458.0;
 constexpr float kPi = std::numbers::pi_v<float>;
 // the nearest senders: closer than this the point-to-point form 1/d^2 breaks down
 constexpr float kMinDistanceM = 0.05f;

@@ -33,6 +33,8 @@
 
 namespace vwc::renderer {
 
+inline constexpr double kSpeedOfLight_m_s = 299792458.0;
+
 struct MultipathSetup {
   int block_px = 12;  // sender/receiver block size
   double modulation_frequency_hz = 80.32e6;

@@ -159,16 +159,12 @@ std::filesystem::path FindProfile(const std::string& name_or_path) {
 
 SensorProfile Phab2ProProfile() { return SensorProfile{}; }
 
-std::vector<std::string> SensorEffectNames() {
-  return {"axial_noise",   "read_noise",   "dropout",        "flying_pixels",
-          "mixed_pixels",  "multipath",    "saturation",     "phase_wrapping",
-          "ambient_light", "range_limits", "specular_holes", "motion",
-          "pose"};
-}
+namespace {
 
-SensorProfile WithoutEffect(SensorProfile profile, const std::string& effect) {
+// The switch of each effect, by its name (SensorEffectNames' order). Throws
+// std::invalid_argument on an unknown name.
+bool& SwitchOf(SensorProfile& profile, const std::string& effect) {
   ToFNoiseParams& n = profile.noise;
-  // the switch of each effect, by its name
   const std::pair<const char*, bool*> switches[] = {{"axial_noise", &n.axial_noise},
                                                     {"read_noise", &n.read_noise},
                                                     {"dropout", &n.dropout},
@@ -183,11 +179,29 @@ SensorProfile WithoutEffect(SensorProfile profile, const std::string& effect) {
                                                     {"motion", &profile.motion.enabled},
                                                     {"pose", &profile.pose.enabled}};
   for (const auto& [name, flag] : switches)
-    if (effect == name) {
-      *flag = false;
-      return profile;
-    }
+    if (effect == name) return *flag;
   throw std::invalid_argument("unknown sensor effect '" + effect + "'");
+}
+
+}  // namespace
+
+std::vector<std::string> SensorEffectNames() {
+  return {"axial_noise",   "read_noise",   "dropout",        "flying_pixels",
+          "mixed_pixels",  "multipath",    "saturation",     "phase_wrapping",
+          "ambient_light", "range_limits", "specular_holes", "motion",
+          "pose"};
+}
+
+SensorProfile WithoutEffect(SensorProfile profile, const std::string& effect) {
+  SwitchOf(profile, effect) = false;
+  return profile;
+}
+
+bool EffectActive(SensorProfile profile, const std::string& effect) {
+  // switched on, and with something to act on (ambient light needs some ambient)
+  const bool on = SwitchOf(profile, effect);
+  if (effect == "ambient_light") return on && profile.noise.ambient_klux > 0;
+  return on;
 }
 
 SensorProfile LoadSensorProfile(const std::string& name_or_path) {

@@ -118,6 +118,9 @@ SensorProfile Phab2ProProfile();
 std::vector<std::string> SensorEffectNames();
 // The profile with one effect off. Throws std::invalid_argument on an unknown name.
 SensorProfile WithoutEffect(SensorProfile profile, const std::string& effect);
+// Whether the effect acts in this profile: switched on (ambient light: with some ambient_klux).
+// Throws std::invalid_argument on an unknown name.
+bool EffectActive(SensorProfile profile, const std::string& effect);
 
 // "phab2pro" or a path to a profile YAML file. Throws scenes::SceneError on a bad file.
 SensorProfile LoadSensorProfile(const std::string& name_or_path);

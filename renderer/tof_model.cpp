@@ -37,7 +37,6 @@ constexpr std::uint32_t kLastQuantileNode =
     (std::bit_cast<std::uint32_t>(0x1p-1f) - kFirstQuantileBits) >> kNodeShift;
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
-constexpr double kSpeedOfLight_m_s = 299792458.0;
 // The reflectivity of what sends no light back (no surface, a specular hole).
 constexpr float kNoLight = std::numeric_limits<float>::quiet_NaN();
 
@@ -135,6 +134,15 @@ void CheckProfile(const SensorProfile& profile) {
   Require(profile.max_range_m > profile.min_range_m, "max_range_m", "> min_range_m");
 }
 
+// The noise budget's terms besides the signal, as amplitudes (tof_model.h): the read noise, and
+// the ambient a surface reflects per unit of reflectivity; 0 where the effect is off.
+double ReadNoiseAmplitude(const ToFNoiseParams& noise) {
+  return noise.read_noise ? noise.read_noise_amplitude : 0.0;
+}
+double AmbientPerReflectivity(const ToFNoiseParams& noise) {
+  return noise.ambient_light ? noise.ambient_klux * noise.ambient_amplitude_per_klux : 0.0;
+}
+
 bool HasSurface(const DepthImage& clean, std::size_t i) {
   const float z_m = clean.z_m[i];
   return clean.object_id[i] != 0 && z_m > 0 && z_m < std::numeric_limits<float>::infinity();
@@ -165,11 +173,8 @@ double ReturnProbability(const ToFNoiseParams& noise, double amplitude) {
 
 double EffectiveAmplitude(const ToFNoiseParams& noise, double amplitude, double reflectivity) {
   // the noise's amplitude terms besides the signal: read noise, the ambient's shot noise
-  const double read = noise.read_noise ? noise.read_noise_amplitude : 0.0;
-  const double ambient = noise.ambient_light
-                             ? reflectivity * noise.ambient_klux * noise.ambient_amplitude_per_klux
-                             : 0.0;
-  return amplitude / (1 + (read + ambient) / amplitude);
+  const double ambient = reflectivity * AmbientPerReflectivity(noise);
+  return amplitude / (1 + (ReadNoiseAmplitude(noise) + ambient) / amplitude);
 }
 
 double Confidence(const ToFNoiseParams& noise, double amplitude) {
@@ -247,11 +252,8 @@ ToFModel::ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces)
   flying_threshold_ = static_cast<std::int64_t>(profile_.noise.flying_probability * 0x1p32);
   // the noise terms, saturation and the phase
   const ToFNoiseParams& noise = profile_.noise;
-  read_amplitude_ = noise.read_noise ? static_cast<float>(noise.read_noise_amplitude) : 0.0f;
-  ambient_per_reflectivity_ =
-      noise.ambient_light
-          ? static_cast<float>(noise.ambient_klux * noise.ambient_amplitude_per_klux)
-          : 0.0f;
+  read_amplitude_ = static_cast<float>(ReadNoiseAmplitude(noise));
+  ambient_per_reflectivity_ = static_cast<float>(AmbientPerReflectivity(noise));
   saturation_amplitude_ =
       noise.saturation ? static_cast<float>(noise.saturation_amplitude) : kInfinity;
   wrap_range_m_ = static_cast<float>(noise.unambiguous_range_m);

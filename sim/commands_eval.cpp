@@ -190,7 +190,8 @@ int RunEval(const EvalCliOptions& o) {
   hooks.vdisparity_png = [](const core::GroundDetectionResult& r) { return VDisparityPng(r); };
   eval::EvalOutput out = eval::RunEvaluation(scenes, options, hooks);
   // the scenes' sensors against the real frames: 2 frames per case, about 1 s per profile
-  out.report.sensor_validation = eval::ValidateSensorsOf(scenes, o.seed, kValidationFrames);
+  out.report.sensor_validation =
+      eval::ValidateSensorsOf(scenes, o.sensor, o.seed, kValidationFrames);
   // the sensitivity report: the sweep again with each sensor effect off in turn
   if (o.ablate_sensor) {
     std::fprintf(stderr, "eval: --ablate-sensor: the sweep once per effect of the sensor\n");

@@ -355,5 +355,18 @@ TEST(SensorEffects, EachNameSwitchesOneEffectOff) {
   EXPECT_THROW(WithoutEffect(all, "lens_flare"), std::invalid_argument);
 }
 
+// An effect acts when it is switched on; ambient light also needs some ambient (phab2pro has
+// 0 klux, realistic.yaml 0.1).
+TEST(SensorEffects, ActiveWhenOnAndWithSomethingToActOn) {
+  SensorProfile p = Phab2ProProfile();
+  EXPECT_TRUE(EffectActive(p, "dropout"));
+  EXPECT_FALSE(EffectActive(p, "multipath"));      // off in phab2pro
+  EXPECT_FALSE(EffectActive(p, "ambient_light"));  // on, at 0 klux
+  p.noise.ambient_klux = 0.1;
+  EXPECT_TRUE(EffectActive(p, "ambient_light"));
+  EXPECT_FALSE(EffectActive(WithoutEffect(p, "ambient_light"), "ambient_light"));
+  EXPECT_THROW(EffectActive(p, "lens_flare"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace vwc::renderer
