@@ -199,4 +199,11 @@ void VirtualClockRuntime::RunEvents(double t_s, bool inclusive) {
   }
 }
 
+GroundStageResult WarningInputOf(const FrameResult& result) {
+  GroundStageResult input;
+  input.ground.obstacles_gl = result.ground.obstacles_gl;
+  input.device = result.device;
+  return input;
+}
+
 }  // namespace vwc::core

@@ -72,6 +72,10 @@ struct VirtualClockStats {
   std::int64_t warning_cycles = 0;    // delivered cycles, each called every module
 };
 
+// What the warning worker needs of a frame's pipeline result, to Publish it when the frame was
+// run already (for its scores): the obstacle cloud (a copy) and the device state.
+GroundStageResult WarningInputOf(const FrameResult& result);
+
 // The §3.4 runtime on the virtual clock. Feed the frames in time order with Publish (the ground
 // stage's result precomputed: the clock decides whether and when the worker would have made
 // it), then AdvanceTo the end. Events at the same instant run in this order: the frame is

@@ -82,13 +82,6 @@ void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hoo
   }
 }
 
-// What the warning worker needs of a ground result: the obstacle cloud (a copy).
-core::GroundDetectionResult TimedInput(const core::GroundDetectionResult& ground) {
-  core::GroundDetectionResult out;
-  out.obstacles_gl = ground.obstacles_gl;
-  return out;
-}
-
 // The frame's pose and gravity as they truly are (the delivered ones carry the profile's pose
 // errors): the truth is scored in the true frame. Only what MakeFrameTruth reads, no points.
 core::SensorFrame TruePoseOf(const renderer::SimFrame& f) {
@@ -150,8 +143,8 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
       if (o.methods[m] == core::Method::kCombined) u.stages.Add(r);
       TrackWorst(score, truth, r, seed, i, worst[m]);
       // the frame reaches the device's runtime at its timestamp
-      runtimes[m]->Publish(f.frame.timestamp_s, f.frame.points.size(),
-                           {TimedInput(r.ground), r.device}, f.frame.has_pose);
+      runtimes[m]->Publish(f.frame.timestamp_s, f.frame.points.size(), core::WarningInputOf(r),
+                           f.frame.has_pose);
     }
   }
   // the warnings as the device would have given them, until the next frame would come

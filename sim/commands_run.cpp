@@ -31,7 +31,7 @@ struct RunOptions {
   std::string out_dir;
   int frames = 0;
   std::uint64_t seed = 1;
-  std::string sensor;  // --sensor: overrides the scene's profile
+  std::string sensor;               // --sensor: overrides the scene's profile
   std::string timing = "phab2pro";  // the device's stage times (core/virtual_clock_runtime.h)
 };
 
@@ -51,13 +51,6 @@ std::unique_ptr<FrameSource> Open(const RunOptions& o) {
   }
   if (o.source.empty()) throw InputError("give a scene, a frames folder, or --cloud FILE.pcd");
   return OpenSceneOrFrames(o.source, {o.seed, true, o.frames, true, o.sensor});
-}
-
-// What the warning worker needs of a ground result: the obstacle cloud (a copy).
-core::GroundDetectionResult TimedInput(const core::GroundDetectionResult& ground) {
-  core::GroundDetectionResult out;
-  out.obstacles_gl = ground.obstacles_gl;
-  return out;
 }
 
 std::vector<std::uint8_t> LabelBytes(const std::vector<core::PointLabel>& labels) {
@@ -87,7 +80,7 @@ int Run(const RunOptions& o) {
     // the frame's pipeline result, and the frame at the runtime: the warnings below are those
     // the device gave since the previous frame (zero: this frame's own)
     const core::FrameResult r = core::RunPipeline(f.frame, params);
-    runtime.Publish(f.frame.timestamp_s, f.frame.points.size(), {TimedInput(r.ground), r.device},
+    runtime.Publish(f.frame.timestamp_s, f.frame.points.size(), core::WarningInputOf(r),
                     f.frame.has_pose);
     end_s = f.frame.timestamp_s + 0.2;
     json j = FrameJson(r, true);
