@@ -430,11 +430,13 @@ PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double dist
           static_cast<int>(inliers.size())};
 }
 
+Eigen::Matrix3d RotationGlCamera(const Eigen::Matrix4d& T_world_device) {
+  // the pose keeps the world heading: G <- W <- D <- C (core/frames.h)
+  return RotationGlWorld() * T_world_device.topLeftCorner<3, 3>() * RotationDeviceCamera();
+}
+
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {
-  if (frame.has_pose) {
-    // the pose keeps the world heading: G <- W <- D <- C (core/frames.h)
-    return RotationGlWorld() * frame.T_world_device.topLeftCorner<3, 3>() * RotationDeviceCamera();
-  }
+  if (frame.has_pose) return RotationGlCamera(frame.T_world_device);
   // gravity alone: y_G up, -z_G the optical axis projected on the ground
   const Eigen::Vector3d up = -frame.gravity_camera.normalized();
   Eigen::Vector3d forward = Eigen::Vector3d::UnitZ() - up.z() * up;

@@ -206,6 +206,8 @@ PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double dist
 // The gravity-aligned frame with OpenGL axes (y up) for a camera: from the device pose when it is
 // known (keeps the world heading), else from gravity alone (heading of the camera's own axis).
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame);
+// The same from a device pose alone: G <- W <- D <- C (core/frames.h).
+Eigen::Matrix3d RotationGlCamera(const Eigen::Matrix4d& T_world_device);
 
 GroundDetectionResult DetectGround(const SensorFrame& frame,
                                    const GroundDetectionParams& params = {});

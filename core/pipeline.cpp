@@ -5,8 +5,12 @@
 namespace vwc::core {
 
 DeviceState DeviceStateOf(const SensorFrame& frame, const Eigen::Matrix3d& R_gl_camera) {
+  return DeviceStateOf(frame.timestamp_s, R_gl_camera);
+}
+
+DeviceState DeviceStateOf(double time_s, const Eigen::Matrix3d& R_gl_camera) {
   DeviceState state;
-  state.time_s = frame.timestamp_s;
+  state.time_s = time_s;
   // the optical axis in the OpenGL world gives the heading of the tactile sector (§3.3.2)
   state.heading_deg = HeadingDeg(R_gl_camera * Eigen::Vector3d::UnitZ());
   // the device's rotation in the OpenGL world, translation removed (§3.3.2)

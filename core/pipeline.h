@@ -20,7 +20,9 @@ struct FrameResult {
   double cph_ms = 0;
 };
 
-// Where the device looks, from the frame (heading from the optical axis, translation removed).
+// Where the device looks at time_s (heading from the optical axis, translation removed).
+DeviceState DeviceStateOf(double time_s, const Eigen::Matrix3d& R_gl_camera);
+// The same at the frame's timestamp.
 DeviceState DeviceStateOf(const SensorFrame& frame, const Eigen::Matrix3d& R_gl_camera);
 
 // Ground detection and the CPH of one frame: the same stage code for batch and runtime.

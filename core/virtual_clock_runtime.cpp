@@ -89,16 +89,9 @@ std::optional<TimingProfile> TimingProfileByName(std::string_view name) {
 std::vector<std::string> TimingProfileNames() { return {"phab2pro", "desktop", "zero"}; }
 
 DeviceState DeviceStateAt(double time_s, const Eigen::Matrix4d& T_world_device) {
-  // the pose keeps the world heading: G <- W <- D <- C (core/frames.h, RotationGlCamera)
-  const Eigen::Matrix3d R_gl_camera =
-      RotationGlWorld() * T_world_device.topLeftCorner<3, 3>() * RotationDeviceCamera();
-  DeviceState state;
-  state.time_s = time_s;
-  // the optical axis gives the heading of the tactile sector (§3.3.2)
-  state.heading_deg = HeadingDeg(R_gl_camera * Eigen::Vector3d::UnitZ());
-  // the rotation only: "eliminating the translational component" (§4.3.5)
-  state.T_gl_device.topLeftCorner<3, 3>() = R_gl_camera * RotationDeviceCamera().transpose();
-  return state;
+  // the pose keeps the world heading; the rotation only: "eliminating the translational
+  // component" (§4.3.5)
+  return DeviceStateOf(time_s, RotationGlCamera(T_world_device));
 }
 
 // --- the runtime ------------------------------------------------------------------------------
