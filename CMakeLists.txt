@@ -51,6 +51,11 @@ set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp
 # a build: the same binary gives the same bytes)
 set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
+# the ToF model's per-pixel loops compute both sides of a select (a division where the pixel sees
+# nothing included), which the vectoriser may do only when no FP operation traps; the values stay
+# those of the scalar code (no reassociation)
+set_source_files_properties(renderer/tof_model.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math")
 target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} opencv_core opencv_imgproc
   Threads::Threads)

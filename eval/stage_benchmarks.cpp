@@ -75,6 +75,24 @@ void BM_ToFPoints(benchmark::State& state) {
 }
 BENCHMARK(BM_ToFPoints)->Unit(benchmark::kMillisecond);
 
+// One simulated frame (render, end-of-exposure render, ToF model) per sensor profile: what
+// `vwc render --bench` measures, the effects' cost side by side.
+// `without` names an effect switched off (the effect's cost is the difference).
+void BM_SimulatorFrame(benchmark::State& state, const char* sensor, const char* without) {
+  const Fixture& f = Fixture::Get();
+  renderer::SensorProfile profile = renderer::LoadSensorProfile(f.scene.sensor, sensor);
+  if (*without != '\0') profile = renderer::WithoutEffect(profile, without);
+  renderer::Simulator sim(f.scene, profile, {});
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sim.Frame(i++ % sim.FrameCount()));
+}
+BENCHMARK_CAPTURE(BM_SimulatorFrame, phab2pro, "phab2pro", "")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulatorFrame, realistic, "realistic", "")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulatorFrame, realistic_without_multipath, "realistic", "multipath")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulatorFrame, realistic_without_motion, "realistic", "motion")
+    ->Unit(benchmark::kMillisecond);
+
 void BM_Organize(benchmark::State& state) {
   Fixture& f = Fixture::Get();
   int i = 0;

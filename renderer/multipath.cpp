@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <utility>
 
 namespace vwc::renderer {
 
@@ -33,74 +35,104 @@ bool HasLight(const DepthImage& clean, const std::vector<float>& reflectivity, s
          !std::isnan(reflectivity[clean.object_id[i]]);
 }
 
+// The visible surface as multipath sees it: per pixel whether it sends light back, its point
+// z * ray (zero where not) and its flux Phi = rho * illumination / (fx fy |ray|^3), the light
+// its solid angle intercepts.
+struct Surface {
+  int width_px = 0, height_px = 0;
+  std::vector<char> lit;
+  std::vector<float> x, y, z, flux;
+};
+
+Surface SurfaceOf(const DepthImage& clean, const MultipathSetup& s,
+                  const std::vector<float>& flux_per_reflectivity) {
+  Surface out{clean.width_px, clean.height_px, {}, {}, {}, {}, {}};
+  const std::size_t n = clean.PixelCount();
+  out.lit.resize(n);
+  for (auto* a : {&out.x, &out.y, &out.z, &out.flux}) a->assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.lit[i] = HasLight(clean, s.reflectivity, i);
+    if (!out.lit[i]) continue;
+    const float z_m = clean.z_m[i];
+    out.x[i] = z_m * s.rays[i].x(), out.y[i] = z_m * s.rays[i].y(), out.z[i] = z_m;
+    out.flux[i] = s.reflectivity[clean.object_id[i]] * flux_per_reflectivity[i];
+  }
+  return out;
+}
+
 // Whether pixel i takes its shift from the even pixel of its 2 x 2 cell: both see the same object.
 bool SharesItsCellsShift(const DepthImage& clean, const std::vector<char>& lit, int u, int v) {
   const std::size_t i = clean.Index(u, v), sample = clean.Index(u & ~1, v & ~1);
   return sample != i && lit[sample] && clean.object_id[sample] == clean.object_id[i];
 }
 
-// Per pixel, the surface point z * ray, and its normal from the central differences of its
-// neighbours on the same object (one-sided at an edge; facing the camera where none is left);
-// the normal only where the pixel computes its own shift (zero elsewhere).
-void PointsAndNormals(const DepthImage& clean, const MultipathSetup& s,
-                      std::vector<Eigen::Vector3f>& points, std::vector<Eigen::Vector3f>& normals,
-                      std::vector<char>& lit) {
-  const int w = clean.width_px, h = clean.height_px;
-  const std::size_t n = clean.PixelCount();
-  points.assign(n, Eigen::Vector3f::Zero());
-  normals.assign(n, Eigen::Vector3f::Zero());
-  lit.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    lit[i] = HasLight(clean, *s.reflectivity, i);
-    if (lit[i]) points[i] = clean.z_m[i] * (*s.rays)[i];
-  }
-  // the neighbour on the same surface, else the pixel itself
-  auto same = [&](int u, int v, std::size_t i) {
-    if (u < 0 || v < 0 || u >= w || v >= h) return i;
-    const std::size_t j = clean.Index(u, v);
-    return lit[j] && clean.object_id[j] == clean.object_id[i] ? j : i;
-  };
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = clean.Index(u, v);
-      if (!lit[i] || SharesItsCellsShift(clean, lit, u, v)) continue;
-      const Eigen::Vector3f du = points[same(u + 1, v, i)] - points[same(u - 1, v, i)];
-      const Eigen::Vector3f dv = points[same(u, v + 1, i)] - points[same(u, v - 1, i)];
-      Eigen::Vector3f normal = du.cross(dv);
-      // no neighbour on a side: face the camera
-      if (!(normal.squaredNorm() > 0)) normal = -points[i];
-      normal.normalize();
-      normals[i] = normal.dot(points[i]) > 0 ? -normal : normal;
-    }
-}
-
-// Sums the pixels of every block: flux, and flux-weighted point and normal (the normals of the
-// pixels that computed one).
-Blocks MakeBlocks(const DepthImage& clean, const MultipathSetup& s,
-                  const std::vector<Eigen::Vector3f>& points,
-                  const std::vector<Eigen::Vector3f>& normals, const std::vector<char>& lit) {
-  Blocks b;
-  const int bpx = s.block_px;
-  b.columns = (clean.width_px + bpx - 1) / bpx;
-  b.rows = (clean.height_px + bpx - 1) / bpx;
-  const std::size_t count = static_cast<std::size_t>(b.columns) * b.rows;
-  for (auto* a : {&b.x, &b.y, &b.z, &b.nx, &b.ny, &b.nz, &b.flux, &b.range_m}) a->assign(count, 0);
-  const float flux_scale = static_cast<float>(1.0 / (s.fx_px * s.fy_px));
+// The pixels that compute their own shift, in row-major order: every lit pixel that does not
+// share its cell's (the even pixels, and the others where their cell's sample sees another
+// object).
+std::vector<std::uint32_t> ComputingPixels(const DepthImage& clean, const Surface& surface) {
+  std::vector<std::uint32_t> out;
   for (int v = 0; v < clean.height_px; ++v)
     for (int u = 0; u < clean.width_px; ++u) {
       const std::size_t i = clean.Index(u, v);
-      if (!lit[i]) continue;
-      // Phi = rho * illumination / (fx fy |ray|^3): the light the pixel's solid angle intercepts
-      const Eigen::Vector3f& ray = (*s.rays)[i];
-      const float ray_norm = ray.norm();
-      const float phi = (*s.reflectivity)[clean.object_id[i]] * (*s.illumination)[i] * flux_scale /
-                        (ray_norm * ray_norm * ray_norm);
-      const std::size_t k = static_cast<std::size_t>(v / bpx) * b.columns + u / bpx;
-      b.flux[k] += phi;
-      b.x[k] += phi * points[i].x(), b.y[k] += phi * points[i].y(), b.z[k] += phi * points[i].z();
-      b.nx[k] += phi * normals[i].x(), b.ny[k] += phi * normals[i].y();
-      b.nz[k] += phi * normals[i].z();
+      if (surface.lit[i] && !SharesItsCellsShift(clean, surface.lit, u, v))
+        out.push_back(static_cast<std::uint32_t>(i));
     }
+  return out;
+}
+
+// The normal at pixel i, towards the camera, from the central differences of its neighbours on
+// the same object (one-sided at an edge; facing the camera where none is left).
+Eigen::Vector3f NormalAt(const DepthImage& clean, const Surface& surface, std::size_t i) {
+  const int w = surface.width_px, h = surface.height_px;
+  const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+  const auto point = [&](std::size_t j) {
+    return Eigen::Vector3f(surface.x[j], surface.y[j], surface.z[j]);
+  };
+  // the neighbour on the same surface, else the pixel itself
+  const auto same = [&](int nu, int nv) {
+    if (nu < 0 || nv < 0 || nu >= w || nv >= h) return i;
+    const std::size_t j = clean.Index(nu, nv);
+    return surface.lit[j] && clean.object_id[j] == clean.object_id[i] ? j : i;
+  };
+  const Eigen::Vector3f du = point(same(u + 1, v)) - point(same(u - 1, v));
+  const Eigen::Vector3f dv = point(same(u, v + 1)) - point(same(u, v - 1));
+  Eigen::Vector3f normal = du.cross(dv);
+  // no neighbour on a side: face the camera
+  if (!(normal.squaredNorm() > 0)) normal = -point(i);
+  normal.normalize();
+  return normal.dot(point(i)) > 0 ? -normal : normal;
+}
+
+// Sums the pixels of every block: flux, and flux-weighted point (every lit pixel) and normal
+// (the pixels that computed one). Each block row's pixels are summed along contiguous runs.
+Blocks MakeBlocks(const Surface& surface, int block_px, int columns, int rows,
+                  const std::vector<std::uint32_t>& block_of_pixel,
+                  const std::vector<std::uint32_t>& computing,
+                  const std::vector<Eigen::Vector3f>& normals) {
+  Blocks b;
+  const int w = surface.width_px;
+  b.columns = columns, b.rows = rows;
+  const std::size_t count = static_cast<std::size_t>(columns) * rows;
+  for (auto* a : {&b.x, &b.y, &b.z, &b.nx, &b.ny, &b.nz, &b.flux, &b.range_m}) a->assign(count, 0);
+  for (int v = 0; v < surface.height_px; ++v)
+    for (int bu = 0; bu < columns; ++bu) {
+      // the run of row v inside block (bu, v / block_px)
+      const std::size_t k = static_cast<std::size_t>(v / block_px) * columns + bu;
+      const std::size_t first = static_cast<std::size_t>(v) * w + bu * block_px;
+      const std::size_t last = static_cast<std::size_t>(v) * w + std::min(w, (bu + 1) * block_px);
+      float flux = 0, x = 0, y = 0, z = 0;
+      for (std::size_t i = first; i < last; ++i) {
+        const float phi = surface.flux[i];
+        flux += phi, x += phi * surface.x[i], y += phi * surface.y[i], z += phi * surface.z[i];
+      }
+      b.flux[k] += flux, b.x[k] += x, b.y[k] += y, b.z[k] += z;
+    }
+  for (std::size_t c = 0; c < computing.size(); ++c) {
+    const std::size_t i = computing[c], k = block_of_pixel[i];
+    const float phi = surface.flux[i];
+    b.nx[k] += phi * normals[c].x(), b.ny[k] += phi * normals[c].y(),
+        b.nz[k] += phi * normals[c].z();
+  }
   // the weighted means
   for (std::size_t k = 0; k < count; ++k) {
     if (!(b.flux[k] > 0)) continue;
@@ -178,54 +210,80 @@ void FieldRow(const Blocks& b, const VectorIrradiance& V, int block_px, int v,
 
 }  // namespace
 
-std::vector<float> MultipathRangeShiftM(const DepthImage& clean, const MultipathSetup& s) {
+Multipath::Multipath(MultipathSetup setup) : s_(std::move(setup)) {
+  const std::size_t n = static_cast<std::size_t>(s_.width_px) * s_.height_px;
+  if (s_.block_px < 1 || s_.width_px < 1 || s_.height_px < 1)
+    throw std::invalid_argument("Multipath: the image and block_px must be at least 1 pixel");
+  if (s_.rays.size() != n || s_.illumination.size() != n)
+    throw std::invalid_argument("Multipath: one ray and one illumination value per pixel");
+  // per pixel: Phi / rho, and its block
+  block_columns_ = (s_.width_px + s_.block_px - 1) / s_.block_px;
+  block_rows_ = (s_.height_px + s_.block_px - 1) / s_.block_px;
+  const double flux_scale = 1.0 / (s_.fx_px * s_.fy_px);
+  flux_per_reflectivity_.resize(n);
+  block_of_pixel_.resize(n);
+  for (int v = 0; v < s_.height_px; ++v)
+    for (int u = 0; u < s_.width_px; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * s_.width_px + u;
+      flux_per_reflectivity_[i] =
+          static_cast<float>(s_.illumination[i] * flux_scale / std::pow(s_.rays[i].norm(), 3));
+      block_of_pixel_[i] =
+          static_cast<std::uint32_t>((v / s_.block_px) * block_columns_ + u / s_.block_px);
+    }
+}
+
+std::vector<float> Multipath::RangeShiftM(const DepthImage& clean) const {
+  const MultipathSetup& s = s_;
   std::vector<float> shift_m(clean.PixelCount(), 0.0f);
-  // the surface points and normals, the blocks, and what every block receives
-  std::vector<Eigen::Vector3f> points, normals;
-  std::vector<char> lit;
-  PointsAndNormals(clean, s, points, normals, lit);
-  const Blocks blocks = MakeBlocks(clean, s, points, normals, lit);
+  // the surface, the pixels that compute their own shift and their normals
+  const Surface surface = SurfaceOf(clean, s, flux_per_reflectivity_);
+  const std::vector<std::uint32_t> computing = ComputingPixels(clean, surface);
+  std::vector<Eigen::Vector3f> normals(computing.size());
+  for (std::size_t c = 0; c < computing.size(); ++c)
+    normals[c] = NormalAt(clean, surface, computing[c]);
+  // the blocks, and what every block receives
+  const Blocks blocks = MakeBlocks(surface, s.block_px, block_columns_, block_rows_,
+                                   block_of_pixel_, computing, normals);
   const float k_turns_per_m = static_cast<float>(s.modulation_frequency_hz / kSpeedOfLight_m_s);
   const VectorIrradiance V = ReceiveAll(blocks, k_turns_per_m);
-  // per pixel: q = (n . V) e^{-i k r} / E_dir, shift = arg(1 + q) / (2 k)
+  // per computing pixel: q = (n . V) e^{-i k r} / E_dir, shift = arg(1 + q) / (2 k)
   std::vector<float> field;
-  for (int v = 0; v < clean.height_px; ++v) {
-    FieldRow(blocks, V, s.block_px, v, field);
-    for (int u = 0; u < clean.width_px; ++u) {
-      const std::size_t i = clean.Index(u, v);
-      if (!lit[i]) continue;
-      // the indirect light varies slowly along a surface: a pixel takes the shift of the even
-      // pixel of its 2 x 2 cell (computed before it) when both see the same object
-      if (SharesItsCellsShift(clean, lit, u, v)) {
-        shift_m[i] = shift_m[clean.Index(u & ~1, v & ~1)];
-        continue;
-      }
-      // the field between the two block columns around u
-      const float fu = (u + 0.5f) / s.block_px - 0.5f;
-      const int u0 = static_cast<int>(FloorSmall(fu));
-      const float tu = fu - u0;
-      const float* a =
-          &field[static_cast<std::size_t>(std::clamp(u0, 0, blocks.columns - 1)) * kFieldValues];
-      const float* c = &field[static_cast<std::size_t>(std::clamp(u0 + 1, 0, blocks.columns - 1)) *
-                              kFieldValues];
-      float f[kFieldValues];
-      for (int j = 0; j < kFieldValues; ++j) f[j] = (1 - tu) * a[j] + tu * c[j];
-      if (!(f[6] > 0)) continue;
-      // E_dir = illumination cos(theta) / r^2, and n . V over it
-      const float range_m = points[i].norm();
-      const float cos_theta = std::clamp(clean.cos_incidence[i], 0.0f, 1.0f);
-      const float e_dir = (*s.illumination)[i] * cos_theta / (range_m * range_m) * f[6];
-      if (!(e_dir > 0)) continue;
-      const Eigen::Vector3f& n = normals[i];
-      const float e_re = (n.x() * f[0] + n.y() * f[1] + n.z() * f[2]) / e_dir;
-      const float e_im = (n.x() * f[3] + n.y() * f[4] + n.z() * f[5]) / e_dir;
-      float sin_r = 0, cos_r = 0;
-      SinCosTurns(-k_turns_per_m * range_m, sin_r, cos_r);
-      const float q_re = e_re * cos_r - e_im * sin_r, q_im = e_re * sin_r + e_im * cos_r;
-      // the phase of 1 + q over the round trip's 2 k
-      shift_m[i] = Atan2(q_im, 1 + q_re) / (4 * kPi * k_turns_per_m);
-    }
+  int field_row = -1;
+  for (std::size_t c = 0; c < computing.size(); ++c) {
+    const std::size_t i = computing[c];
+    const int u = static_cast<int>(i % clean.width_px), v = static_cast<int>(i / clean.width_px);
+    if (v != field_row) FieldRow(blocks, V, s.block_px, v, field), field_row = v;
+    // the field between the two block columns around u
+    const float fu = (u + 0.5f) / s.block_px - 0.5f;
+    const int u0 = static_cast<int>(FloorSmall(fu));
+    const float tu = fu - u0;
+    const float* a =
+        &field[static_cast<std::size_t>(std::clamp(u0, 0, blocks.columns - 1)) * kFieldValues];
+    const float* b =
+        &field[static_cast<std::size_t>(std::clamp(u0 + 1, 0, blocks.columns - 1)) * kFieldValues];
+    float f[kFieldValues];
+    for (int j = 0; j < kFieldValues; ++j) f[j] = (1 - tu) * a[j] + tu * b[j];
+    if (!(f[6] > 0)) continue;
+    // E_dir = illumination cos(theta) / r^2, and n . V over it
+    const float range_m = std::sqrt(surface.x[i] * surface.x[i] + surface.y[i] * surface.y[i] +
+                                    surface.z[i] * surface.z[i]);
+    const float cos_theta = std::clamp(clean.cos_incidence[i], 0.0f, 1.0f);
+    const float e_dir = s.illumination[i] * cos_theta / (range_m * range_m) * f[6];
+    if (!(e_dir > 0)) continue;
+    const Eigen::Vector3f& n = normals[c];
+    const float e_re = (n.x() * f[0] + n.y() * f[1] + n.z() * f[2]) / e_dir;
+    const float e_im = (n.x() * f[3] + n.y() * f[4] + n.z() * f[5]) / e_dir;
+    float sin_r = 0, cos_r = 0;
+    SinCosTurns(-k_turns_per_m * range_m, sin_r, cos_r);
+    const float q_re = e_re * cos_r - e_im * sin_r, q_im = e_re * sin_r + e_im * cos_r;
+    // the phase of 1 + q over the round trip's 2 k
+    shift_m[i] = Atan2(q_im, 1 + q_re) / (4 * kPi * k_turns_per_m);
   }
+  // the other pixels take the shift of their cell's even pixel
+  for (int v = 0; v < clean.height_px; ++v)
+    for (int u = 0; u < clean.width_px; ++u)
+      if (SharesItsCellsShift(clean, surface.lit, u, v))
+        shift_m[clean.Index(u, v)] = shift_m[clean.Index(u & ~1, v & ~1)];
   return shift_m;
 }
 

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -36,17 +37,30 @@ namespace vwc::renderer {
 inline constexpr double kSpeedOfLight_m_s = 299792458.0;
 
 struct MultipathSetup {
-  int block_px = 12;  // sender/receiver block size
+  int width_px = 0, height_px = 0;  // the image, row-major
+  int block_px = 12;                // sender/receiver block size
   double modulation_frequency_hz = 80.32e6;
-  double fx_px = 1, fy_px = 1;                         // focal lengths of the camera
-  const std::vector<Eigen::Vector3f>* rays = nullptr;  // per pixel PixelRay (x, y, 1)
-  const std::vector<float>* illumination = nullptr;    // per pixel cos^n off axis
-  const std::vector<float>* reflectivity = nullptr;    // per object id, NaN: sends no light
+  double fx_px = 1, fy_px = 1;        // focal lengths of the camera
+  std::vector<Eigen::Vector3f> rays;  // per pixel PixelRay (x, y, 1)
+  std::vector<float> illumination;    // per pixel cos^n off axis
+  std::vector<float> reflectivity;    // per object id, NaN: sends no light
 };
 
-// Per pixel, the range shift (metres along the ray) that the indirect light causes; 0 where the
-// pixel sees no surface.
-std::vector<float> MultipathRangeShiftM(const DepthImage& clean, const MultipathSetup& setup);
+// The camera's multipath model: the setup, and what every frame's senders share (per pixel the
+// flux per unit reflectivity, and the block of each pixel).
+class Multipath {
+ public:
+  explicit Multipath(MultipathSetup setup);
+  // Per pixel, the range shift (metres along the ray) that the indirect light causes; 0 where
+  // the pixel sees no surface.
+  std::vector<float> RangeShiftM(const DepthImage& clean) const;
+
+ private:
+  MultipathSetup s_;
+  std::vector<float> flux_per_reflectivity_;  // illumination / (fx fy |ray|^3)
+  std::vector<std::uint32_t> block_of_pixel_;
+  int block_columns_ = 0, block_rows_ = 0;
+};
 
 // floor(x) for |x| < 2^31, branch-free.
 inline float FloorSmall(float x) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <optional>
 
 #include "renderer/random.h"
@@ -106,23 +107,30 @@ SimFrame Simulator::Frame(int index) {
   const double t_s = index * options_.period_s;
   // where the phone is
   out.pose = scene_.trajectory.At(t_s);
-  // what the camera sees at the start of the exposure, and at its end (motion)
+  // what the camera sees at the start of the exposure
   DepthImage clean = renderer_->Render(out.pose.T_world_camera, t_s);
+  // its multipath (which needs only the start) on a second core while the end is rendered
+  Exposure exposure;
+  if (options_.noise && tof_.HasMultipath())
+    exposure.multipath_shift_m = std::async(std::launch::async, [this, start = clean] {
+                                   return tof_.MultipathShiftM(start);
+                                 }).share();  // its own copy: `clean` moves on into Apply
+  // what it sees at the end of the exposure (motion)
   std::optional<DepthImage> late;
   if (options_.noise && tof_.WantsLateImage()) {
     const double end_s = t_s + profile_.motion.exposure_s;
     late = renderer_->Render(scene_.trajectory.At(end_s).T_world_camera, end_s);
+    exposure.late = &*late;
   }
-  const DepthImage* late_image = late ? &*late : nullptr;
   // then what the sensor makes of it
   const auto frame_index = static_cast<std::uint64_t>(index);
   if (options_.truth) {
     ToFOutput tof =
-        tof_.Apply(std::move(clean), options_.noise, options_.seed, frame_index, late_image);
+        tof_.Apply(std::move(clean), options_.noise, options_.seed, frame_index, exposure);
     out.frame.points = std::move(tof.points);
     out.truth = std::move(tof.truth);
   } else {
-    out.frame.points = tof_.Points(clean, options_.noise, options_.seed, frame_index, late_image);
+    out.frame.points = tof_.Points(clean, options_.noise, options_.seed, frame_index, exposure);
   }
   // the frame as the Tango service delivers it: its pose as motion tracking reports it, and
   // gravity in the depth camera from that pose

@@ -218,17 +218,22 @@ ToFModel::ToFModel(const SensorProfile& profile, std::vector<Surface> surfaces)
   rays_.reserve(n);
   inverse_ray_length_.reserve(n);
   amplitude_scale_.reserve(n);
-  illumination_.reserve(n);
+  std::vector<float> illumination;  // cos^n off axis, for multipath
+  illumination.reserve(n);
   for (int v = 0; v < K.height_px; ++v)
     for (int u = 0; u < K.width_px; ++u) {
       const Eigen::Vector3d ray = core::PixelRay(K, Eigen::Vector2d(u, v));
       rays_.push_back(ray.cast<float>());
       inverse_ray_length_.push_back(static_cast<float>(1 / ray.norm()));
       // cos of the angle off the axis is 1 / |ray| for a ray (x, y, 1); r^2 = z^2 |ray|^2
-      const double illumination = std::pow(ray.norm(), -profile_.noise.illumination_falloff);
-      amplitude_scale_.push_back(static_cast<float>(illumination / ray.squaredNorm()));
-      illumination_.push_back(static_cast<float>(illumination));
+      const double falloff = std::pow(ray.norm(), -profile_.noise.illumination_falloff);
+      amplitude_scale_.push_back(static_cast<float>(falloff / ray.squaredNorm()));
+      illumination.push_back(static_cast<float>(falloff));
     }
+  if (profile_.noise.multipath)
+    multipath_.emplace(MultipathSetup{K.width_px, K.height_px, profile_.noise.multipath_block_px,
+                                      profile_.noise.modulation_frequency_hz, K.fx_px, K.fy_px,
+                                      rays_, std::move(illumination), light_reflectivity_});
   // the amplitude response at every table node, the last one twice
   for (std::int32_t k = 0; k <= kLastNode + 1; ++k) {
     const double a = std::bit_cast<float>(kFirstNodeBits + (std::min(k, kLastNode) << kNodeShift));
@@ -506,24 +511,27 @@ void ToFModel::CheckImage(const DepthImage& clean) const {
                                 " has no entry in the surface table");
 }
 
-ToFModel::FramePrepass ToFModel::Prepass(const DepthImage& clean, const DepthImage* late,
+std::vector<float> ToFModel::MultipathShiftM(const DepthImage& clean) const {
+  if (!multipath_) throw std::logic_error("ToFModel: the profile has multipath off");
+  CheckImage(clean);
+  return multipath_->RangeShiftM(clean);
+}
+
+ToFModel::FramePrepass ToFModel::Prepass(const DepthImage& clean, const Exposure& exposure,
                                          const Effects& e) const {
   FramePrepass out;
-  const bool motion = e.noise && late != nullptr && profile_.motion.enabled;
+  const bool motion = e.noise && exposure.late != nullptr && profile_.motion.enabled;
   if (!motion && !e.multipath) return out;
   // the depth over the exposure: the four raw phase images (motion), else the clean one
   out.z_m = clean.z_m;
-  if (motion) MotionDepths(clean, *late, out);
-  // pulled long by the indirect light (multipath)
+  if (motion) MotionDepths(clean, *exposure.late, out);
+  // pulled long by the indirect light (multipath), computed ahead or here
   if (e.multipath) {
-    const MultipathSetup setup{profile_.noise.multipath_block_px,
-                               profile_.noise.modulation_frequency_hz,
-                               profile_.intrinsics.fx_px,
-                               profile_.intrinsics.fy_px,
-                               &rays_,
-                               &illumination_,
-                               &light_reflectivity_};
-    const std::vector<float> shift_m = MultipathRangeShiftM(clean, setup);
+    const std::vector<float> shift_m = exposure.multipath_shift_m.valid()
+                                           ? exposure.multipath_shift_m.get()
+                                           : multipath_->RangeShiftM(clean);
+    if (shift_m.size() != clean.PixelCount())
+      throw std::invalid_argument("ToFModel: the multipath shift has another size");
     for (std::size_t i = 0; i < shift_m.size(); ++i)
       out.z_m[i] += shift_m[i] * inverse_ray_length_[i];
   }
@@ -535,44 +543,65 @@ void ToFModel::MotionDepths(const DepthImage& early, const DepthImage& late,
   if (late.PixelCount() != early.PixelCount())
     throw std::invalid_argument("ToFModel: the end-of-exposure image has another size");
   const std::size_t n = early.PixelCount();
-  out.motion_mixed.assign(n, 0);
+  // the lookups by object id first, so that the arithmetic below is one vectorised loop: the
+  // reflectivity at the start and the end, and whether light comes back from the same surface
+  std::vector<float> rho0(n), rho1(n);
+  std::vector<std::int32_t> lit0(n), lit1(n), same(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!SendsLightBack(early, i)) continue;
-    // the start and end of the exposure: the same surface moved, or another one
-    const bool late_lit = late.object_id[i] < truth_.size() && SendsLightBack(late, i);
-    const bool same = late_lit && late.object_id[i] == early.object_id[i];
-    const float r0_m = early.z_m[i] / inverse_ray_length_[i];
-    const float a0 = RawAmplitude(early, i);
-    const float r1_m = late_lit ? late.z_m[i] / inverse_ray_length_[i] : r0_m;
-    const float a1 = late_lit ? RawAmplitude(late, i) : 0.0f;
+    lit0[i] = SendsLightBack(early, i);
+    lit1[i] = late.object_id[i] < truth_.size() && SendsLightBack(late, i);
+    same[i] = lit1[i] && late.object_id[i] == early.object_id[i];
+    rho0[i] = lit0[i] ? light_reflectivity_[early.object_id[i]] : 0.0f;
+    rho1[i] = lit1[i] ? light_reflectivity_[late.object_id[i]] : 0.0f;
+  }
+  out.motion_mixed.assign(n, 0);
+  const float* inverse_length = inverse_ray_length_.data();
+  const float* scale = amplitude_scale_.data();
+  const float k = round_trip_turns_per_m_;
+#pragma GCC ivdep
+  for (std::size_t i = 0; i < n; ++i) {
+    // the start and end of the exposure: range and amplitude (RawAmplitude), the end's those
+    // of the start where it sees nothing (selects: unlit pixels compute and are discarded)
+    const float z0_m = early.z_m[i], z1_m = late.z_m[i];
+    const float r0_m = z0_m / inverse_length[i], end_r_m = z1_m / inverse_length[i];
+    const float a0 =
+        rho0[i] * std::clamp(early.cos_incidence[i], 0.0f, 1.0f) * scale[i] / (z0_m * z0_m);
+    const float end_a =
+        rho1[i] * std::clamp(late.cos_incidence[i], 0.0f, 1.0f) * scale[i] / (z1_m * z1_m);
+    const float r1_m = lit1[i] ? end_r_m : r0_m;
+    const float a1 = lit1[i] ? end_a : 0.0f;
     // raw image k at k/3 of the exposure: linear along one surface, else the nearer image
     // (images 0, 1 the start's surface, 2, 3 the end's); psi_k the round-trip phase of
     // r_k - r_0, and bucket k samples cos(psi_k + k pi / 2): psi_0 = 0
-    auto at = [&](int k, float start, float end) {
-      return same ? start + (k / 3.0f) * (end - start) : (k < 2 ? start : end);
+    const bool one_surface = same[i] != 0;
+    auto at = [&](int image, float start, float end) {
+      return one_surface ? start + (image / 3.0f) * (end - start) : (image < 2 ? start : end);
     };
-    float sin1 = 0, cos1 = 0, sin2 = 0, cos2 = 0, sin3 = 0, cos3 = 0;
-    SinCosTurns(round_trip_turns_per_m_ * (at(1, r0_m, r1_m) - r0_m), sin1, cos1);
-    SinCosTurns(round_trip_turns_per_m_ * (at(2, r0_m, r1_m) - r0_m), sin2, cos2);
-    SinCosTurns(round_trip_turns_per_m_ * (at(3, r0_m, r1_m) - r0_m), sin3, cos3);
+    // one sine and cosine: along one surface psi_k = k theta (multiple angles), else psi_1 = 0
+    // and psi_2 = psi_3 = theta
+    float sin_t = 0, cos_t = 0;
+    SinCosTurns(k * (r1_m - r0_m) / (one_surface ? 3.0f : 1.0f), sin_t, cos_t);
+    const float sin1 = one_surface ? sin_t : 0.0f;
+    const float cos2 = one_surface ? 1 - 2 * sin_t * sin_t : cos_t;
+    const float sin3 = one_surface ? sin_t * (3 - 4 * sin_t * sin_t) : sin_t;
     const float re = a0 + at(2, a0, a1) * cos2;
     const float im = at(1, a0, a1) * sin1 + at(3, a0, a1) * sin3;
-    // the 4-bucket phase back to a range (Lange 2000, Eq. 2.12)
-    const float delta_m = Atan2(im, re) / (2 * static_cast<float>(M_PI)) / round_trip_turns_per_m_;
-    out.z_m[i] = (r0_m + delta_m) * inverse_ray_length_[i];
-    out.motion_mixed[i] = !same && late_lit;
+    // the 4-bucket phase back to a range (Lange 2000, Eq. 2.12); unlit pixels keep their depth
+    const float delta_m = Atan2(im, re) / (2 * static_cast<float>(M_PI)) / k;
+    out.z_m[i] = lit0[i] ? (r0_m + delta_m) * inverse_length[i] : out.z_m[i];
+    out.motion_mixed[i] = lit0[i] & !one_surface & lit1[i];
   }
 }
 
 template <typename EmitRow>
 void ToFModel::ForEachRow(const DepthImage& clean, bool noise_on, std::uint64_t seed,
-                          std::uint64_t frame_index, const DepthImage* late,
+                          std::uint64_t frame_index, const Exposure& exposure,
                           EmitRow&& emit_row) const {
   CheckImage(clean);
   const CounterRng rng(seed, frame_index);
   const Effects effects = EffectsOf(noise_on);
   // multipath and motion, on the whole image first
-  const FramePrepass prepass = Prepass(clean, late, effects);
+  const FramePrepass prepass = Prepass(clean, exposure, effects);
   const float* base_z_m = prepass.z_m.empty() ? clean.z_m.data() : prepass.z_m.data();
   const std::int32_t* mixed = prepass.motion_mixed.empty() ? nullptr : prepass.motion_mixed.data();
   RowScratch row(clean.width_px);
@@ -609,7 +638,7 @@ void ToFModel::ForEachRow(const DepthImage& clean, bool noise_on, std::uint64_t 
 }
 
 ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
-                          std::uint64_t frame_index, const DepthImage* late) const {
+                          std::uint64_t frame_index, const Exposure& exposure) const {
   ToFOutput out;
   const std::size_t n = clean.PixelCount();
   out.points.reserve(n);
@@ -617,7 +646,7 @@ ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
   // every return with its ground truth: the pixel's surface, flagged when flying
   const std::uint16_t* object_id = clean.object_id.data();
   const PointTruth* surface_truth = truth_.data();
-  ForEachRow(clean, noise_on, seed, frame_index, late, [&](const RowScratch& row) {
+  ForEachRow(clean, noise_on, seed, frame_index, exposure, [&](const RowScratch& row) {
     out.points.insert(out.points.end(), row.point.begin(), row.point.begin() + row.returns);
     const std::size_t first = out.truth.points.size();
     out.truth.points.resize(first + row.returns);
@@ -641,10 +670,10 @@ ToFOutput ToFModel::Apply(DepthImage clean, bool noise_on, std::uint64_t seed,
 
 std::vector<core::PointXYZC> ToFModel::Points(const DepthImage& clean, bool noise_on,
                                               std::uint64_t seed, std::uint64_t frame_index,
-                                              const DepthImage* late) const {
+                                              const Exposure& exposure) const {
   std::vector<core::PointXYZC> points;
   points.reserve(clean.PixelCount());
-  ForEachRow(clean, noise_on, seed, frame_index, late, [&](const RowScratch& row) {
+  ForEachRow(clean, noise_on, seed, frame_index, exposure, [&](const RowScratch& row) {
     points.insert(points.end(), row.point.begin(), row.point.begin() + row.returns);
   });
   return points;

@@ -62,10 +62,13 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <future>
+#include <optional>
 #include <vector>
 
 #include "core/sensor_frame.h"
 #include "renderer/depth_image.h"
+#include "renderer/multipath.h"
 #include "renderer/random.h"
 #include "renderer/sensor_profile.h"
 #include "scenes/scene.h"
@@ -107,6 +110,13 @@ struct ToFOutput {
 // pass over the row's pixels (amplitude, dropout), then passes over the pixels that survive
 // (noise, flying pixels, range limits). Apply is const and keeps no state: one model may serve
 // several threads.
+// What a frame's exposure holds besides the clean image at its start.
+struct Exposure {
+  const DepthImage* late = nullptr;  // the clean image at its end, for motion (null: none)
+  // MultipathShiftM of the start, under way on another thread (not valid: computed here)
+  std::shared_future<std::vector<float>> multipath_shift_m;
+};
+
 class ToFModel {
  public:
   // Throws std::invalid_argument on an impossible parameter (naming the field).
@@ -117,15 +127,21 @@ class ToFModel {
   // Same inputs and seed -> identical output. Points come in row-major pixel order. Throws
   // std::invalid_argument when the image does not match the intrinsics or holds an object id
   // beyond the surface table.
-  // `late`: the clean image at the end of the exposure, for the motion effect (null: none).
+  // `exposure`: what else the frame's exposure holds (the end-of-exposure image for motion, the
+  // multipath shift computed ahead).
   ToFOutput Apply(DepthImage clean, bool noise_on, std::uint64_t seed, std::uint64_t frame_index,
-                  const DepthImage* late = nullptr) const;
+                  const Exposure& exposure = {}) const;
   // The same points without their ground truth (what a pipeline run with nothing to score needs).
   std::vector<core::PointXYZC> Points(const DepthImage& clean, bool noise_on, std::uint64_t seed,
                                       std::uint64_t frame_index,
-                                      const DepthImage* late = nullptr) const;
+                                      const Exposure& exposure = {}) const;
   // Whether the model wants the end-of-exposure image (the motion effect is on).
   bool WantsLateImage() const { return profile_.motion.enabled; }
+  // Whether multipath acts with noise on, and its range shift of the clean image at the start of
+  // the exposure (Multipath::RangeShiftM), for a caller that computes it ahead, e.g. on another
+  // core while it renders the end of the exposure.
+  bool HasMultipath() const { return multipath_.has_value(); }
+  std::vector<float> MultipathShiftM(const DepthImage& clean) const;
 
   const SensorProfile& Profile() const { return profile_; }
 
@@ -190,13 +206,13 @@ class ToFModel {
                       RowScratch& row) const;
   template <bool kWrap>
   void RowReturns(RowScratch& row) const;
-  FramePrepass Prepass(const DepthImage& clean, const DepthImage* late, const Effects& e) const;
+  FramePrepass Prepass(const DepthImage& clean, const Exposure& exposure, const Effects& e) const;
   void MotionDepths(const DepthImage& early, const DepthImage& late, FramePrepass& out) const;
   void CheckImage(const DepthImage& clean) const;
   // emit_row(row) for every row of the image, top to bottom, with the row's returns in order
   template <typename EmitRow>
   void ForEachRow(const DepthImage& clean, bool noise_on, std::uint64_t seed,
-                  std::uint64_t frame_index, const DepthImage* late, EmitRow&& emit_row) const;
+                  std::uint64_t frame_index, const Exposure& exposure, EmitRow&& emit_row) const;
 
   SensorProfile profile_;
   // by object id
@@ -206,7 +222,7 @@ class ToFModel {
   std::vector<Eigen::Vector3f> rays_;      // PixelRay of the distorted camera
   std::vector<float> inverse_ray_length_;  // 1 / |ray|: depth = range / |ray|
   std::vector<float> amplitude_scale_;     // cos^n off axis / |ray|^2: a = refl * cos * it / z^2
-  std::vector<float> illumination_;        // cos^n off axis
+  std::optional<Multipath> multipath_;     // with the multipath switch on
   // at 32 amplitudes per octave, 2^-24 .. 2^6 (the last one repeated)
   std::vector<float> return_probability_;
   std::vector<Response> response_;

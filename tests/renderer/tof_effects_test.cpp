@@ -311,13 +311,13 @@ TEST(ToFMotion, PixelsCrossedByAMovingEdgeGetMixedDepths) {
   FillColumns(early, 0, 100, 1.0f, kWhite), FillColumns(early, 100, 224, 1.5f, kGrey);
   FillColumns(late, 0, 104, 1.0f, kWhite), FillColumns(late, 104, 224, 1.5f, kGrey);
   // the same image at both ends: the depth of no motion (to float rounding)
-  const ToFOutput still = model.Apply(early, true, 1, 0, &early);
+  const ToFOutput still = model.Apply(early, true, 1, 0, {&early, {}});
   const ToFOutput none = model.Apply(early, true, 1, 0);
   ASSERT_EQ(still.points.size(), none.points.size());
   for (std::size_t k = 0; k < still.points.size(); ++k)
     ASSERT_NEAR(still.points[k].z_m, none.points[k].z_m, 1e-6);
   // the edge moved 4 columns: those columns mix, the rest keep their depth
-  const ToFOutput moved = model.Apply(early, true, 1, 0, &late);
+  const ToFOutput moved = model.Apply(early, true, 1, 0, {&late, {}});
   for (std::size_t k = 0; k < moved.points.size(); ++k) {
     const int u = static_cast<int>(moved.truth.points[k].pixel % 224);
     const bool crossed = u >= 100 && u < 104;
