@@ -114,6 +114,8 @@ vwc_target_policy(vwc_renderer)
 # --- eval: metrics, runner, reports, baselines, calibration (core, scenes, renderer) ----------
 add_library(vwc_eval
   eval/bench.cpp
+  eval/params_file.cpp
+  eval/tune.cpp
   eval/params_json.cpp
   eval/true_polar_histogram.cpp
   eval/metrics.cpp
@@ -156,6 +158,7 @@ add_library(vwc_sim
   sim/audio_sink.cpp
   sim/prefault.cpp
   sim/commands_audio.cpp
+  sim/commands_tune.cpp
   sim/commands_validate.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
@@ -226,10 +229,12 @@ vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/calibration_test.cpp
   tests/eval/dependency_test.cpp
   tests/eval/sensor_validation_test.cpp
+  tests/eval/params_file_test.cpp
 )
 vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
   tests/eval/runner_test.cpp
   tests/eval/eval_command_test.cpp
+  tests/eval/tune_test.cpp
 )
 target_compile_definitions(vwc_eval_gl_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_eval_gl_tests vwc)

@@ -168,37 +168,6 @@ PlaneResult FitFloorPlane(const std::vector<Eigen::Vector3f>& cloud, const Ransa
   return result;
 }
 
-// PIPELINE.md step 5 (Listing 4.3): points whose (row, disparity) lies on the floor line, in
-// the input's order.
-std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
-                                         std::size_t point_count, const HoughLine& line,
-                                         const MaskParams& mask) {
-  // on_line[i + 1]: point i lies on the line; slot 0 takes the pixels without a point. A point
-  // has at most one pixel (Organize), so every pixel stores its flag without a branch.
-  std::vector<std::uint8_t> on_line(point_count + 1, 0);
-  for (int row = 0; row < organized.height_px; ++row) {
-    // the line's disparity band on this row
-    const double line_x = line.XAtRow(row);
-    const float lo = static_cast<float>(line_x - mask.half_width_bins);
-    const float hi = static_cast<float>(line_x + mask.half_width_bins);
-    const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
-    for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
-      const int index = map.index[px];
-      const bool in_band = (index >= 0) & (index >= lo) & (index <= hi);
-      on_line[static_cast<std::size_t>(organized.point[px] + 1)] = in_band;
-    }
-  }
-  // the points on the line, in the input's order
-  std::vector<std::int32_t> candidates(point_count);
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < point_count; ++i) {
-    candidates[count] = static_cast<std::int32_t>(i);
-    count += on_line[i + 1];
-  }
-  candidates.resize(count);
-  return candidates;
-}
-
 // PIPELINE.md step 7: floor within the band of the plane, every other point an obstacle.
 void ClassifyByPlane(const std::vector<PointXYZC>& points, const Eigen::Matrix3f& R,
                      const Eigen::Vector4f& plane, const ClassifyParams& params,
@@ -239,6 +208,37 @@ std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
 }
 
 }  // namespace
+
+std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
+                                         std::size_t point_count,
+                                         const std::vector<HoughLine>& lines,
+                                         const MaskParams& mask) {
+  // on_line[i + 1]: point i lies on a line; slot 0 takes the pixels without a point. A point
+  // has at most one pixel (Organize), so every pixel stores its flag without a branch.
+  std::vector<std::uint8_t> on_line(point_count + 1, 0);
+  for (const HoughLine& line : lines)
+    for (int row = 0; row < organized.height_px; ++row) {
+      // the line's disparity band on this row
+      const double line_x = line.XAtRow(row);
+      const float lo = static_cast<float>(line_x - mask.half_width_bins);
+      const float hi = static_cast<float>(line_x + mask.half_width_bins);
+      const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
+      for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
+        const int index = map.index[px];
+        const bool in_band = (index >= 0) & (index >= lo) & (index <= hi);
+        on_line[static_cast<std::size_t>(organized.point[px] + 1)] |= in_band;
+      }
+    }
+  // the points on the line, in the input's order
+  std::vector<std::int32_t> candidates(point_count);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < point_count; ++i) {
+    candidates[count] = static_cast<std::int32_t>(i);
+    count += on_line[i + 1];
+  }
+  candidates.resize(count);
+  return candidates;
+}
 
 std::string_view MethodName(Method m) {
   switch (m) {
@@ -372,13 +372,38 @@ LineWindow ComputeLineWindow(double tilt_deg, const Intrinsics& K, DisplayRotati
   return w;
 }
 
+std::string_view CountScalingName(CountScaling s) {
+  return s == CountScaling::kLog ? "log" : "raw";
+}
+
+std::optional<CountScaling> CountScalingFromName(std::string_view name) {
+  if (name == "raw") return CountScaling::kRaw;
+  if (name == "log") return CountScaling::kLog;
+  return std::nullopt;
+}
+
+std::vector<std::uint8_t> ScaledCounts(const VDisparityMap& map, CountScaling scaling) {
+  if (scaling == CountScaling::kRaw) return map.counts;
+  // 255 ln(1 + c) / ln(1 + c_max), one table entry per count
+  const std::uint8_t max_count = *std::max_element(map.counts.begin(), map.counts.end());
+  if (max_count == 0) return map.counts;
+  std::array<std::uint8_t, 256> table{};
+  for (int c = 0; c < 256; ++c)
+    table[c] = static_cast<std::uint8_t>(
+        std::lround(std::min(255.0, 255.0 * std::log1p(c) / std::log1p(max_count))));
+  std::vector<std::uint8_t> out(map.counts.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = table[map.counts[i]];
+  return out;
+}
+
 LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg, const Intrinsics& K,
                                DisplayRotation rotation, const LineSearchParams& params,
                                const VDisparityParams& vd) {
   LineSearchResult result;
   result.window = ComputeLineWindow(tilt_deg, K, rotation, map.rows, params, vd);
   // Canny on the v-disparity image keeps the most prominent lines (§3.2.1)
-  const cv::Mat image(map.rows, map.bins, CV_8U, const_cast<std::uint8_t*>(map.counts.data()));
+  std::vector<std::uint8_t> scaled = ScaledCounts(map, params.scaling);
+  const cv::Mat image(map.rows, map.bins, CV_8U, scaled.data());
   cv::Mat edges;
   cv::Canny(image, edges, params.canny_low, params.canny_high);
   result.edges.assign(edges.datastart, edges.dataend);
@@ -483,8 +508,11 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
     }
     // step 5: the disparity mask gives the floor candidates
     t = Clock::now();
+    // (every accepted line, PIPELINE.md step 5, or the strongest alone)
+    const std::vector<HoughLine> mask_lines =
+        params.mask.all_accepted_lines ? r.line.accepted : std::vector<HoughLine>{*r.line.chosen};
     r.candidates =
-        MaskCandidates(r.organized, r.vdisparity, frame.points.size(), *r.line.chosen, params.mask);
+        MaskCandidates(r.organized, r.vdisparity, frame.points.size(), mask_lines, params.mask);
     r.times.filter_ms = MsSince(t);
   } else {
     r.candidates = AllValid(r.labels);

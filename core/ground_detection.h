@@ -72,8 +72,18 @@ enum class WindowMode {
   kGeometric,  // window and border crossings from intrinsics, tilt and the 0.8-1.3 m range
 };
 
+// How v-disparity counts become the 8-bit image that Canny sees: the thesis does not say
+// (PIPELINE.md step 3). A far or sparse floor leaves counts of 1-10 per cell, a near one 100+.
+enum class CountScaling {
+  kRaw,  // the counts themselves, saturating at 255 (what a uchar map holds, Listing 4.2)
+  kLog,  // 255 ln(1 + c) / ln(1 + c_max): every occupied cell visible, the image's maximum 255
+};
+std::string_view CountScalingName(CountScaling s);
+std::optional<CountScaling> CountScalingFromName(std::string_view name);
+
 struct LineSearchParams {
   WindowMode mode = WindowMode::kThesis;
+  CountScaling scaling = CountScaling::kRaw;
   double k = 0.1478;                   // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
   double d_deg = 163.223;              // Eq. 3.1 offset (§3.1)
   double window_deg = 1.0;             // accepted deviation from Eq. 3.1 (§3.1)
@@ -115,6 +125,8 @@ struct LineSearchResult {
 LineWindow ComputeLineWindow(double tilt_deg, const Intrinsics& intrinsics,
                              DisplayRotation rotation, int rows, const LineSearchParams& params,
                              const VDisparityParams& vd);
+// The v-disparity image Canny sees (rows x bins, 8 bits), the counts scaled as `scaling` says.
+std::vector<std::uint8_t> ScaledCounts(const VDisparityMap& map, CountScaling scaling);
 LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg,
                                const Intrinsics& intrinsics, DisplayRotation rotation,
                                const LineSearchParams& params, const VDisparityParams& vd);
@@ -122,8 +134,17 @@ LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg,
 // --- steps 5-7: mask, RANSAC, classify -------------------------------------------------------
 
 struct MaskParams {
-  int half_width_bins = 2;  // a point is a candidate within +-2 disparity bins of the line
+  int half_width_bins = 2;         // a point is a candidate within +-2 disparity bins of the line
+  bool all_accepted_lines = true;  // the mask draws every accepted line (PIPELINE.md step 5,
+                                   //   "accepted line(s)"); false: the strongest one only
 };
+
+// PIPELINE.md step 5 (Listing 4.3): the points whose (row, disparity index) lies within
+// +-half_width_bins of any of `lines`, in the input's order.
+std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
+                                         std::size_t point_count,
+                                         const std::vector<HoughLine>& lines,
+                                         const MaskParams& mask);
 
 struct RansacParams {
   double distance_threshold_m = 0.03;  // RANSAC inlier distance (PCL SACSegmentation)

@@ -48,10 +48,10 @@ Claim Check(const std::string& scene, const SceneIous& i, const ClaimRules& rule
   claim.combined_iou = i.c, claim.vdisparity_iou = i.v, claim.ransac_iou = i.r;
   const bool all = i.c && i.v && i.r;
   claim.measured = IouText(i);
-  if (scene == "carpet_far" || scene == "office_clutter") {
+  if (scene == "carpet_far" || scene == "office_clutter" || scene == "cluttered_floor") {
     claim.claim = "combined >= both halves";
     claim.verdict = Decide(all, all && *i.c >= *i.v && *i.c >= *i.r);
-  } else if (scene == "large_table") {
+  } else if (scene == "large_table" || scene == "low_platform") {
     claim.claim = "RANSAC alone fails; combined >= v-disparity";
     claim.verdict = Decide(all, all && *i.r < rules.fail_iou && *i.c >= *i.v);
   } else if (scene == "rolled_device") {
@@ -86,8 +86,8 @@ const char* VerdictText(Verdict v) {
 }
 
 std::vector<std::string> ThesisScenes() {
-  return {"carpet_far", "office_clutter", "large_table", "rolled_device",
-          "thin_poles", "stairs_down",    "stairs_up"};
+  return {"carpet_far",    "office_clutter", "cluttered_floor", "large_table", "low_platform",
+          "rolled_device", "thin_poles",     "stairs_down",     "stairs_up"};
 }
 
 std::vector<Claim> ThesisClaims(const Report& report, const ClaimRules& rules) {

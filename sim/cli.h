@@ -27,6 +27,7 @@ Command AddReportCommand(CLI::App& app);
 Command AddCalibrateCommand(CLI::App& app);
 Command AddAudioCommand(CLI::App& app);
 Command AddValidateCommand(CLI::App& app);
+Command AddTuneCommand(CLI::App& app);
 
 // The --timing option of eval, run and audio: a profile of core/virtual_clock_runtime.h by name.
 // Throws std::runtime_error naming the option for another name.

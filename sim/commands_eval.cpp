@@ -12,6 +12,7 @@
 #include "eval/bench.h"
 #include "eval/calibration.h"
 #include "eval/html_report.h"
+#include "eval/params_file.h"
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "eval/sensor_ablation.h"
@@ -50,6 +51,7 @@ struct EvalCliOptions {
   bool ablate_sensor = false;
   std::string timing = "phab2pro";
   bool thesis = false;
+  std::string params_file;  // --params: the open pipeline parameters (eval/params_file.h)
 };
 
 std::string ReadText(const fs::path& path) {
@@ -103,6 +105,7 @@ eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
     throw std::runtime_error("--ablate-sensor: runs the whole sweep; not with --shard");
   e.noise = o.noise == "on";
   e.sensor = o.sensor;
+  if (!o.params_file.empty()) e.pipeline = eval::LoadPipelineParams(o.params_file, e.pipeline);
   if (o.window == "geometric") e.pipeline.ground.line.mode = core::WindowMode::kGeometric;
   e.timing = TimingOption(o.timing);
   std::string why;
@@ -296,6 +299,8 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("--report", o->report_dir, "Report folder (replaced whole on success)");
   cmd->add_option("--baseline", o->baseline, "Compare with a baseline; exit 3 on a regression");
   cmd->add_option("--write-baseline", o->write_baseline, "Write this run's figures as a baseline");
+  cmd->add_option("--params", o->params_file,
+                  "The pipeline's open parameters from a file (what `vwc tune` writes)");
   cmd->add_option("--window", o->window, "Hough window: thesis (Eq. 3.1, default) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--noise", o->noise, "Sensor noise on or off")

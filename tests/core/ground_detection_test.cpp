@@ -165,6 +165,41 @@ TEST(VDisparity, CountsSaturateInsteadOfWrapping) {
   EXPECT_EQ(map.At(0, 51), 255);  // saturated at 255 (PIPELINE.md step 2), not 300 % 256 = 44
 }
 
+// The log scaling (LineSearchParams::scaling): 255 ln(1 + c) / ln(1 + c_max), so that a sparse
+// floor's counts of a few reach Canny; raw leaves the counts as they are.
+TEST(VDisparity, LogScalingStretchesSmallCountsToTheImageMaximum) {
+  VDisparityMap map;
+  map.rows = 1, map.bins = 4;
+  map.counts = {0, 1, 4, 13};  // 13: carpet_far's largest cell before calibration (issue 11)
+  EXPECT_EQ(ScaledCounts(map, CountScaling::kRaw), map.counts);
+  const std::vector<std::uint8_t> log = ScaledCounts(map, CountScaling::kLog);
+  EXPECT_EQ(log[0], 0);    // empty stays empty
+  EXPECT_EQ(log[1], 67);   // 255 ln 2 / ln 14 = 66.97
+  EXPECT_EQ(log[2], 156);  // 255 ln 5 / ln 14 = 155.51
+  EXPECT_EQ(log[3], 255);  // the maximum
+  VDisparityMap empty = map;
+  empty.counts.assign(4, 0);
+  EXPECT_EQ(ScaledCounts(empty, CountScaling::kLog), empty.counts);  // no division by ln 1
+  EXPECT_EQ(CountScalingFromName("log"), CountScaling::kLog);
+  EXPECT_EQ(CountScalingName(CountScaling::kRaw), "raw");
+  EXPECT_FALSE(CountScalingFromName("sqrt").has_value());
+}
+
+// PIPELINE.md step 5: the mask is drawn from every accepted line, so a point on either of two
+// lines is a candidate; a point on neither is not.
+TEST(DisparityMask, TakesThePointsOfEveryLine) {
+  OrganizedCloud o;
+  o.width_px = 3, o.height_px = 1;
+  o.z_m = {1.0f, 0.5f, 0.25f};  // disparity indices 51, 102 and 204 (Listing 4.2)
+  o.point = {0, 1, 2};
+  const VDisparityMap map = ComputeVDisparity(o, {});
+  // vertical lines x = rho at theta 0: one through index 51, one through 102
+  const HoughLine at_51{51, 0, 10}, at_102{102, 0, 9};
+  EXPECT_EQ(MaskCandidates(o, map, 3, {at_51}, {}), (std::vector<std::int32_t>{0}));
+  EXPECT_EQ(MaskCandidates(o, map, 3, {at_51, at_102}, {}), (std::vector<std::int32_t>{0, 1}));
+  EXPECT_TRUE(MaskCandidates(o, map, 3, {}, {}).empty());  // no line, no candidate
+}
+
 // The v-disparity of a known floor gives its line at the angle predicted by the geometry.
 TEST(FloorLine, SyntheticFloorGivesThePredictedTheta) {
   const Intrinsics K = Undistorted();

@@ -303,14 +303,16 @@ trajectory: {keyframes: [{t_s: 0}]}
   EXPECT_NE(at.what.find("mesh file not found"), std::string::npos);
 }
 
-// The built-in library: exactly these fourteen scenes (issue 2, §2; scanner_sweep and
-// wall_approach for the warning timing, issue 10 §2).
+// The built-in library: exactly these sixteen scenes (issue 2, §2; scanner_sweep and
+// wall_approach for the warning timing, issue 10 §2; cluttered_floor and low_platform for
+// Figs. 5.2 and 5.3, issue 11 §1).
 const std::vector<std::string> kLibrary = {
-    "carpet_far",     "corridor",   "empty_room",    "height_sweep",  "large_table",
-    "office_clutter", "overhang",   "rolled_device", "scanner_sweep", "stairs_down",
-    "stairs_up",      "thin_poles", "tilt_sweep",    "wall_approach"};
+    "carpet_far",   "cluttered_floor", "corridor",      "empty_room",
+    "height_sweep", "large_table",     "low_platform",  "office_clutter",
+    "overhang",     "rolled_device",   "scanner_sweep", "stairs_down",
+    "stairs_up",    "thin_poles",      "tilt_sweep",    "wall_approach"};
 
-TEST(Library, HasTheFourteenScenesSortedByName) {
+TEST(Library, HasTheSixteenScenesSortedByName) {
   std::vector<std::string> names;
   for (const LibraryEntry& e : ListLibrary()) {
     names.push_back(e.name);

@@ -1,0 +1,101 @@
+#include "eval/params_file.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "scenes/yaml_reader.h"
+
+namespace vwc::eval {
+
+namespace {
+
+using scenes::Bounds;
+using scenes::YamlNode;
+
+void ReadLine(const YamlNode& n, core::LineSearchParams& p) {
+  n.AllowKeys({"scaling", "canny_low", "canny_high", "hough_votes_per_row", "hough_rho_px",
+               "hough_theta_deg", "border_tolerance_bins"});
+  if (const auto s = n.Optional("scaling"))
+    p.scaling = *core::CountScalingFromName(s->AsChoice({"raw", "log"}));
+  // Canny's thresholds on the 8-bit image's Sobel gradient (L1 norm, at most 8 x 255)
+  p.canny_low = n.Double("canny_low", p.canny_low, Bounds::Between(0, 2040));
+  p.canny_high = n.Double("canny_high", p.canny_high, Bounds::Between(0, 2040));
+  p.hough_votes_per_row =
+      n.Double("hough_votes_per_row", p.hough_votes_per_row, Bounds::Between(0, 1));
+  p.hough_rho_px = n.Double("hough_rho_px", p.hough_rho_px, Bounds::Between(0.1, 16));
+  p.hough_theta_deg = n.Double("hough_theta_deg", p.hough_theta_deg, Bounds::Between(0.05, 5));
+  p.border_tolerance_bins =
+      n.Double("border_tolerance_bins", p.border_tolerance_bins, Bounds::Between(0, 64));
+  if (p.canny_low > p.canny_high) n.Fail("canny_low is above canny_high");
+}
+
+void ReadMask(const YamlNode& n, core::MaskParams& p) {
+  n.AllowKeys({"half_width_bins", "all_accepted_lines"});
+  p.half_width_bins = n.Int("half_width_bins", p.half_width_bins, Bounds::Between(0, 64));
+  p.all_accepted_lines = n.Bool("all_accepted_lines", p.all_accepted_lines);
+}
+
+void ReadRansac(const YamlNode& n, core::RansacParams& p) {
+  n.AllowKeys({"distance_threshold_m", "max_iterations", "max_points", "y_filter_m"});
+  p.distance_threshold_m =
+      n.Double("distance_threshold_m", p.distance_threshold_m, Bounds::Between(0.001, 0.5));
+  p.max_iterations = n.Int("max_iterations", p.max_iterations, Bounds::Between(1, 100000));
+  p.max_points = n.Int("max_points", p.max_points, Bounds::Between(3, 10000000));
+  // the device frame's y is up: the filter lies below the device
+  p.y_filter_m = n.Double("y_filter_m", p.y_filter_m, Bounds::Between(-3, 0));
+}
+
+void ReadCph(const YamlNode& n, core::PolarHistogramParams& p) {
+  n.AllowKeys({"min_count"});
+  p.min_count = n.Int("min_count", p.min_count, Bounds::Between(1, 10000));
+}
+
+core::PipelineParams Read(const YamlNode& root, core::PipelineParams p) {
+  if (!root.IsMap()) root.Fail("expected a map of line, mask, ransac and cph");
+  root.AllowKeys({"line", "mask", "ransac", "cph"});
+  if (const auto n = root.Optional("line")) ReadLine(*n, p.ground.line);
+  if (const auto n = root.Optional("mask")) ReadMask(*n, p.ground.mask);
+  if (const auto n = root.Optional("ransac")) ReadRansac(*n, p.ground.ransac);
+  if (const auto n = root.Optional("cph")) ReadCph(*n, p.cph);
+  return p;
+}
+
+}  // namespace
+
+core::PipelineParams LoadPipelineParams(const std::filesystem::path& path,
+                                        core::PipelineParams base) {
+  return Read(YamlNode::Load(path), std::move(base));
+}
+
+core::PipelineParams ParsePipelineParams(const std::string& text,
+                                         const std::filesystem::path& file_name,
+                                         core::PipelineParams base) {
+  return Read(YamlNode::Parse(text, file_name), std::move(base));
+}
+
+std::string PipelineParamsYaml(const core::PipelineParams& params, const std::string& header) {
+  const core::GroundDetectionParams& g = params.ground;
+  std::ostringstream out;
+  out << std::setprecision(9) << header;
+  out << "line:\n"
+      << "  scaling: " << core::CountScalingName(g.line.scaling) << "\n"
+      << "  canny_low: " << g.line.canny_low << "\n"
+      << "  canny_high: " << g.line.canny_high << "\n"
+      << "  hough_votes_per_row: " << g.line.hough_votes_per_row << "\n"
+      << "  hough_rho_px: " << g.line.hough_rho_px << "\n"
+      << "  hough_theta_deg: " << g.line.hough_theta_deg << "\n"
+      << "  border_tolerance_bins: " << g.line.border_tolerance_bins << "\n"
+      << "mask:\n"
+      << "  half_width_bins: " << g.mask.half_width_bins << "\n"
+      << "  all_accepted_lines: " << (g.mask.all_accepted_lines ? "true" : "false") << "\n"
+      << "ransac:\n"
+      << "  distance_threshold_m: " << g.ransac.distance_threshold_m << "\n"
+      << "  max_iterations: " << g.ransac.max_iterations << "\n"
+      << "  max_points: " << g.ransac.max_points << "\n"
+      << "  y_filter_m: " << g.ransac.y_filter_m << "\n"
+      << "cph:\n"
+      << "  min_count: " << params.cph.min_count << "\n";
+  return out.str();
+}
+
+}  // namespace vwc::eval

@@ -1,0 +1,32 @@
+// The pipeline parameters the thesis leaves open, as a file: what `vwc tune` writes and
+// `vwc eval --params FILE` (and `vwc run`, `vwc bench`) read. Only those fields may appear; the
+// thesis's own constants (f*B, 256 bins, the +-1 deg window, 0.8-1.3 m, 30 %, 7 cm, 5 deg) are
+// not parameters of a file (issue 11 §1).
+//
+//   line:   {scaling: raw|log, canny_low, canny_high, hough_votes_per_row, hough_rho_px,
+//            hough_theta_deg, border_tolerance_bins}
+//   mask:   {half_width_bins, all_accepted_lines}
+//   ransac: {distance_threshold_m, max_iterations, max_points, y_filter_m}
+//   cph:    {min_count}
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/pipeline.h"
+
+namespace vwc::eval {
+
+// `base` with the file's values. Throws scenes::SceneError "FILE:LINE:COL: field: what" on a
+// missing or unreadable file, an unknown key, or a value out of its range.
+core::PipelineParams LoadPipelineParams(const std::filesystem::path& path,
+                                        core::PipelineParams base = {});
+// The same from text (its errors name `file_name`).
+core::PipelineParams ParsePipelineParams(const std::string& text,
+                                         const std::filesystem::path& file_name,
+                                         core::PipelineParams base = {});
+
+// The open parameters of `params` in the file's format, after `header` (comment lines).
+std::string PipelineParamsYaml(const core::PipelineParams& params, const std::string& header);
+
+}  // namespace vwc::eval

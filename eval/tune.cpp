@@ -1,0 +1,196 @@
+#include "eval/tune.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "eval/params_json.h"
+
+namespace vwc::eval {
+
+namespace {
+
+// splitmix64 (Steele et al. 2014): the counter RNG of the draws.
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// The draws of one trial: uniform in [0, 1), one after another.
+class Draws {
+ public:
+  Draws(std::uint64_t seed, int trial) : state_(Mix(seed) ^ Mix(0x7475ull + trial)) {}
+  double Uniform() { return static_cast<double>(Mix(state_++) >> 11) * 0x1p-53; }
+  double Between(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  template <typename T, std::size_t N>
+  T Pick(const std::array<T, N>& choices) {
+    return choices[std::min<std::size_t>(N - 1, static_cast<std::size_t>(Uniform() * N))];
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+// The pooled metrics of the combined method in a report.
+Metrics CombinedMetrics(const Report& report) {
+  const std::vector<Counts> pooled = SummaryCounts(report);
+  for (std::size_t m = 0; m < report.methods.size(); ++m)
+    if (report.methods[m] == core::Method::kCombined) return MetricsOf(pooled[m]);
+  throw std::logic_error("tune: the report has no combined method");
+}
+
+// Whether a beats b: feasible first, then the higher pooled floor IoU.
+bool Better(const TrialResult& a, const TrialResult& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  return a.train.floor_iou.value_or(0) > b.train.floor_iou.value_or(0);
+}
+
+EvalOptions StageOptions(const TuneOptions& o, const core::PipelineParams& params,
+                         std::uint64_t seed, int seeds, std::vector<core::Method> methods) {
+  EvalOptions e = o.base;
+  e.pipeline = params;
+  e.seed = seed, e.seeds = seeds;
+  e.methods = std::move(methods);
+  e.progress = false;
+  return e;
+}
+
+nlohmann::ordered_json MetricsJson(const Metrics& m) {
+  return {{"floor_iou", m.floor_iou ? nlohmann::json(*m.floor_iou) : nlohmann::json()},
+          {"missed_warnings", m.missed_warnings},
+          {"false_warnings", m.false_warnings}};
+}
+
+// Per method of a held-out report: pooled and per scene floor IoU, missed and false warnings.
+nlohmann::ordered_json HeldOutJson(const Report& report) {
+  nlohmann::ordered_json out;
+  const std::vector<Counts> pooled = SummaryCounts(report);
+  for (std::size_t m = 0; m < report.methods.size(); ++m) {
+    nlohmann::ordered_json scenes;
+    for (const SceneReport& s : report.scenes)
+      scenes[s.scene] = MetricsJson(MetricsOf(s.methods[m].counts));
+    out[std::string(core::MethodName(report.methods[m]))] = {
+        {"pooled", MetricsJson(MetricsOf(pooled[m]))}, {"scenes", scenes}};
+  }
+  return out;
+}
+
+}  // namespace
+
+bool TuneOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (budget < 1) return fail("budget must be at least 1");
+  if (train_seeds < 1 || test_seeds < 1) return fail("seeds: at least one training and one test");
+  // the held-out seeds must not overlap the training ones
+  const std::uint64_t train_end = train_seed + train_seeds, test_end = test_seed + test_seeds;
+  if (test_seed < train_end && train_seed < test_end)
+    return fail("the test seeds overlap the training seeds");
+  return base.IsValid(error);
+}
+
+core::PipelineParams TrialParams(const core::PipelineParams& base, std::uint64_t search_seed,
+                                 int trial) {
+  if (trial == 0) return base;
+  Draws d(search_seed, trial);
+  // which parameters this trial redraws: each with probability 2 / 15 (two on average, at least
+  // one), the others keep the base's values, so that the trials explore around the base set
+  // instead of far from it in all fifteen dimensions at once
+  constexpr int kParameters = 15;
+  std::array<bool, kParameters> redraw{};
+  for (bool& r : redraw) r = d.Uniform() < 2.0 / kParameters;
+  redraw[static_cast<std::size_t>(d.Uniform() * kParameters)] = true;
+  core::PipelineParams p = base;
+  core::LineSearchParams& line = p.ground.line;
+  core::RansacParams& ransac = p.ground.ransac;
+  int k = 0;
+  // the 8-bit image and Canny's thresholds on it (the high one 2-4 times the low, Canny 1986)
+  if (redraw[k++])
+    line.scaling = d.Pick(std::array{core::CountScaling::kRaw, core::CountScaling::kLog});
+  if (redraw[k++]) {
+    const double ratio = line.canny_high / line.canny_low;
+    line.canny_low = std::round(d.Between(5, 60));
+    line.canny_high = std::round(line.canny_low * ratio);
+  }
+  if (redraw[k++]) line.canny_high = std::round(line.canny_low * d.Between(2, 4));
+  // Hough: votes as a fraction of the rows, the accumulator's resolution, the border slack
+  if (redraw[k++]) line.hough_votes_per_row = d.Between(0.05, 0.25);
+  if (redraw[k++]) line.hough_rho_px = d.Pick(std::array{0.5, 1.0, 2.0});
+  if (redraw[k++]) line.hough_theta_deg = d.Pick(std::array{0.1, 0.25, 0.5});
+  if (redraw[k++]) line.border_tolerance_bins = std::round(d.Between(2, 12));
+  // the mask
+  if (redraw[k++]) p.ground.mask.half_width_bins = d.Pick(std::array{1, 2, 3, 4});
+  if (redraw[k++]) p.ground.mask.all_accepted_lines = d.Pick(std::array{true, false});
+  // RANSAC
+  if (redraw[k++]) ransac.distance_threshold_m = d.Between(0.01, 0.06);
+  if (redraw[k++]) ransac.max_iterations = d.Pick(std::array{100, 200, 400});
+  if (redraw[k++]) ransac.max_points = d.Pick(std::array{1500, 3000, 6000});
+  if (redraw[k++]) ransac.y_filter_m = d.Between(-0.8, -0.3);
+  // the CPH's outlier filter
+  if (redraw[k++]) p.cph.min_count = d.Pick(std::array{1, 2, 3, 4, 5, 6});
+  // (the fifteenth: both Canny thresholds at once, their ratio kept)
+  if (redraw[k++]) {
+    const double scale = d.Between(0.5, 2.5);
+    line.canny_low = std::round(std::clamp(line.canny_low * scale, 5.0, 60.0));
+    line.canny_high = std::round(std::clamp(line.canny_high * scale, 10.0, 240.0));
+  }
+  return p;
+}
+
+TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& o,
+                   const std::function<void(const TrialResult&)>& progress) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("tune: " + why);
+  TuneResult result;
+  // every trial on the training seeds, the combined method
+  for (int t = 0; t < o.budget; ++t) {
+    TrialResult trial{t, TrialParams(o.base.pipeline, o.search_seed, t), {}, false};
+    const EvalOptions e =
+        StageOptions(o, trial.params, o.train_seed, o.train_seeds, {core::Method::kCombined});
+    trial.train = CombinedMetrics(RunEvaluation(scenes, e).report);
+    trial.feasible = trial.train.missed_warnings == 0;
+    if (progress) progress(trial);
+    result.trials.push_back(trial);
+    if (Better(trial, result.trials[result.best])) result.best = t;
+  }
+  // the chosen and the base set on the held-out seeds, every method
+  const std::vector<core::Method> methods = o.base.methods;
+  result.test_best = RunEvaluation(scenes, StageOptions(o, result.trials[result.best].params,
+                                                        o.test_seed, o.test_seeds, methods))
+                         .report;
+  result.test_base = RunEvaluation(scenes, StageOptions(o, result.trials[0].params, o.test_seed,
+                                                        o.test_seeds, methods))
+                         .report;
+  return result;
+}
+
+nlohmann::ordered_json TuneJson(const TuneResult& result, const TuneOptions& o) {
+  nlohmann::ordered_json trials = nlohmann::ordered_json::array();
+  for (const TrialResult& t : result.trials)
+    trials.push_back({{"trial", t.trial},
+                      {"params", ToJson(t.params)},
+                      {"train", MetricsJson(t.train)},
+                      {"feasible", t.feasible}});
+  nlohmann::ordered_json scene_names = nlohmann::ordered_json::array();
+  for (const SceneReport& s : result.test_best.scenes) scene_names.push_back(s.scene);
+  return {
+      {"objective",
+       "pooled floor IoU of the combined method over the training scenes and seeds, among "
+       "the sets with zero missed warnings"},
+      {"scenes", scene_names},
+      {"train_seeds", {o.train_seed, o.train_seed + o.train_seeds - 1}},
+      {"test_seeds", {o.test_seed, o.test_seed + o.test_seeds - 1}},
+      {"frames_limit", o.base.frames},
+      {"budget", o.budget},
+      {"search_seed", o.search_seed},
+      {"best_trial", result.trials[result.best].trial},
+      {"trials", trials},
+      {"test", {{"best", HeldOutJson(result.test_best)}, {"base", HeldOutJson(result.test_base)}}}};
+}
+
+}  // namespace vwc::eval

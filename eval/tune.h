@@ -1,0 +1,57 @@
+// `vwc tune`: a seeded random search over the pipeline parameters the thesis leaves open
+// (eval/params_file.h), on training seeds of the scene library, with the figures of the chosen
+// set on held-out seeds (issue 11 §1).
+//
+// Objective: the combined method's pooled floor IoU over every training scene and seed, among
+// the parameter sets with zero missed warnings; ties go to the earlier trial. Trial 0 is the
+// base set (the code's defaults); trial t > 0 redraws a few of the base's parameters (two on
+// average) from the search space by a counter RNG on (search seed, t) alone, so every trial is
+// independent of the others and of the order they run in.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "eval/runner.h"
+
+namespace vwc::eval {
+
+struct TuneOptions {
+  EvalOptions base;  // scenes' run options; methods, seed and seeds are set per stage below
+  std::uint64_t train_seed = 1;  // training seeds train_seed .. + train_seeds - 1
+  int train_seeds = 3;
+  std::uint64_t test_seed = 4;  // held-out seeds
+  int test_seeds = 3;
+  int budget = 24;                // trials, the base set included
+  std::uint64_t search_seed = 1;  // of the parameter draws
+  bool IsValid(std::string* error) const;
+};
+
+// Trial t's parameter set: the base for t = 0, else a draw from the search space.
+core::PipelineParams TrialParams(const core::PipelineParams& base, std::uint64_t search_seed,
+                                 int trial);
+
+struct TrialResult {
+  int trial = 0;
+  core::PipelineParams params;
+  Metrics train;          // the combined method, pooled over the training scenes and seeds
+  bool feasible = false;  // no missed warning
+};
+
+struct TuneResult {
+  std::vector<TrialResult> trials;
+  int best = 0;                 // index into trials
+  Report test_best, test_base;  // the held-out seeds, every method
+};
+
+// Runs the search and the held-out evaluation. `progress` (may be empty) hears each trial.
+TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& options,
+                   const std::function<void(const TrialResult&)>& progress = {});
+
+// The search as JSON: options, every trial's parameters and training figures, the choice, and
+// the held-out figures of the chosen and the base set per method.
+nlohmann::ordered_json TuneJson(const TuneResult& result, const TuneOptions& options);
+
+}  // namespace vwc::eval
