@@ -127,13 +127,16 @@ add_library(vwc_eval
   eval/calibration.cpp
   eval/sensor_validation.cpp
   eval/sensor_ablation.cpp
+  eval/depth_png.cpp
+  eval/real_recordings.cpp
 )
 target_include_directories(vwc_eval PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_eval PUBLIC vwc_core vwc_scenes vwc_renderer nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG)
 target_compile_definitions(vwc_eval PRIVATE
   VWC_PROFILE_DIR="${CMAKE_SOURCE_DIR}/renderer/profiles"
-  VWC_TOF_DATA_DIR="${CMAKE_SOURCE_DIR}/eval/data/tof")
+  VWC_TOF_DATA_DIR="${CMAKE_SOURCE_DIR}/eval/data/tof"
+  VWC_REAL_DIR="${CMAKE_SOURCE_DIR}/eval/real")
 vwc_target_policy(vwc_eval)
 
 # --- sim: the vwc command line (a library so tests can reach it, and a thin main) -------------
@@ -214,6 +217,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/run_command_test.cpp
   tests/sim/audio_test.cpp
   tests/sim/validate_command_test.cpp
+  tests/sim/depth_png_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
@@ -226,6 +230,7 @@ vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/calibration_test.cpp
   tests/eval/dependency_test.cpp
   tests/eval/sensor_validation_test.cpp
+  tests/eval/real_recordings_test.cpp
 )
 vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
   tests/eval/runner_test.cpp

@@ -78,6 +78,65 @@ const std::vector<BaselineMetric>& BaselineMetrics() {
   return metrics;
 }
 
+const std::vector<std::string>& RealBaselineMetrics() {
+  static const std::vector<std::string> metrics = {"floor_iou", "floor_precision", "floor_recall"};
+  return metrics;
+}
+
+namespace {
+
+std::optional<double> RealMetricByName(const Metrics& m, const std::string& name) {
+  if (name == "floor_iou") return m.floor_iou;
+  if (name == "floor_precision") return m.floor_precision;
+  if (name == "floor_recall") return m.floor_recall;
+  return std::nullopt;
+}
+
+bool IsRealMetric(const std::string& name) {
+  for (const std::string& m : RealBaselineMetrics())
+    if (m == name) return true;
+  return false;
+}
+
+// The real recordings against the baseline's: every device method both hold, each metric in the
+// bad direction beyond floor_iou's tolerance; what one side lacks is a note.
+void CompareReal(const Report& report, const Baseline& b, BaselineComparison& c) {
+  if (report.real.empty()) {
+    if (!b.real.empty()) c.notes.push_back("real recordings: not run (the baseline has them)");
+    return;
+  }
+  const auto tol = b.tolerance.find("floor_iou");
+  const double tolerance = tol != b.tolerance.end() ? tol->second : BaselineMetrics()[0].tolerance;
+  const BaselineMetric metric{"", true, tolerance};
+  for (const RealResult& r : report.real) {
+    const auto recording = b.real.find(r.recording);
+    if (recording == b.real.end()) {
+      c.notes.push_back("real " + r.recording + ": not in the baseline");
+      continue;
+    }
+    for (std::size_t m = 0; m < report.methods.size() && m < r.methods.size(); ++m) {
+      const std::string method(core::MethodName(report.methods[m]));
+      const auto values = recording->second.find(method);
+      if (values == recording->second.end()) {
+        c.notes.push_back("real " + r.recording + " " + method + ": not in the baseline");
+        continue;
+      }
+      const Metrics metrics = MetricsOf(r.methods[m].counts);
+      for (const auto& [name, base] : values->second) {
+        if (!base) continue;
+        BaselineMetric named = metric;
+        named.name = name.c_str();
+        ++c.compared;
+        if (auto x = Compare("real " + r.recording, method, named, RealMetricByName(metrics, name),
+                             *base, tolerance))
+          c.regressions.push_back(*x);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 Baseline BaselineOf(const Report& report) {
   Baseline b;
   b.frames_limit = report.frames_limit;
@@ -92,6 +151,13 @@ Baseline BaselineOf(const Report& report) {
       for (const BaselineMetric& m : BaselineMetrics())
         b.values[s.scene][std::string(core::MethodName(mr.method))][m.name] =
             MetricByName(metrics, m.name);
+    }
+  for (const RealResult& r : report.real)
+    for (std::size_t m = 0; m < report.methods.size() && m < r.methods.size(); ++m) {
+      const Metrics metrics = MetricsOf(r.methods[m].counts);
+      for (const std::string& name : RealBaselineMetrics())
+        b.real[r.recording][std::string(core::MethodName(report.methods[m]))][name] =
+            RealMetricByName(metrics, name);
     }
   return b;
 }
@@ -112,6 +178,14 @@ json ToJson(const Baseline& b) {
               {"timing", b.timing},
               {"tolerance", b.tolerance},
               {"scenes", scenes}};
+  if (!b.real.empty()) {
+    json real = json::object();
+    for (const auto& [recording, methods] : b.real)
+      for (const auto& [method, metrics] : methods)
+        for (const auto& [name, value] : metrics)
+          real[recording][method][name] = value ? json(*value) : json();
+    out["real"] = real;
+  }
   if (!b.sensor_ablation.is_null()) out["sensor_ablation"] = b.sensor_ablation;
   return out;
 }
@@ -137,6 +211,17 @@ Baseline BaselineFromJson(const json& j) {
         b.values[scene][method][name] =
             value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
       }
+  // older baselines have no real recordings
+  if (j.contains("real"))
+    for (const auto& [recording, methods] : j.at("real").items())
+      for (const auto& [method, metrics] : methods.items())
+        for (const auto& [name, value] : metrics.items()) {
+          if (!IsRealMetric(name))
+            throw std::runtime_error("baseline: real." + recording + "." + method +
+                                     ": unknown metric " + name);
+          b.real[recording][method][name] =
+              value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
+        }
   return b;
 }
 
@@ -222,6 +307,7 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
       }
     }
   }
+  CompareReal(report, b, c);
   AblationNotes(report, b, c);
   return c;
 }

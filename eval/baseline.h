@@ -21,6 +21,8 @@ struct BaselineMetric {
   bool timed = false;  // from the virtual clock: compared only under the same timing profile
 };
 const std::vector<BaselineMetric>& BaselineMetrics();
+// The metrics of a real recording a baseline holds; each falls with floor_iou's tolerance.
+const std::vector<std::string>& RealBaselineMetrics();
 
 struct Baseline {
   int frames_limit = 0;  // the sweep it was measured on: a baseline compares only to the same
@@ -30,6 +32,9 @@ struct Baseline {
   std::map<std::string, double> tolerance;  // per metric name
   // scene -> method -> metric -> value (empty optional: undefined in the baseline run)
   std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>> values;
+  // recording -> method -> metric (RealBaselineMetrics) of the real recordings (`--real`); the
+  // device's methods only (the peer is not one); empty when the run had none
+  std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>> real;
   // the sensitivity report of the run (`--ablate-sensor`, eval/sensor_ablation.h); null when it
   // had none. Its changes are notes, not regressions: it says why a method moved.
   nlohmann::json sensor_ablation;

@@ -413,6 +413,57 @@ std::string WorstFrames(const Report& r) {
   return out;
 }
 
+// --- real recordings ---------------------------------------------------------------------------
+
+std::string RealCells(const RealScore& s) {
+  const Metrics m = MetricsOf(s.counts);
+  return "<td>" + Opt(m.floor_iou) + "</td><td>" + Opt(m.floor_precision) + "</td><td>" +
+         Opt(m.floor_recall) + "</td><td>" + Fmt("%.1f", s.counts.pipeline_ms) + "</td>";
+}
+
+std::string RealSection(const Report& r) {
+  if (r.real.empty()) return "";
+  std::string out =
+      "<h2>Real recordings</h2>\n<p>vwc eval --real (eval/real/README.md): depth frames of other "
+      "cameras, each method against the floor plane of the manifest; truth = valid points within "
+      "7 cm of it. The methods run with the geometric Hough window, as for any camera without a "
+      "calibration. The last row of each recording, <b>" +
+      std::string(kPeerLabel) +
+      "</b>, is a plain PCL RANSAC plane over the whole cloud with its normal within 15&deg; of "
+      "gravity (core's RANSAC threshold and iterations): a point of comparison, not one of the "
+      "device's methods. Error view: correct floor green, false floor magenta, missed floor "
+      "yellow, other points grey, no return dark.</p>\n<table><tr><th class=l>recording</th>"
+      "<th class=l>method</th><th>floor IoU</th><th>precision</th><th>recall</th><th>ms</th>"
+      "<th class=l>plane</th></tr>\n";
+  for (const RealResult& x : r.real) {
+    for (std::size_t m = 0; m < r.methods.size() && m < x.methods.size(); ++m) {
+      const RealScore& s = x.methods[m];
+      const std::string plane = s.plane_height_m > 0
+                                    ? s.verdict + ", " + Fmt("%.2f", s.plane_height_m) + " m"
+                                    : s.verdict;
+      out += "<tr><td class=l>" + Escape(x.recording) + "</td><td class=l>" + Name(r.methods[m]) +
+             "</td>" + RealCells(s) + "<td class=l>" + Escape(plane) + "</td></tr>\n";
+    }
+    out += "<tr><td class=l>" + Escape(x.recording) + "</td><td class=l><i>" +
+           std::string(kPeerLabel) + "</i></td>" + RealCells(x.peer) + "<td class=l></td></tr>\n";
+  }
+  out += "</table>\n";
+  for (const RealResult& x : r.real) {
+    out += "<h3>" + Escape(x.recording) + "</h3>\n<div class=\"frames\">\n";
+    auto picture = [&](const std::string& name, const RealScore& s) {
+      if (s.overlay_png.empty()) return;
+      out += "<div class=\"frame\"><b>" + name + "</b>: IoU " + Opt(MetricsOf(s.counts).floor_iou) +
+             "<br>\n<img src=\"" + Escape(s.overlay_png) +
+             "\" alt=\"error view\" style=\"max-width:320px\"></div>\n";
+    };
+    for (std::size_t m = 0; m < r.methods.size() && m < x.methods.size(); ++m)
+      picture(Name(r.methods[m]), x.methods[m]);
+    picture("<i>" + std::string(kPeerLabel) + "</i>", x.peer);
+    out += "</div>\n";
+  }
+  return out;
+}
+
 std::string Header(const Report& r) {
   std::string methods;
   for (core::Method m : r.methods) methods += (methods.empty() ? "" : ", ") + Name(m);
@@ -483,7 +534,7 @@ std::string ReportHtml(const Report& r) {
   return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vwc eval report</title>" +
          std::string(kStyle) + "</head><body>\n" + Header(r) + SummaryTable(r) + ClaimsTable(r) +
          Charts(r) + SceneTable(r) + TimingTable(r) + StageTables(r) + WorstFrames(r) +
-         SensorValidationTables(r) + SensorAblationTable(r) + Protocol(r) +
+         RealSection(r) + SensorValidationTables(r) + SensorAblationTable(r) + Protocol(r) +
          "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) + "</pre>\n</body></html>\n";
 }
 

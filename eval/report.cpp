@@ -369,6 +369,8 @@ json ToJson(const Report& r) {
   const std::vector<Counts> pooled = SummaryCounts(r);
   for (std::size_t m = 0; m < r.methods.size(); ++m)
     summary[Key(r.methods[m])] = MetricsJson(pooled[m], r.timing_profile);
+  json real = json::array();
+  for (const RealResult& x : r.real) real.push_back(ToJson(x, r.methods));
   const ClaimRules rules;
   return {{"protocol", ProtocolJson(r.protocol)},
           {"params", json(r.params)},
@@ -382,6 +384,7 @@ json ToJson(const Report& r) {
           {"thesis", ToJson(ThesisClaims(r, rules), rules)},
           {"sensor_validation", json(r.sensor_validation)},
           {"sensor_ablation", json(r.sensor_ablation)},
+          {"real", real},
           {"run", RunJson(r)}};
 }
 
@@ -398,6 +401,9 @@ Report ReportFromJson(const json& j) {
   // reports written before the sensor validation have none
   if (j.contains("sensor_validation")) r.sensor_validation = nlohmann::json(j["sensor_validation"]);
   if (j.contains("sensor_ablation")) r.sensor_ablation = nlohmann::json(j["sensor_ablation"]);
+  // reports written before the real recordings have none
+  if (j.contains("real"))
+    for (const json& x : j["real"]) r.real.push_back(RealResultFromJson(x, r.methods));
   const json& run = Field(j, "run");
   for (const json& s : Field(j, "scenes")) {
     r.scenes.push_back(SceneFrom(s, r.methods));
@@ -419,6 +425,7 @@ json WithoutTiming(json j) {
     j.erase("run");
     j.erase("ms_per_frame");
     j.erase("pipeline_ms");
+    j.erase("ms");
     for (auto& [key, value] : j.items()) value = WithoutTiming(value);
   } else if (j.is_array()) {
     for (json& value : j) value = WithoutTiming(value);

@@ -5,8 +5,9 @@
 //   "scenes": [{"scene", "frames", "seeds", "methods": {"combined": {<Metrics>, "counts",
 //   "timing", "worst_frame"}, ...}, "floor_iou_series"}], "summary": {"combined": {<Metrics>,
 //   "counts", "timing"}}, "thesis": {"claims"}, "sensor_validation": [{"sensor", "cases": [...]}],
-//   "run": {timing}}. Timing lives in "run" and in the "ms_per_frame" and "pipeline_ms" fields only
-//   (WithoutTiming drops them); everything else is identical for a seed.
+//   "real": [{"recording", "methods": {"combined": {"floor_iou", ...}}, "peer"}], "run": {timing}}.
+//   Timing lives in "run" and in the "ms_per_frame" and "pipeline_ms" fields only (WithoutTiming
+//   drops them); everything else is identical for a seed.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +19,7 @@
 #include "core/ground_detection.h"
 #include "eval/bench.h"
 #include "eval/metrics.h"
+#include "eval/real_recordings.h"
 
 namespace vwc::eval {
 
@@ -79,7 +81,9 @@ struct Report {
   nlohmann::json sensor_validation = nlohmann::json::array();
   // the sensitivity report of `--ablate-sensor` (eval/sensor_ablation.h); null when not run
   nlohmann::json sensor_ablation;
-  std::string timing_profile;            // the virtual clock's profile (params.timing.name)
+  // the real recordings of `--real` (eval/real_recordings.h), in manifest order; empty when not run
+  std::vector<RealResult> real;
+  std::string timing_profile;  // the virtual clock's profile (params.timing.name)
   RunInfo run;
 };
 
@@ -96,7 +100,7 @@ nlohmann::json ToJson(const StageMedians& medians);
 nlohmann::ordered_json ToJson(const Report& report);
 // Reads a report written by ToJson. Throws std::runtime_error naming the missing field.
 Report ReportFromJson(const nlohmann::ordered_json& json);
-// The report without its timing fields ("run", "ms_per_frame", "pipeline_ms").
+// The report without its timing fields ("run", "ms_per_frame", "pipeline_ms", "ms").
 nlohmann::ordered_json WithoutTiming(nlohmann::ordered_json json);
 
 // Pools reports of shards of one sweep into the report of the whole sweep. Throws

@@ -128,6 +128,10 @@ Report MergeReports(const std::vector<Report>& shards) {
     }
   out.sensor_validation = nlohmann::json::array();
   for (const auto& [name, v] : validations) out.sensor_validation.push_back(v);
+  // the real recordings: run by one shard (vwc eval runs them in shard 0)
+  out.real.clear();
+  for (const Report& r : shards)
+    if (out.real.empty()) out.real = r.real;
   // how the shards ran, summed
   out.run = {};
   out.run.shard = "merged";

@@ -1,7 +1,5 @@
 #include "eval/sensor_validation.h"
 
-#include <png.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -299,40 +297,6 @@ std::string Figure(const std::optional<double>& x, const char* format) {
 std::string Verdict(const std::optional<bool>& b) { return !b ? "-" : (*b ? "yes" : "NO"); }
 
 }  // namespace
-
-DepthGrid ReadDepthPng(const std::filesystem::path& png, const core::Intrinsics& intrinsics,
-                       double metres_per_unit) {
-  const std::string where = png.string() + ": ";
-  // libpng's simplified reader; a 16-bit file without gamma chunks is read as linear, unchanged
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, png.c_str()))
-    throw std::runtime_error(where + "cannot read the depth PNG: " + image.message);
-  const bool gray16 =
-      (image.format & PNG_FORMAT_FLAG_COLOR) == 0 && (image.format & PNG_FORMAT_FLAG_LINEAR) != 0;
-  const int width = static_cast<int>(image.width), height = static_cast<int>(image.height);
-  std::vector<std::uint16_t> values;
-  if (gray16) {
-    image.format = PNG_FORMAT_LINEAR_Y;
-    values.resize(static_cast<std::size_t>(width) * height);
-    if (!png_image_finish_read(&image, nullptr, values.data(), 0, nullptr))
-      throw std::runtime_error(where + "cannot decode the depth PNG: " + image.message);
-  } else {
-    png_image_free(&image);
-    throw std::runtime_error(where + "not a 16-bit grey PNG");
-  }
-  if (width != intrinsics.width_px || height != intrinsics.height_px)
-    throw std::runtime_error(where + "size " + std::to_string(width) + "x" +
-                             std::to_string(height) + " is not the camera's " +
-                             std::to_string(intrinsics.width_px) + "x" +
-                             std::to_string(intrinsics.height_px));
-  DepthGrid grid{intrinsics, {}};
-  grid.z_m.reserve(values.size());
-  for (std::uint16_t x : values)
-    grid.z_m.push_back(x == 0 ? std::numeric_limits<float>::quiet_NaN()
-                              : static_cast<float>(x * metres_per_unit));
-  return grid;
-}
 
 core::Intrinsics TangoZenfoneArIntrinsics() {
   // 20171122163055.165-94478.413933571.yaml: d_fx, d_fy, d_cx, d_cy, d_distortion (k1 k2 p1 p2 k3)

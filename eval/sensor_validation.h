@@ -27,22 +27,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/intrinsics.h"
+#include "eval/depth_png.h"
 #include "renderer/sensor_profile.h"
 #include "scenes/scene.h"
 
 namespace vwc::eval {
-
-// An organized depth image: per pixel z along the optical axis in metres, NaN where invalid.
-struct DepthGrid {
-  core::Intrinsics intrinsics;  // the image's size, pinhole and distortion (core/intrinsics.h)
-  std::vector<float> z_m;       // row-major, width_px * height_px
-};
-
-// Reads a 16-bit grey PNG, multiplying each value by `metres_per_unit`. A value of 0 is invalid.
-// Throws std::runtime_error naming the file on a missing file, a file that cannot be decoded, or
-// a size that is not the intrinsics'.
-DepthGrid ReadDepthPng(const std::filesystem::path& png, const core::Intrinsics& intrinsics,
-                       double metres_per_unit);
 
 // The real frames' cameras, from the YAML files beside the frames (eval/data/tof/README.md).
 core::Intrinsics TangoZenfoneArIntrinsics();  // d_fx, d_cx, d_cy, d_distortion

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the evaluation's baseline check on a shortened run (the first 8
-# frames of every scene, exit 3 on a regression), then GoogleTest through CTest (the GL and audio
-# tests run on OSMesa and OpenAL's loopback device, no GPU or sound card needed).
+# frames of every scene, and the real recordings of eval/real/; exit 3 on a regression), then
+# GoogleTest through CTest (the GL and audio tests run on OSMesa and OpenAL's loopback device, no
+# GPU or sound card needed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh build
 baseline=0
-build/vwc eval --frames 8 --baseline eval/baseline_ci.json --report build/ci_report || baseline=$?
+build/vwc eval --real --frames 8 --baseline eval/baseline_ci.json --report build/ci_report || baseline=$?
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
 if ((baseline)); then
   echo "baseline check failed (exit $baseline): see above" >&2

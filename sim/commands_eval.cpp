@@ -12,6 +12,7 @@
 #include "eval/bench.h"
 #include "eval/calibration.h"
 #include "eval/html_report.h"
+#include "eval/real_recordings.h"
 #include "eval/report.h"
 #include "eval/runner.h"
 #include "eval/sensor_ablation.h"
@@ -20,6 +21,7 @@
 #include "scenes/scene_file.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
+#include "sim/frame_source.h"
 #include "sim/overlay.h"
 
 namespace vwc::sim {
@@ -50,6 +52,8 @@ struct EvalCliOptions {
   bool ablate_sensor = false;
   std::string timing = "phab2pro";
   bool thesis = false;
+  bool real = false;          // --real given
+  std::string real_manifest;  // its value; empty: eval/real/recordings.json
 };
 
 std::string ReadText(const fs::path& path) {
@@ -118,6 +122,8 @@ void WriteReportDir(const fs::path& dir, const eval::Report& report,
   for (const eval::Picture& p : pictures) WriteFileAtomic(staged.Path() / p.path, p.png);
   WriteFileAtomic(staged.Path() / "report.json", eval::ToJson(report).dump(1) + "\n");
   WriteFileAtomic(staged.Path() / "report.csv", eval::ReportCsv(report));
+  if (!report.real.empty())
+    WriteFileAtomic(staged.Path() / "real.csv", eval::RealCsv(report.real, report.methods));
   WriteFileAtomic(staged.Path() / "report.html", eval::ReportHtml(report));
   staged.Commit();
 }
@@ -153,6 +159,41 @@ void PrintSummary(const eval::Report& r, const fs::path& dir) {
   }
 }
 
+// The real recordings: floor IoU per recording and method, the peer last.
+void PrintReal(const eval::Report& r) {
+  if (r.real.empty()) return;
+  std::printf("real recordings (floor IoU against the manifest's plane, 7 cm band):\n%-14s",
+              "recording");
+  for (core::Method m : r.methods) std::printf(" %11s", std::string(core::MethodName(m)).c_str());
+  std::printf(" %11s\n", "peer*");
+  auto iou = [](const eval::RealScore& s) {
+    const std::optional<double> x = eval::MetricsOf(s.counts).floor_iou;
+    return x ? *x : std::nan("");
+  };
+  for (const eval::RealResult& x : r.real) {
+    std::printf("%-14s", x.recording.c_str());
+    for (const eval::RealScore& s : x.methods) std::printf(" %11.4f", iou(s));
+    std::printf(" %11.4f\n", iou(x.peer));
+  }
+  std::printf("* %s\n", eval::kPeerLabel);
+}
+
+// Every method and the peer on every recording of the manifest (its frames read here: PCDs need
+// sim's PCL module), the error views among the report's pictures.
+void RunReal(const eval::RealManifest& manifest, eval::EvalOutput& out) {
+  const auto error_png =
+      [](const core::OrganizedCloud& image, const std::vector<core::PointLabel>& labels,
+         const std::vector<bool>& truth) { return ErrorOverlayPng(image, labels, truth); };
+  for (const eval::RealRecording& recording : manifest.recordings) {
+    const core::SensorFrame frame = RecordingFrame(recording);
+    eval::RealScored scored = eval::ScoreRecording(recording, frame, out.report.methods, error_png);
+    out.report.real.push_back(std::move(scored.result));
+    for (eval::RealPicture& p : scored.pictures)
+      out.pictures.push_back({std::move(p.path), std::move(p.png)});
+    std::fprintf(stderr, "eval: real %s done\n", recording.name.c_str());
+  }
+}
+
 void PrintThesis(const eval::Report& r) {
   std::printf("\n§5.1 claims (pooled floor IoU combined / vdisparity / ransac):\n");
   for (const eval::Claim& c : eval::ThesisClaims(r))
@@ -185,6 +226,11 @@ int RunEval(const EvalCliOptions& o) {
   std::vector<std::string> names = o.scenes;
   if (names.empty() && o.thesis) names = eval::ThesisScenes();
   const std::vector<scenes::Scene> scenes = eval::LoadScenes(names);
+  // the real recordings' manifest, checked before the sweep (shard 0 runs them)
+  std::optional<eval::RealManifest> manifest;
+  if (o.real && options.shard_index == 0)
+    manifest = eval::ReadRealManifest(o.real_manifest.empty() ? eval::DefaultRealManifest()
+                                                              : fs::path(o.real_manifest));
   eval::PictureHooks hooks;
   hooks.overlay_png = [](const core::GroundDetectionResult& r) { return OverlayPng(r); };
   hooks.vdisparity_png = [](const core::GroundDetectionResult& r) { return VDisparityPng(r); };
@@ -192,6 +238,7 @@ int RunEval(const EvalCliOptions& o) {
   // the scenes' sensors against the real frames: 2 frames per case, about 1 s per profile
   out.report.sensor_validation =
       eval::ValidateSensorsOf(scenes, o.sensor, o.seed, kValidationFrames);
+  if (manifest) RunReal(*manifest, out);
   // the sensitivity report: the sweep again with each sensor effect off in turn
   if (o.ablate_sensor) {
     std::fprintf(stderr, "eval: --ablate-sensor: the sweep once per effect of the sensor\n");
@@ -203,6 +250,7 @@ int RunEval(const EvalCliOptions& o) {
   out.report.run.peak_rss_mb = eval::PeakRssMb();
   WriteReportDir(o.report_dir, out.report, out.pictures);
   PrintSummary(out.report, o.report_dir);
+  PrintReal(out.report);
   if (o.thesis) PrintThesis(out.report);
   if (!o.write_baseline.empty()) {
     WriteFileAtomic(o.write_baseline, eval::ToJson(eval::BaselineOf(out.report)).dump(2) + "\n");
@@ -315,7 +363,18 @@ Command AddEvalCommand(CLI::App& app) {
                 "\"sensor_ablation\", report.html)");
   cmd->add_flag("--thesis", o->thesis,
                 "The thesis side by side: §5.1 claims and Tables 5.1/5.2 (default scenes: §5.1's)");
-  return {cmd, [o] { return RunEval(*o); }};
+  CLI::Option* real =
+      cmd->add_option("--real", o->real_manifest,
+                      "Also score every method, and a gravity-RANSAC peer that is not a device "
+                      "method, on the real recordings of a manifest (default "
+                      "eval/real/recordings.json; eval/real/README.md): report.json \"real\", "
+                      "real.csv, report.html, the baselines. Without a value put it last or "
+                      "before another option, or write --real=FILE")
+          ->expected(0, 1);
+  return {cmd, [o, real] {
+            o->real = real->count() > 0;
+            return RunEval(*o);
+          }};
 }
 
 Command AddReportCommand(CLI::App& app) {

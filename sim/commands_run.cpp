@@ -1,4 +1,4 @@
-// `vwc run`: the device pipeline over a scene, a folder of rendered frames, or a PCD.
+// `vwc run`: the device pipeline over a scene, a folder of rendered frames, a PCD or a depth PNG.
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -23,8 +23,10 @@ using nlohmann::json;
 namespace {
 
 struct RunOptions {
-  std::string source;  // scene name, scene file or frames folder
-  std::string cloud;   // or a PCD
+  std::string source;      // scene name, scene file or frames folder
+  std::string cloud;       // or a PCD
+  std::string depth;       // or a 16-bit depth PNG
+  double depth_scale = 0;  // the PNG's stored units per metre (TUM RGB-D: 5000)
   std::string intrinsics, gravity, size;
   std::string method = "combined";
   std::string window;  // thesis | geometric; empty: what the source's camera calls for
@@ -49,7 +51,16 @@ std::unique_ptr<FrameSource> Open(const RunOptions& o) {
     return OpenCloud(o.cloud, ParseIntrinsicsOption(o.intrinsics), ParseGravityOption(o.gravity),
                      o.size);
   }
-  if (o.source.empty()) throw InputError("give a scene, a frames folder, or --cloud FILE.pcd");
+  if (!o.depth.empty()) {
+    if (!o.cloud.empty()) throw InputError("--depth: not together with --cloud");
+    if (o.intrinsics.empty()) throw InputError("--depth needs --intrinsics fx,fy,cx,cy[,...]");
+    if (o.gravity.empty()) throw InputError("--depth needs --gravity gx,gy,gz");
+    if (o.depth_scale == 0) throw InputError("--depth needs --depth-scale (units per metre)");
+    return OpenDepthPng(o.depth, o.depth_scale, ParseIntrinsicsOption(o.intrinsics),
+                        ParseGravityOption(o.gravity));
+  }
+  if (o.source.empty())
+    throw InputError("give a scene, a frames folder, --cloud FILE.pcd or --depth FILE.png");
   return OpenSceneOrFrames(o.source, {o.seed, true, o.frames, true, o.sensor});
 }
 
@@ -124,12 +135,20 @@ int Run(const RunOptions& o) {
 Command AddRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Run the device pipeline on a scene, a folder written by `vwc render`, or a PCD file");
+      "run",
+      "Run the device pipeline on a scene, a folder written by `vwc render`, a PCD or a depth PNG");
   cmd->add_option("source", o->source, "Library scene, scene file, or frames folder");
   cmd->add_option("--cloud", o->cloud, "A PCD file from any depth camera (organized or not)");
-  cmd->add_option("--intrinsics", o->intrinsics, "With --cloud: fx,fy,cx,cy[,k1,k2,p1,p2,k3]");
+  cmd->add_option("--depth", o->depth,
+                  "A 16-bit grey depth PNG from any depth camera (0 = no reading), with "
+                  "--depth-scale, --intrinsics and --gravity");
+  cmd->add_option("--depth-scale", o->depth_scale,
+                  "With --depth: stored units per metre (TUM RGB-D 5000, millimetres 1000)");
+  cmd->add_option("--intrinsics", o->intrinsics,
+                  "With --cloud or --depth: fx,fy,cx,cy[,k1,k2,p1,p2,k3]");
   cmd->add_option("--gravity", o->gravity,
-                  "With --cloud: gravity in the camera frame gx,gy,gz (pointing down, any length)");
+                  "With --cloud or --depth: gravity in the camera frame gx,gy,gz (pointing down, "
+                  "any length)");
   cmd->add_option("--size", o->size, "With an unorganized --cloud: image size WxH");
   cmd->add_option("--method", o->method, "combined (the thesis), vdisparity or ransac")
       ->check(CLI::IsMember({"combined", "vdisparity", "ransac"}));

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "eval/depth_png.h"
 #include "renderer/sensor_profile.h"
 #include "scenes/scene_file.h"
 #include "sim/frame_io.h"
@@ -253,6 +254,39 @@ std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd, core::I
   const auto& z = data.columns.at("z");
   for (std::size_t i = 0; i < data.points; ++i) frame.points[i] = {x[i], y[i], z[i], 1.0f};
   return std::make_unique<CloudSource>(pcd.stem().string(), std::move(frame));
+}
+
+std::unique_ptr<FrameSource> OpenDepthPng(const std::filesystem::path& png, double depth_scale,
+                                          core::Intrinsics K,
+                                          const Eigen::Vector3d& gravity_camera) {
+  if (!std::isfinite(depth_scale) || !(depth_scale > 0))
+    throw InputError("--depth-scale: must be a positive number of stored units per metre");
+  // the stored image sets the size; 0 is no reading
+  eval::Gray16Image image;
+  try {
+    image = eval::ReadGray16Png(png);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  const eval::DepthGrid grid = eval::DepthGridOf(image, K, 1.0 / depth_scale);
+  return std::make_unique<CloudSource>(png.stem().string(),
+                                       eval::FrameOfDepthGrid(grid, gravity_camera));
+}
+
+core::SensorFrame RecordingFrame(const eval::RealRecording& r) {
+  const std::string where = r.file.string() + " (recording " + r.name + "): ";
+  const int w = r.intrinsics.width_px, h = r.intrinsics.height_px;
+  const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  core::SensorFrame frame =
+      r.IsPng() ? OpenDepthPng(r.file, r.depth_scale, r.intrinsics, r.gravity_down)->Frame(0).frame
+                : OpenCloud(r.file, r.intrinsics, r.gravity_down, size)->Frame(0).frame;
+  // the image must be the manifest's: an organized PCD or a PNG brings its own size
+  const int fw = frame.grid_width_px > 0 ? frame.grid_width_px : frame.intrinsics.width_px;
+  const int fh = frame.grid_height_px > 0 ? frame.grid_height_px : frame.intrinsics.height_px;
+  if (fw != w || fh != h)
+    throw InputError(where + "the image is " + std::to_string(fw) + "x" + std::to_string(fh) +
+                     ", the manifest's width x height " + size);
+  return frame;
 }
 
 }  // namespace vwc::sim

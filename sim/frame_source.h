@@ -13,6 +13,7 @@
 #include "core/pipeline.h"
 #include "core/sensor_frame.h"
 #include "core/virtual_clock_runtime.h"
+#include "eval/real_recordings.h"
 #include "renderer/simulator.h"
 #include "renderer/tof_model.h"
 #include "scenes/scene.h"
@@ -80,5 +81,17 @@ std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd,
                                        core::Intrinsics intrinsics,
                                        const Eigen::Vector3d& gravity_camera,
                                        const std::string& size = "");
+
+// A 16-bit grey depth PNG from any depth camera (metres = value / depth_scale, 0 = no reading;
+// TUM RGB-D: 5000), back-projected through the intrinsics (image size: the PNG's) into an
+// organized frame. Throws InputError naming the file or option.
+std::unique_ptr<FrameSource> OpenDepthPng(const std::filesystem::path& png, double depth_scale,
+                                          core::Intrinsics intrinsics,
+                                          const Eigen::Vector3d& gravity_camera);
+
+// The frame of a manifest's recording (eval/real_recordings.h): its PCD or depth PNG with the
+// manifest's intrinsics and gravity. Throws InputError naming the file and the recording when the
+// image is not the manifest's width x height.
+core::SensorFrame RecordingFrame(const eval::RealRecording& recording);
 
 }  // namespace vwc::sim

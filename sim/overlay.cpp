@@ -30,8 +30,8 @@ std::string Encode(const cv::Mat& bgr, int scale) {
 
 void DrawLine(cv::Mat& img, const core::HoughLine& line, const cv::Scalar& color, int thickness) {
   const double rows = img.rows;
-  cv::line(img, cv::Point2d(line.XAtRow(0), 0), cv::Point2d(line.XAtRow(rows - 1), rows - 1),
-           color, thickness, cv::LINE_AA);
+  cv::line(img, cv::Point2d(line.XAtRow(0), 0), cv::Point2d(line.XAtRow(rows - 1), rows - 1), color,
+           thickness, cv::LINE_AA);
 }
 
 }  // namespace
@@ -48,6 +48,27 @@ std::string OverlayPng(const core::GroundDetectionResult& r, int scale) {
       const bool floor = r.labels[i] == core::PointLabel::kFloor;
       img.at<cv::Vec3b>(row, col) = floor ? cv::Vec3b(0, static_cast<uchar>(220 * s), 0)
                                           : cv::Vec3b(0, 0, static_cast<uchar>(230 * s));
+    }
+  return Encode(img, scale);
+}
+
+std::string ErrorOverlayPng(const core::OrganizedCloud& o,
+                            const std::vector<core::PointLabel>& labels,
+                            const std::vector<bool>& floor_truth, int scale) {
+  cv::Mat img(o.height_px, o.width_px, CV_8UC3, cv::Scalar(40, 40, 40));
+  for (int row = 0; row < o.height_px; ++row)
+    for (int col = 0; col < o.width_px; ++col) {
+      const std::size_t px = static_cast<std::size_t>(row) * o.width_px + col;
+      const std::int32_t i = o.point[px];
+      if (i < 0 || !std::isfinite(o.z_m[px])) continue;  // no return: uncoloured
+      const double s = Shade(o.z_m[px]);
+      const bool said = labels[i] == core::PointLabel::kFloor, truth = floor_truth[i];
+      // BGR: green hit, magenta false floor, yellow missed floor, grey the rest
+      const cv::Vec3b colour = said && truth    ? cv::Vec3b(0, 220, 0)
+                               : said && !truth ? cv::Vec3b(230, 0, 230)
+                               : truth          ? cv::Vec3b(0, 230, 230)
+                                                : cv::Vec3b(150, 150, 150);
+      img.at<cv::Vec3b>(row, col) = colour * s;
     }
   return Encode(img, scale);
 }

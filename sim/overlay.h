@@ -16,4 +16,10 @@ std::string OverlayPng(const core::GroundDetectionResult& result, int scale = 2)
 // window (blue: the theta range through the border-crossing bounds) and the chosen line (green).
 std::string VDisparityPng(const core::GroundDetectionResult& result, int scale = 2);
 
+// The error view of floor labels against a floor truth (per input point): correct floor green,
+// false floor magenta, missed floor yellow, every other point grey; no return dark.
+std::string ErrorOverlayPng(const core::OrganizedCloud& image,
+                            const std::vector<core::PointLabel>& labels,
+                            const std::vector<bool>& floor_truth, int scale = 1);
+
 }  // namespace vwc::sim

@@ -27,6 +27,57 @@ nlohmann::ordered_json ReadReport(const fs::path& dir) {
   if ((result).output.find("GlRenderer") != std::string::npos) \
     GTEST_SKIP() << "no OpenGL context: " << (result).output;
 
+TEST(EvalCommand, RealRecordingsGoIntoTheReportTheCsvTheHtmlAndTheBaseline) {
+  const fs::path tmp = TempDir("eval_real");
+  // a manifest of one recording: the project's TUM frame, by its absolute path
+  const fs::path real = fs::path(VWC_SOURCE_DIR) / "eval/real";
+  nlohmann::json manifest = nlohmann::json::parse(ReadAll(real / "recordings.json"));
+  nlohmann::json tum;
+  for (const nlohmann::json& r : manifest["recordings"])
+    if (r["name"] == "tum") tum = r;
+  tum["file"] = (real / "TUM_depth.png").string();
+  manifest["recordings"] = nlohmann::json::array({tum});
+  std::ofstream(tmp / "one.json") << manifest.dump();
+  const std::string run = "eval thin_poles --frames 1 --methods combined,ransac --real=" +
+                          (tmp / "one.json").string() + " --report " + (tmp / "r").string();
+  const sim::Result r = RunVwc(run + " --write-baseline " + (tmp / "b.json").string());
+  SKIP_WITHOUT_GL(r);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::ordered_json j = ReadReport(tmp / "r");
+  std::ifstream schema(std::string(VWC_SOURCE_DIR) + "/eval/report.schema.json");
+  EXPECT_EQ(testing::SchemaValidator(nlohmann::json::parse(schema)).Validate(j), "");
+  ASSERT_EQ(j["real"].size(), 1u);  // the manifest's one recording
+  const nlohmann::ordered_json& x = j["real"][0];
+  EXPECT_EQ(x["recording"], "tum");
+  for (const char* m : {"combined", "ransac"}) {  // the methods asked for, each with its scores
+    ASSERT_TRUE(x["methods"].contains(m)) << m;
+    for (const char* f : {"floor_iou", "floor_precision", "floor_recall", "ms"})
+      EXPECT_TRUE(x["methods"][m].contains(f)) << m << " " << f;
+    EXPECT_TRUE(fs::exists(tmp / "r" / x["methods"][m]["overlay_png"].get<std::string>())) << m;
+  }
+  EXPECT_EQ(x["peer"]["label"], "peer: gravity RANSAC (not a device method)");
+  EXPECT_TRUE(fs::exists(tmp / "r" / "real.csv"));
+  EXPECT_NE(ReadAll(tmp / "r" / "report.html").find("<h2>Real recordings</h2>"), std::string::npos);
+  // the baseline carries the real figures, and the same run passes against it
+  const nlohmann::json b = nlohmann::json::parse(ReadAll(tmp / "b.json"));
+  EXPECT_TRUE(b["real"]["tum"]["combined"].contains("floor_iou"));
+  EXPECT_FALSE(b["real"]["tum"].contains("peer_gravity_ransac"));  // the peer is no device method
+  const sim::Result again = RunVwc(run + " --baseline " + (tmp / "b.json").string());
+  EXPECT_EQ(again.status, 0) << again.output;
+}
+
+TEST(EvalCommand, ABadManifestFieldFailsBeforeTheSweep) {
+  const fs::path tmp = TempDir("eval_real_bad");
+  std::ofstream(tmp / "bad.json") << R"({"recordings": [{"name": "x", "file": "missing.pcd"}]})";
+  const sim::Result r = RunVwc("eval thin_poles --frames 1 --real=" + (tmp / "bad.json").string() +
+                               " --report " + (tmp / "r").string());
+  EXPECT_EQ(r.status, 1) << r.output;  // DESIGN.md: bad input
+  EXPECT_NE(r.output.find((tmp / "bad.json").string() + ": recordings[0] (x): file: "),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(tmp / "r"));  // no report written
+}
+
 TEST(EvalCommand, WritesTheThreeReportFilesAndPictures) {
   const fs::path dir = TempDir("eval_report") / "report";
   const sim::Result r = RunVwc("eval thin_poles --frames 2 --report " + dir.string());

@@ -8,6 +8,7 @@
 
 #include "sim/pcd_reader.h"
 #include "sim/pcd_writer.h"
+#include "sim/png_io.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
@@ -96,6 +97,56 @@ TEST(RunCommand, UnorganizedPcdIsOrganizedByTheIntrinsics) {
   int floor = 0;
   for (float label : out.columns.at("label")) floor += label == 1;
   EXPECT_GT(floor, 0.95 * out.points);  // the same floor, unorganized, is still floor
+}
+
+// The floor grid's depth as a 16-bit PNG in TUM's units (metres = value / 5000, 0 = no reading).
+fs::path WriteDepthPng(const fs::path& dir, const std::vector<float>& xyz, const Grid& g) {
+  std::vector<std::uint16_t> values;
+  for (std::size_t i = 2; i < xyz.size(); i += 3)
+    values.push_back(std::isnan(xyz[i]) ? 0 : static_cast<std::uint16_t>(std::lround(xyz[i] * 5000)));
+  const fs::path file = dir / "depth.png";
+  std::ofstream(file, std::ios::binary) << EncodePngGray16(g.width, g.height, values);
+  return file;
+}
+
+TEST(RunCommand, DepthPngRunsAsTheSamePcdDoes) {
+  const fs::path dir = TempDir("run_depth");
+  const Grid g;
+  std::vector<float> xyz = FloorGrid(g, 15, 1.0);
+  // beyond 13.1 m a PNG in TUM's units cannot hold the depth (65535 / 5000): no reading in both
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+    if (xyz[i + 2] > 13) xyz[i] = xyz[i + 1] = xyz[i + 2] = NAN;
+  const fs::path png = WriteDepthPng(dir, xyz, g);
+  const fs::path pcd = WritePcd(dir, xyz, g.width, g.height, true);
+  const std::string camera = " --intrinsics 60,60,31.5,23.5 --gravity " + Gravity(15, 9.81);
+  const Result depth = RunVwc("run --depth " + png.string() + " --depth-scale 5000" + camera +
+                              " --out " + (dir / "depth").string());
+  ASSERT_EQ(depth.status, 0) << depth.output;
+  const Result cloud =
+      RunVwc("run --cloud " + pcd.string() + camera + " --out " + (dir / "cloud").string());
+  ASSERT_EQ(cloud.status, 0) << cloud.output;
+  const auto frame = [](const fs::path& out) {
+    return nlohmann::json::parse(ReadAll(out / "run.json"))["frames"][0];
+  };
+  const nlohmann::json d = frame(dir / "depth"), c = frame(dir / "cloud");
+  // the same floor from its depth alone (0.2 mm steps): the same verdict, nearly every point
+  EXPECT_EQ(d["verdict"], c["verdict"]);
+  const double floor_d = d["floor_points"].get<double>(), floor_c = c["floor_points"].get<double>();
+  EXPECT_GT(floor_c, 0);
+  EXPECT_NEAR(floor_d, floor_c, 0.01 * floor_c);  // within 1 % of the PCD's floor
+  EXPECT_TRUE(fs::exists(dir / "depth" / "overlay_0000.png"));
+}
+
+TEST(RunCommand, DepthPngNeedsItsScale) {
+  const fs::path dir = TempDir("run_depth_scale");
+  const Grid g;
+  const fs::path png = WriteDepthPng(dir, FloorGrid(g, 15, 1.0), g);
+  const Result r = RunVwc("run --depth " + png.string() +
+                          " --intrinsics 60,60,31.5,23.5 --gravity 0,1,0 --out " +
+                          (dir / "out").string());
+  EXPECT_EQ(r.status, 1);  // DESIGN.md: bad input
+  EXPECT_NE(r.output.find("--depth needs --depth-scale"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));  // no half-written output
 }
 
 TEST(RunCommand, BadIntrinsicsFailWithOneMessageAndNoOutput) {

@@ -1,0 +1,371 @@
+#include "eval/real_recordings.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_perpendicular_plane.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/pipeline.h"
+
+namespace vwc::eval {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+// a plane normal is unit when its length is within this of 1 (manifests print 6 decimals)
+constexpr double kUnitNormalTolerance = 0.01;
+
+bool IsValidPoint(const core::PointXYZC& p) {
+  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.z_m) && p.z_m > 0;
+}
+
+// Where a message points: "FILE: recordings[i] (name): field: ".
+struct Where {
+  std::string manifest;
+  int index = -1;
+  std::string name;
+  [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
+    std::string at = manifest + ": ";
+    if (index >= 0)
+      at += "recordings[" + std::to_string(index) + "]" + (name.empty() ? "" : " (" + name + ")") +
+            ": ";
+    throw std::runtime_error(at + field + ": " + what);
+  }
+};
+
+const json& Required(const json& j, const char* field, const Where& where) {
+  if (!j.contains(field)) where.Fail(field, "missing");
+  return j.at(field);
+}
+
+// An array of exactly n finite numbers.
+std::vector<double> Numbers(const json& j, const char* field, std::size_t n, const Where& where) {
+  const json& v = Required(j, field, where);
+  const std::string expected = "expected " + std::to_string(n) + " finite numbers";
+  if (!v.is_array() || v.size() != n) where.Fail(field, expected);
+  std::vector<double> out;
+  for (const json& x : v) {
+    if (!x.is_number() || !std::isfinite(x.get<double>())) where.Fail(field, expected);
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
+int PositiveInt(const json& j, const char* field, const Where& where) {
+  const json& v = Required(j, field, where);
+  if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 100000)
+    where.Fail(field, "expected a positive whole number of pixels");
+  return v.get<int>();
+}
+
+RealRecording RecordingOf(const json& j, const fs::path& folder, const Where& where) {
+  RealRecording r;
+  r.name = where.name;
+  // the file, relative to the manifest
+  const json& file = Required(j, "file", where);
+  if (!file.is_string() || file.get<std::string>().empty()) where.Fail("file", "expected a path");
+  r.file = folder / file.get<std::string>();
+  if (!fs::is_regular_file(r.file)) where.Fail("file", r.file.string() + " does not exist");
+  if (j.contains("description") && j["description"].is_string())
+    r.description = j["description"].get<std::string>();
+  // the camera: size and pinhole
+  r.intrinsics.width_px = PositiveInt(j, "width", where);
+  r.intrinsics.height_px = PositiveInt(j, "height", where);
+  const std::vector<double> k = Numbers(j, "intrinsics", 4, where);
+  if (!(k[0] > 0) || !(k[1] > 0)) where.Fail("intrinsics", "focal lengths fx, fy must be positive");
+  r.intrinsics.fx_px = k[0], r.intrinsics.fy_px = k[1];
+  r.intrinsics.cx_px = k[2], r.intrinsics.cy_px = k[3];
+  r.intrinsics.k1 = r.intrinsics.k2 = r.intrinsics.p1 = r.intrinsics.p2 = r.intrinsics.k3 = 0;
+  // the floor plane, with a unit normal
+  const std::vector<double> p = Numbers(j, "floor_plane", 4, where);
+  r.floor_plane = Eigen::Vector4d(p[0], p[1], p[2], p[3]);
+  const double norm = r.floor_plane.head<3>().norm();
+  if (std::abs(norm - 1) > kUnitNormalTolerance)
+    where.Fail("floor_plane",
+               "the normal (a, b, c) has length " + std::to_string(norm) + ", expected 1");
+  // gravity, any non-zero length
+  const std::vector<double> g = Numbers(j, "gravity_down", 3, where);
+  r.gravity_down = Eigen::Vector3d(g[0], g[1], g[2]);
+  if (!(r.gravity_down.norm() > 0)) where.Fail("gravity_down", "must be a non-zero vector");
+  // a PNG's scale, and only a PNG's
+  const bool png = r.IsPng();
+  if (j.contains("depth_scale")) {
+    if (!png) where.Fail("depth_scale", "only for a 16-bit PNG file, not " + r.file.string());
+    const json& s = j.at("depth_scale");
+    if (!s.is_number() || !std::isfinite(s.get<double>()) || !(s.get<double>() > 0))
+      where.Fail("depth_scale", "expected a positive number of stored units per metre");
+    r.depth_scale = s.get<double>();
+  } else if (png) {
+    where.Fail("depth_scale", "missing (a PNG needs its units per metre, e.g. 5000 for TUM)");
+  }
+  return r;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string Key(core::Method m) { return std::string(core::MethodName(m)); }
+
+json Ratio(const std::optional<double>& x) { return x ? json(*x) : json(); }
+
+nlohmann::ordered_json ScoreJson(const RealScore& s, bool device) {
+  const Metrics m = MetricsOf(s.counts);
+  nlohmann::ordered_json j = {
+      {"floor_iou", Ratio(m.floor_iou)},       {"floor_precision", Ratio(m.floor_precision)},
+      {"floor_recall", Ratio(m.floor_recall)}, {"ms", s.counts.pipeline_ms},
+      {"floor_tp", s.counts.floor_tp},         {"floor_fp", s.counts.floor_fp},
+      {"floor_fn", s.counts.floor_fn},         {"floor_tn", s.counts.floor_tn}};
+  if (device) {
+    j["verdict"] = s.verdict;
+    j["plane_height_m"] = s.plane_height_m;
+  } else {
+    j["label"] = kPeerLabel;
+  }
+  j["overlay_png"] = s.overlay_png;
+  return j;
+}
+
+const nlohmann::ordered_json& Field(const nlohmann::ordered_json& j, const std::string& key) {
+  if (!j.is_object() || !j.contains(key))
+    throw std::runtime_error("real: missing field \"" + key + "\"");
+  return j.at(key);
+}
+
+RealScore ScoreFrom(const nlohmann::ordered_json& j, std::int64_t valid_points, bool device) {
+  RealScore s;
+  s.counts.frames = 1;
+  s.counts.valid_points = valid_points;
+  s.counts.floor_tp = Field(j, "floor_tp").get<std::int64_t>();
+  s.counts.floor_fp = Field(j, "floor_fp").get<std::int64_t>();
+  s.counts.floor_fn = Field(j, "floor_fn").get<std::int64_t>();
+  s.counts.floor_tn = Field(j, "floor_tn").get<std::int64_t>();
+  s.counts.pipeline_ms = Field(j, "ms").get<double>();
+  if (device) {
+    s.verdict = Field(j, "verdict").get<std::string>();
+    s.plane_height_m = Field(j, "plane_height_m").get<double>();
+  }
+  s.overlay_png = Field(j, "overlay_png").get<std::string>();
+  return s;
+}
+
+}  // namespace
+
+bool RealRecording::IsPng() const { return Lower(file.extension().string()) == ".png"; }
+
+RealManifest RealManifestFromJson(const json& j, const fs::path& path) {
+  const Where top{path.string(), -1, ""};
+  RealManifest m;
+  m.path = path;
+  if (!j.is_object()) top.Fail("(top level)", "expected an object with \"recordings\"");
+  if (j.contains("about") && j["about"].is_string()) m.about = j["about"].get<std::string>();
+  const json& list = Required(j, "recordings", top);
+  if (!list.is_array() || list.empty()) top.Fail("recordings", "expected a non-empty array");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Where where{path.string(), static_cast<int>(i), ""};
+    const json& r = list[i];
+    if (!r.is_object()) where.Fail("(entry)", "expected an object");
+    const json& name = Required(r, "name", where);
+    if (!name.is_string() || name.get<std::string>().empty()) where.Fail("name", "expected a name");
+    where.name = name.get<std::string>();
+    for (const RealRecording& before : m.recordings)
+      if (before.name == where.name) where.Fail("name", "repeated (names must be unique)");
+    m.recordings.push_back(RecordingOf(r, path.parent_path(), where));
+  }
+  return m;
+}
+
+RealManifest ReadRealManifest(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read the manifest");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json j;
+  try {
+    j = json::parse(ss.str());
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error(path.string() + ": not JSON: " + e.what());
+  }
+  return RealManifestFromJson(j, path);
+}
+
+fs::path DefaultRealManifest() {
+  if (const char* env = std::getenv("VWC_REAL_MANIFEST")) return env;
+  return fs::path(VWC_REAL_DIR) / "recordings.json";
+}
+
+std::vector<bool> FloorTruth(const core::SensorFrame& frame, const Eigen::Vector4d& plane,
+                             double band_m) {
+  std::vector<bool> truth(frame.points.size(), false);
+  for (std::size_t i = 0; i < frame.points.size(); ++i) {
+    const core::PointXYZC& p = frame.points[i];
+    if (!IsValidPoint(p)) continue;
+    // the point's distance to the plane (unit normal)
+    const double d = plane.head<3>().dot(Eigen::Vector3d(p.x_m, p.y_m, p.z_m)) + plane[3];
+    truth[i] = std::abs(d) <= band_m;
+  }
+  return truth;
+}
+
+Counts FloorCounts(const core::SensorFrame& frame, const std::vector<core::PointLabel>& labels,
+                   const std::vector<bool>& truth) {
+  Counts c;
+  c.frames = 1;
+  for (std::size_t i = 0; i < frame.points.size(); ++i) {
+    if (!IsValidPoint(frame.points[i])) continue;
+    ++c.valid_points;
+    const bool said = labels[i] == core::PointLabel::kFloor;
+    // floor is the positive class
+    if (said && truth[i]) ++c.floor_tp;
+    if (said && !truth[i]) ++c.floor_fp;
+    if (!said && truth[i]) ++c.floor_fn;
+    if (!said && !truth[i]) ++c.floor_tn;
+  }
+  return c;
+}
+
+std::vector<core::PointLabel> GravityRansacLabels(const core::SensorFrame& frame,
+                                                  const RealScoreParams& params) {
+  // the valid points, and where each came from
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<std::size_t> source;
+  for (std::size_t i = 0; i < frame.points.size(); ++i) {
+    const core::PointXYZC& p = frame.points[i];
+    if (!IsValidPoint(p)) continue;
+    cloud->push_back({p.x_m, p.y_m, p.z_m});
+    source.push_back(i);
+  }
+  std::vector<core::PointLabel> labels(frame.points.size(), core::PointLabel::kNoReturn);
+  for (std::size_t i : source) labels[i] = core::PointLabel::kObstacle;
+  if (cloud->size() < 3) return labels;
+  // RANSAC for a plane whose normal lies within the angle of gravity (PCL's fixed seed)
+  auto model =
+      std::make_shared<pcl::SampleConsensusModelPerpendicularPlane<pcl::PointXYZ>>(cloud, false);
+  model->setAxis(frame.gravity_camera.normalized().cast<float>());
+  model->setEpsAngle(params.peer_max_angle_deg * kDegToRad);
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, params.ransac.distance_threshold_m);
+  ransac.setMaxIterations(params.ransac.max_iterations);
+  if (!ransac.computeModel()) return labels;
+  Eigen::VectorXf coefficients;
+  ransac.getModelCoefficients(coefficients);
+  if (coefficients.size() != 4) return labels;
+  // floor: the points within the band of that plane
+  const Eigen::Vector3d n = coefficients.head<3>().cast<double>();
+  const double scale = n.norm();
+  for (std::size_t k = 0; k < source.size(); ++k) {
+    const pcl::PointXYZ& q = (*cloud)[k];
+    const double d = (n.dot(Eigen::Vector3d(q.x, q.y, q.z)) + coefficients[3]) / scale;
+    if (std::abs(d) <= params.floor_band_m) labels[source[k]] = core::PointLabel::kFloor;
+  }
+  return labels;
+}
+
+RealScored ScoreRecording(const RealRecording& recording, const core::SensorFrame& frame,
+                          const std::vector<core::Method>& methods, const ErrorPictureHook& picture,
+                          const RealScoreParams& params) {
+  RealScored out;
+  RealResult& r = out.result;
+  r.recording = recording.name;
+  // the truth: the manifest plane's band
+  const std::vector<bool> truth = FloorTruth(frame, recording.floor_plane, params.floor_band_m);
+  auto draw = [&](const core::OrganizedCloud& image, const std::vector<core::PointLabel>& labels,
+                  const std::string& key) {
+    if (!picture) return std::string();
+    const std::string path = "pictures/real_" + recording.name + "_" + key + ".png";
+    out.pictures.push_back({path, picture(image, labels, truth)});
+    return path;
+  };
+  // every method, as `vwc run --cloud` runs it: no calibrated Hough window for another camera
+  core::OrganizedCloud image;
+  for (core::Method m : methods) {
+    core::PipelineParams p;
+    p.ground.method = m;
+    p.ground.line.mode = core::WindowMode::kGeometric;
+    const core::FrameResult f = core::RunPipeline(frame, p);
+    RealScore s;
+    s.counts = FloorCounts(frame, f.ground.labels, truth);
+    s.counts.pipeline_ms = f.ground.times.total_ms + f.cph_ms;
+    s.verdict = std::string(core::VerdictName(f.ground.plane.verdict));
+    s.plane_height_m = f.ground.plane.height_m;
+    s.overlay_png = draw(f.ground.organized, f.ground.labels, Key(m));
+    if (image.point.empty()) image = f.ground.organized;
+    r.methods.push_back(s);
+  }
+  // the peer, on the same image
+  if (image.point.empty()) image = core::OrganizeFrame(frame);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<core::PointLabel> peer = GravityRansacLabels(frame, params);
+  const std::chrono::duration<double, std::milli> peer_ms =
+      std::chrono::steady_clock::now() - start;
+  r.peer.counts = FloorCounts(frame, peer, truth);
+  r.peer.counts.pipeline_ms = peer_ms.count();
+  r.peer.overlay_png = draw(image, peer, kPeerKey);
+  r.valid_points = r.peer.counts.valid_points;
+  r.floor_points = r.peer.counts.floor_tp + r.peer.counts.floor_fn;
+  return out;
+}
+
+nlohmann::ordered_json ToJson(const RealResult& r, const std::vector<core::Method>& methods) {
+  nlohmann::ordered_json by_method = nlohmann::ordered_json::object();
+  for (std::size_t m = 0; m < methods.size() && m < r.methods.size(); ++m)
+    by_method[Key(methods[m])] = ScoreJson(r.methods[m], true);
+  return {{"recording", r.recording},
+          {"valid_points", r.valid_points},
+          {"floor_points", r.floor_points},
+          {"methods", by_method},
+          {"peer", ScoreJson(r.peer, false)}};
+}
+
+RealResult RealResultFromJson(const nlohmann::ordered_json& j,
+                              const std::vector<core::Method>& methods) {
+  RealResult r;
+  r.recording = Field(j, "recording").get<std::string>();
+  r.valid_points = Field(j, "valid_points").get<std::int64_t>();
+  r.floor_points = Field(j, "floor_points").get<std::int64_t>();
+  const nlohmann::ordered_json& by_method = Field(j, "methods");
+  for (core::Method m : methods)
+    r.methods.push_back(ScoreFrom(Field(by_method, Key(m)), r.valid_points, true));
+  r.peer = ScoreFrom(Field(j, "peer"), r.valid_points, false);
+  return r;
+}
+
+std::string RealCsv(const std::vector<RealResult>& results,
+                    const std::vector<core::Method>& methods) {
+  std::ostringstream out;
+  out << "recording,method,floor_iou,floor_precision,floor_recall,ms,verdict,floor_tp,floor_fp,"
+         "floor_fn,floor_tn\n";
+  auto num = [](const std::optional<double>& x) {
+    if (!x) return std::string();
+    std::ostringstream s;
+    s.precision(6);
+    s << *x;
+    return s.str();
+  };
+  auto row = [&](const std::string& recording, const std::string& method, const RealScore& s) {
+    const Metrics m = MetricsOf(s.counts);
+    out << recording << ',' << method << ',' << num(m.floor_iou) << ',' << num(m.floor_precision)
+        << ',' << num(m.floor_recall) << ',' << num(s.counts.pipeline_ms) << ',' << s.verdict << ','
+        << s.counts.floor_tp << ',' << s.counts.floor_fp << ',' << s.counts.floor_fn << ','
+        << s.counts.floor_tn << '\n';
+  };
+  for (const RealResult& r : results) {
+    for (std::size_t m = 0; m < methods.size() && m < r.methods.size(); ++m)
+      row(r.recording, Key(methods[m]), r.methods[m]);
+    row(r.recording, kPeerKey, r.peer);
+  }
+  return out.str();
+}
+
+}  // namespace vwc::eval
