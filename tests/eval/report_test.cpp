@@ -144,6 +144,24 @@ TEST(MergeReports, PoolsTheShardsCounts) {
             WithoutTiming(ToJson(MergeReports({Shard(0), Shard(1)}))));
 }
 
+TEST(MergeReports, KeepsTheRealRecordingsOfTheShardThatRanThem) {
+  // vwc eval runs the real recordings in shard 0 only
+  Report zero = Shard(0);
+  RealResult tum;
+  tum.recording = "tum";
+  tum.methods.resize(AllMethods().size());
+  tum.methods[0].counts.floor_tp = 7;
+  zero.real.push_back(tum);
+  const Report merged = MergeReports({Shard(1), zero});
+  ASSERT_EQ(merged.real.size(), 1u);  // shard 0's one recording
+  EXPECT_EQ(merged.real[0].recording, "tum");
+  // and through report.json: the counts and the method order come back
+  const Report back = ReportFromJson(ToJson(merged));
+  ASSERT_EQ(back.real.size(), 1u);
+  EXPECT_EQ(back.real[0].methods[0].counts.floor_tp, 7);  // as set above
+  EXPECT_FALSE(WithoutTiming(ToJson(merged))["real"][0]["peer"].contains("ms"));  // timing
+}
+
 TEST(MergeReports, RejectsMissingRepeatedAndForeignShards) {
   EXPECT_THROW(MergeReports({Shard(0)}), std::runtime_error);            // seed 2 missing
   EXPECT_THROW(MergeReports({Shard(0), Shard(0)}), std::runtime_error);  // seed 1 twice
