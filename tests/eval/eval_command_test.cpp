@@ -38,8 +38,9 @@ TEST(EvalCommand, RealRecordingsGoIntoTheReportTheCsvTheHtmlAndTheBaseline) {
   tum["file"] = (real / "TUM_depth.png").string();
   manifest["recordings"] = nlohmann::json::array({tum});
   std::ofstream(tmp / "one.json") << manifest.dump();
-  const std::string run = "eval thin_poles --frames 1 --methods combined,ransac --real=" +
-                          (tmp / "one.json").string() + " --report " + (tmp / "r").string();
+  const std::string run =
+      "eval thin_poles --frames 1 --methods combined,ransac --real=" + (tmp / "one.json").string() +
+      " --report " + (tmp / "r").string();
   const sim::Result r = RunVwc(run + " --write-baseline " + (tmp / "b.json").string());
   SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;

@@ -158,7 +158,7 @@ TEST(MergeReports, KeepsTheRealRecordingsOfTheShardThatRanThem) {
   // and through report.json: the counts and the method order come back
   const Report back = ReportFromJson(ToJson(merged));
   ASSERT_EQ(back.real.size(), 1u);
-  EXPECT_EQ(back.real[0].methods[0].counts.floor_tp, 7);  // as set above
+  EXPECT_EQ(back.real[0].methods[0].counts.floor_tp, 7);                          // as set above
   EXPECT_FALSE(WithoutTiming(ToJson(merged))["real"][0]["peer"].contains("ms"));  // timing
 }
 

@@ -103,7 +103,8 @@ TEST(RunCommand, UnorganizedPcdIsOrganizedByTheIntrinsics) {
 fs::path WriteDepthPng(const fs::path& dir, const std::vector<float>& xyz, const Grid& g) {
   std::vector<std::uint16_t> values;
   for (std::size_t i = 2; i < xyz.size(); i += 3)
-    values.push_back(std::isnan(xyz[i]) ? 0 : static_cast<std::uint16_t>(std::lround(xyz[i] * 5000)));
+    values.push_back(std::isnan(xyz[i]) ? 0
+                                        : static_cast<std::uint16_t>(std::lround(xyz[i] * 5000)));
   const fs::path file = dir / "depth.png";
   std::ofstream(file, std::ios::binary) << EncodePngGray16(g.width, g.height, values);
   return file;
@@ -141,9 +142,9 @@ TEST(RunCommand, DepthPngNeedsItsScale) {
   const fs::path dir = TempDir("run_depth_scale");
   const Grid g;
   const fs::path png = WriteDepthPng(dir, FloorGrid(g, 15, 1.0), g);
-  const Result r = RunVwc("run --depth " + png.string() +
-                          " --intrinsics 60,60,31.5,23.5 --gravity 0,1,0 --out " +
-                          (dir / "out").string());
+  const Result r =
+      RunVwc("run --depth " + png.string() +
+             " --intrinsics 60,60,31.5,23.5 --gravity 0,1,0 --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 1);  // DESIGN.md: bad input
   EXPECT_NE(r.output.find("--depth needs --depth-scale"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));  // no half-written output
