@@ -36,6 +36,7 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_library(vwc_core
   core/intrinsics.cpp
   core/sensor_frame.cpp
+  core/adaptive_ground.cpp
   core/ground_detection.cpp
   core/plane_model.cpp
   core/pipeline.cpp
@@ -190,6 +191,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/intrinsics_test.cpp
   tests/core/dependency_test.cpp
   tests/core/ground_detection_test.cpp
+  tests/core/adaptive_ground_test.cpp
   tests/core/polar_histogram_test.cpp
   tests/core/warnings_test.cpp
   tests/core/runtime_test.cpp

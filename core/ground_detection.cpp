@@ -168,6 +168,8 @@ PlaneResult FitFloorPlane(const std::vector<Eigen::Vector3f>& cloud, const Ransa
   return result;
 }
 
+}  // namespace
+
 // PIPELINE.md step 5 (Listing 4.3): points whose (row, disparity) lies on the floor line, in
 // the input's order.
 std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
@@ -238,21 +240,21 @@ std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
   return out;
 }
 
-}  // namespace
-
 std::string_view MethodName(Method m) {
   switch (m) {
     case Method::kVDisparity:
       return "vdisparity";
     case Method::kRansac:
       return "ransac";
+    case Method::kAdaptive:
+      return "adaptive";
     default:
       return "combined";
   }
 }
 
 std::optional<Method> MethodFromName(std::string_view name) {
-  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac})
+  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac, Method::kAdaptive})
     if (MethodName(m) == name) return m;
   return std::nullopt;
 }
@@ -452,7 +454,13 @@ Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {
   return R;
 }
 
-GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params) {
+GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params,
+                                   FloorTracker* tracker) {
+  if (params.method == Method::kAdaptive) {
+    // ours (core/adaptive_ground.h): the caller's tracker, or a fresh one for a lone frame
+    FloorTracker fresh;
+    return DetectGroundAdaptive(frame, params, tracker ? *tracker : fresh);
+  }
   const auto start = Clock::now();
   GroundDetectionResult r;
   r.method = params.method;

@@ -11,15 +11,17 @@
 #include <string_view>
 #include <vector>
 
+#include "core/adaptive_ground.h"
 #include "core/sensor_frame.h"
 
 namespace vwc::core {
 
-// §5.1 compares exactly these three.
+// §5.1 compares the first three; the fourth is ours (core/adaptive_ground.h).
 enum class Method {
   kCombined,    // the thesis: v-disparity candidates refined by RANSAC
   kVDisparity,  // the v-disparity mask alone decides floor
   kRansac,      // RANSAC with the same plane checks on the whole cloud
+  kAdaptive,    // beyond the thesis: tracked height, roll compensation, gravity-constrained fit
 };
 std::string_view MethodName(Method m);
 std::optional<Method> MethodFromName(std::string_view name);
@@ -170,6 +172,7 @@ struct GroundDetectionParams {
   MaskParams mask;
   RansacParams ransac;
   ClassifyParams classify;
+  AdaptiveParams adaptive;  // only Method::kAdaptive reads it
 };
 
 // Per stage wall-clock times of one frame, the rows of Tables 5.1 (milliseconds).
@@ -209,7 +212,23 @@ Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame);
 // The same from a device pose alone: G <- W <- D <- C (core/frames.h).
 Eigen::Matrix3d RotationGlCamera(const Eigen::Matrix4d& T_world_device);
 
+// The stages the adaptive method shares (steps 5 and 7, the labels and the obstacle cloud).
+std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
+                                         std::size_t point_count, const HoughLine& line,
+                                         const MaskParams& mask);
+void ClassifyByPlane(const std::vector<PointXYZC>& points, const Eigen::Matrix3f& R,
+                     const Eigen::Vector4f& plane, const ClassifyParams& params,
+                     std::vector<PointLabel>& labels);
+std::vector<PointLabel> InitialLabels(const std::vector<PointXYZC>& points);
+std::vector<std::int32_t> AllValid(const std::vector<PointLabel>& labels);
+std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
+                                         const std::vector<PointLabel>& labels,
+                                         const Eigen::Matrix3f& R);
+
+// One frame; `tracker` carries the floor between frames for the methods that track it
+// (kAdaptive); null: a fresh tracker, the frame alone. The thesis methods ignore it.
 GroundDetectionResult DetectGround(const SensorFrame& frame,
-                                   const GroundDetectionParams& params = {});
+                                   const GroundDetectionParams& params = {},
+                                   FloorTracker* tracker = nullptr);
 
 }  // namespace vwc::core

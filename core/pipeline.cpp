@@ -18,9 +18,12 @@ DeviceState DeviceStateOf(double time_s, const Eigen::Matrix3d& R_gl_camera) {
   return state;
 }
 
-FrameResult RunPipeline(const SensorFrame& frame, const PipelineParams& params) {
+FrameResult RunPipeline(const SensorFrame& frame, const PipelineParams& params,
+                        FloorTracker* tracker) {
   // the lockstep driver without warning modules: the same stage code as the runtime (§3.4)
-  LockstepDriver driver({}, DetectGroundStage(params.ground), params.cph);
+  FloorTracker fresh;
+  LockstepDriver driver({}, DetectGroundStage(params.ground, tracker ? tracker : &fresh),
+                        params.cph);
   return driver.Step(frame);
 }
 

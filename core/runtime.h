@@ -39,12 +39,17 @@ struct GroundStageResult {
 using GroundStage = std::function<GroundStageResult(const SensorFrame&)>;
 
 // The thesis' ground stage: DetectGround, then DeviceStateOf (core/pipeline.h). Inline, so that
-// only the code that uses it links the detector.
-inline GroundStage DetectGroundStage(GroundDetectionParams params = {}) {
-  return [params](const SensorFrame& frame) {
+// only the code that uses it links the detector. The stage owns the floor tracker of the methods
+// that carry the floor between frames (core/adaptive_ground.h), or uses the caller's `tracker`
+// (not owned; it must outlive the stage). Copies of a stage share its tracker: one stage, one
+// frame sequence.
+inline GroundStage DetectGroundStage(GroundDetectionParams params = {},
+                                     FloorTracker* tracker = nullptr) {
+  std::shared_ptr<FloorTracker> owned = tracker ? nullptr : std::make_shared<FloorTracker>();
+  return [params, owned, tracker](const SensorFrame& frame) {
     GroundStageResult out;
-    // floor and obstacles (§3.2)
-    out.ground = DetectGround(frame, params);
+    // floor and obstacles (§3.2), with the floor tracked from the previous frames
+    out.ground = DetectGround(frame, params, tracker ? tracker : owned.get());
     // the device's heading and rotation, translation removed (§3.3.2)
     out.device = DeviceStateOf(frame, out.ground.R_gl_camera);
     return out;

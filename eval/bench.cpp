@@ -15,8 +15,9 @@ void StageSamples::Add(const core::FrameResult& r) {
   const core::Method method = r.ground.method;
   const bool has_line = r.ground.line.chosen.has_value();
   const bool masked = method != core::Method::kRansac && has_line;
-  const bool fitted =
-      method == core::Method::kRansac || (method == core::Method::kCombined && has_line);
+  const bool fitted = method == core::Method::kRansac ||
+                      (method == core::Method::kCombined && has_line) ||
+                      (method == core::Method::kAdaptive && r.ground.plane.input_points > 0);
   // the rows as Table 5.1 defines them: "complete" includes the transformations
   if (method != core::Method::kRansac) {
     vdisparity.push_back(t.vdisparity_ms);

@@ -46,6 +46,8 @@ const char* MethodColour(core::Method m) {
       return "#d95f02";
     case core::Method::kRansac:
       return "#7570b3";
+    case core::Method::kAdaptive:
+      return "#e7298a";
     default:
       return "#1b9e77";
   }

@@ -125,6 +125,8 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
         std::vector<core::WarningModule*>{tactile.back().get()}, o.timing, o.pipeline.cph,
         pose_at));
   }
+  // per method the floor tracker of this (scene, seed) run, fed the frames in order
+  std::vector<core::FloorTracker> trackers(methods);
   std::vector<TruthSample> truth_series;
   double end_s = 0;
   for (int i = 0; i < frames; ++i) {
@@ -136,7 +138,7 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
     end_s = f.frame.timestamp_s + kPeriodS;
     for (std::size_t m = 0; m < methods; ++m) {
       // the device pipeline, scored
-      const core::FrameResult r = core::RunPipeline(f.frame, params[m]);
+      const core::FrameResult r = core::RunPipeline(f.frame, params[m], &trackers[m]);
       const FrameScore score = ScoreFrame(r, truth, o.pipeline.cph, o.protocol);
       u.counts[m].Add(score.counts);
       u.series[m].push_back(MetricsOf(score.counts).floor_iou);

@@ -231,8 +231,9 @@ Command AddAudioCommand(CLI::App& app) {
                   "The WAV file (written whole or not at all); the vibration "
                   "track goes beside it as NAME.vibration.csv and .json")
       ->required();
-  cmd->add_option("--method", o->method, "combined (the thesis), vdisparity or ransac")
-      ->check(CLI::IsMember({"combined", "vdisparity", "ransac"}));
+  cmd->add_option("--method", o->method,
+                  "combined (the thesis), vdisparity, ransac or adaptive (ours)")
+      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
   cmd->add_option("--seconds", o->seconds, "Only the first S seconds of the scene")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");

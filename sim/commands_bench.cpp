@@ -25,8 +25,8 @@ struct BenchOptions {
 
 // One run of a frame: the stages (eval/bench.h, as the report measures them) and the peer.
 void Measure(const core::SensorFrame& frame, const core::PipelineParams& params,
-             eval::StageSamples& s) {
-  s.Add(core::RunPipeline(frame, params));
+             core::FloorTracker& tracker, eval::StageSamples& s) {
+  s.Add(core::RunPipeline(frame, params, &tracker));
   s.peer.push_back(eval::PclRansacFullCloudMs(frame, params.ground.ransac));
 }
 
@@ -61,8 +61,10 @@ int Run(const BenchOptions& o) {
                frames.size(), o.repeat);
   // every stage of every frame, `repeat` times, side by side with the peer
   eval::StageSamples s;
-  for (int r = 0; r < o.repeat; ++r)
-    for (const core::SensorFrame& f : frames) Measure(f, params, s);
+  for (int r = 0; r < o.repeat; ++r) {
+    core::FloorTracker tracker;  // each run walks the scene from its start, in frame order
+    for (const core::SensorFrame& f : frames) Measure(f, params, tracker, s);
+  }
   const eval::StageMedians m = eval::Medians(s);
   const nlohmann::json j = {
       {"scene", source->Name()},
@@ -90,8 +92,8 @@ Command AddBenchCommand(CLI::App& app) {
   cmd->add_option("--scene", o->scene, "Library scene or scene file");
   cmd->add_option("--frames", o->frames, "Frames to render and time")->check(CLI::PositiveNumber);
   cmd->add_option("--repeat", o->repeat, "Runs per frame")->check(CLI::PositiveNumber);
-  cmd->add_option("--method", o->method, "combined, vdisparity or ransac")
-      ->check(CLI::IsMember({"combined", "vdisparity", "ransac"}));
+  cmd->add_option("--method", o->method, "combined, vdisparity, ransac or adaptive")
+      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   return {cmd, [o] { return Run(*o); }};

@@ -72,6 +72,7 @@ int Run(const RunOptions& o) {
   core::VirtualClockRuntime runtime({&tactile, &acoustic}, TimingOption(o.timing), params.cph,
                                     source->NewestPose());
   json summary = json::array();
+  core::FloorTracker tracker;  // the floor carried from frame to frame (adaptive)
   const int n = source->Count();
   double end_s = 0;
   for (int i = 0; i < n; ++i) {
@@ -79,7 +80,7 @@ int Run(const RunOptions& o) {
     sink.events.clear();
     // the frame's pipeline result, and the frame at the runtime: the warnings below are those
     // the device gave since the previous frame (zero: this frame's own)
-    const core::FrameResult r = core::RunPipeline(f.frame, params);
+    const core::FrameResult r = core::RunPipeline(f.frame, params, &tracker);
     runtime.Publish(f.frame.timestamp_s, f.frame.points.size(), core::WarningInputOf(r),
                     f.frame.has_pose);
     end_s = f.frame.timestamp_s + 0.2;
@@ -131,8 +132,9 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--gravity", o->gravity,
                   "With --cloud: gravity in the camera frame gx,gy,gz (pointing down, any length)");
   cmd->add_option("--size", o->size, "With an unorganized --cloud: image size WxH");
-  cmd->add_option("--method", o->method, "combined (the thesis), vdisparity or ransac")
-      ->check(CLI::IsMember({"combined", "vdisparity", "ransac"}));
+  cmd->add_option("--method", o->method,
+                  "combined (the thesis), vdisparity, ransac or adaptive (ours)")
+      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
   cmd->add_option("--window", o->window, "Hough angle window: thesis (Eq. 3.1) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)")->required();

@@ -1,0 +1,365 @@
+#include "core/adaptive_ground.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/frames.h"
+#include "core/ground_detection.h"
+
+namespace vwc::core {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kMinRollDeg = 1.0;  // below 1 deg of roll the image is used as it is: the floor
+                                     //   line bends by under one disparity bin across the image
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// A level plane of the height histogram: its height below the device and its support.
+struct Level {
+  double height_m = 0;
+  int support = 0;
+};
+
+// The valid points in the gravity frame (y up, device at the origin), a deterministic stride
+// sample of at most max_points.
+std::vector<Eigen::Vector3f> GravitySample(const std::vector<PointXYZC>& points,
+                                           const std::vector<std::int32_t>& valid,
+                                           const Eigen::Matrix3f& R, int max_points) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, (valid.size() + max_points - 1) / std::max(1, max_points));
+  std::vector<Eigen::Vector3f> out;
+  out.reserve(valid.size() / stride + 1);
+  for (std::size_t k = 0; k < valid.size(); k += stride) {
+    const PointXYZC& p = points[valid[k]];
+    out.push_back(R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m));
+  }
+  return out;
+}
+
+// Points of the sample within `band_m` of a plane.
+int Support(const std::vector<Eigen::Vector3f>& sample, const Eigen::Vector4f& plane,
+            double band_m) {
+  int n = 0;
+  for (const Eigen::Vector3f& q : sample)
+    n += std::abs(plane.head<3>().dot(q) + plane.w()) < band_m;
+  return n;
+}
+
+// The level (gravity-normal) planes of the sample: local maxima of the support within
+// +-peak_window_m in a height histogram, holding >= large_fraction of the sample; the lowest in
+// the world (furthest below the device) first.
+std::vector<Level> LevelPlanes(const std::vector<Eigen::Vector3f>& sample,
+                               const AdaptiveParams& p) {
+  const int bins = static_cast<int>(std::ceil((p.max_height_m - p.min_height_m) / p.bin_m));
+  std::vector<int> counts(bins, 0);
+  // 1. the histogram of heights below the device
+  for (const Eigen::Vector3f& q : sample) {
+    const int b = static_cast<int>(std::floor((-q.y() - p.min_height_m) / p.bin_m));
+    if (b >= 0 && b < bins) ++counts[b];
+  }
+  // 2. each bin's support: the points within the peak window
+  const int half = std::max(0, static_cast<int>(std::lround(p.peak_window_m / p.bin_m)) - 1);
+  std::vector<int> support(bins, 0);
+  for (int b = 0; b < bins; ++b)
+    for (int k = std::max(0, b - half); k <= std::min(bins - 1, b + half); ++k)
+      support[b] += counts[k];
+  // 3. the large local maxima, from the lowest (a plateau counts once, at its lowest bin)
+  const double large = p.large_fraction * static_cast<double>(sample.size());
+  std::vector<Level> levels;
+  for (int b = bins - 1; b >= 0; --b) {
+    const bool below = b == bins - 1 || support[b] > support[b + 1];
+    const bool above = b == 0 || support[b] >= support[b - 1];
+    if (below && above && support[b] >= large && support[b] > 0)
+      levels.push_back({p.min_height_m + (b + 0.5) * p.bin_m, support[b]});
+  }
+  return levels;
+}
+
+// Angle of a unit normal from the gravity frame's up axis, degrees.
+double TiltFromUpDeg(const Eigen::Vector4f& plane) {
+  return std::acos(std::clamp(static_cast<double>(plane.y()), -1.0, 1.0)) / kDegToRad;
+}
+
+// PCL's coefficients as a unit plane with its normal up (n_y > 0).
+Eigen::Vector4f UpPlane(const std::vector<float>& c) {
+  Eigen::Vector4f plane(c[0], c[1], c[2], c[3]);
+  plane /= plane.head<3>().norm();
+  return plane.y() < 0 ? Eigen::Vector4f(-plane) : plane;
+}
+
+// A RANSAC plane of `cloud` (§4.3.3 PCL), if it is level and near the expected height.
+std::optional<Eigen::Vector4f> LevelFit(const std::vector<Eigen::Vector3f>& cloud, double height_m,
+                                        double gate_m, const GroundDetectionParams& g,
+                                        PlaneResult& plane) {
+  plane.input_points = static_cast<int>(cloud.size());
+  plane.verdict = PlaneVerdict::kTooFewPoints;
+  if (cloud.size() < 3) return std::nullopt;
+  const PclPlane fit =
+      SegmentPlanePcl(cloud, g.ransac.distance_threshold_m, g.ransac.max_iterations);
+  if (fit.coefficients.size() != 4 || fit.inliers == 0) return std::nullopt;
+  const Eigen::Vector4f c = UpPlane(fit.coefficients);
+  plane.coefficients = c, plane.inliers = fit.inliers, plane.height_m = c.w();
+  // level within max_normal_deg, at the expected height, >= 30 % inliers (§3.2.2's rule)
+  if (TiltFromUpDeg(c) > g.adaptive.max_normal_deg)
+    plane.verdict = PlaneVerdict::kNotDominantY;
+  else if (std::abs(c.w() - height_m) > gate_m)
+    plane.verdict = PlaneVerdict::kOutsideHeight;
+  else if (fit.inliers < g.ransac.min_inlier_fraction * static_cast<double>(cloud.size()))
+    plane.verdict = PlaneVerdict::kTooFewInliers;
+  else
+    plane.verdict = PlaneVerdict::kAccepted;
+  return plane.verdict == PlaneVerdict::kAccepted ? std::optional(c) : std::nullopt;
+}
+
+// Gravity in the display image (x right, y down): the display's axes in the camera frame follow
+// ToDisplay's turn of the native image (core/ground_detection.cpp).
+Eigen::Vector2d GravityInDisplay(const Eigen::Vector3d& g, DisplayRotation r) {
+  switch (r) {
+    case DisplayRotation::kRot90:
+      return {-g.y(), g.x()};
+    case DisplayRotation::kRot180:
+      return {-g.x(), -g.y()};
+    case DisplayRotation::kRot270:
+      return {g.y(), -g.x()};
+    default:
+      return {g.x(), g.y()};
+  }
+}
+
+// The principal point in the display image.
+Eigen::Vector2d DisplayCentre(const Intrinsics& K, DisplayRotation r) {
+  switch (r) {
+    case DisplayRotation::kRot90:
+      return {K.height_px - 1 - K.cy_px, K.cx_px};
+    case DisplayRotation::kRot180:
+      return {K.width_px - 1 - K.cx_px, K.height_px - 1 - K.cy_px};
+    case DisplayRotation::kRot270:
+      return {K.cy_px, K.width_px - 1 - K.cx_px};
+    default:
+      return {K.cx_px, K.cy_px};
+  }
+}
+
+// Roll compensation: the organized image turned about the principal point so that gravity
+// points straight down its rows (nearest pixel); a rolled floor's v-disparity line is straight
+// again. Depth is unchanged by a turn about the optical axis.
+OrganizedCloud Deroll(const OrganizedCloud& in, double roll_rad, const Eigen::Vector2d& centre) {
+  OrganizedCloud out;
+  out.width_px = in.width_px, out.height_px = in.height_px;
+  out.z_m.assign(in.z_m.size(), std::numeric_limits<float>::quiet_NaN());
+  out.point.assign(in.point.size(), -1);
+  const double c = std::cos(roll_rad), s = std::sin(roll_rad);
+  for (int row = 0; row < out.height_px; ++row)
+    for (int col = 0; col < out.width_px; ++col) {
+      // the source pixel: the output offset turned by the roll
+      const double dx = col - centre.x(), dy = row - centre.y();
+      const long u = std::lround(centre.x() + c * dx + s * dy);
+      const long v = std::lround(centre.y() - s * dx + c * dy);
+      if (u < 0 || v < 0 || u >= in.width_px || v >= in.height_px) continue;
+      const std::size_t src = static_cast<std::size_t>(v) * in.width_px + u;
+      const std::size_t dst = static_cast<std::size_t>(row) * out.width_px + col;
+      out.z_m[dst] = in.z_m[src];
+      out.point[dst] = in.point[src];
+    }
+  return out;
+}
+
+// The candidates of the line search as gravity-frame points (stride sample, no Y filter: the
+// window already follows the estimated height).
+std::vector<Eigen::Vector3f> GravityPoints(const std::vector<PointXYZC>& points,
+                                           const std::vector<std::int32_t>& indices,
+                                           const Eigen::Matrix3f& R, int max_points) {
+  return GravitySample(points, indices, R, max_points);
+}
+
+// The points of the sample within band_m of the level plane at height_m.
+std::vector<Eigen::Vector3f> Band(const std::vector<Eigen::Vector3f>& sample, double height_m,
+                                  double band_m) {
+  std::vector<Eigen::Vector3f> out;
+  for (const Eigen::Vector3f& q : sample)
+    if (std::abs(q.y() + height_m) < band_m) out.push_back(q);
+  return out;
+}
+
+// The level plane through the points within the window of height_m: normal along gravity,
+// offset their mean height (the gravity-constrained fit when RANSAC finds no level plane).
+Eigen::Vector4f LevelPlaneAt(const std::vector<Eigen::Vector3f>& sample, double height_m,
+                             double window_m) {
+  double sum = 0;
+  int n = 0;
+  for (const Eigen::Vector3f& q : sample)
+    if (std::abs(q.y() + height_m) < window_m) sum += -q.y(), ++n;
+  return {0, 1, 0, static_cast<float>(n > 0 ? sum / n : height_m)};
+}
+
+// Step 2-5 on the de-rolled image: the floor line for the estimated height, its mask, a level
+// RANSAC plane of the candidates.
+std::optional<Eigen::Vector4f> LineSearchPlane(const SensorFrame& frame, double height_m,
+                                               const GroundDetectionParams& g,
+                                               const Eigen::Matrix3f& R, GroundDetectionResult& r) {
+  const AdaptiveParams& a = g.adaptive;
+  // roll compensation: turn the image so that gravity points down its rows
+  auto t = Clock::now();
+  const Eigen::Vector2d down = GravityInDisplay(frame.gravity_camera, frame.display_rotation);
+  const double roll_rad = std::atan2(down.x(), down.y());
+  const OrganizedCloud derolled =
+      std::abs(roll_rad) > kMinRollDeg * kDegToRad
+          ? Deroll(r.organized, roll_rad, DisplayCentre(frame.intrinsics, frame.display_rotation))
+          : r.organized;
+  r.vdisparity = ComputeVDisparity(derolled, g.vdisparity);
+  r.times.vdisparity_ms = MsSince(t);
+  // the geometric window around the estimated height, not 0.8-1.3 m
+  t = Clock::now();
+  LineSearchParams line = g.line;
+  line.mode = WindowMode::kGeometric;
+  line.min_height_m = height_m / a.window_height_ratio;
+  line.max_height_m = height_m * a.window_height_ratio;
+  r.line = FindFloorLine(r.vdisparity, r.tilt_deg, frame.intrinsics, frame.display_rotation, line,
+                         g.vdisparity);
+  r.times.hough_ms = MsSince(t);
+  if (!r.line.chosen) return std::nullopt;
+  // the disparity mask (Listing 4.3) and a level plane of its candidates
+  t = Clock::now();
+  r.candidates =
+      MaskCandidates(derolled, r.vdisparity, frame.points.size(), *r.line.chosen, g.mask);
+  r.times.filter_ms = MsSince(t);
+  t = Clock::now();
+  const std::vector<Eigen::Vector3f> cloud =
+      GravityPoints(frame.points, r.candidates, R, a.max_points);
+  r.times.transform_ms += MsSince(t);
+  t = Clock::now();
+  const std::optional<Eigen::Vector4f> plane =
+      LevelFit(cloud, height_m, a.height_gate_m, g, r.plane);
+  r.times.ransac_ms += MsSince(t);
+  return plane;
+}
+
+// The gravity-constrained fit: RANSAC on the points near the estimated height, level within
+// max_normal_deg; else the level plane itself.
+Eigen::Vector4f GravityConstrainedPlane(const std::vector<Eigen::Vector3f>& sample, double height_m,
+                                        const GroundDetectionParams& g, GroundDetectionResult& r) {
+  const AdaptiveParams& a = g.adaptive;
+  const auto t = Clock::now();
+  const std::optional<Eigen::Vector4f> fit =
+      LevelFit(Band(sample, height_m, a.fit_band_m), height_m, a.fit_band_m, g, r.plane);
+  r.times.ransac_ms += MsSince(t);
+  if (fit) return *fit;
+  const Eigen::Vector4f level = LevelPlaneAt(sample, height_m, a.peak_window_m);
+  r.plane.coefficients = level, r.plane.height_m = level.w();
+  r.plane.inliers = Support(sample, level, g.ransac.distance_threshold_m);
+  r.plane.input_points = static_cast<int>(sample.size());
+  r.plane.verdict = PlaneVerdict::kAccepted;
+  return level;
+}
+
+// The height to look for: the tracked plane's while it has support, else the lowest large
+// level plane (a desk or a seat is higher than the floor); none if neither.
+struct HeightChoice {
+  std::optional<double> height_m;
+  bool tracked = false;
+};
+HeightChoice ChooseHeight(const std::vector<Eigen::Vector3f>& sample,
+                          const std::optional<Eigen::Vector4f>& prior, const AdaptiveParams& a) {
+  const std::vector<Level> levels = LevelPlanes(sample, a);
+  const double n = static_cast<double>(sample.size());
+  if (prior) {
+    const int seen = Support(sample, *prior, a.track_gate_m);
+    // a large level plane well below the tracked one, and larger: the tracked one was a desk
+    const bool lower_larger = !levels.empty() &&
+                              levels.front().height_m > prior->w() + a.height_gate_m &&
+                              levels.front().support > seen;
+    if (seen > 0 && seen >= a.min_track_fraction * n && !lower_larger) return {prior->w(), true};
+  }
+  if (!levels.empty()) return {levels.front().height_m, false};
+  return {};
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector4f> FloorTracker::Predict(const SensorFrame& frame) const {
+  if (!has_plane_) return std::nullopt;
+  // the pose's translation, in the OpenGL world axes (core/frames.h)
+  const Eigen::Vector3d t =
+      frame.has_pose
+          ? Eigen::Vector3d(RotationGlWorld() * frame.T_world_device.topRightCorner<3, 1>())
+          : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d n = plane_gl_.head<3>();
+  return Eigen::Vector4d(n.x(), n.y(), n.z(), plane_gl_.w() + n.dot(t)).cast<float>();
+}
+
+void FloorTracker::Update(const SensorFrame& frame, const std::optional<Eigen::Vector4f>& plane,
+                          bool seen, int max_coast_frames) {
+  // no floor, or a prior kept too long unseen: dropped (no stale plane)
+  coasted_ = seen ? 0 : coasted_ + 1;
+  if (!plane || coasted_ > max_coast_frames) {
+    Reset();
+    return;
+  }
+  // into the world's OpenGL axes without the device's translation
+  const Eigen::Vector3d t =
+      frame.has_pose
+          ? Eigen::Vector3d(RotationGlWorld() * frame.T_world_device.topRightCorner<3, 1>())
+          : Eigen::Vector3d::Zero();
+  const Eigen::Vector4d p = plane->cast<double>();
+  plane_gl_ = Eigen::Vector4d(p.x(), p.y(), p.z(), p.w() - p.head<3>().dot(t));
+  has_plane_ = true;
+}
+
+GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
+                                           const GroundDetectionParams& params,
+                                           FloorTracker& tracker) {
+  const auto start = Clock::now();
+  const AdaptiveParams& a = params.adaptive;
+  GroundDetectionResult r;
+  r.method = Method::kAdaptive;
+  r.tilt_deg = TiltDeg(frame.gravity_camera);
+  r.R_gl_camera = RotationGlCamera(frame);
+  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
+  r.labels = InitialLabels(frame.points);
+  // 1. organize (Eq. 4.1-4.3), and the valid points in the gravity frame
+  auto t = Clock::now();
+  r.organized = OrganizeFrame(frame);
+  r.times.organize_ms = MsSince(t);
+  t = Clock::now();
+  const std::vector<Eigen::Vector3f> sample =
+      GravitySample(frame.points, AllValid(r.labels), R, a.max_points);
+  r.times.transform_ms = MsSince(t);
+  // 2. the height: tracked, or the lowest large level plane
+  const std::optional<Eigen::Vector4f> prior = tracker.Predict(frame);
+  const HeightChoice height = ChooseHeight(sample, prior, a);
+  std::optional<Eigen::Vector4f> plane;
+  bool seen = false;
+  if (height.height_m) {
+    // 3. the line search for that height on the de-rolled image; 4. else the gravity fit
+    plane = LineSearchPlane(frame, *height.height_m, params, R, r);
+    if (!plane) plane = GravityConstrainedPlane(sample, *height.height_m, params, r);
+    seen = true;
+  } else if (prior) {
+    // 5. a hard frame: the tracked plane, while it is young enough
+    plane = prior;
+    r.plane.verdict = PlaneVerdict::kAccepted;
+    r.plane.coefficients = *prior, r.plane.height_m = prior->w();
+    r.plane.input_points = static_cast<int>(sample.size());
+  } else {
+    r.plane.verdict = PlaneVerdict::kTooFewPoints;
+  }
+  tracker.Update(frame, plane, seen, a.max_coast_frames);
+  if (!tracker.HasPlane()) plane.reset();
+  // 6. classify the whole cloud by the plane (§3.2.2: 7 cm)
+  t = Clock::now();
+  if (plane) ClassifyByPlane(frame.points, R, *plane, params.classify, r.labels);
+  if (!plane) r.plane.verdict = PlaneVerdict::kTooFewPoints;
+  r.times.classify_ms = MsSince(t);
+  r.obstacles_gl = ObstaclesGl(frame.points, r.labels, R);
+  r.times.total_ms = MsSince(start);
+  return r;
+}
+
+}  // namespace vwc::core
