@@ -1,5 +1,6 @@
 #include "core/adaptive_ground.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -96,8 +97,8 @@ Eigen::Vector4f UpPlane(const std::vector<float>& c) {
 
 // A RANSAC plane of `cloud` (§4.3.3 PCL), if it is level and near the expected height.
 std::optional<Eigen::Vector4f> LevelFit(const std::vector<Eigen::Vector3f>& cloud, double height_m,
-                                        double gate_m, const GroundDetectionParams& g,
-                                        PlaneResult& plane) {
+                                        double gate_m, double min_inliers,
+                                        const GroundDetectionParams& g, PlaneResult& plane) {
   plane.input_points = static_cast<int>(cloud.size());
   plane.verdict = PlaneVerdict::kTooFewPoints;
   if (cloud.size() < 3) return std::nullopt;
@@ -106,12 +107,12 @@ std::optional<Eigen::Vector4f> LevelFit(const std::vector<Eigen::Vector3f>& clou
   if (fit.coefficients.size() != 4 || fit.inliers == 0) return std::nullopt;
   const Eigen::Vector4f c = UpPlane(fit.coefficients);
   plane.coefficients = c, plane.inliers = fit.inliers, plane.height_m = c.w();
-  // level within max_normal_deg, at the expected height, >= 30 % inliers (§3.2.2's rule)
+  // level within max_normal_deg, at the expected height, with enough inliers
   if (TiltFromUpDeg(c) > g.adaptive.max_normal_deg)
     plane.verdict = PlaneVerdict::kNotDominantY;
   else if (std::abs(c.w() - height_m) > gate_m)
     plane.verdict = PlaneVerdict::kOutsideHeight;
-  else if (fit.inliers < g.ransac.min_inlier_fraction * static_cast<double>(cloud.size()))
+  else if (fit.inliers < min_inliers)
     plane.verdict = PlaneVerdict::kTooFewInliers;
   else
     plane.verdict = PlaneVerdict::kAccepted;
@@ -188,97 +189,186 @@ std::vector<Eigen::Vector3f> Band(const std::vector<Eigen::Vector3f>& sample, do
   return out;
 }
 
-// The level plane through the points within the window of height_m: normal along gravity,
-// offset their mean height (the gravity-constrained fit when RANSAC finds no level plane).
-Eigen::Vector4f LevelPlaneAt(const std::vector<Eigen::Vector3f>& sample, double height_m,
-                             double window_m) {
-  double sum = 0;
-  int n = 0;
-  for (const Eigen::Vector3f& q : sample)
-    if (std::abs(q.y() + height_m) < window_m) sum += -q.y(), ++n;
-  return {0, 1, 0, static_cast<float>(n > 0 ? sum / n : height_m)};
-}
-
-// Step 2-5 on the de-rolled image: the floor line for the estimated height, its mask, a level
-// RANSAC plane of the candidates.
-std::optional<Eigen::Vector4f> LineSearchPlane(const SensorFrame& frame, double height_m,
-                                               const GroundDetectionParams& g,
-                                               const Eigen::Matrix3f& R, GroundDetectionResult& r) {
+// Roll compensation and the v-disparity line search, once per frame: the image turned so that
+// gravity points down its rows, its v-disparity map, and the Hough lines of any floor from
+// min_height_m to max_height_m (the geometric window, §3.1's border crossings).
+OrganizedCloud SearchLines(const SensorFrame& frame, const GroundDetectionParams& g,
+                           GroundDetectionResult& r) {
   const AdaptiveParams& a = g.adaptive;
   // roll compensation: turn the image so that gravity points down its rows
   auto t = Clock::now();
   const Eigen::Vector2d down = GravityInDisplay(frame.gravity_camera, frame.display_rotation);
   const double roll_rad = std::atan2(down.x(), down.y());
-  const OrganizedCloud derolled =
+  OrganizedCloud derolled =
       std::abs(roll_rad) > kMinRollDeg * kDegToRad
           ? Deroll(r.organized, roll_rad, DisplayCentre(frame.intrinsics, frame.display_rotation))
           : r.organized;
   r.vdisparity = ComputeVDisparity(derolled, g.vdisparity);
   r.times.vdisparity_ms = MsSince(t);
-  // the geometric window around the estimated height, not 0.8-1.3 m
+  // Canny + Hough for every holding height the method allows, not 0.8-1.3 m
   t = Clock::now();
   LineSearchParams line = g.line;
   line.mode = WindowMode::kGeometric;
-  line.min_height_m = height_m / a.window_height_ratio;
-  line.max_height_m = height_m * a.window_height_ratio;
+  line.min_height_m = a.min_height_m;
+  line.max_height_m = a.max_height_m;
   r.line = FindFloorLine(r.vdisparity, r.tilt_deg, frame.intrinsics, frame.display_rotation, line,
                          g.vdisparity);
   r.times.hough_ms = MsSince(t);
-  if (!r.line.chosen) return std::nullopt;
-  // the disparity mask (Listing 4.3) and a level plane of its candidates
-  t = Clock::now();
-  r.candidates =
-      MaskCandidates(derolled, r.vdisparity, frame.points.size(), *r.line.chosen, g.mask);
-  r.times.filter_ms = MsSince(t);
+  return derolled;
+}
+
+// The strongest found line where a floor height_m below (within window_height_ratio) would be.
+std::optional<HoughLine> LineFor(const SensorFrame& frame, double height_m,
+                                 const GroundDetectionParams& g, const GroundDetectionResult& r) {
+  LineSearchParams line = g.line;
+  line.mode = WindowMode::kGeometric;
+  line.min_height_m = height_m / g.adaptive.window_height_ratio;
+  line.max_height_m = height_m * g.adaptive.window_height_ratio;
+  const LineWindow w = ComputeLineWindow(r.tilt_deg, frame.intrinsics, frame.display_rotation,
+                                         r.vdisparity.rows, line, g.vdisparity);
+  for (const HoughLine& l : r.line.accepted) {
+    const double top = l.XAtRow(0), bottom = l.XAtRow(r.vdisparity.rows - 1);
+    if (l.theta_deg >= w.theta_min_deg && l.theta_deg <= w.theta_max_deg && top >= w.top_min &&
+        top <= w.top_max && bottom >= w.bottom_min && bottom <= w.bottom_max)
+      return l;
+  }
+  return std::nullopt;
+}
+
+// Steps 5-6 for one height: the disparity mask of its line (Listing 4.3) and a level RANSAC
+// plane of the candidates near that height.
+std::optional<Eigen::Vector4f> LinePlane(const SensorFrame& frame, const OrganizedCloud& derolled,
+                                         const HoughLine& line, double height_m,
+                                         const GroundDetectionParams& g, const Eigen::Matrix3f& R,
+                                         GroundDetectionResult& r) {
+  auto t = Clock::now();
+  r.candidates = MaskCandidates(derolled, r.vdisparity, frame.points.size(), line, g.mask);
+  r.times.filter_ms += MsSince(t);
   t = Clock::now();
   const std::vector<Eigen::Vector3f> cloud =
-      GravityPoints(frame.points, r.candidates, R, a.max_points);
+      GravityPoints(frame.points, r.candidates, R, g.adaptive.max_points);
   r.times.transform_ms += MsSince(t);
   t = Clock::now();
   const std::optional<Eigen::Vector4f> plane =
-      LevelFit(cloud, height_m, a.height_gate_m, g, r.plane);
+      LevelFit(cloud, height_m, g.adaptive.height_gate_m,
+               g.ransac.min_inlier_fraction * static_cast<double>(cloud.size()), g,
+               r.plane);  // §3.2.2: 30 %
   r.times.ransac_ms += MsSince(t);
   return plane;
 }
 
-// The gravity-constrained fit: RANSAC on the points near the estimated height, level within
-// max_normal_deg; else the level plane itself.
-Eigen::Vector4f GravityConstrainedPlane(const std::vector<Eigen::Vector3f>& sample, double height_m,
-                                        const GroundDetectionParams& g, GroundDetectionResult& r) {
-  const AdaptiveParams& a = g.adaptive;
-  const auto t = Clock::now();
-  const std::optional<Eigen::Vector4f> fit =
-      LevelFit(Band(sample, height_m, a.fit_band_m), height_m, a.fit_band_m, g, r.plane);
-  r.times.ransac_ms += MsSince(t);
-  if (fit) return *fit;
-  const Eigen::Vector4f level = LevelPlaneAt(sample, height_m, a.peak_window_m);
-  r.plane.coefficients = level, r.plane.height_m = level.w();
-  r.plane.inliers = Support(sample, level, g.ransac.distance_threshold_m);
-  r.plane.input_points = static_cast<int>(sample.size());
-  r.plane.verdict = PlaneVerdict::kAccepted;
+// The plane constrained to gravity: normal up, offset the mean height of the points within
+// peak_window_m of height_m, accepted if they are an area and not a line: a wall's base or a
+// stair riser cut at one height is a line in the ground plane (its smallest horizontal spread is
+// the noise), a floor is not.
+std::optional<Eigen::Vector4f> LevelPlaneAt(const std::vector<Eigen::Vector3f>& band,
+                                            double height_m, double min_inliers,
+                                            double min_spread_m, const GroundDetectionParams& g,
+                                            PlaneResult& plane) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+  double height_sum = 0;
+  int n = 0;
+  for (const Eigen::Vector3f& q : band) {
+    if (std::abs(q.y() + height_m) >= g.adaptive.peak_window_m) continue;
+    const Eigen::Vector2d xz(q.x(), q.z());
+    sum += xz, outer += xz * xz.transpose(), height_sum += -q.y(), ++n;
+  }
+  if (n < std::max(3.0, min_inliers)) return std::nullopt;
+  // the smallest horizontal spread of the points
+  const Eigen::Vector2d mean = sum / n;
+  const Eigen::Matrix2d covariance = outer / n - mean * mean.transpose();
+  const double spread_m = std::sqrt(std::max(0.0, covariance.eigenvalues().real().minCoeff()));
+  if (spread_m < min_spread_m) return std::nullopt;
+  const Eigen::Vector4f level(0, 1, 0, static_cast<float>(height_sum / n));
+  plane.verdict = PlaneVerdict::kAccepted;
+  plane.coefficients = level, plane.height_m = level.w(), plane.inliers = n;
   return level;
 }
 
-// The height to look for: the tracked plane's while it has support, else the lowest large
-// level plane (a desk or a seat is higher than the floor); none if neither.
-struct HeightChoice {
-  std::optional<double> height_m;
-  bool tracked = false;
-};
-HeightChoice ChooseHeight(const std::vector<Eigen::Vector3f>& sample,
-                          const std::optional<Eigen::Vector4f>& prior, const AdaptiveParams& a) {
+// The gravity-constrained fit: RANSAC on the points near the estimated height, accepted only if
+// level within max_normal_deg. The base of a wall or a stair riser is near the floor's height
+// too, but vertical: when RANSAC takes such a plane, its points are set aside and RANSAC runs
+// once more on the rest. Without a level RANSAC plane, the level plane itself (LevelPlaneAt).
+std::optional<Eigen::Vector4f> GravityConstrainedPlane(std::vector<Eigen::Vector3f> band,
+                                                       double height_m, double min_inliers,
+                                                       double min_spread_m,
+                                                       const GroundDetectionParams& g,
+                                                       GroundDetectionResult& r) {
+  const auto t = Clock::now();
+  std::optional<Eigen::Vector4f> fit;
+  for (int attempt = 0; attempt < 2 && !fit; ++attempt) {
+    // the band also holds risers and wall bases: the floor needs the support of a tracked plane,
+    // not 30 % of the band
+    fit = LevelFit(band, height_m, g.adaptive.fit_band_m, min_inliers, g, r.plane);
+    if (fit || r.plane.verdict != PlaneVerdict::kNotDominantY) break;
+    // without the vertical plane's points
+    const Eigen::Vector4f wall = r.plane.coefficients;
+    std::erase_if(band, [&](const Eigen::Vector3f& q) {
+      return std::abs(wall.head<3>().dot(q) + wall.w()) < g.ransac.distance_threshold_m;
+    });
+  }
+  if (!fit) fit = LevelPlaneAt(band, height_m, min_inliers, min_spread_m, g, r.plane);
+  r.times.ransac_ms += MsSince(t);
+  return fit;
+}
+
+// The heights to try, in order: the tracked plane's while it has support (unless a larger level
+// plane lies well below it: then it was a desk or a seat), then the large level planes from the
+// lowest (a desk or a seat is higher than the floor).
+std::vector<double> CandidateHeights(const std::vector<Eigen::Vector3f>& sample,
+                                     const std::optional<Eigen::Vector4f>& prior,
+                                     const AdaptiveParams& a) {
   const std::vector<Level> levels = LevelPlanes(sample, a);
-  const double n = static_cast<double>(sample.size());
+  std::vector<double> heights;
   if (prior) {
-    const int seen = Support(sample, *prior, a.track_gate_m);
-    // a large level plane well below the tracked one, and larger: the tracked one was a desk
+    // support at the tracked height (level: a slightly tilted fit of a thin strip would miss it)
+    const int seen = Support(sample, Eigen::Vector4f(0, 1, 0, prior->w()), a.track_gate_m);
     const bool lower_larger = !levels.empty() &&
                               levels.front().height_m > prior->w() + a.height_gate_m &&
                               levels.front().support > seen;
-    if (seen > 0 && seen >= a.min_track_fraction * n && !lower_larger) return {prior->w(), true};
+    if (seen > 0 && seen >= a.min_track_fraction * static_cast<double>(sample.size()) &&
+        !lower_larger)
+      heights.push_back(prior->w());
   }
-  if (!levels.empty()) return {levels.front().height_m, false};
-  return {};
+  for (const Level& l : levels) {
+    const bool tried = std::any_of(heights.begin(), heights.end(), [&](double h) {
+      return std::abs(h - l.height_m) < a.height_gate_m;
+    });
+    if (!tried && static_cast<int>(heights.size()) < a.max_candidates)
+      heights.push_back(l.height_m);
+  }
+  return heights;
+}
+
+// The first candidate height whose floor is confirmed: by its v-disparity line, else by the
+// gravity-constrained fit.
+std::optional<Eigen::Vector4f> ConfirmedFloor(const SensorFrame& frame,
+                                              const std::vector<Eigen::Vector3f>& sample,
+                                              const std::vector<double>& heights, bool tracked,
+                                              const GroundDetectionParams& g,
+                                              const Eigen::Matrix3f& R, GroundDetectionResult& r) {
+  if (heights.empty()) return std::nullopt;
+  const OrganizedCloud derolled = SearchLines(frame, g, r);
+  for (std::size_t k = 0; k < heights.size(); ++k) {
+    const double h = heights[k];
+    // the line search for that height on the de-rolled image
+    if (const std::optional<HoughLine> line = LineFor(frame, h, g, r)) {
+      r.line.chosen = line;
+      if (auto plane = LinePlane(frame, derolled, *line, h, g, R, r)) return plane;
+    }
+    // else the gravity-constrained fit on the points near it
+    const double min_inliers =
+        std::max<double>(g.adaptive.min_fit_points,
+                         g.adaptive.min_track_fraction * static_cast<double>(sample.size()));
+    // a tracked floor may be a strip before a step; a new one must be an area
+    const double min_spread_m =
+        k == 0 && tracked ? g.adaptive.min_tracked_spread_m : g.adaptive.min_spread_m;
+    if (auto plane = GravityConstrainedPlane(Band(sample, h, g.adaptive.fit_band_m), h, min_inliers,
+                                             min_spread_m, g, r))
+      return plane;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -331,31 +421,29 @@ GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
   const std::vector<Eigen::Vector3f> sample =
       GravitySample(frame.points, AllValid(r.labels), R, a.max_points);
   r.times.transform_ms = MsSince(t);
-  // 2. the height: tracked, or the lowest large level plane
+  // 2. the heights to try: the tracked plane's, then the large level planes from the lowest
   const std::optional<Eigen::Vector4f> prior = tracker.Predict(frame);
-  const HeightChoice height = ChooseHeight(sample, prior, a);
-  std::optional<Eigen::Vector4f> plane;
-  bool seen = false;
-  if (height.height_m) {
-    // 3. the line search for that height on the de-rolled image; 4. else the gravity fit
-    plane = LineSearchPlane(frame, *height.height_m, params, R, r);
-    if (!plane) plane = GravityConstrainedPlane(sample, *height.height_m, params, r);
-    seen = true;
-  } else if (prior) {
-    // 5. a hard frame: the tracked plane, while it is young enough
+  const std::vector<double> heights = CandidateHeights(sample, prior, a);
+  // 3. the floor confirmed by the line search or the gravity-constrained fit
+  const bool tracked = prior && !heights.empty() && heights.front() == prior->w();
+  std::optional<Eigen::Vector4f> plane =
+      ConfirmedFloor(frame, sample, heights, tracked, params, R, r);
+  const bool seen = plane.has_value();
+  if (!plane && prior && Band(sample, prior->w(), a.fit_band_m).size() < a.min_fit_points) {
+    // 4. a hard frame (next to nothing near the tracked height): the tracked plane stands
     plane = prior;
     r.plane.verdict = PlaneVerdict::kAccepted;
     r.plane.coefficients = *prior, r.plane.height_m = prior->w();
     r.plane.input_points = static_cast<int>(sample.size());
-  } else {
-    r.plane.verdict = PlaneVerdict::kTooFewPoints;
   }
-  tracker.Update(frame, plane, seen, a.max_coast_frames);
+  // 5. the tracker keeps this frame's floor; a contradicted prior is kept unseen, not used
+  tracker.Update(frame, plane ? plane : prior, seen, a.max_coast_frames);
   if (!tracker.HasPlane()) plane.reset();
   // 6. classify the whole cloud by the plane (§3.2.2: 7 cm)
   t = Clock::now();
   if (plane) ClassifyByPlane(frame.points, R, *plane, params.classify, r.labels);
-  if (!plane) r.plane.verdict = PlaneVerdict::kTooFewPoints;
+  if (!plane && r.plane.verdict == PlaneVerdict::kAccepted)
+    r.plane.verdict = PlaneVerdict::kTooFewPoints;
   r.times.classify_ms = MsSince(t);
   r.obstacles_gl = ObstaclesGl(frame.points, r.labels, R);
   r.times.total_ms = MsSince(start);

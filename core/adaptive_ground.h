@@ -49,8 +49,17 @@ struct AdaptiveParams {
                                //   has support (under half a stair riser, over the noise)
   double min_track_fraction = 0.01;  // support the tracked plane needs to be "seen" (1 %: the
                                      //   floor of a hard frame; under large_fraction on purpose)
-  int max_coast_frames = 5;          // a tracked plane unseen for 5 frames (1 s at 5 FPS, §3.1) is
-                                     //   dropped: no stale plane
+  double min_spread_m = 0.1;  // a level plane without a RANSAC fit must spread >= 0.1 m (std)
+                              //   both ways on the ground: a 0.35 m deep patch; a wall base or a
+                              //   28 cm stair tread (§5.1 stairs) is narrower
+  double min_tracked_spread_m = 0.03;  // the tracked floor's: a 10 cm strip before a step
+                                       //   (stairs_up), over a wall base's ToF noise (~1 cm)
+  int max_candidates = 3;           // level planes tried per frame, lowest first (floor, a landing,
+                                    //   a desk): bounds the cost of a cluttered frame
+  std::size_t min_fit_points = 30;  // fewer points near the tracked height: the frame tells
+                                    //   nothing about the floor (hard), the tracked plane stands
+  int max_coast_frames = 5;         // a tracked plane unseen for 5 frames (1 s at 5 FPS, §3.1) is
+                                    //   dropped: no stale plane
 };
 
 // The floor plane carried from frame to frame (one per scene run and method). The plane is kept

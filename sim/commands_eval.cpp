@@ -284,7 +284,7 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("scenes", o->scenes,
                   "Library scenes or scene files (default: the whole library)");
   cmd->add_option("--methods", o->methods,
-                  "Comma-separated: combined,vdisparity,ransac (default all)");
+                  "Comma-separated: combined,vdisparity,ransac,adaptive (default all)");
   cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (the first seed)");
