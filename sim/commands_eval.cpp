@@ -36,7 +36,7 @@ constexpr int kValidationFrames = 2;
 
 struct EvalCliOptions {
   std::vector<std::string> scenes;
-  std::string methods;  // "m1,m2"; empty: all three
+  std::string methods;  // "m1,m2"; empty: all four
   int frames = 0;
   std::uint64_t seed = 1;
   int seeds = 1;
