@@ -168,6 +168,39 @@ PlaneResult FitFloorPlane(const std::vector<Eigen::Vector3f>& cloud, const Ransa
   return result;
 }
 
+}  // namespace
+
+std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
+                                         std::size_t point_count,
+                                         const std::vector<HoughLine>& lines,
+                                         const MaskParams& mask) {
+  // on_line[i + 1]: point i lies on a line; slot 0 takes the pixels without a point. A point
+  // has at most one pixel (Organize), so every pixel stores its flag without a branch.
+  std::vector<std::uint8_t> on_line(point_count + 1, 0);
+  for (const HoughLine& line : lines)
+    for (int row = 0; row < organized.height_px; ++row) {
+      // the line's disparity band on this row
+      const double line_x = line.XAtRow(row);
+      const float lo = static_cast<float>(line_x - mask.half_width_bins);
+      const float hi = static_cast<float>(line_x + mask.half_width_bins);
+      const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
+      for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
+        const int index = map.index[px];
+        const bool in_band = (index >= 0) & (index >= lo) & (index <= hi);
+        on_line[static_cast<std::size_t>(organized.point[px] + 1)] |= in_band;
+      }
+    }
+  // the points on the line, in the input's order
+  std::vector<std::int32_t> candidates(point_count);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < point_count; ++i) {
+    candidates[count] = static_cast<std::int32_t>(i);
+    count += on_line[i + 1];
+  }
+  candidates.resize(count);
+  return candidates;
+}
+
 // PIPELINE.md step 7: floor within the band of the plane, every other point an obstacle.
 void ClassifyByPlane(const std::vector<PointXYZC>& points, const Eigen::Matrix3f& R,
                      const Eigen::Vector4f& plane, const ClassifyParams& params,
@@ -207,52 +240,21 @@ std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
   return out;
 }
 
-}  // namespace
-
-std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
-                                         std::size_t point_count,
-                                         const std::vector<HoughLine>& lines,
-                                         const MaskParams& mask) {
-  // on_line[i + 1]: point i lies on a line; slot 0 takes the pixels without a point. A point
-  // has at most one pixel (Organize), so every pixel stores its flag without a branch.
-  std::vector<std::uint8_t> on_line(point_count + 1, 0);
-  for (const HoughLine& line : lines)
-    for (int row = 0; row < organized.height_px; ++row) {
-      // the line's disparity band on this row
-      const double line_x = line.XAtRow(row);
-      const float lo = static_cast<float>(line_x - mask.half_width_bins);
-      const float hi = static_cast<float>(line_x + mask.half_width_bins);
-      const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
-      for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
-        const int index = map.index[px];
-        const bool in_band = (index >= 0) & (index >= lo) & (index <= hi);
-        on_line[static_cast<std::size_t>(organized.point[px] + 1)] |= in_band;
-      }
-    }
-  // the points on the line, in the input's order
-  std::vector<std::int32_t> candidates(point_count);
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < point_count; ++i) {
-    candidates[count] = static_cast<std::int32_t>(i);
-    count += on_line[i + 1];
-  }
-  candidates.resize(count);
-  return candidates;
-}
-
 std::string_view MethodName(Method m) {
   switch (m) {
     case Method::kVDisparity:
       return "vdisparity";
     case Method::kRansac:
       return "ransac";
+    case Method::kAdaptive:
+      return "adaptive";
     default:
       return "combined";
   }
 }
 
 std::optional<Method> MethodFromName(std::string_view name) {
-  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac})
+  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac, Method::kAdaptive})
     if (MethodName(m) == name) return m;
   return std::nullopt;
 }
@@ -477,7 +479,13 @@ Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {
   return R;
 }
 
-GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params) {
+GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params,
+                                   FloorTracker* tracker) {
+  if (params.method == Method::kAdaptive) {
+    // ours (core/adaptive_ground.h): the caller's tracker, or a fresh one for a lone frame
+    FloorTracker fresh;
+    return DetectGroundAdaptive(frame, params, tracker ? *tracker : fresh);
+  }
   const auto start = Clock::now();
   GroundDetectionResult r;
   r.method = params.method;

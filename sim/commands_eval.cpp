@@ -39,7 +39,7 @@ constexpr int kValidationFrames = 2;
 
 struct EvalCliOptions {
   std::vector<std::string> scenes;
-  std::string methods;  // "m1,m2"; empty: all three
+  std::string methods;  // "m1,m2"; empty: all four
   int frames = 0;
   std::uint64_t seed = 1;
   int seeds = 1;
@@ -335,7 +335,7 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("scenes", o->scenes,
                   "Library scenes or scene files (default: the whole library)");
   cmd->add_option("--methods", o->methods,
-                  "Comma-separated: combined,vdisparity,ransac (default all)");
+                  "Comma-separated: combined,vdisparity,ransac,adaptive (default all)");
   cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (the first seed)");
