@@ -407,17 +407,10 @@ GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
                                            FloorTracker& tracker) {
   const auto start = Clock::now();
   const AdaptiveParams& a = params.adaptive;
-  GroundDetectionResult r;
-  r.method = Method::kAdaptive;
-  r.tilt_deg = TiltDeg(frame.gravity_camera);
-  r.R_gl_camera = RotationGlCamera(frame);
-  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
-  r.labels = InitialLabels(frame.points);
   // 1. organize (Eq. 4.1-4.3), and the valid points in the gravity frame
+  GroundDetectionResult r = BeginDetection(frame, Method::kAdaptive);
+  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
   auto t = Clock::now();
-  r.organized = OrganizeFrame(frame);
-  r.times.organize_ms = MsSince(t);
-  t = Clock::now();
   const std::vector<Eigen::Vector3f> sample =
       GravitySample(frame.points, AllValid(r.labels), R, a.max_points);
   r.times.transform_ms = MsSince(t);

@@ -240,6 +240,20 @@ std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
   return out;
 }
 
+GroundDetectionResult BeginDetection(const SensorFrame& frame, Method method) {
+  GroundDetectionResult r;
+  r.method = method;
+  // the device's tilt and orientation from gravity, every valid point an obstacle for now
+  r.tilt_deg = TiltDeg(frame.gravity_camera);
+  r.R_gl_camera = RotationGlCamera(frame);
+  r.labels = InitialLabels(frame.points);
+  // step 1: organize (Eq. 4.1-4.3)
+  const auto t = Clock::now();
+  r.organized = OrganizeFrame(frame);
+  r.times.organize_ms = MsSince(t);
+  return r;
+}
+
 std::string_view MethodName(Method m) {
   switch (m) {
     case Method::kVDisparity:
@@ -487,16 +501,10 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
     return DetectGroundAdaptive(frame, params, tracker ? *tracker : fresh);
   }
   const auto start = Clock::now();
-  GroundDetectionResult r;
-  r.method = params.method;
-  r.tilt_deg = TiltDeg(frame.gravity_camera);
-  r.R_gl_camera = RotationGlCamera(frame);
-  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
-  r.labels = InitialLabels(frame.points);
   // step 1: organize
+  GroundDetectionResult r = BeginDetection(frame, params.method);
+  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
   auto t = Clock::now();
-  r.organized = OrganizeFrame(frame);
-  r.times.organize_ms = MsSince(t);
   if (params.method != Method::kRansac) {
     // step 2: v-disparity map
     t = Clock::now();

@@ -85,7 +85,8 @@ std::optional<CountScaling> CountScalingFromName(std::string_view name);
 
 struct LineSearchParams {
   WindowMode mode = WindowMode::kThesis;
-  CountScaling scaling = CountScaling::kRaw;
+  CountScaling scaling = CountScaling::kLog;  // vwc tune (README "The thesis method's open
+                                              //   choices"): raw finds no line on sparse floors
   double k = 0.1478;                   // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
   double d_deg = 163.223;              // Eq. 3.1 offset (§3.1)
   double window_deg = 1.0;             // accepted deviation from Eq. 3.1 (§3.1)
@@ -93,10 +94,11 @@ struct LineSearchParams {
   double max_height_m = 1.3;           // and at most 1.3 m (§3.1)
   double border_tolerance_bins = 6.0;  // slack on the border crossings (noise, rounding)
   double geometric_margin_deg = 0.5;   // slack on the geometric window
-  double canny_low = 15;   // Canny hysteresis thresholds on the v-disparity image (not given
-  double canny_high = 45;  //   in the thesis; low enough for a sparse or rolled floor band)
-  double hough_votes_per_row = 0.134;  // minimum Hough votes as a fraction of the image rows
-                                       //   (30 of the Phab 2 Pro's 224; not given in the thesis)
+  double canny_low = 10;   // Canny hysteresis thresholds on the scaled v-disparity image (not
+  double canny_high = 29;  //   given in the thesis; vwc tune trial 11 of 16, search seed 1)
+  double hough_votes_per_row = 0.2092;  // minimum Hough votes as a fraction of the image rows
+                                        //   (47 of the Phab 2 Pro's 224; not given in the
+                                        //   thesis; vwc tune trial 11: 0.20917)
   double hough_rho_px = 1.0;           // accumulator resolution in rho
   double hough_theta_deg = 0.25;       // accumulator resolution in theta
 };
@@ -232,6 +234,10 @@ PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double dist
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame);
 // The same from a device pose alone: G <- W <- D <- C (core/frames.h).
 Eigen::Matrix3d RotationGlCamera(const Eigen::Matrix4d& T_world_device);
+
+// The start every method shares: method, tilt, R_gl_camera, every valid point an obstacle, and
+// the organized image (step 1) with its time.
+GroundDetectionResult BeginDetection(const SensorFrame& frame, Method method);
 
 // The stages the adaptive method shares (step 7, the labels and the obstacle cloud; step 5 is
 // MaskCandidates above).

@@ -42,9 +42,20 @@ Metrics CombinedMetrics(const Report& report) {
   throw std::logic_error("tune: the report has no combined method");
 }
 
-// Whether a beats b: feasible first, then the higher pooled floor IoU.
+// The scenes of a report whose combined method vibrates falsely in more than `limit` of frames.
+int NoisyScenes(const Report& report, double limit) {
+  int noisy = 0;
+  for (const SceneReport& s : report.scenes)
+    for (std::size_t m = 0; m < report.methods.size(); ++m)
+      if (report.methods[m] == core::Method::kCombined)
+        noisy += s.methods[m].counts.false_warnings > limit * s.methods[m].counts.frames;
+  return noisy;
+}
+
+// Whether a beats b: feasible first, then fewer noisy scenes, then the higher pooled floor IoU.
 bool Better(const TrialResult& a, const TrialResult& b) {
   if (a.feasible != b.feasible) return a.feasible;
+  if (a.noisy_scenes != b.noisy_scenes) return a.noisy_scenes < b.noisy_scenes;
   return a.train.floor_iou.value_or(0) > b.train.floor_iou.value_or(0);
 }
 
@@ -86,6 +97,8 @@ bool TuneOptions::IsValid(std::string* error) const {
     return false;
   };
   if (budget < 1) return fail("budget must be at least 1");
+  if (!(max_false_fraction >= 0 && max_false_fraction <= 1))
+    return fail("max_false_fraction must lie in [0, 1]");
   if (train_seeds < 1 || test_seeds < 1) return fail("seeds: at least one training and one test");
   // the held-out seeds must not overlap the training ones
   const std::uint64_t train_end = train_seed + train_seeds, test_end = test_seed + test_seeds;
@@ -149,11 +162,13 @@ TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& 
   TuneResult result;
   // every trial on the training seeds, the combined method
   for (int t = 0; t < o.budget; ++t) {
-    TrialResult trial{t, TrialParams(o.base.pipeline, o.search_seed, t), {}, false};
+    TrialResult trial{t, TrialParams(o.base.pipeline, o.search_seed, t), {}, false, 0};
     const EvalOptions e =
         StageOptions(o, trial.params, o.train_seed, o.train_seeds, {core::Method::kCombined});
-    trial.train = CombinedMetrics(RunEvaluation(scenes, e).report);
+    const Report train = RunEvaluation(scenes, e).report;
+    trial.train = CombinedMetrics(train);
     trial.feasible = trial.train.missed_warnings == 0;
+    trial.noisy_scenes = NoisyScenes(train, o.max_false_fraction);
     if (progress) progress(trial);
     result.trials.push_back(trial);
     if (Better(trial, result.trials[result.best])) result.best = t;
@@ -175,13 +190,16 @@ nlohmann::ordered_json TuneJson(const TuneResult& result, const TuneOptions& o) 
     trials.push_back({{"trial", t.trial},
                       {"params", ToJson(t.params)},
                       {"train", MetricsJson(t.train)},
-                      {"feasible", t.feasible}});
+                      {"feasible", t.feasible},
+                      {"noisy_scenes", t.noisy_scenes}});
   nlohmann::ordered_json scene_names = nlohmann::ordered_json::array();
   for (const SceneReport& s : result.test_best.scenes) scene_names.push_back(s.scene);
   return {
       {"objective",
-       "pooled floor IoU of the combined method over the training scenes and seeds, among "
-       "the sets with zero missed warnings"},
+       "zero missed warnings; then the fewest scenes whose false-vibration frames exceed "
+       "max_false_fraction; then the combined method's pooled floor IoU over the training "
+       "scenes and seeds"},
+      {"max_false_fraction", o.max_false_fraction},
       {"scenes", scene_names},
       {"train_seeds", {o.train_seed, o.train_seed + o.train_seeds - 1}},
       {"test_seeds", {o.test_seed, o.test_seed + o.test_seeds - 1}},

@@ -2,8 +2,10 @@
 // (eval/params_file.h), on training seeds of the scene library, with the figures of the chosen
 // set on held-out seeds (issue 11 §1).
 //
-// Objective: the combined method's pooled floor IoU over every training scene and seed, among
-// the parameter sets with zero missed warnings; ties go to the earlier trial. Trial 0 is the
+// Objective, in this order: zero missed warnings; the fewest scenes whose false-vibration frames
+// exceed max_false_fraction (issue 11's goals: "no scene's false vibration frames above 5 %");
+// then the combined method's pooled floor IoU over every training scene and seed; ties go to the
+// earlier trial. Trial 0 is the
 // base set (the code's defaults); trial t > 0 redraws a few of the base's parameters (two on
 // average) from the search space by a counter RNG on (search seed, t) alone, so every trial is
 // independent of the others and of the order they run in.
@@ -24,8 +26,9 @@ struct TuneOptions {
   int train_seeds = 3;
   std::uint64_t test_seed = 4;  // held-out seeds
   int test_seeds = 3;
-  int budget = 24;                // trials, the base set included
-  std::uint64_t search_seed = 1;  // of the parameter draws
+  int budget = 24;                   // trials, the base set included
+  std::uint64_t search_seed = 1;     // of the parameter draws
+  double max_false_fraction = 0.05;  // a scene's false-vibration frames over its frames (issue 11)
   bool IsValid(std::string* error) const;
 };
 
@@ -38,6 +41,7 @@ struct TrialResult {
   core::PipelineParams params;
   Metrics train;          // the combined method, pooled over the training scenes and seeds
   bool feasible = false;  // no missed warning
+  int noisy_scenes = 0;   // scenes whose false-vibration frames exceed max_false_fraction
 };
 
 struct TuneResult {

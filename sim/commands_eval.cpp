@@ -83,7 +83,7 @@ std::vector<core::Method> ParseMethods(const std::string& text) {
     const auto m = core::MethodFromName(name);
     if (!m)
       throw std::runtime_error("--methods: unknown method '" + name +
-                               "' (combined, vdisparity, ransac)");
+                               "' (combined, vdisparity, ransac, adaptive)");
     methods.push_back(*m);
   }
   return methods;

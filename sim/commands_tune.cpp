@@ -69,9 +69,10 @@ std::string Header(const eval::TuneResult& r, const eval::TuneOptions& o) {
   h << "# vwc tune: trial " << best.trial << " of " << o.budget << " (search seed " << o.search_seed
     << "), training seeds " << o.train_seed << "-" << o.train_seed + o.train_seeds - 1
     << ": combined pooled floor IoU " << Figure(best.train.floor_iou) << ", "
-    << best.train.missed_warnings
-    << " missed warnings\n# objective: pooled floor IoU of the combined method, zero missed "
-       "warnings; the search is in the .search.json beside this file\n";
+    << best.train.missed_warnings << " missed warnings, " << best.noisy_scenes
+    << " scene(s) over the false-vibration limit\n# objective: zero missed warnings, then the "
+       "fewest such scenes, then the combined method's pooled floor IoU; the search is in the "
+       ".search.json beside this file\n";
   return h.str();
 }
 
@@ -87,9 +88,12 @@ int Run(const TuneCliOptions& c) {
   const std::vector<scenes::Scene> scenes = eval::LoadScenes(c.scenes);
   // the search, one line per trial
   const eval::TuneResult result = eval::RunTune(scenes, o, [&](const eval::TrialResult& t) {
-    std::fprintf(stderr, "tune: trial %3d of %d: combined floor IoU %s, missed %lld%s\n", t.trial,
-                 o.budget, Figure(t.train.floor_iou).c_str(),
+    std::fprintf(stderr,
+                 "tune: trial %3d of %d: combined floor IoU %s, missed %lld, false %lld, %d "
+                 "scene(s) over the false-vibration limit%s\n",
+                 t.trial, o.budget, Figure(t.train.floor_iou).c_str(),
                  static_cast<long long>(t.train.missed_warnings),
+                 static_cast<long long>(t.train.false_warnings), t.noisy_scenes,
                  t.feasible ? "" : " (infeasible)");
   });
   // the chosen set, and the search beside it; both or neither
