@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "scenes/scene.h"
 
@@ -93,6 +94,13 @@ void Counts::Add(const Counts& o) {
   warning_frames_gt += o.warning_frames_gt, warning_frames_on += o.warning_frames_on;
   pipeline_ms += o.pipeline_ms;
   timing.Add(o.timing);
+}
+
+std::string FigureText(const std::optional<double>& x, const char* format) {
+  if (!x) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, format, *x);
+  return text;
 }
 
 Metrics MetricsOf(const Counts& c) {

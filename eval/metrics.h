@@ -67,6 +67,8 @@ struct Metrics {
   TimingFigures timing;
 };
 Metrics MetricsOf(const Counts& counts);
+// A figure for a printed table: `format` (printf, one double) of the value, "-" when empty.
+std::string FigureText(const std::optional<double>& x, const char* format = "%.3f");
 
 // How a returned point is scored.
 enum class TruthKind : std::uint8_t { kExcluded, kFloor, kObstacle };

@@ -26,10 +26,6 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 // a plane normal is unit when its length is within this of 1 (manifests print 6 decimals)
 constexpr double kUnitNormalTolerance = 0.01;
 
-bool IsValidPoint(const core::PointXYZC& p) {
-  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.z_m) && p.z_m > 0;
-}
-
 // Where a message points: "FILE: recordings[i] (name): field: ".
 struct Where {
   std::string manifest;
@@ -209,9 +205,11 @@ fs::path DefaultRealManifest() {
 std::vector<bool> FloorTruth(const core::SensorFrame& frame, const Eigen::Vector4d& plane,
                              double band_m) {
   std::vector<bool> truth(frame.points.size(), false);
+  // the valid returns as the pipeline sees them (finite, in front of the camera)
+  const std::vector<core::PointLabel> returns = core::InitialLabels(frame.points);
   for (std::size_t i = 0; i < frame.points.size(); ++i) {
     const core::PointXYZC& p = frame.points[i];
-    if (!IsValidPoint(p)) continue;
+    if (returns[i] == core::PointLabel::kNoReturn) continue;
     // the point's distance to the plane (unit normal)
     const double d = plane.head<3>().dot(Eigen::Vector3d(p.x_m, p.y_m, p.z_m)) + plane[3];
     truth[i] = std::abs(d) <= band_m;
@@ -223,8 +221,9 @@ Counts FloorCounts(const core::SensorFrame& frame, const std::vector<core::Point
                    const std::vector<bool>& truth) {
   Counts c;
   c.frames = 1;
+  const std::vector<core::PointLabel> returns = core::InitialLabels(frame.points);
   for (std::size_t i = 0; i < frame.points.size(); ++i) {
-    if (!IsValidPoint(frame.points[i])) continue;
+    if (returns[i] == core::PointLabel::kNoReturn) continue;
     ++c.valid_points;
     const bool said = labels[i] == core::PointLabel::kFloor;
     // floor is the positive class
@@ -238,17 +237,16 @@ Counts FloorCounts(const core::SensorFrame& frame, const std::vector<core::Point
 
 std::vector<core::PointLabel> GravityRansacLabels(const core::SensorFrame& frame,
                                                   const RealScoreParams& params) {
-  // the valid points, and where each came from
+  // every valid point an obstacle (the pipeline's start), and the valid points' cloud
+  std::vector<core::PointLabel> labels = core::InitialLabels(frame.points);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::vector<std::size_t> source;
   for (std::size_t i = 0; i < frame.points.size(); ++i) {
+    if (labels[i] == core::PointLabel::kNoReturn) continue;
     const core::PointXYZC& p = frame.points[i];
-    if (!IsValidPoint(p)) continue;
     cloud->push_back({p.x_m, p.y_m, p.z_m});
     source.push_back(i);
   }
-  std::vector<core::PointLabel> labels(frame.points.size(), core::PointLabel::kNoReturn);
-  for (std::size_t i : source) labels[i] = core::PointLabel::kObstacle;
   if (cloud->size() < 3) return labels;
   // RANSAC for a plane whose normal lies within the angle of gravity (PCL's fixed seed)
   auto model =

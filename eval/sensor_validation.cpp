@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eval/metrics.h"
 #include "renderer/simulator.h"
 #include "scenes/scene_file.h"
 
@@ -287,13 +288,6 @@ double ValidFraction(const DepthGrid& grid) {
   return static_cast<double>(valid) / static_cast<double>(grid.z_m.size());
 }
 
-std::string Figure(const std::optional<double>& x, const char* format) {
-  if (!x) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, format, *x);
-  return text;
-}
-
 std::string Verdict(const std::optional<bool>& b) { return !b ? "-" : (*b ? "yes" : "NO"); }
 
 }  // namespace
@@ -548,19 +542,20 @@ std::string ValidationTable(const SensorValidation& v) {
                 "sim_v", "valid band", "in");
   s << line;
   for (const ValidationCase& c : v.cases) {
-    const std::string sigma_band =
-        c.sigma_band ? Figure(c.sigma_band->low, "%.2f") + "-" + Figure(c.sigma_band->high, "%.2f")
-                     : "-";
-    const std::string valid_band =
-        c.valid_band ? Figure(c.valid_band->low, "%.2f") + "-" + Figure(c.valid_band->high, "%.2f")
-                     : "-";
-    std::snprintf(
-        line, sizeof line, "%-21s %5.2f | %8s %8s %6d %6d %-13s %3s %4s | %6s %6s %-11s %3s\n",
-        c.name.c_str(), c.distance_m, Figure(c.real_sigma_mm, "%.2f").c_str(),
-        Figure(c.sim_sigma_mm, "%.2f").c_str(), c.real_patches, c.sim_patches, sigma_band.c_str(),
-        Verdict(c.sigma_inside).c_str(), Verdict(c.sim_within_datasheet).c_str(),
-        Figure(c.real_valid, "%.3f").c_str(), Figure(c.sim_valid, "%.3f").c_str(),
-        valid_band.c_str(), Verdict(c.valid_inside).c_str());
+    const std::string sigma_band = c.sigma_band ? FigureText(c.sigma_band->low, "%.2f") + "-" +
+                                                      FigureText(c.sigma_band->high, "%.2f")
+                                                : "-";
+    const std::string valid_band = c.valid_band ? FigureText(c.valid_band->low, "%.2f") + "-" +
+                                                      FigureText(c.valid_band->high, "%.2f")
+                                                : "-";
+    std::snprintf(line, sizeof line,
+                  "%-21s %5.2f | %8s %8s %6d %6d %-13s %3s %4s | %6s %6s %-11s %3s\n",
+                  c.name.c_str(), c.distance_m, FigureText(c.real_sigma_mm, "%.2f").c_str(),
+                  FigureText(c.sim_sigma_mm, "%.2f").c_str(), c.real_patches, c.sim_patches,
+                  sigma_band.c_str(), Verdict(c.sigma_inside).c_str(),
+                  Verdict(c.sim_within_datasheet).c_str(), FigureText(c.real_valid, "%.3f").c_str(),
+                  FigureText(c.sim_valid, "%.3f").c_str(), valid_band.c_str(),
+                  Verdict(c.valid_inside).c_str());
     s << line;
   }
   return s.str();

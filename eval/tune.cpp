@@ -34,21 +34,24 @@ class Draws {
   std::uint64_t state_;
 };
 
+// Where the combined method stands in a report's methods.
+std::size_t CombinedIndex(const Report& report) {
+  for (std::size_t m = 0; m < report.methods.size(); ++m)
+    if (report.methods[m] == core::Method::kCombined) return m;
+  throw std::logic_error("tune: the report has no combined method");
+}
+
 // The pooled metrics of the combined method in a report.
 Metrics CombinedMetrics(const Report& report) {
-  const std::vector<Counts> pooled = SummaryCounts(report);
-  for (std::size_t m = 0; m < report.methods.size(); ++m)
-    if (report.methods[m] == core::Method::kCombined) return MetricsOf(pooled[m]);
-  throw std::logic_error("tune: the report has no combined method");
+  return MetricsOf(SummaryCounts(report)[CombinedIndex(report)]);
 }
 
 // The scenes of a report whose combined method vibrates falsely in more than `limit` of frames.
 int NoisyScenes(const Report& report, double limit) {
+  const std::size_t m = CombinedIndex(report);
   int noisy = 0;
   for (const SceneReport& s : report.scenes)
-    for (std::size_t m = 0; m < report.methods.size(); ++m)
-      if (report.methods[m] == core::Method::kCombined)
-        noisy += s.methods[m].counts.false_warnings > limit * s.methods[m].counts.frames;
+    noisy += s.methods[m].counts.false_warnings > limit * s.methods[m].counts.frames;
   return noisy;
 }
 

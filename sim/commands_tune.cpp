@@ -41,13 +41,6 @@ std::pair<std::uint64_t, int> ParseSeedRange(const std::string& option, const st
   return {a, static_cast<int>(b - a + 1)};
 }
 
-// The figure of a metric for the table: 3 decimals, "-" when empty.
-std::string Figure(const std::optional<double>& v) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "%.3f", v.value_or(0));
-  return v ? buffer : "-";
-}
-
 void PrintHeldOut(const eval::TuneResult& r) {
   std::printf("held-out seeds: pooled floor IoU, missed / false warnings (base -> tuned)\n");
   const std::vector<eval::Counts> best = eval::SummaryCounts(r.test_best);
@@ -56,7 +49,7 @@ void PrintHeldOut(const eval::TuneResult& r) {
     const eval::Metrics a = eval::MetricsOf(base[m]), b = eval::MetricsOf(best[m]);
     std::printf("  %-11s %s -> %s   %lld/%lld -> %lld/%lld\n",
                 std::string(core::MethodName(r.test_best.methods[m])).c_str(),
-                Figure(a.floor_iou).c_str(), Figure(b.floor_iou).c_str(),
+                eval::FigureText(a.floor_iou).c_str(), eval::FigureText(b.floor_iou).c_str(),
                 static_cast<long long>(a.missed_warnings), static_cast<long long>(a.false_warnings),
                 static_cast<long long>(b.missed_warnings),
                 static_cast<long long>(b.false_warnings));
@@ -68,7 +61,7 @@ std::string Header(const eval::TuneResult& r, const eval::TuneOptions& o) {
   std::ostringstream h;
   h << "# vwc tune: trial " << best.trial << " of " << o.budget << " (search seed " << o.search_seed
     << "), training seeds " << o.train_seed << "-" << o.train_seed + o.train_seeds - 1
-    << ": combined pooled floor IoU " << Figure(best.train.floor_iou) << ", "
+    << ": combined pooled floor IoU " << eval::FigureText(best.train.floor_iou) << ", "
     << best.train.missed_warnings << " missed warnings, " << best.noisy_scenes
     << " scene(s) over the false-vibration limit\n# objective: zero missed warnings, then the "
        "fewest such scenes, then the combined method's pooled floor IoU; the search is in the "
@@ -91,7 +84,7 @@ int Run(const TuneCliOptions& c) {
     std::fprintf(stderr,
                  "tune: trial %3d of %d: combined floor IoU %s, missed %lld, false %lld, %d "
                  "scene(s) over the false-vibration limit%s\n",
-                 t.trial, o.budget, Figure(t.train.floor_iou).c_str(),
+                 t.trial, o.budget, eval::FigureText(t.train.floor_iou).c_str(),
                  static_cast<long long>(t.train.missed_warnings),
                  static_cast<long long>(t.train.false_warnings), t.noisy_scenes,
                  t.feasible ? "" : " (infeasible)");
