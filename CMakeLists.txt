@@ -14,7 +14,7 @@ include(cmake/CompilerOptions.cmake)
 # Debian 12 pitfall: PCL's and VTK 9.1's configs reference MPI::MPI_C; find it first.
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY FiltersCore)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY IOXML FiltersCore)
 find_package(PCL REQUIRED COMPONENTS common io sample_consensus segmentation)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(glm REQUIRED)
@@ -92,6 +92,11 @@ target_include_directories(vwc_pcd_pcl PRIVATE ${CMAKE_SOURCE_DIR})
 target_include_directories(vwc_pcd_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(vwc_pcd_pcl PRIVATE ${PCL_IO_LIBRARIES})
 vwc_target_policy(vwc_pcd_pcl)
+add_library(vwc_vtk_io MODULE sim/vtk_export_vtk.cpp)
+target_include_directories(vwc_vtk_io PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_vtk_io PRIVATE Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+  VTK::IOXML)
+vwc_target_policy(vwc_vtk_io)
 # whatever uses scenes or sim has its modules built beside it
 add_dependencies(vwc_scenes vwc_mesh_vtk)
 
@@ -164,11 +169,12 @@ add_library(vwc_sim
   sim/commands_audio.cpp
   sim/commands_tune.cpp
   sim/commands_validate.cpp
+  sim/vtk_export.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG PkgConfig::OPENAL)
-add_dependencies(vwc_sim vwc_pcd_pcl)
+add_dependencies(vwc_sim vwc_pcd_pcl vwc_vtk_io)
 vwc_target_policy(vwc_sim)
 
 add_executable(vwc sim/main.cpp)
@@ -223,6 +229,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/audio_test.cpp
   tests/sim/validate_command_test.cpp
   tests/sim/depth_png_test.cpp
+  tests/sim/vtk_export_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

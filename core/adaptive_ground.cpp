@@ -95,9 +95,24 @@ Eigen::Vector4f UpPlane(const std::vector<float>& c) {
   return plane.y() < 0 ? Eigen::Vector4f(-plane) : plane;
 }
 
-// A RANSAC plane of `cloud` (§4.3.3 PCL), if it is level and near the expected height.
-std::optional<Eigen::Vector4f> LevelFit(const std::vector<Eigen::Vector3f>& cloud, double height_m,
-                                        double gate_m, double min_inliers,
+// The floor a candidate expects: its height below the device, and the normal a fit may turn
+// from by at most max_tilt_deg (gravity's up, or the tracked plane's normal).
+struct Expected {
+  double height_m = 0;
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitY();
+  double max_tilt_deg = 0;
+};
+
+// Angle between a plane's unit normal and an expected unit normal, degrees.
+double TiltFromDeg(const Eigen::Vector4f& plane, const Eigen::Vector3f& normal) {
+  const double c = plane.head<3>().dot(normal);
+  return std::acos(std::clamp(c, -1.0, 1.0)) / kDegToRad;
+}
+
+// A RANSAC plane of `cloud` (§4.3.3 PCL), if it is as level as expected and near the expected
+// height.
+std::optional<Eigen::Vector4f> LevelFit(const std::vector<Eigen::Vector3f>& cloud,
+                                        const Expected& expected, double gate_m, double min_inliers,
                                         const GroundDetectionParams& g, PlaneResult& plane) {
   plane.input_points = static_cast<int>(cloud.size());
   plane.verdict = PlaneVerdict::kTooFewPoints;
@@ -107,10 +122,10 @@ std::optional<Eigen::Vector4f> LevelFit(const std::vector<Eigen::Vector3f>& clou
   if (fit.coefficients.size() != 4 || fit.inliers == 0) return std::nullopt;
   const Eigen::Vector4f c = UpPlane(fit.coefficients);
   plane.coefficients = c, plane.inliers = fit.inliers, plane.height_m = c.w();
-  // level within max_normal_deg, at the expected height, with enough inliers
-  if (TiltFromUpDeg(c) > g.adaptive.max_normal_deg)
+  // level within max_tilt_deg, at the expected height, with enough inliers
+  if (TiltFromDeg(c, expected.normal) > expected.max_tilt_deg)
     plane.verdict = PlaneVerdict::kNotDominantY;
-  else if (std::abs(c.w() - height_m) > gate_m)
+  else if (std::abs(c.w() - expected.height_m) > gate_m)
     plane.verdict = PlaneVerdict::kOutsideHeight;
   else if (fit.inliers < min_inliers)
     plane.verdict = PlaneVerdict::kTooFewInliers;
@@ -238,7 +253,7 @@ std::optional<HoughLine> LineFor(const SensorFrame& frame, double height_m,
 // Steps 5-6 for one height: the disparity mask of its line (Listing 4.3) and a level RANSAC
 // plane of the candidates near that height.
 std::optional<Eigen::Vector4f> LinePlane(const SensorFrame& frame, const OrganizedCloud& derolled,
-                                         const HoughLine& line, double height_m,
+                                         const HoughLine& line, const Expected& expected,
                                          const GroundDetectionParams& g, const Eigen::Matrix3f& R,
                                          GroundDetectionResult& r) {
   auto t = Clock::now();
@@ -250,9 +265,9 @@ std::optional<Eigen::Vector4f> LinePlane(const SensorFrame& frame, const Organiz
   r.times.transform_ms += MsSince(t);
   t = Clock::now();
   const std::optional<Eigen::Vector4f> plane =
-      LevelFit(cloud, height_m, g.adaptive.height_gate_m,
-               g.ransac.min_inlier_fraction * static_cast<double>(cloud.size()), g,
-               r.plane);  // §3.2.2: 30 %
+      LevelFit(cloud, expected, g.adaptive.height_gate_m,
+               g.ransac.min_inlier_fraction * static_cast<double>(cloud.size()),  // §3.2.2: 30 %
+               g, r.plane);
   r.times.ransac_ms += MsSince(t);
   return plane;
 }
@@ -287,84 +302,116 @@ std::optional<Eigen::Vector4f> LevelPlaneAt(const std::vector<Eigen::Vector3f>& 
 }
 
 // The gravity-constrained fit: RANSAC on the points near the estimated height, accepted only if
-// level within max_normal_deg. The base of a wall or a stair riser is near the floor's height
-// too, but vertical: when RANSAC takes such a plane, its points are set aside and RANSAC runs
-// once more on the rest. Without a level RANSAC plane, the level plane itself (LevelPlaneAt).
-std::optional<Eigen::Vector4f> GravityConstrainedPlane(std::vector<Eigen::Vector3f> band,
-                                                       double height_m, double min_inliers,
-                                                       double min_spread_m,
-                                                       const GroundDetectionParams& g,
-                                                       GroundDetectionResult& r) {
+// level within max_fit_tilt_deg (no v-disparity line confirms it). The base of a wall or a stair
+// riser is near the floor's height too, but vertical: when RANSAC takes such a plane, its points
+// are set aside and RANSAC runs once more on the rest. A plane between the two (a floor strip
+// joined to a riser's foot) is neither. Without a level RANSAC plane, the level plane itself
+// (LevelPlaneAt).
+std::optional<Eigen::Vector4f> GravityConstrainedPlane(
+    const std::vector<Eigen::Vector3f>& level_band, const Expected& expected, double min_inliers,
+    double min_spread_m, const GroundDetectionParams& g, GroundDetectionResult& r) {
   const auto t = Clock::now();
   std::optional<Eigen::Vector4f> fit;
+  std::vector<Eigen::Vector3f> band = level_band;
   for (int attempt = 0; attempt < 2 && !fit; ++attempt) {
     // the band also holds risers and wall bases: the floor needs the support of a tracked plane,
     // not 30 % of the band
-    fit = LevelFit(band, height_m, g.adaptive.fit_band_m, min_inliers, g, r.plane);
-    if (fit || r.plane.verdict != PlaneVerdict::kNotDominantY) break;
+    fit = LevelFit(band, expected, g.adaptive.height_gate_m, min_inliers, g, r.plane);
+    const bool vertical = r.plane.verdict == PlaneVerdict::kNotDominantY &&
+                          TiltFromUpDeg(r.plane.coefficients) > g.adaptive.max_normal_deg;
+    if (fit || !vertical) break;
     // without the vertical plane's points
     const Eigen::Vector4f wall = r.plane.coefficients;
     std::erase_if(band, [&](const Eigen::Vector3f& q) {
       return std::abs(wall.head<3>().dot(q) + wall.w()) < g.ransac.distance_threshold_m;
     });
   }
-  if (!fit) fit = LevelPlaneAt(band, height_m, min_inliers, min_spread_m, g, r.plane);
+  // the level plane of the whole band: a vertical plane's cut removes floor points near it too
+  if (!fit)
+    fit = LevelPlaneAt(level_band, expected.height_m, min_inliers, min_spread_m, g, r.plane);
   r.times.ransac_ms += MsSince(t);
   return fit;
 }
 
+// The heights to try, in order, and whether the first is the tracked plane's.
+struct Candidates {
+  std::vector<double> heights_m;
+  bool tracked = false;
+};
+
+// The tracked plane's height as this frame measures it: the level plane within height_gate_m of
+// the prediction, else the prediction (the offset of a slightly tilted fit drifts from the
+// floor's height under the device, and the pose's own drift adds to it).
+double MeasuredTrackedHeight(const std::vector<Level>& levels, double predicted_m,
+                             const AdaptiveParams& a) {
+  double best_m = predicted_m, best_error_m = a.height_gate_m;
+  for (const Level& l : levels)
+    if (std::abs(l.height_m - predicted_m) < best_error_m)
+      best_m = l.height_m, best_error_m = std::abs(l.height_m - predicted_m);
+  return best_m;
+}
+
 // The heights to try, in order: the tracked plane's while it has support (unless a larger level
 // plane lies well below it: then it was a desk or a seat), then the large level planes from the
-// lowest (a desk or a seat is higher than the floor).
-std::vector<double> CandidateHeights(const std::vector<Eigen::Vector3f>& sample,
-                                     const std::optional<Eigen::Vector4f>& prior,
-                                     const AdaptiveParams& a) {
+// lowest (a desk or a seat is higher than the floor). While the tracked floor is seen, a level
+// plane above it is the top of something on it (a step, a platform), not the floor.
+Candidates CandidateHeights(const std::vector<Eigen::Vector3f>& sample,
+                            const std::optional<Eigen::Vector4f>& prior, const AdaptiveParams& a) {
   const std::vector<Level> levels = LevelPlanes(sample, a);
-  std::vector<double> heights;
+  Candidates out;
+  std::vector<double>& heights = out.heights_m;
   if (prior) {
+    const double tracked_m = MeasuredTrackedHeight(levels, prior->w(), a);
     // support at the tracked height (level: a slightly tilted fit of a thin strip would miss it)
-    const int seen = Support(sample, Eigen::Vector4f(0, 1, 0, prior->w()), a.track_gate_m);
+    const int seen = Support(sample, Eigen::Vector4f(0, 1, 0, tracked_m), a.track_gate_m);
     const bool lower_larger = !levels.empty() &&
-                              levels.front().height_m > prior->w() + a.height_gate_m &&
+                              levels.front().height_m > tracked_m + a.height_gate_m &&
                               levels.front().support > seen;
-    if (seen > 0 && seen >= a.min_track_fraction * static_cast<double>(sample.size()) &&
-        !lower_larger)
-      heights.push_back(prior->w());
+    out.tracked = seen > 0 && seen >= a.min_track_fraction * static_cast<double>(sample.size()) &&
+                  !lower_larger;
+    if (out.tracked) heights.push_back(tracked_m);
   }
   for (const Level& l : levels) {
+    if (out.tracked && l.height_m < heights.front() - a.height_gate_m) continue;
     const bool tried = std::any_of(heights.begin(), heights.end(), [&](double h) {
       return std::abs(h - l.height_m) < a.height_gate_m;
     });
     if (!tried && static_cast<int>(heights.size()) < a.max_candidates)
       heights.push_back(l.height_m);
   }
-  return heights;
+  return out;
 }
 
 // The first candidate height whose floor is confirmed: by its v-disparity line, else by the
 // gravity-constrained fit.
 std::optional<Eigen::Vector4f> ConfirmedFloor(const SensorFrame& frame,
                                               const std::vector<Eigen::Vector3f>& sample,
-                                              const std::vector<double>& heights, bool tracked,
+                                              const std::vector<double>& heights,
+                                              const std::optional<Eigen::Vector3f>& tracked_normal,
                                               const GroundDetectionParams& g,
                                               const Eigen::Matrix3f& R, GroundDetectionResult& r) {
   if (heights.empty()) return std::nullopt;
   const OrganizedCloud derolled = SearchLines(frame, g, r);
   for (std::size_t k = 0; k < heights.size(); ++k) {
     const double h = heights[k];
+    // the tracked floor turns little from frame to frame; a new one is level up to a ramp
+    const bool tracked = k == 0 && tracked_normal;
+    const Eigen::Vector3f normal = tracked ? *tracked_normal : Eigen::Vector3f::UnitY();
+    const double line_tilt_deg = tracked ? g.adaptive.max_fit_tilt_deg : g.adaptive.max_normal_deg;
     // the line search for that height on the de-rolled image
     if (const std::optional<HoughLine> line = LineFor(frame, h, g, r)) {
       r.line.chosen = line;
-      if (auto plane = LinePlane(frame, derolled, *line, h, g, R, r)) return plane;
+      if (auto plane = LinePlane(frame, derolled, *line, {h, normal, line_tilt_deg}, g, R, r))
+        return plane;
     }
     // else the gravity-constrained fit on the points near it
     const double min_inliers =
         std::max<double>(g.adaptive.min_fit_points,
                          g.adaptive.min_track_fraction * static_cast<double>(sample.size()));
     // a tracked floor may be a strip before a step; a new one must be an area
-    const double min_spread_m =
-        k == 0 && tracked ? g.adaptive.min_tracked_spread_m : g.adaptive.min_spread_m;
-    if (auto plane = GravityConstrainedPlane(Band(sample, h, g.adaptive.fit_band_m), h, min_inliers,
+    const double min_spread_m = tracked ? g.adaptive.min_tracked_spread_m : g.adaptive.min_spread_m;
+    if (auto plane = GravityConstrainedPlane(Band(sample, h, g.adaptive.fit_band_m),
+                                             {h, normal, g.adaptive.max_fit_tilt_deg}, min_inliers,
                                              min_spread_m, g, r))
       return plane;
   }
@@ -416,11 +463,12 @@ GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
   r.times.transform_ms = MsSince(t);
   // 2. the heights to try: the tracked plane's, then the large level planes from the lowest
   const std::optional<Eigen::Vector4f> prior = tracker.Predict(frame);
-  const std::vector<double> heights = CandidateHeights(sample, prior, a);
+  const Candidates candidates = CandidateHeights(sample, prior, a);
   // 3. the floor confirmed by the line search or the gravity-constrained fit
-  const bool tracked = prior && !heights.empty() && heights.front() == prior->w();
-  std::optional<Eigen::Vector4f> plane =
-      ConfirmedFloor(frame, sample, heights, tracked, params, R, r);
+  std::optional<Eigen::Vector4f> plane = ConfirmedFloor(
+      frame, sample, candidates.heights_m,
+      candidates.tracked ? std::optional(prior->head<3>().normalized().eval()) : std::nullopt,
+      params, R, r);
   const bool seen = plane.has_value();
   if (!plane && prior && Band(sample, prior->w(), a.fit_band_m).size() < a.min_fit_points) {
     // 4. a hard frame (next to nothing near the tracked height): the tracked plane stands

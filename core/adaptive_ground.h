@@ -41,6 +41,10 @@ struct AdaptiveParams {
                              //   constrained fit: a 1.5 deg gravity error at 4 m (Tango's order)
   double max_normal_deg = 10;   // an accepted plane's normal within 10 deg of gravity (a 1:6 ramp
                                 //   is still floor; a wall or a stair riser is not)
+  double max_fit_tilt_deg = 3;  // a plane that only geometry confirms (no v-disparity line), and a
+                                //   tracked floor's turn from its last normal: twice Tango's
+                                //   ~1.5 deg gravity error; a plane through a floor strip and a
+                                //   stair's tread or riser tilts more (stairs_up)
   double height_gate_m = 0.08;  // a line-search plane within 8 cm of the estimated height: one
                                 //   stair riser (15-18 cm) is twice that
   double window_height_ratio = 1.15;  // line search window: heights h/1.15 .. h*1.15 (the

@@ -49,6 +49,7 @@ json ToJson(const core::PipelineParams& p) {
         {"peak_window_m", g.adaptive.peak_window_m},
         {"fit_band_m", g.adaptive.fit_band_m},
         {"max_normal_deg", g.adaptive.max_normal_deg},
+        {"max_fit_tilt_deg", g.adaptive.max_fit_tilt_deg},
         {"height_gate_m", g.adaptive.height_gate_m},
         {"window_height_ratio", g.adaptive.window_height_ratio},
         {"track_gate_m", g.adaptive.track_gate_m},

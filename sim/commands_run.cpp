@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/pipeline.h"
 #include "core/runtime.h"
@@ -14,6 +15,7 @@
 #include "sim/overlay.h"
 #include "sim/pcd_reader.h"
 #include "sim/report_json.h"
+#include "sim/vtk_export.h"
 
 namespace vwc::sim {
 
@@ -35,6 +37,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   std::string sensor;               // --sensor: overrides the scene's profile
   std::string timing = "phab2pro";  // the device's stage times (core/virtual_clock_runtime.h)
+  bool vtk = false;                 // also the walk for ParaView (sim/vtk_export.h)
 };
 
 // The acoustic module's events, kept for the JSON (the audio sinks come with `vwc audio`).
@@ -70,6 +73,38 @@ std::vector<std::uint8_t> LabelBytes(const std::vector<core::PointLabel>& labels
   return out;
 }
 
+// The walk for ParaView: vtk/cloud_NNNN.vtp per frame (world frame, labels, the true surface
+// where known), vtk/scene.vtp (a scene's meshes), and walk.pvd that plays them over time.
+class VtkWalk {
+ public:
+  VtkWalk(const fs::path& dir, const scenes::Scene* scene) : dir_(dir), has_scene_(scene) {
+    fs::create_directories(dir_ / "vtk");
+    if (scene) WriteSceneVtp(dir_ / "vtk" / "scene.vtp", *scene);
+  }
+  void Add(const SourceFrame& f, const core::GroundDetectionResult& ground) {
+    VtkCloud cloud{WorldPoints(f.frame), LabelBytes(ground.labels), {}};
+    for (const renderer::PointTruth& t : f.truth)
+      cloud.truth.push_back(static_cast<std::uint8_t>(t.semantic));
+    const std::string file = "vtk/" + FrameFileName("cloud", f.index, "vtp");
+    WriteCloudVtp(dir_ / file, cloud);
+    entries_.push_back({f.frame.timestamp_s, file});
+  }
+  // walk.pvd: the clouds as part 0, the scene as part 1 at every time step
+  void Finish() const {
+    std::vector<PvdEntry> entries;
+    for (const PvdEntry& e : entries_) {
+      entries.push_back(e);
+      if (has_scene_) entries.push_back({e.time_s, "vtk/scene.vtp", 1});
+    }
+    WriteFile(dir_ / "walk.pvd", PvdText(entries));
+  }
+
+ private:
+  fs::path dir_;
+  bool has_scene_;
+  std::vector<PvdEntry> entries_;
+};
+
 int Run(const RunOptions& o) {
   if (!core::MethodFromName(o.method)) throw InputError("--method: unknown method " + o.method);
   std::unique_ptr<FrameSource> source = Open(o);
@@ -84,6 +119,8 @@ int Run(const RunOptions& o) {
                                     source->NewestPose());
   json summary = json::array();
   core::FloorTracker tracker;  // the floor carried from frame to frame (adaptive)
+  std::optional<VtkWalk> vtk;
+  if (o.vtk) vtk.emplace(staged.Path(), source->SourceScene());
   const int n = source->Count();
   double end_s = 0;
   for (int i = 0; i < n; ++i) {
@@ -106,6 +143,7 @@ int Run(const RunOptions& o) {
     WriteFile(staged.Path() / FrameFileName("overlay", i, "png"), OverlayPng(r.ground));
     if (params.ground.method != core::Method::kRansac)
       WriteFile(staged.Path() / FrameFileName("vdisparity", i, "png"), VDisparityPng(r.ground));
+    if (vtk) vtk->Add(f, r.ground);
     // a PCD input gets its own points back with their labels
     if (!o.cloud.empty())
       WriteLabelledPcd(o.cloud, LabelBytes(r.ground.labels),
@@ -127,6 +165,7 @@ int Run(const RunOptions& o) {
                     {"seed", o.seed},           {"timing", o.timing},
                     {"frames", summary},        {"vibration_changes", changes}};
   WriteFile(staged.Path() / "run.json", run.dump(2));
+  if (vtk) vtk->Finish();
   staged.Commit();
   return 0;
 }
@@ -165,6 +204,9 @@ Command AddRunCommand(CLI::App& app) {
                   "The device's stage times for the warnings: phab2pro (Tables 5.1/5.2, default), "
                   "desktop, or zero (every frame's own warning at its capture time, as before)")
       ->check(CLI::IsMember(core::TimingProfileNames()));
+  cmd->add_flag("--vtk", o->vtk,
+                "Also write the walk for ParaView: vtk/cloud_NNNN.vtp (world frame, point arrays "
+                "label and truth), vtk/scene.vtp (the scene's meshes) and walk.pvd (open this)");
   return {cmd, [o] { return Run(*o); }};
 }
 

@@ -36,6 +36,7 @@ class SceneSource : public FrameSource {
                                       : sim_.FrameCount()) {}
   std::string Name() const override { return scene_.name; }
   int Count() const override { return count_; }
+  const scenes::Scene* SourceScene() const override { return &scene_; }
   SourceFrame Frame(int index) override {
     renderer::SimFrame f = sim_.Frame(index);
     return {index, std::move(f.frame), std::move(f.truth.points)};

@@ -38,6 +38,8 @@ class FrameSource {
   // The device's newest pose at any time (§4.3.5), for the virtual-clock runtime: a scene's
   // trajectory; empty for recorded frames (the runtime then keeps each frame's capture pose).
   virtual core::PoseAt NewestPose() const { return {}; }
+  // The scene the frames are rendered from; null for recorded frames.
+  virtual const scenes::Scene* SourceScene() const { return nullptr; }
 };
 
 struct SceneSourceOptions {

@@ -186,6 +186,28 @@ TEST(FloorTracker, KeepsThePlaneThroughAnEmptyFrameAndDropsItOnAStep) {
   EXPECT_FALSE(tracker.HasPlane());
 }
 
+// Standing before a flight of stairs up (stairs_up): the tracked floor is a strip before the
+// first step, and the step's tread, a riser higher (0.17 m, a typical step), covers more of the
+// view. The floor stays the floor, and none of the tread is (RANSAC alone takes a plane tilted
+// between the two: 1.147 m, half the tread floor).
+TEST(FloorTracker, KeepsTheFloorStripBeforeAStepUp) {
+  FloorTracker tracker;
+  const GroundDetectionParams p = Adaptive();
+  DetectGround(Frame({{1.1}}, 40), p, &tracker);  // the floor, seen whole
+  const Patch floor{1.1};
+  const Patch tread{0.93, -kInf, kInf, 1.05, kInf};  // from 1.05 m ahead
+  const SensorFrame f = Frame({tread, floor}, 40);
+  const GroundDetectionResult r = DetectGround(f, p, &tracker);
+  ASSERT_EQ(r.plane.verdict, PlaneVerdict::kAccepted);
+  EXPECT_NEAR(r.plane.height_m, 1.1, 0.01);  // the floor the user stands on
+  const auto [tread_floor, tread_total] = FloorAt(f, r, 0.93);
+  const auto [strip_floor, strip_total] = FloorAt(f, r, 1.1);
+  EXPECT_GT(tread_total, strip_total);  // the tread is the largest plane
+  EXPECT_GT(strip_total, 0);            // and the strip is seen
+  EXPECT_EQ(tread_floor, 0);            // none of the tread is floor
+  EXPECT_EQ(strip_floor, strip_total);  // all of the strip is
+}
+
 TEST(AdaptiveGround, SameFramesGiveTheSameResult) {
   const std::vector<SensorFrame> frames = {Frame({{1.2}, {0.45, -0.3, 0.3, 1.0, 1.6}}, 40, 10),
                                            Frame({}, 40), Frame({{1.1}}, 30, -15)};
