@@ -164,11 +164,45 @@ add_library(vwc_sim
   sim/commands_audio.cpp
   sim/commands_tune.cpp
   sim/commands_validate.cpp
+  sim/commands_sim.cpp
+  sim/window/engine.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json PNG::PNG PkgConfig::OPENAL)
-add_dependencies(vwc_sim vwc_pcd_pcl)
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG PkgConfig::OPENAL yaml-cpp)
+add_dependencies(vwc_sim vwc_pcd_pcl vwc_window)
+
+# --- the simulator window (`vwc sim`): a module opened on first use, so that the other commands
+# load no X, GLFW or GL library. It calls the device only through sim/window/host.h (virtual),
+# so it links none of the workbench: -z defs proves it. Dear ImGui's GLFW and OpenGL 3 backends
+# are compiled from the sources libimgui-dev ships (not ours: no -Werror on them).
+set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+add_library(vwc_imgui_backends OBJECT ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp
+  ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+set_target_properties(vwc_imgui_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(vwc_imgui_backends PRIVATE /usr/include/imgui/backends)
+target_link_libraries(vwc_imgui_backends PRIVATE PkgConfig::IMGUI PkgConfig::GLFW)
+add_library(vwc_window MODULE
+  sim/window/window_main.cpp
+  sim/window/script.cpp
+  sim/window/gl_functions.cpp
+  sim/window/panel_world.cpp
+  sim/window/panel_device_view.cpp
+  sim/window/panel_vdisparity.cpp
+  sim/window/panel_polar.cpp
+  sim/window/panel_map.cpp
+  sim/window/panel_timeline.cpp
+  sim/window/panel_controls.cpp
+  sim/window/panel_help.cpp
+  $<TARGET_OBJECTS:vwc_imgui_backends>
+)
+target_include_directories(vwc_window PRIVATE ${CMAKE_SOURCE_DIR})
+target_include_directories(vwc_window SYSTEM PRIVATE /usr/include/imgui/backends)
+target_link_libraries(vwc_window PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vwc_window PRIVATE Eigen3::Eigen PkgConfig::IMGUI PkgConfig::GLFW
+  Threads::Threads ${CMAKE_DL_LIBS})
+target_link_options(vwc_window PRIVATE -Wl,-z,defs)
+vwc_target_policy(vwc_window)
 vwc_target_policy(vwc_sim)
 
 add_executable(vwc sim/main.cpp)
@@ -245,3 +279,16 @@ vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
 )
 target_compile_definitions(vwc_eval_gl_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_eval_gl_tests vwc)
+
+# the simulator window under Xvfb (issue 12): the tests run through xvfb-run, on Mesa's llvmpipe;
+# without a display or an OpenGL 3.3 context the window does not open and the tests fail
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(vwc_window_tests tests/sim/window_test.cpp)
+target_link_libraries(vwc_window_tests PRIVATE vwc_sim nlohmann_json::nlohmann_json PNG::PNG
+  GTest::gtest_main)
+target_compile_definitions(vwc_window_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
+add_dependencies(vwc_window_tests vwc vwc_window)
+vwc_target_policy(vwc_window_tests)
+add_test(NAME vwc_window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24"
+  $<TARGET_FILE:vwc_window_tests>)
+set_tests_properties(vwc_window_tests PROPERTIES LABELS "gl;window" TIMEOUT 300)

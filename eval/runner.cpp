@@ -82,20 +82,6 @@ void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hoo
   }
 }
 
-// The frame's pose and gravity as they truly are (the delivered ones carry the profile's pose
-// errors): the truth is scored in the true frame. Only what MakeFrameTruth reads, no points.
-core::SensorFrame TruePoseOf(const renderer::SimFrame& f) {
-  core::SensorFrame frame;
-  frame.timestamp_s = f.frame.timestamp_s;
-  frame.T_world_device = f.pose.T_world_device.matrix();
-  frame.has_pose = f.frame.has_pose;
-  frame.gravity_camera = f.pose.T_world_camera.linear().transpose() *
-                         Eigen::Vector3d(0, 0, -f.frame.gravity_camera.norm());
-  frame.intrinsics = f.frame.intrinsics;
-  frame.display_rotation = f.frame.display_rotation;
-  return frame;
-}
-
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
@@ -370,6 +356,18 @@ EvalOutput RunEvaluation(const std::vector<scenes::Scene>& scenes, const EvalOpt
   report.run.wall_s = Seconds(start);
   report.run.peak_rss_mb = PeakRssMb();
   return out;
+}
+
+core::SensorFrame TruePoseOf(const renderer::SimFrame& f) {
+  core::SensorFrame frame;
+  frame.timestamp_s = f.frame.timestamp_s;
+  frame.T_world_device = f.pose.T_world_device.matrix();
+  frame.has_pose = f.frame.has_pose;
+  frame.gravity_camera = f.pose.T_world_camera.linear().transpose() *
+                         Eigen::Vector3d(0, 0, -f.frame.gravity_camera.norm());
+  frame.intrinsics = f.frame.intrinsics;
+  frame.display_rotation = f.frame.display_rotation;
+  return frame;
 }
 
 }  // namespace vwc::eval

@@ -13,6 +13,7 @@
 #include "eval/metrics.h"
 #include "eval/report.h"
 #include "renderer/sensor_profile.h"
+#include "renderer/simulator.h"
 #include "scenes/scene.h"
 
 namespace vwc::eval {
@@ -76,6 +77,10 @@ renderer::SensorProfile ProfileOf(const scenes::Scene& scene, const EvalOptions&
 // The line search of a sensor: the base parameters with the profile's Eq. 3.1 k and d.
 core::LineSearchParams LineSearchFor(const renderer::SensorProfile& profile,
                                      core::LineSearchParams base = {});
+
+// The frame's pose and gravity as they truly are (the delivered ones carry the profile's pose
+// errors): the truth is scored in the true frame. Only what MakeFrameTruth reads, no points.
+core::SensorFrame TruePoseOf(const renderer::SimFrame& f);
 
 // The full parameter set of a sweep, as recorded in its report.
 nlohmann::json SweepParams(const std::vector<scenes::Scene>& scenes, const EvalOptions& options);

@@ -17,7 +17,7 @@ int RunCli(int argc, char** argv) {
       AddScenesCommand(app),    AddRenderCommand(app), AddRunCommand(app),
       AddBenchCommand(app),     AddEvalCommand(app),   AddReportCommand(app),
       AddCalibrateCommand(app), AddAudioCommand(app),  AddValidateCommand(app),
-      AddTuneCommand(app),
+      AddTuneCommand(app),      AddSimCommand(app),
   };
   try {
     app.parse(argc, argv);

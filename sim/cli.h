@@ -28,6 +28,7 @@ Command AddCalibrateCommand(CLI::App& app);
 Command AddAudioCommand(CLI::App& app);
 Command AddValidateCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
+Command AddSimCommand(CLI::App& app);
 
 // The --timing option of eval, run and audio: a profile of core/virtual_clock_runtime.h by name.
 // Throws std::runtime_error naming the option for another name.

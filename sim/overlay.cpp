@@ -34,9 +34,14 @@ void DrawLine(cv::Mat& img, const core::HoughLine& line, const cv::Scalar& color
            thickness, cv::LINE_AA);
 }
 
-}  // namespace
+// An OpenCV BGR image as RGB bytes.
+RgbImage RgbOf(const cv::Mat& bgr) {
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return {rgb.cols, rgb.rows, std::vector<std::uint8_t>(rgb.data, rgb.data + rgb.total() * 3)};
+}
 
-std::string OverlayPng(const core::GroundDetectionResult& r, int scale) {
+cv::Mat OverlayBgr(const core::GroundDetectionResult& r) {
   const core::OrganizedCloud& o = r.organized;
   cv::Mat img(o.height_px, o.width_px, CV_8UC3, cv::Scalar(40, 40, 40));
   for (int row = 0; row < o.height_px; ++row)
@@ -49,12 +54,11 @@ std::string OverlayPng(const core::GroundDetectionResult& r, int scale) {
       img.at<cv::Vec3b>(row, col) = floor ? cv::Vec3b(0, static_cast<uchar>(220 * s), 0)
                                           : cv::Vec3b(0, 0, static_cast<uchar>(230 * s));
     }
-  return Encode(img, scale);
+  return img;
 }
 
-std::string ErrorOverlayPng(const core::OrganizedCloud& o,
-                            const std::vector<core::PointLabel>& labels,
-                            const std::vector<bool>& floor_truth, int scale) {
+cv::Mat ErrorOverlayBgr(const core::OrganizedCloud& o, const std::vector<core::PointLabel>& labels,
+                        const std::vector<bool>& floor_truth) {
   cv::Mat img(o.height_px, o.width_px, CV_8UC3, cv::Scalar(40, 40, 40));
   for (int row = 0; row < o.height_px; ++row)
     for (int col = 0; col < o.width_px; ++col) {
@@ -70,13 +74,11 @@ std::string ErrorOverlayPng(const core::OrganizedCloud& o,
                                                 : cv::Vec3b(150, 150, 150);
       img.at<cv::Vec3b>(row, col) = colour * s;
     }
-  return Encode(img, scale);
+  return img;
 }
 
-std::string VDisparityPng(const core::GroundDetectionResult& r, int scale) {
-  const core::VDisparityMap& m = r.vdisparity;
-  if (m.rows == 0) return Encode(cv::Mat(1, 256, CV_8UC3, cv::Scalar(0, 0, 0)), scale);
-  // counts as grey levels on a log scale, so that sparse rows show (1 -> 64, 255 -> 255)
+// The counts as grey levels on a log scale, so that sparse rows show (1 -> 64, 255 -> 255).
+cv::Mat VDisparityGreyBgr(const core::VDisparityMap& m) {
   cv::Mat grey(m.rows, m.bins, CV_8U);
   for (int row = 0; row < m.rows; ++row)
     for (int bin = 0; bin < m.bins; ++bin) {
@@ -86,6 +88,38 @@ std::string VDisparityPng(const core::GroundDetectionResult& r, int scale) {
     }
   cv::Mat img;
   cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
+  return img;
+}
+
+}  // namespace
+
+RgbImage OverlayRgb(const core::GroundDetectionResult& result) { return RgbOf(OverlayBgr(result)); }
+
+RgbImage ErrorOverlayRgb(const core::OrganizedCloud& image,
+                         const std::vector<core::PointLabel>& labels,
+                         const std::vector<bool>& floor_truth) {
+  return RgbOf(ErrorOverlayBgr(image, labels, floor_truth));
+}
+
+RgbImage VDisparityGreyRgb(const core::VDisparityMap& map) {
+  if (map.rows == 0) return {};
+  return RgbOf(VDisparityGreyBgr(map));
+}
+
+std::string OverlayPng(const core::GroundDetectionResult& r, int scale) {
+  return Encode(OverlayBgr(r), scale);
+}
+
+std::string ErrorOverlayPng(const core::OrganizedCloud& o,
+                            const std::vector<core::PointLabel>& labels,
+                            const std::vector<bool>& floor_truth, int scale) {
+  return Encode(ErrorOverlayBgr(o, labels, floor_truth), scale);
+}
+
+std::string VDisparityPng(const core::GroundDetectionResult& r, int scale) {
+  const core::VDisparityMap& m = r.vdisparity;
+  if (m.rows == 0) return Encode(cv::Mat(1, 256, CV_8UC3, cv::Scalar(0, 0, 0)), scale);
+  cv::Mat img = VDisparityGreyBgr(m);
   cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_NEAREST);
   const double s = scale;
   auto scaled = [s](core::HoughLine l) {

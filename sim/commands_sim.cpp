@@ -1,0 +1,117 @@
+// `vwc sim`: the desktop simulator window (issue 12). The device runs here (sim/window/engine.h);
+// the window is the module vwc_window (GLFW, OpenGL 3.3, Dear ImGui), opened on first use, so
+// that no other command loads an X, GLFW or GL library.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "scenes/module.h"
+#include "sim/cli.h"
+#include "sim/pcd_reader.h"
+#include "sim/window/engine.h"
+
+namespace vwc::sim {
+
+namespace {
+
+struct SimOptions {
+  std::string scene = "office_clutter";
+  std::string screenshot, state, script, size = "1600x900";
+  double seconds = 0;  // 0: 4 s for a screenshot, 10 s for --bench
+  bool bench = false;
+  std::string method = "combined";
+  std::string window;
+  std::string timing = "phab2pro";
+  std::uint64_t seed = 1;
+  bool no_noise = false;
+  bool no_audio = false;
+};
+
+// "WxH" -> the window size; throws InputError naming the option.
+std::pair<int, int> ParseSize(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || x != 'x' || !in.eof() || w < 320 || h < 240 || w > 8192 || h > 8192)
+    throw InputError("--size: expected WxH between 320x240 and 8192x8192, got '" + text + "'");
+  return {w, h};
+}
+
+std::string ReadText(const std::string& path, const char* option) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(std::string(option) + ": cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Where the layout is kept between runs: $XDG_CONFIG_HOME/vwc or ~/.config/vwc.
+std::string IniPath() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/vwc/sim_layout.ini";
+  if (home != nullptr && *home != '\0') return std::string(home) + "/.config/vwc/sim_layout.ini";
+  return "";
+}
+
+int Run(const SimOptions& o) {
+  window::WindowOptions w;
+  std::tie(w.width_px, w.height_px) = ParseSize(o.size);
+  w.headless = o.bench || !o.screenshot.empty() || !o.state.empty();
+  w.bench = o.bench;
+  w.screenshot = o.screenshot;
+  w.state_json = o.state;
+  if (o.seconds < 0) throw InputError("--seconds: must be positive");
+  w.seconds = o.seconds > 0 ? o.seconds : (o.bench ? 10 : 4);
+  if (!o.script.empty()) w.script_text = ReadText(o.script, "--script"), w.script_name = o.script;
+  w.ini_path = IniPath();
+  // the device: the scene is read here (a bad file fails before a window opens); headless
+  // screenshots step it frame by frame, the bench and the window run it on the wall clock
+  window::EngineOptions e;
+  e.scene = o.scene, e.method = o.method, e.window_mode = o.window, e.timing = o.timing;
+  e.seed = o.seed, e.noise = !o.no_noise, e.audio = !o.no_audio && !w.headless;
+  e.manual = w.headless && !o.bench;
+  window::Engine engine(e);
+  // the window, from the module vwc_window (sim/window/window_main.cpp)
+  const auto run =
+      scenes::ModuleFunction<decltype(&window::vwc_window_run)>("vwc_window", "vwc_window_run");
+  std::string error;
+  const int status = run(&w, &engine, &error);
+  if (status != 0) std::fprintf(stderr, "vwc sim: %s\n", error.c_str());
+  return status;
+}
+
+}  // namespace
+
+Command AddSimCommand(CLI::App& app) {
+  auto o = std::make_shared<SimOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sim", "The desktop simulator: walk a scene, see, hear and tune the device pipeline live");
+  cmd->add_option("scene", o->scene, "Library scene or scene file (default office_clutter)");
+  cmd->add_option("--screenshot", o->screenshot,
+                  "Headless: step --seconds of simulated time, apply --script, write the window "
+                  "as a PNG and exit");
+  cmd->add_option("--state", o->state,
+                  "Headless: also write what the window showed as JSON (panel rectangles, pose, "
+                  "per-frame labels)");
+  cmd->add_option("--seconds", o->seconds,
+                  "Headless: simulated seconds (default 4; 10 with --bench)");
+  cmd->add_option("--size", o->size, "Window size WxH (default 1600x900)");
+  cmd->add_option("--script", o->script,
+                  "Scripted input: lines 'TIME_S COMMAND ARGS' (keys, mouse, settings; README)");
+  cmd->add_flag("--bench", o->bench,
+                "Run the window with the device on the wall clock for --seconds and print "
+                "{ui_fps_median, ui_ms_p95, ui_ms_max, device_realtime_factor}");
+  cmd->add_option("--method", o->method, "combined (default), vdisparity, ransac or adaptive")
+      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
+  cmd->add_option("--window", o->window, "Hough angle window: thesis (Eq. 3.1) or geometric")
+      ->check(CLI::IsMember({"thesis", "geometric"}));
+  cmd->add_option("--timing", o->timing, "The device's stage times: phab2pro, desktop or zero")
+      ->check(CLI::IsMember(core::TimingProfileNames()));
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
+  cmd->add_flag("--no-noise", o->no_noise, "Clean depth (range limits and holes still apply)");
+  cmd->add_flag("--no-audio", o->no_audio, "No live radar sound");
+  return {cmd, [o] { return Run(*o); }};
+}
+
+}  // namespace vwc::sim

@@ -1,0 +1,230 @@
+// `vwc sim` end to end, headless under Xvfb (CTest runs this binary through xvfb-run; without a
+// display or an OpenGL 3.3 context the window fails to open and these tests fail, never skip):
+// the panels on the screenshot, a scripted walk, a recorded walk replayed, a scripted parameter.
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/pipeline.h"
+#include "eval/runner.h"
+#include "renderer/sensor_profile.h"
+#include "renderer/simulator.h"
+#include "scenes/scene_file.h"
+#include "sim/window/engine.h"
+#include "tests/sim/vwc_process.h"
+
+namespace vwc::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  const std::uint8_t* At(int x, int y) const {
+    return &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+  }
+};
+
+Image ReadPng(const fs::path& file) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  Image image;
+  if (!png_image_begin_read_from_file(&png, file.c_str())) return image;
+  png.format = PNG_FORMAT_RGB;
+  image.width = static_cast<int>(png.width), image.height = static_cast<int>(png.height);
+  image.rgb.resize(PNG_IMAGE_SIZE(png));
+  png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr);
+  return image;
+}
+
+bool IsGreen(const std::uint8_t* p) { return p[1] > 120 && p[0] < 90 && p[2] < 90; }
+bool IsRed(const std::uint8_t* p) { return p[0] > 170 && p[1] < 80 && p[2] < 80; }
+
+// A headless run: its state JSON (and the screenshot beside it).
+json Sim(const fs::path& dir, const std::string& args, const std::string& script = "") {
+  std::string options = args + " --state " + (dir / "state.json").string() + " --screenshot " +
+                        (dir / "shot.png").string();
+  if (!script.empty()) {
+    std::ofstream(dir / "script.txt") << script;
+    options += " --script " + (dir / "script.txt").string();
+  }
+  const Result r = RunVwc("sim " + options);
+  EXPECT_EQ(r.status, 0) << r.output;
+  return json::parse(ReadAll(dir / "state.json"));
+}
+
+TEST(SimWindow, DrawsEveryPanelWithFloorAndObstacles) {
+  const fs::path dir = TempDir("sim_panels");
+  const json state = Sim(dir, "office_clutter --seconds 2");
+  const Image shot = ReadPng(dir / "shot.png");
+  // the default size (vwc sim --size)
+  ASSERT_EQ(shot.width, 1600);
+  ASSERT_EQ(shot.height, 900);
+  // every panel of issue 12 drawn: its rectangle holds more than one colour
+  for (const char* name :
+       {"World", "Device view", "v-disparity", "Polar histogram", "Map", "Timeline", "Controls"}) {
+    ASSERT_TRUE(state["panels"].contains(name)) << name;
+    const json r = state["panels"][name];
+    std::set<int> colours;
+    for (int y = r[1].get<int>() + 30; y < r[1].get<int>() + r[3].get<int>() - 2; y += 7)
+      for (int x = r[0].get<int>() + 2; x < r[0].get<int>() + r[2].get<int>() - 2; x += 7) {
+        const std::uint8_t* p = shot.At(x, y);
+        colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
+      }
+    EXPECT_GT(colours.size(), 8u) << name << " looks empty";  // text, plots: a blank panel has 1-2
+  }
+  // the device view: floor green where the scene has floor (office_clutter starts on an open
+  // floor, the pipeline labelled floor points)
+  const int floor_points = state["timeline"].back()["floor_points"];
+  ASSERT_GT(floor_points, 1000);  // a 172 x 224 image, half of it floor
+  const json d = state["device_image"];
+  int green = 0, pixels = 0;
+  for (int y = d[1].get<int>(); y < d[3].get<int>(); ++y)
+    for (int x = d[0].get<int>(); x < d[2].get<int>(); ++x)
+      green += IsGreen(shot.At(x, y)), ++pixels;
+  EXPECT_GT(green, pixels / 10) << "the labels view shows little floor green";
+  // the polar plot: red where the CPH has an obstacle (mid-way between the obstacle and the rim),
+  // dark where it has none
+  const json polar = state["polar"][0];
+  const double cx = polar["centre_x"], cy = polar["centre_y"], radius = polar["radius_px"];
+  const double max_m = polar["max_m"], heading = state["heading_deg"];
+  int obstacles = 0, red_where_obstacle = 0, free = 0, red_where_free = 0;
+  for (int k = 0; k < 72; ++k) {
+    const json cph = state["cph_m"][k];
+    const double rel = (k * 5 + 2.5 - heading) * M_PI / 180;  // ahead up, clockwise
+    const bool occupied = !cph.is_null() && cph.get<double>() < max_m - 0.3;
+    const double r = occupied ? radius * (cph.get<double>() / max_m + 1) / 2 : radius * 0.55;
+    const std::uint8_t* p =
+        shot.At(static_cast<int>(cx + r * std::sin(rel)), static_cast<int>(cy - r * std::cos(rel)));
+    if (occupied) ++obstacles, red_where_obstacle += IsRed(p);
+    if (cph.is_null()) ++free, red_where_free += IsRed(p);
+  }
+  ASSERT_GE(obstacles, 3);  // office_clutter at 2 s: the desk and boxes ahead (5 sectors)
+  EXPECT_GE(red_where_obstacle, obstacles * 8 / 10);  // range rings may cross a probe
+  EXPECT_EQ(red_where_free, 0);
+}
+
+TEST(SimWindow, ScriptedWalkMovesTheUserByTheExpectedDistance) {
+  const fs::path dir = TempDir("sim_walk");
+  // W held for 2 s at the walk speed of 1 m/s (sim/window/window_main.cpp kWalkSpeedMS)
+  const json state = Sim(dir, "empty_room --seconds 3", "0 walk on\n0 key W down\n2 key W up\n");
+  const json& path = state["path_m"];
+  ASSERT_EQ(path.size(), 15u);  // 3 s at 5 FPS
+  const double dx = path.back()[0].get<double>() - path.front()[0].get<double>();
+  const double dy = path.back()[1].get<double>() - path.front()[1].get<double>();
+  EXPECT_NEAR(std::hypot(dx, dy), 2.0, 1e-5);  // 1 m/s x 2 s; float positions in the JSON
+}
+
+TEST(SimWindow, RecordedWalkReloadsAsASceneAndReplaysToTheSameFrames) {
+  const fs::path dir = TempDir("sim_record");
+  const fs::path walk = dir / "walk.yaml";
+  // walk, turn and tilt through office_clutter, then record (before the 15th frame: 14 frames)
+  const json state = Sim(dir, "office_clutter --seconds 3",
+                         "0 walk on\n0 key W down\n0.6 key A down\n1.4 key A up\n1.4 key DOWN "
+                         "down\n2 key DOWN up\n2.8 record " +
+                             walk.string() + "\n");
+  ASSERT_TRUE(fs::exists(walk)) << state["notice"];
+  // the walk is a scene `vwc run` (and `vwc eval`) accept; its frames are the window's
+  const Result run = RunVwc("run " + walk.string() + " --out " + (dir / "replay").string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const json replay = json::parse(ReadAll(dir / "replay" / "run.json"));
+  ASSERT_EQ(replay["frames"].size(), 14u);
+  for (std::size_t i = 0; i < 14; ++i) {
+    EXPECT_EQ(replay["frames"][i]["floor_points"], state["timeline"][i]["floor_points"]) << i;
+    EXPECT_EQ(replay["frames"][i]["obstacle_points"], state["timeline"][i]["obstacle_points"]) << i;
+  }
+  const Result eval =
+      RunVwc("eval " + walk.string() + " --frames 4 --report " + (dir / "report").string());
+  EXPECT_EQ(eval.status, 0) << eval.output;
+}
+
+TEST(SimWindow, ScriptedParameterChangesTheLabelsAsThePipelineAloneWould) {
+  const fs::path dir = TempDir("sim_param");
+  // the floor band narrowed from 7 cm (§3.2.2) to 2 cm at 1 s: from frame 5 on
+  const json state =
+      Sim(dir, "office_clutter --seconds 2", "1 set ground.classify.floor_band_m 0.02\n");
+  // the same frames through the pipeline alone
+  const scenes::Scene scene = scenes::LoadScene("office_clutter");
+  const renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor);
+  renderer::Simulator sim(scene, profile, {1, true, 0.2});
+  core::PipelineParams params;
+  params.ground.line = eval::LineSearchFor(profile, params.ground.line);
+  core::PipelineParams narrow = params;
+  narrow.ground.classify.floor_band_m = 0.02;
+  core::FloorTracker tracker;
+  ASSERT_EQ(state["timeline"].size(), 10u);  // 2 s at 5 FPS
+  int differs = 0;
+  for (int i = 0; i < 10; ++i) {
+    const renderer::SimFrame f = sim.Frame(i);
+    const core::FrameResult wide = core::RunPipeline(f.frame, params);
+    const core::FrameResult r = core::RunPipeline(f.frame, i < 5 ? params : narrow, &tracker);
+    int floor = 0;
+    for (core::PointLabel l : r.ground.labels) floor += l == core::PointLabel::kFloor;
+    int floor_wide = 0;
+    for (core::PointLabel l : wide.ground.labels) floor_wide += l == core::PointLabel::kFloor;
+    EXPECT_EQ(state["timeline"][i]["floor_points"].get<int>(), floor) << i;
+    differs += floor != floor_wide;
+  }
+  EXPECT_GE(differs, 4);  // the narrow band drops floor points in every frame after the change
+}
+
+TEST(SimWindow, BadScriptLineIsNamed) {
+  const fs::path dir = TempDir("sim_bad_script");
+  std::ofstream(dir / "bad.txt") << "0 walk on\n1 jump high\n";
+  const Result r = RunVwc("sim empty_room --screenshot " + (dir / "x.png").string() + " --script " +
+                          (dir / "bad.txt").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("bad.txt:2: unknown command jump"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));  // no half-written output
+}
+
+std::string Output(const std::string& command) {
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  pclose(pipe);
+  return out;
+}
+
+TEST(SimWindowModule, HeadlessVwcLoadsNoWindowLibraries) {
+  // the window is a module opened on first use (scenes/module.h): vwc itself needs no X, GLFW,
+  // GL or ImGui library (OSMesa, the renderer's, is not one of them) ...
+  const std::string needed = Output("readelf -d " + std::string(VWC_BINARY));
+  ASSERT_NE(needed.find("libc.so"), std::string::npos);  // readelf listed something
+  for (const char* lib : {"libglfw", "libX11", "libGL.so", "libGLX", "libxcb", "imgui"})
+    EXPECT_EQ(needed.find(lib), std::string::npos) << lib << " in\n" << needed;
+  // ... and nothing it loads brings GLFW. (Debian 12's libopencv_core, which core/ needs, links
+  // libGLX and with it libX11 and libxcb: those two ldd lists for any OpenCV program.)
+  const std::string libs = Output("ldd " + std::string(VWC_BINARY));
+  EXPECT_EQ(libs.find("libglfw"), std::string::npos) << libs;
+  // a headless command run: the dynamic loader opens neither GLFW nor the window module
+  const std::string loaded =
+      Output("LD_DEBUG=files " + std::string(VWC_BINARY) + " scenes 2>&1 >/dev/null");
+  ASSERT_NE(loaded.find("libopencv_core"), std::string::npos);  // LD_DEBUG reported the loads
+  EXPECT_EQ(loaded.find("libglfw"), std::string::npos);
+  EXPECT_EQ(loaded.find("libvwc_window"), std::string::npos);
+}
+
+TEST(SimParams, EveryFieldSetsAndReadsBack) {
+  // the window's parameter table round-trips each field (ints and bools as whole numbers)
+  core::PipelineParams p;
+  for (const window::ParamValue& f : window::ParamTable(p, p)) {
+    const double v = f.integer ? std::round((f.min + f.max) / 2) : (f.min + f.max) / 2;
+    ASSERT_TRUE(window::SetParamField(p, f.name, v)) << f.name;
+    for (const window::ParamValue& g : window::ParamTable(p, core::PipelineParams{}))
+      if (g.name == f.name) {
+        EXPECT_NEAR(g.value, v, 1e-6 * std::max(1.0, std::abs(v))) << f.name;
+      }
+  }
+  EXPECT_FALSE(window::SetParamField(p, "ground.no_such_field", 1));
+}
+
+}  // namespace
+}  // namespace vwc::sim
