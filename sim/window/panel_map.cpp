@@ -15,8 +15,6 @@ void DrawMapPanel(const Snapshot& s, UiState& ui) {
                            ImVec2(std::max(20.0f, avail.x), std::max(20.0f, avail.y)));
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), true);
-    draw->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y),
-                        IM_COL32(18, 20, 26, 255));
     if (s.scene) {
       // the footprint fitted into the panel, north (+y) up
       const Eigen::Vector2f lo = s.scene->min_m, hi = s.scene->max_m;

@@ -1,4 +1,4 @@
-// Panel 1: the world in 3D: the scene's meshes flat-shaded (walls see-through, no ceiling), the
+// Panel 1: the world in 3D: the scene's meshes flat-shaded (walls as edges, no ceiling), the
 // phone and its view frustum, the labelled point cloud (floor green, obstacles red to yellow by
 // distance, §4.3.1) and the fitted floor plane. Drawn with ImGui's draw list (painter's
 // algorithm, far triangles first). Drag: orbit; right drag: pan; wheel: zoom; F: follow the user.
@@ -47,6 +47,7 @@ Camera OrbitCamera(const UiState& ui, ImVec2 origin, ImVec2 size) {
 
 struct Face {
   float depth;
+  bool wall;
   ImVec2 p[3];
   ImU32 colour;
 };
@@ -82,8 +83,6 @@ void DrawWorldPanel(const Snapshot& s, UiState& ui) {
     }
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
-    draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
-                        IM_COL32(18, 20, 26, 255));
     // the meshes, far first, shaded by the angle to the light
     std::vector<Face> faces;
     if (s.scene) {
@@ -98,15 +97,20 @@ void DrawWorldPanel(const Snapshot& s, UiState& ui) {
         if (!visible) continue;
         const Eigen::Vector3f n = (t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]).normalized();
         const float shade = 0.45f + 0.55f * std::abs(n.dot(light));
-        const bool wall = t.semantic == 2;
-        f.colour = ClassColour(t.semantic, shade, wall ? 70 : 255);
+        f.colour = ClassColour(t.semantic, shade);
         f.depth = depth / 3;
+        // walls as edges only: the room stays visible from any side, and llvmpipe fills less
+        f.wall = t.semantic == 2;
         faces.push_back(f);
       }
     }
     std::sort(faces.begin(), faces.end(),
               [](const Face& a, const Face& b) { return a.depth > b.depth; });
-    for (const Face& f : faces) draw->AddTriangleFilled(f.p[0], f.p[1], f.p[2], f.colour);
+    for (const Face& f : faces)
+      if (f.wall)
+        draw->AddTriangle(f.p[0], f.p[1], f.p[2], IM_COL32(170, 170, 165, 110));
+      else
+        draw->AddTriangleFilled(f.p[0], f.p[1], f.p[2], f.colour);
     if (v != nullptr) {
       // the fitted floor plane: a 3 m square about the user
       if (v->floor_plane_z_m) {

@@ -340,7 +340,8 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(w.window, &fb_w, &fb_h);
     gl.Viewport(0, 0, fb_w, fb_h);
-    gl.ClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+    const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    gl.ClearColor(bg.x, bg.y, bg.z, 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     // the screenshot: the last headless frame, or F12
@@ -378,7 +379,8 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
         {"device_realtime_factor", s->status.realtime_factor},
         {"ui_frames", frame_ms.size()},
         {"device_frames", s->status.frames},
-        {"size", std::to_string(o.width_px) + "x" + std::to_string(o.height_px)}};
+        {"size", std::to_string(o.width_px) + "x" + std::to_string(o.height_px)},
+        {"gl_renderer", reinterpret_cast<const char*>(gl.GetString(GL_RENDERER))}};
     std::printf("%s\n", j.dump().c_str());
   }
   ImGui_ImplOpenGL3_Shutdown();
@@ -441,7 +443,10 @@ bool BeginPanel(const char* name, UiState& ui) {
       ImGui::SetNextWindowPos(ImVec2(p.x * display.x, p.y * display.y), cond);
       ImGui::SetNextWindowSize(ImVec2(p.w * display.x, p.h * display.y), cond);
     }
-  const bool open = ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoCollapse);
+  // no background of its own: the panels tile the window, whose clear colour is ImGui's window
+  // background (half the pixels llvmpipe would fill otherwise)
+  const bool open =
+      ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBackground);
   const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   ui.panel_rects[name] = {pos.x, pos.y, size.x, size.y};
   return open;
