@@ -339,6 +339,8 @@ struct Engine::Device {
   std::unique_ptr<core::VirtualClockRuntime> runtime;
   std::unique_ptr<LiveSink> audio;
   std::string audio_line;
+  bool audio_wanted = false;  // the last frame played sound live
+  bool audio_failed = false;  // no output device: not tried again
   // what the device was built with
   std::string scene_name, method, window_mode, timing;
   std::uint64_t seed = 0;
@@ -467,7 +469,9 @@ void Engine::ProcessFrame(const Controls& c) {
       d->rays = eval::MakeRayTable(d->profile.intrinsics);
       d->geometry = GeometryOf(*d->scene);
       // keep the audio device over a restart
-      if (device_) d->audio = std::move(device_->audio), d->audio_line = device_->audio_line;
+      if (device_)
+        d->audio = std::move(device_->audio), d->audio_line = device_->audio_line,
+        d->audio_failed = device_->audio_failed;
       device_ = std::move(d);
       std::lock_guard lock(mutex_);
       scene_ = device_->scene;
@@ -503,8 +507,12 @@ void Engine::ProcessFrame(const Controls& c) {
         if (name == f.name) f.set(d.params, f.get(c.overrides));
     d.method = c.method, d.window_mode = c.window_mode;
     // the live radar at real time only (the live sink maps simulated to wall time)
+    // (opened again when the clock resumes at 1x, or the volume changes; tried once without a
+    // device)
     const bool want_audio = options_.audio && c.playing && c.speed == 1;
-    if (want_audio && (!d.audio || c.volume != d.volume)) {
+    const bool resumed = want_audio && !d.audio_wanted;
+    d.audio_wanted = want_audio;
+    if (want_audio && (resumed || c.volume != d.volume) && !d.audio_failed) {
       try {
         d.audio.reset();
         AudioSinkParams ap;
@@ -515,6 +523,7 @@ void Engine::ProcessFrame(const Controls& c) {
                        (d.audio->Info().hrtf ? ", HRTF " + d.audio->Info().hrtf_name : "") + ")";
       } catch (const std::exception& e) {
         d.audio_line = std::string("no audio device: ") + e.what();
+        d.audio_failed = true;
       }
       d.volume = c.volume;
     }

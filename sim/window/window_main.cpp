@@ -242,6 +242,36 @@ void OnDrop(GLFWwindow*, int count, const char** paths) {
   if (count > 0) g_dropped = paths[0];
 }
 
+// Input events so far: the interactive window draws only when something changed (llvmpipe
+// spends ~100 ms on a full 1600 x 900 frame on a loaded 2-core machine). ImGui's backend chains
+// to these callbacks.
+long g_input_events = 0;
+void CountInput() { ++g_input_events; }
+void InstallInputCounters(GLFWwindow* window) {
+  glfwSetCursorPosCallback(window, [](GLFWwindow*, double, double) { CountInput(); });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow*, int, int, int) { CountInput(); });
+  glfwSetScrollCallback(window, [](GLFWwindow*, double, double) { CountInput(); });
+  glfwSetKeyCallback(window, [](GLFWwindow*, int, int, int, int) { CountInput(); });
+  glfwSetCharCallback(window, [](GLFWwindow*, unsigned) { CountInput(); });
+  glfwSetWindowFocusCallback(window, [](GLFWwindow*, int) { CountInput(); });
+  glfwSetWindowSizeCallback(window, [](GLFWwindow*, int, int) { CountInput(); });
+  glfwSetWindowRefreshCallback(window, [](GLFWwindow*) { CountInput(); });
+}
+
+// Which radar burst of the shown frame sounds at the UI time (-1: none): the polar plot's
+// animation changes when this does.
+int SoundingBurst(const Snapshot& s, const UiState& ui) {
+  const FrameView* v = ShownFrame(s, ui);
+  if (v == nullptr) return -1;
+  const double phase_s = std::fmod(ui.ui_time_s, 0.2);
+  for (std::size_t k = 0; k < v->bursts.size(); ++k) {
+    const double t = v->bursts[k].start_s - v->time_s;
+    if (phase_s >= t && phase_s < t + std::max(v->bursts[k].duration_s, 0.06))
+      return static_cast<int>(k);
+  }
+  return -1;
+}
+
 int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   const std::vector<ScriptEvent> script = o.script_text.empty()
                                               ? std::vector<ScriptEvent>{}
@@ -265,6 +295,8 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   glfwMakeContextCurrent(w.window);
   glfwSwapInterval(o.headless ? 0 : 1);
   glfwSetDropCallback(w.window, OnDrop);
+  const bool interactive = !o.headless;
+  if (interactive) InstallInputCounters(w.window);
   GlFunctions gl;
   if (!LoadGlFunctions(gl)) {
     error = "the OpenGL context lacks a basic function";
@@ -298,6 +330,11 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   const Clock::time_point start = Clock::now();
   std::optional<fs::file_time_type> scene_mtime;
   std::string watched;
+  // what the last drawn frame showed: draw again only when one of these changes
+  std::shared_ptr<const Snapshot> drawn;
+  long drawn_events = -1;
+  int drawn_burst = -1;
+  int settling = 0;  // ImGui needs a few frames after an input to settle hover states
   int ui_frame = 0;
   for (;; ++ui_frame) {
     const Clock::time_point frame_start = Clock::now();
@@ -309,12 +346,14 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     const double now_s = steps > 0 ? ui_frame * kPeriodS : wall_s;
     while (next_event < script.size() && script[next_event].time_s <= now_s + 1e-9)
       Apply(script[next_event++], ui, host);
-    glfwPollEvents();
+    if (interactive)
+      glfwWaitEventsTimeout(1.0 / 60);  // up to 60 UI frames/s, at once on input
+    else
+      glfwPollEvents();
     if (!g_dropped.empty()) host.OpenScene(g_dropped), g_dropped.clear();
     // headless: one device frame per step, done before the UI draws it
     std::shared_ptr<const Snapshot> s = host.Latest();
-    if (!o.headless) ReadKeyboard(w.window, ui, host, *s);
-    host.SetWalkInput(WalkOf(ui.keys_held));
+    if (o.headless) host.SetWalkInput(WalkOf(ui.keys_held));
     if (steps > 0 && ui_frame < steps) {
       host.AdvanceFrames(1);
       s = host.Latest();
@@ -329,12 +368,20 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
         watched = s->scene->source_file, scene_mtime = mtime;
       }
     }
+    // the interactive window draws when the snapshot, the input or the radar's burst changed
+    ui.ui_time_s = o.headless ? ui_frame * kPeriodS : wall_s;
+    const int burst = SoundingBurst(*s, ui);
+    if (s != drawn || g_input_events != drawn_events || burst != drawn_burst) settling = 3;
+    if (interactive && settling == 0 && !ui.screenshot_requested) continue;
+    settling = std::max(0, settling - 1);
+    drawn = s, drawn_events = g_input_events, drawn_burst = burst;
     // the UI frame
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (o.headless) io.DeltaTime = 1.0f / 60;  // a fixed clock: the same pictures every run
-    ui.ui_time_s = o.headless ? ui_frame * kPeriodS : wall_s;
     ImGui::NewFrame();
+    // the keys, as ImGui saw them this frame (a key event always brings a frame)
+    if (interactive) ReadKeyboard(w.window, ui, host, *s), host.SetWalkInput(WalkOf(ui.keys_held));
     DrawFrame(*s, ui, host);
     ImGui::Render();
     int fb_w = 0, fb_h = 0;
