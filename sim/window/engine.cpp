@@ -134,6 +134,61 @@ const std::vector<Field>& Fields() {
 
 #undef VWC_FIELD
 
+struct SensorField {
+  const char* name;
+  double min, max;
+  bool integer;
+  const char* comment;
+  double (*get)(const renderer::SensorProfile&);
+  void (*set)(renderer::SensorProfile&, double);
+};
+
+#define VWC_SENSOR_FIELD(path, lo, hi, comment)                                                   \
+  SensorField {                                                                                   \
+    "sensor." #path, lo, hi, !std::is_floating_point_v<decltype(renderer::SensorProfile{}.path)>, \
+        comment, [](const renderer::SensorProfile& p) { return AsDouble(p.path); },               \
+        [](renderer::SensorProfile& p, double v) { Assign(p.path, v); }                           \
+  }
+
+// The sensor profile's range and ToF noise fields (renderer/sensor_profile.h); the motion and
+// pose errors are left out: the window renders each frame at one pose.
+const std::vector<SensorField>& SensorFields() {
+  static const std::vector<SensorField> fields = {
+      VWC_SENSOR_FIELD(min_range_m, 0, 1, "m, saturation below (§4.4.1)"),
+      VWC_SENSOR_FIELD(max_range_m, 0.5, 10, "m, no return beyond"),
+      VWC_SENSOR_FIELD(noise.axial_noise, 0, 1, "shot noise along the ray"),
+      VWC_SENSOR_FIELD(noise.read_noise, 0, 1, "read and background noise"),
+      VWC_SENSOR_FIELD(noise.dropout, 0, 1, "no return at low signal"),
+      VWC_SENSOR_FIELD(noise.flying_pixels, 0, 1, "mixed depths at edges"),
+      VWC_SENSOR_FIELD(noise.mixed_pixels, 0, 1, "flying pixels as phasor sums"),
+      VWC_SENSOR_FIELD(noise.multipath, 0, 1, "second-bounce light"),
+      VWC_SENSOR_FIELD(noise.saturation, 0, 1, "no return where saturated"),
+      VWC_SENSOR_FIELD(noise.phase_wrapping, 0, 1, "ranges wrap at the unambiguous range"),
+      VWC_SENSOR_FIELD(noise.ambient_light, 0, 1, "ambient shot noise and saturation"),
+      VWC_SENSOR_FIELD(noise.range_limits, 0, 1, "min and max range"),
+      VWC_SENSOR_FIELD(noise.specular_holes, 0, 1, "no return from glass and mirrors"),
+      VWC_SENSOR_FIELD(noise.sigma_floor_m, 0, 0.01, "m, axial sigma at any signal"),
+      VWC_SENSOR_FIELD(noise.sigma_ref_m, 0, 0.02, "m, shot-noise sigma at the reference"),
+      VWC_SENSOR_FIELD(noise.sigma_ref_amplitude, 0.01, 2, "reference amplitude"),
+      VWC_SENSOR_FIELD(noise.read_noise_amplitude, 0, 0.5, "read noise as an amplitude"),
+      VWC_SENSOR_FIELD(noise.ambient_klux, 0, 120, "klux, ambient light"),
+      VWC_SENSOR_FIELD(noise.ambient_amplitude_per_klux, 0, 5, "ambient amplitude per klux"),
+      VWC_SENSOR_FIELD(noise.saturation_amplitude, 1, 200, "amplitude that saturates"),
+      VWC_SENSOR_FIELD(noise.modulation_frequency_hz, 1e6, 3e8, "Hz, modulation frequency"),
+      VWC_SENSOR_FIELD(noise.unambiguous_range_m, 1, 20, "m, where ranges wrap"),
+      VWC_SENSOR_FIELD(noise.dropout_amplitude, 0, 1, "amplitude at which half return"),
+      VWC_SENSOR_FIELD(noise.dropout_softness, 0.01, 5, "width of the dropout logistic"),
+      VWC_SENSOR_FIELD(noise.flying_threshold_m, 0.01, 1, "m, depth jump of an edge"),
+      VWC_SENSOR_FIELD(noise.flying_probability, 0, 1, "chance of a mixed edge pixel"),
+      VWC_SENSOR_FIELD(noise.confidence_amplitude, 0.001, 1, "confidence scale"),
+      VWC_SENSOR_FIELD(noise.illumination_falloff, 0, 8, "cos^n falloff to the edges"),
+      VWC_SENSOR_FIELD(noise.multipath_block_px, 4, 32, "px, multipath block size"),
+  };
+  return fields;
+}
+
+#undef VWC_SENSOR_FIELD
+
 // --- pictures ---------------------------------------------------------------------------------
 
 // The depth as grey: near bright, 5 m and beyond dark; no return black.
@@ -280,6 +335,23 @@ bool SetParamField(core::PipelineParams& params, const std::string& name, double
   return false;
 }
 
+std::vector<ParamValue> SensorParamTable(const renderer::SensorProfile& profile,
+                                         const renderer::SensorProfile& defaults) {
+  std::vector<ParamValue> table;
+  for (const SensorField& f : SensorFields())
+    table.push_back({f.name, f.get(profile), f.get(defaults), f.min, f.max, f.integer, f.comment});
+  return table;
+}
+
+bool SetSensorField(renderer::SensorProfile& profile, const std::string& name, double value) {
+  for (const SensorField& f : SensorFields())
+    if (name == f.name) {
+      f.set(profile, std::clamp(value, f.min, f.max));
+      return true;
+    }
+  return false;
+}
+
 // --- the recorded walk ---------------------------------------------------------------------------
 
 std::string WalkSceneYaml(const scenes::Scene& scene,
@@ -327,7 +399,9 @@ std::string WalkSceneYaml(const scenes::Scene& scene,
 struct Engine::Device {
   std::shared_ptr<const scenes::Scene> scene;  // as loaded
   scenes::Scene live;  // the same, its trajectory one keyframe: the pose of the frame at hand
-  renderer::SensorProfile profile;
+  renderer::SensorProfile base_profile;  // the scene's
+  renderer::SensorProfile profile;       // with the fields set by hand
+  int sensor_serial = -1;
   std::unique_ptr<renderer::Simulator> sim;
   eval::RayTable rays;
   std::shared_ptr<const SceneGeometry> geometry;
@@ -465,7 +539,8 @@ void Engine::ProcessFrame(const Controls& c) {
       d->live = *d->scene;
       d->live.duration_s = kLiveDurationS;
       d->live.trajectory.walking = {};
-      d->profile = renderer::LoadSensorProfile(d->scene->sensor);
+      d->base_profile = renderer::LoadSensorProfile(d->scene->sensor);
+      d->profile = d->base_profile;
       d->rays = eval::MakeRayTable(d->profile.intrinsics);
       d->geometry = GeometryOf(*d->scene);
       // keep the audio device over a restart
@@ -478,7 +553,13 @@ void Engine::ProcessFrame(const Controls& c) {
       history_.clear();
     }
     Device& d = *device_;
-    if (restart || c.seed != d.seed || c.noise != d.noise) {
+    if (restart || c.seed != d.seed || c.noise != d.noise || c.sensor_serial != d.sensor_serial) {
+      // the scene's profile with the fields set by hand
+      d.profile = d.base_profile;
+      for (const std::string& name : c.sensor_set_fields)
+        for (const SensorField& f : SensorFields())
+          if (name == f.name) f.set(d.profile, f.get(c.sensor_overrides));
+      d.sensor_serial = c.sensor_serial;
       d.sim.reset();
       d.sim = std::make_unique<renderer::Simulator>(d.live, d.profile,
                                                     renderer::SimulatorOptions{c.seed, c.noise});
@@ -491,7 +572,7 @@ void Engine::ProcessFrame(const Controls& c) {
       d.runtime = std::make_unique<core::VirtualClockRuntime>(
           std::vector<core::WarningModule*>{d.tactile.get(), d.acoustic.get()},
           *core::TimingProfileByName(c.timing), d.params.cph,
-          [sim = d.sim.get()](double t_s) { return sim->ReportedDevicePose(t_s); });
+          [&d](double t_s) { return d.sim->ReportedDevicePose(t_s); });
       d.timing = c.timing;
     }
     // the method's parameters for this camera, then the fields set by hand
@@ -666,6 +747,7 @@ void Engine::Publish(const Controls& c) {
   s->path_m = d.path;
   s->warnings_m = d.warnings;
   s->params = ParamTable(d.params, d.defaults);
+  for (ParamValue& p : SensorParamTable(d.profile, d.base_profile)) s->params.push_back(p);
   EngineStatus& st = s->status;
   st.playing = c.playing, st.speed = c.speed, st.walking = c.walking, st.manual = options_.manual;
   st.frames = d.next_index;
@@ -774,17 +856,29 @@ void Engine::SetWalkHeight(double height_m) { VWC_CONTROL(walk_height_m, height_
 
 bool Engine::SetParam(const std::string& name, double value) {
   std::lock_guard lock(mutex_);
-  if (!SetParamField(controls_.overrides, name, value)) return false;
-  if (std::find(controls_.set_fields.begin(), controls_.set_fields.end(), name) ==
-      controls_.set_fields.end())
-    controls_.set_fields.push_back(name);
-  return true;
+  auto remember = [&name](std::vector<std::string>& fields) {
+    if (std::find(fields.begin(), fields.end(), name) == fields.end()) fields.push_back(name);
+  };
+  if (SetParamField(controls_.overrides, name, value)) {
+    remember(controls_.set_fields);
+    return true;
+  }
+  // a sensor field: the simulator is built again at the next frame
+  if (SetSensorField(controls_.sensor_overrides, name, value)) {
+    remember(controls_.sensor_set_fields);
+    ++controls_.sensor_serial;
+    return true;
+  }
+  return false;
 }
 
 void Engine::ResetParams() {
   std::lock_guard lock(mutex_);
   controls_.set_fields.clear();
   controls_.overrides = {};
+  controls_.sensor_set_fields.clear();
+  controls_.sensor_overrides = {};
+  ++controls_.sensor_serial;
 }
 
 void Engine::SetAudio(bool muted, double volume) {

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/pipeline.h"
+#include "renderer/sensor_profile.h"
 #include "scenes/scene.h"
 #include "sim/window/host.h"
 
@@ -43,6 +44,11 @@ std::vector<ParamValue> ParamTable(const core::PipelineParams& params,
                                    const core::PipelineParams& defaults);
 // Sets the field `name` of `params`; false for an unknown name.
 bool SetParamField(core::PipelineParams& params, const std::string& name, double value);
+
+// The sensor profile's fields the same way (names "sensor.noise.dropout_amplitude", ...).
+std::vector<ParamValue> SensorParamTable(const renderer::SensorProfile& profile,
+                                         const renderer::SensorProfile& defaults);
+bool SetSensorField(renderer::SensorProfile& profile, const std::string& name, double value);
 
 // A recorded walk as a scene file: `scene`'s own file (or its objects as built) with the
 // trajectory replaced by one keyframe per frame, duration_s = frames * period_s.
@@ -99,6 +105,9 @@ class Engine final : public Host {
     double walk_height_m = 0;        // > 0: set by the slider
     core::PipelineParams overrides;  // the fields set by hand, over the method's defaults
     std::vector<std::string> set_fields;
+    renderer::SensorProfile sensor_overrides;  // the same for the sensor, over the scene's
+    std::vector<std::string> sensor_set_fields;
+    int sensor_serial = 0;  // counts the sensor's changes
     std::string message;
   };
 

@@ -1,5 +1,5 @@
 // Panel 7 (with 8 and 9): play, pause, step, speed and restart; the scene picker; method, window
-// mode and timing profile; the sensor's noise and seed; every pipeline parameter with its
+// mode and timing profile; the sensor's noise and seed; every pipeline and sensor field with its
 // default and a reset; walk mode and recording; the radar's sound and the vibration.
 #include <algorithm>
 #include <cstdio>
@@ -108,7 +108,7 @@ void DrawControlsPanel(const Snapshot& s, UiState& ui, Host& host) {
       ImGui::PopStyleColor();
     }
     // every parameter, its default, a reset
-    if (ImGui::CollapsingHeader("Pipeline parameters")) {
+    if (ImGui::CollapsingHeader("Pipeline and sensor parameters")) {
       if (ImGui::Button("reset all to defaults")) host.ResetParams();
       for (const ParamValue& p : s.params) {
         ImGui::PushID(p.name.c_str());

@@ -224,6 +224,29 @@ TEST(SimParams, EveryFieldSetsAndReadsBack) {
       }
   }
   EXPECT_FALSE(window::SetParamField(p, "ground.no_such_field", 1));
+  // and the sensor profile's
+  renderer::SensorProfile sensor;
+  for (const window::ParamValue& f : window::SensorParamTable(sensor, sensor)) {
+    const double v = f.integer ? std::round((f.min + f.max) / 2) : (f.min + f.max) / 2;
+    ASSERT_TRUE(window::SetSensorField(sensor, f.name, v)) << f.name;
+    for (const window::ParamValue& g : window::SensorParamTable(sensor, sensor))
+      if (g.name == f.name) {
+        EXPECT_NEAR(g.value, v, 1e-6 * std::max(1.0, std::abs(v))) << f.name;
+      }
+  }
+  EXPECT_FALSE(window::SetSensorField(sensor, "sensor.no_such_field", 1));
+}
+
+TEST(SimWindow, ScriptedSensorRangeChangesTheFrames) {
+  const fs::path dir = TempDir("sim_sensor");
+  // the sensor's range cut from 4 m to 1.5 m at 0.4 s (frame 2 on): fewer returns
+  const json state = Sim(dir, "office_clutter --seconds 1.2", "0.4 set sensor.max_range_m 1.5\n");
+  ASSERT_EQ(state["timeline"].size(), 6u);  // 1.2 s at 5 FPS
+  const auto points = [&state](int i) {
+    return state["timeline"][i]["floor_points"].get<int>() +
+           state["timeline"][i]["obstacle_points"].get<int>();
+  };
+  EXPECT_LT(points(2), points(1) * 0.9);  // the floor beyond 1.5 m is gone (it reaches ~4 m)
 }
 
 }  // namespace
