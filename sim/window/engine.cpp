@@ -222,7 +222,8 @@ Segment SegmentOf(const core::HoughLine& line, int rows) {
           static_cast<float>(rows - 1)};
 }
 
-// The labelled cloud in the world: floor green, obstacles red to yellow by ground distance.
+// The labelled cloud in the world: floor green (§5.1), obstacles red, the more saturated the
+// nearer (§4.3.1: "a hue of red, inversely depending on the distance"), here red to yellow.
 std::vector<CloudPoint> CloudOf(const core::SensorFrame& frame,
                                 const std::vector<core::PointLabel>& labels,
                                 const Eigen::Isometry3d& T_world_camera) {

@@ -4,13 +4,16 @@
 // frame per UI step in simulated time, applies the script, and writes what it drew.
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "sim/window/gl_functions.h"
 #include "sim/window/panels.h"
@@ -147,6 +150,75 @@ void ReadKeyboard(GLFWwindow* window, UiState& ui, Host& host, const Snapshot& s
     ui.notice = error.empty() ? "walk recorded: " + ui.record_path : error;
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) ui.screenshot_requested = true;
+}
+
+// --- settings kept between interactive runs (in ImGui's ini file, beside the layout) -----------
+
+// The settings as "key=value" lines: read from the ini file, written from the latest state.
+struct Settings {
+  std::map<std::string, std::string> read;     // what the file had
+  std::map<std::string, std::string> current;  // what to write
+};
+
+void InstallSettingsHandler(Settings& settings) {
+  ImGuiSettingsHandler h;
+  h.TypeName = "VwcSim";
+  h.TypeHash = ImHashStr("VwcSim");
+  h.ReadOpenFn = [](ImGuiContext*, ImGuiSettingsHandler* handler, const char*) -> void* {
+    return handler->UserData;
+  };
+  h.ReadLineFn = [](ImGuiContext*, ImGuiSettingsHandler*, void* entry, const char* line) {
+    const std::string text = line;
+    const std::size_t eq = text.find('=');
+    if (eq != std::string::npos)
+      static_cast<Settings*>(entry)->read[text.substr(0, eq)] = text.substr(eq + 1);
+  };
+  h.WriteAllFn = [](ImGuiContext*, ImGuiSettingsHandler* handler, ImGuiTextBuffer* out) {
+    out->appendf("[%s][Settings]\n", handler->TypeName);
+    for (const auto& [key, value] : static_cast<Settings*>(handler->UserData)->current)
+      out->appendf("%s=%s\n", key.c_str(), value.c_str());
+    out->append("\n");
+  };
+  h.UserData = &settings;
+  ImGui::GetCurrentContext()->SettingsHandlers.push_back(h);
+}
+
+// What to keep of the device's controls and the view.
+std::map<std::string, std::string> SettingsOf(const Snapshot& s, const UiState& ui) {
+  const EngineStatus& st = s.status;
+  return {{"method", st.method},
+          {"window", st.window_mode},
+          {"timing", st.timing},
+          {"seed", std::to_string(st.seed)},
+          {"noise", st.noise ? "1" : "0"},
+          {"muted", st.muted ? "1" : "0"},
+          {"volume", std::to_string(st.volume)},
+          {"speed", std::to_string(st.speed)},
+          {"view", kDeviceViewModeNames[static_cast<int>(ui.view_mode)]},
+          {"follow", ui.follow ? "1" : "0"}};
+}
+
+void ApplySettings(const std::map<std::string, std::string>& r, UiState& ui, Host& host) {
+  auto get = [&r](const char* key) {
+    const auto it = r.find(key);
+    return it == r.end() ? std::optional<std::string>{} : it->second;
+  };
+  try {
+    if (auto v = get("method")) host.SetMethod(*v);
+    if (auto v = get("window")) host.SetWindowMode(*v == "thesis" || *v == "geometric" ? *v : "");
+    if (auto v = get("timing")) host.SetTiming(*v);
+    if (auto v = get("seed")) host.SetSeed(std::stoull(*v));
+    if (auto v = get("noise")) host.SetNoise(*v == "1");
+    if (auto v = get("speed")) host.SetSpeed(std::stod(*v));
+    if (get("muted") && get("volume"))
+      host.SetAudio(*get("muted") == "1", std::stod(*get("volume")));
+    if (auto v = get("view"))
+      for (int m = 0; m < kDeviceViewModes; ++m)
+        if (*v == kDeviceViewModeNames[m]) ui.view_mode = static_cast<DeviceViewMode>(m);
+    if (auto v = get("follow")) ui.follow = *v == "1";
+  } catch (const std::exception&) {
+    ui.notice = "the settings in the layout file are damaged: defaults used";
+  }
 }
 
 // --- one UI frame -------------------------------------------------------------------------------
@@ -314,6 +386,9 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     fs::create_directories(fs::path(ini).parent_path(), ec);
     io.IniFilename = ini.c_str();
   }
+  Settings settings;
+  if (io.IniFilename != nullptr) InstallSettingsHandler(settings);
+  bool settings_applied = false;
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(w.window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -384,6 +459,12 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     if (interactive) ReadKeyboard(w.window, ui, host, *s), host.SetWalkInput(WalkOf(ui.keys_held));
     DrawFrame(*s, ui, host);
     ImGui::Render();
+    // the settings: the file's once it was read (at the first frame), then kept up to date
+    if (io.IniFilename != nullptr) {
+      if (!settings_applied) ApplySettings(settings.read, ui, host), settings_applied = true;
+      std::map<std::string, std::string> now = SettingsOf(*s, ui);
+      if (now != settings.current) settings.current = std::move(now), ImGui::MarkIniSettingsDirty();
+    }
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(w.window, &fb_w, &fb_h);
     gl.Viewport(0, 0, fb_w, fb_h);
