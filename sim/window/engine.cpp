@@ -268,14 +268,12 @@ std::shared_ptr<const SceneGeometry> GeometryOf(const scenes::Scene& scene) {
   Eigen::Vector2f lo = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
   Eigen::Vector2f hi = -lo;
   for (const scenes::SceneObject& o : scene.objects) {
-    // moving bodies where they start
-    const Eigen::Isometry3f T =
-        o.motion.IsStatic() ? Eigen::Isometry3f::Identity() : o.motion.PoseAt(0).cast<float>();
+    if (!o.motion.IsStatic()) continue;  // drawn per frame (MovingTriangles)
     for (const Eigen::Vector3i& t : o.mesh.triangles) {
       if (g->triangles.size() >= kMaxSceneTriangles) break;
       SceneTriangle tri;
       for (int j = 0; j < 3; ++j) {
-        tri.v[j] = T * o.mesh.vertices[t[j]];
+        tri.v[j] = o.mesh.vertices[t[j]];
         lo = lo.cwiseMin(tri.v[j].head<2>());
         hi = hi.cwiseMax(tri.v[j].head<2>());
       }
@@ -286,6 +284,22 @@ std::shared_ptr<const SceneGeometry> GeometryOf(const scenes::Scene& scene) {
   if (g->triangles.empty()) lo = hi = Eigen::Vector2f::Zero();
   g->min_m = lo, g->max_m = hi;
   return g;
+}
+
+// The moving bodies at time t (their meshes are in the body frame).
+std::vector<SceneTriangle> MovingTriangles(const scenes::Scene& scene, double t_s) {
+  std::vector<SceneTriangle> out;
+  for (const scenes::SceneObject& o : scene.objects) {
+    if (o.motion.IsStatic()) continue;
+    const Eigen::Isometry3f T = o.motion.PoseAt(t_s).cast<float>();
+    for (const Eigen::Vector3i& t : o.mesh.triangles) {
+      SceneTriangle tri;
+      for (int j = 0; j < 3; ++j) tri.v[j] = T * o.mesh.vertices[t[j]];
+      tri.semantic = static_cast<std::uint8_t>(o.semantic);
+      out.push_back(tri);
+    }
+  }
+  return out;
 }
 
 scenes::DeviceKeyframe KeyframeOf(const scenes::DevicePose& pose, double t_s) {
@@ -513,7 +527,6 @@ void Engine::Run() {
       c = controls_;
       controls_.restart = false;
       if (controls_.steps > 0) --controls_.steps;
-      controls_.message.clear();
       if (c.restart) pace_reset = true;
     }
     ProcessFrame(c);
@@ -704,6 +717,7 @@ void Engine::ProcessFrame(const Controls& c) {
       v->obstacle_points += l == core::PointLabel::kObstacle;
     }
     v->cloud = CloudOf(f.frame, r.ground.labels, f.pose.T_world_camera);
+    v->moving = MovingTriangles(*d.scene, t_s);
     if (r.ground.plane.verdict == core::PlaneVerdict::kAccepted)
       v->floor_plane_z_m = f.pose.position_world_m.z() - r.ground.plane.height_m;
 
@@ -723,7 +737,10 @@ void Engine::ProcessFrame(const Controls& c) {
       history_.push_back(pose);
     }
   } catch (const std::exception& e) {
+    // shown until the next scene opens
     message = e.what();
+    std::lock_guard lock(mutex_);
+    controls_.message = message;
   }
   if (device_) device_->work_s += std::chrono::duration<double>(Clock::now() - start).count();
   Controls shown = c;
@@ -824,6 +841,7 @@ void Engine::OpenScene(const std::string& name_or_path) {
     std::lock_guard lock(mutex_);
     controls_.scene = name_or_path;
     controls_.restart = true;
+    controls_.message.clear();
   }
   wake_cv_.notify_all();
 }

@@ -108,7 +108,7 @@ class Engine final : public Host {
     renderer::SensorProfile sensor_overrides;  // the same for the sensor, over the scene's
     std::vector<std::string> sensor_set_fields;
     int sensor_serial = 0;  // counts the sensor's changes
-    std::string message;
+    std::string message;    // the last error, shown until the next scene opens
   };
 
   void Run();

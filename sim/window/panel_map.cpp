@@ -27,8 +27,11 @@ void DrawMapPanel(const Snapshot& s, UiState& ui) {
       };
       // the floor first, then everything on it, low to high
       std::vector<const SceneTriangle*> order;
+      const FrameView* shown = ShownFrame(s, ui);
       for (const SceneTriangle& t : s.scene->triangles)
         if (t.semantic != 10) order.push_back(&t);
+      if (shown != nullptr)
+        for (const SceneTriangle& t : shown->moving) order.push_back(&t);
       std::sort(order.begin(), order.end(), [](const SceneTriangle* a, const SceneTriangle* b) {
         return std::max({a->v[0].z(), a->v[1].z(), a->v[2].z()}) <
                std::max({b->v[0].z(), b->v[1].z(), b->v[2].z()});

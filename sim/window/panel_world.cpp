@@ -87,8 +87,12 @@ void DrawWorldPanel(const Snapshot& s, UiState& ui) {
     std::vector<Face> faces;
     if (s.scene) {
       const Eigen::Vector3f light = Eigen::Vector3f(0.3f, -0.5f, 0.8f).normalized();
-      faces.reserve(s.scene->triangles.size());
-      for (const SceneTriangle& t : s.scene->triangles) {
+      std::vector<const SceneTriangle*> all;
+      for (const SceneTriangle& t : s.scene->triangles) all.push_back(&t);
+      if (v != nullptr)
+        for (const SceneTriangle& t : v->moving) all.push_back(&t);
+      for (const SceneTriangle* tp : all) {
+        const SceneTriangle& t = *tp;
         if (t.semantic == 10) continue;  // the ceiling would hide the room
         Face f;
         float depth = 0, d = 0;

@@ -46,6 +46,12 @@ struct CloudPoint {
   Rgb8 colour;
 };
 
+// A triangle of the scene for the world view and the map .
+struct SceneTriangle {
+  std::array<Eigen::Vector3f, 3> v;
+  std::uint8_t semantic = 0;  // scenes::SemanticClass
+};
+
 // Everything one device frame showed (the panels of one instant; the timeline scrubs over these).
 struct FrameView {
   int index = 0;
@@ -80,18 +86,13 @@ struct FrameView {
   // panel 1: the labelled cloud and the fitted floor (world z of the plane, when accepted)
   std::vector<CloudPoint> cloud;
   std::optional<double> floor_plane_z_m;
-};
-
-// A triangle of the scene for the world view and the map (static pose).
-struct SceneTriangle {
-  std::array<Eigen::Vector3f, 3> v;
-  std::uint8_t semantic = 0;  // scenes::SemanticClass
+  std::vector<SceneTriangle> moving;  // the moving bodies (people) where they are at time_s
 };
 
 struct SceneGeometry {
   std::string name;
-  std::string source_file;  // "" for a scene built in code
-  std::vector<SceneTriangle> triangles;
+  std::string source_file;               // "" for a scene built in code
+  std::vector<SceneTriangle> triangles;  // the static objects (FrameView::moving the others)
   Eigen::Vector2f min_m = Eigen::Vector2f::Zero(), max_m = Eigen::Vector2f::Zero();  // footprint
 };
 

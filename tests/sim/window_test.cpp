@@ -193,6 +193,17 @@ std::string Output(const std::string& command) {
   return out;
 }
 
+TEST(SimWindow, BadSceneFileLeavesTheSceneAndSaysWhy) {
+  const fs::path dir = TempDir("sim_bad_scene");
+  std::ofstream(dir / "broken.yaml") << "name: broken\nduration_s: -1\n";
+  const json state =
+      Sim(dir, "empty_room --seconds 1", "0.4 open " + (dir / "broken.yaml").string() + "\n");
+  // the message names the file; the running scene goes on (5 frames in 1 s at 5 FPS)
+  EXPECT_NE(state["message"].get<std::string>().find("broken.yaml"), std::string::npos)
+      << state["message"];
+  EXPECT_EQ(state["timeline"].size(), 5u);
+}
+
 TEST(SimWindowModule, HeadlessVwcLoadsNoWindowLibraries) {
   // the window is a module opened on first use (scenes/module.h): vwc itself needs no X, GLFW,
   // GL or ImGui library (OSMesa, the renderer's, is not one of them) ...
