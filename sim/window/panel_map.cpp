@@ -15,6 +15,9 @@ void DrawMapPanel(const Snapshot& s, UiState& ui) {
                            ImVec2(std::max(20.0f, avail.x), std::max(20.0f, avail.y)));
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), true);
+    // no anti-aliased fringes on the meshes: llvmpipe pays per thin triangle (2x the frame)
+    const ImDrawListFlags flags = draw->Flags;
+    draw->Flags &= ~(ImDrawListFlags_AntiAliasedFill | ImDrawListFlags_AntiAliasedLines);
     if (s.scene) {
       // the footprint fitted into the panel, north (+y) up
       const Eigen::Vector2f lo = s.scene->min_m, hi = s.scene->max_m;
@@ -54,6 +57,7 @@ void DrawMapPanel(const Snapshot& s, UiState& ui) {
         draw->AddCircleFilled(u, 6, IM_COL32(80, 160, 255, 255));
       }
     }
+    draw->Flags = flags;
     draw->PopClipRect();
   }
   EndPanel("Map", ui);

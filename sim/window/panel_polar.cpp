@@ -37,6 +37,9 @@ void Wedge(ImDrawList* draw, ImVec2 c, float r0, float r1, double b0_deg, double
 void Plot(const FrameView& v, const std::vector<double>& sectors, const char* title, bool radar,
           PolarPlotGeometry& geometry, double ui_time_s) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  // no anti-aliased fringes on the wedges and rings: llvmpipe pays per thin triangle
+  const ImDrawListFlags flags = draw->Flags;
+  draw->Flags &= ~(ImDrawListFlags_AntiAliasedFill | ImDrawListFlags_AntiAliasedLines);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float side = std::max(40.0f, std::min(avail.x, avail.y - 20));
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -81,6 +84,7 @@ void Plot(const FrameView& v, const std::vector<double>& sectors, const char* ti
             IM_COL32(255, 255, 255, 110));
     }
   }
+  draw->Flags = flags;
   ImGui::Dummy(ImVec2(side, side + 16));
 }
 

@@ -26,6 +26,10 @@ void DrawTimelinePanel(const Snapshot& s, UiState& ui) {
       valid.push_back(t.valid_fraction);
       ms.push_back(t.total_ms);
     }
+    // no anti-aliased fringes on the plots: llvmpipe pays per thin triangle
+    ImDrawList* draw_list = ImGui::GetWindowDrawList();
+    const ImDrawListFlags flags = draw_list->Flags;
+    draw_list->Flags &= ~ImDrawListFlags_AntiAliasedLines;
     ImGui::PushID("iou");
     Series("floor IoU", iou, 0, 1);
     ImGui::PopID();
@@ -35,6 +39,7 @@ void DrawTimelinePanel(const Snapshot& s, UiState& ui) {
     ImGui::PushID("ms");
     Series("ground stage ms", ms, 0, 50);
     ImGui::PopID();
+    draw_list->Flags = flags;
     // the events: vibration (orange) and radar bursts (white ticks), one column per frame
     const ImVec2 p = ImGui::GetCursorScreenPos();
     const float w = ImGui::GetContentRegionAvail().x, h = 24;

@@ -19,6 +19,9 @@ void DrawVDisparityPanel(const Snapshot& s, UiState& ui) {
       const ImVec2 p = ImGui::GetCursorScreenPos();
       ImGui::Image(tex, ImVec2(v->vd_bins * scale, v->vd_rows * scale));
       ImDrawList* draw = ImGui::GetWindowDrawList();
+      // no anti-aliased fringes on the lines: llvmpipe pays per thin triangle
+      const ImDrawListFlags flags = draw->Flags;
+      draw->Flags &= ~ImDrawListFlags_AntiAliasedLines;
       draw->PushClipRect(p, ImVec2(p.x + v->vd_bins * scale, p.y + v->vd_rows * scale), true);
       auto line = [&](const Segment& g, ImU32 colour, float thickness) {
         draw->AddLine(ImVec2(p.x + g.x0 * scale, p.y + g.y0 * scale),
@@ -30,6 +33,7 @@ void DrawVDisparityPanel(const Snapshot& s, UiState& ui) {
       for (const Segment& g : v->accepted_lines) line(g, IM_COL32(0, 200, 255, 255), 1.5f);
       if (v->chosen_line) line(*v->chosen_line, IM_COL32(0, 230, 0, 255), 3);
       draw->PopClipRect();
+      draw->Flags = flags;
       ImGui::Text("%zu Hough lines, %zu accepted, %s", v->hough_lines.size(),
                   v->accepted_lines.size(), v->chosen_line ? "floor line chosen" : "no floor line");
       ImGui::Text("tilt %.1f deg  %s", v->tilt_deg, v->verdict.c_str());

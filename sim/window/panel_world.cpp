@@ -83,6 +83,9 @@ void DrawWorldPanel(const Snapshot& s, UiState& ui) {
     }
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
+    // no anti-aliased fringes on the meshes: llvmpipe pays per thin triangle (2x the frame)
+    const ImDrawListFlags flags = draw->Flags;
+    draw->Flags &= ~(ImDrawListFlags_AntiAliasedFill | ImDrawListFlags_AntiAliasedLines);
     // the meshes, far first, shaded by the angle to the light
     std::vector<Face> faces;
     if (s.scene) {
@@ -155,6 +158,7 @@ void DrawWorldPanel(const Snapshot& s, UiState& ui) {
                             IM_COL32(80, 160, 255, 255));
       }
     }
+    draw->Flags = flags;
     draw->PopClipRect();
   }
   EndPanel("World", ui);
