@@ -174,6 +174,17 @@ TEST(SimWindow, ScriptedParameterChangesTheLabelsAsThePipelineAloneWould) {
   EXPECT_GE(differs, 4);  // the narrow band drops floor points in every frame after the change
 }
 
+TEST(SimWindow, SameScriptGivesTheSameFrames) {
+  // headless runs step the device frame by frame: two runs of one script agree frame by frame
+  const std::string script = "0 walk on\n0 key W down\n0.4 key D down\n1 key D up\n";
+  const fs::path a = TempDir("sim_same_a"), b = TempDir("sim_same_b");
+  const json first = Sim(a, "office_clutter --seconds 1.6", script);
+  const json second = Sim(b, "office_clutter --seconds 1.6", script);
+  ASSERT_EQ(first["timeline"].size(), 8u);  // 1.6 s at 5 FPS
+  EXPECT_EQ(first["timeline"], second["timeline"]);
+  EXPECT_EQ(first["path_m"], second["path_m"]);
+}
+
 TEST(SimWindow, BadScriptLineIsNamed) {
   const fs::path dir = TempDir("sim_bad_script");
   std::ofstream(dir / "bad.txt") << "0 walk on\n1 jump high\n";
