@@ -186,6 +186,7 @@ add_library(vwc_window MODULE
   sim/window/window_main.cpp
   sim/window/script.cpp
   sim/window/gl_functions.cpp
+  sim/window/canvas_cache.cpp
   sim/window/panel_world.cpp
   sim/window/panel_device_view.cpp
   sim/window/panel_vdisparity.cpp

@@ -21,7 +21,13 @@ bool LoadGlFunctions(GlFunctions& gl) {
          Load(gl.ReadPixels, "glReadPixels") && Load(gl.ReadBuffer, "glReadBuffer") &&
          Load(gl.Viewport, "glViewport") && Load(gl.ClearColor, "glClearColor") &&
          Load(gl.Clear, "glClear") && Load(gl.Finish, "glFinish") &&
-         Load(gl.GetString, "glGetString");
+         Load(gl.GetString, "glGetString") && Load(gl.GenFramebuffers, "glGenFramebuffers") &&
+         Load(gl.DeleteFramebuffers, "glDeleteFramebuffers") &&
+         Load(gl.BindFramebuffer, "glBindFramebuffer") &&
+         Load(gl.FramebufferTexture2D, "glFramebufferTexture2D") &&
+         Load(gl.CheckFramebufferStatus, "glCheckFramebufferStatus") &&
+         Load(gl.BlitFramebuffer, "glBlitFramebuffer") && Load(gl.Enable, "glEnable") &&
+         Load(gl.Disable, "glDisable");
 }
 
 }  // namespace vwc::sim::window

@@ -1,4 +1,5 @@
-// The few OpenGL functions the window calls itself (textures, read-back), looked up through GLFW
+// The few OpenGL functions the window calls itself (textures, read-back, the
+// cached canvases' framebuffers), looked up through GLFW
 // in the window's own context. Never linked by name: the vwc process also holds OSMesa (the
 // renderer's), whose gl* symbols would take the calls to the wrong driver.
 #pragma once
@@ -22,6 +23,15 @@ struct GlFunctions {
   PFNGLCLEARPROC Clear = nullptr;
   PFNGLFINISHPROC Finish = nullptr;
   PFNGLGETSTRINGPROC GetString = nullptr;
+  // the cached canvases (sim/window/canvas_cache.h): a texture as a framebuffer, copied out
+  PFNGLGENFRAMEBUFFERSPROC GenFramebuffers = nullptr;
+  PFNGLDELETEFRAMEBUFFERSPROC DeleteFramebuffers = nullptr;
+  PFNGLBINDFRAMEBUFFERPROC BindFramebuffer = nullptr;
+  PFNGLFRAMEBUFFERTEXTURE2DPROC FramebufferTexture2D = nullptr;
+  PFNGLCHECKFRAMEBUFFERSTATUSPROC CheckFramebufferStatus = nullptr;
+  PFNGLBLITFRAMEBUFFERPROC BlitFramebuffer = nullptr;
+  PFNGLENABLEPROC Enable = nullptr;
+  PFNGLDISABLEPROC Disable = nullptr;
 };
 
 // Looks them up in the current context; false if one is missing.

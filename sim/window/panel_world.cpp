@@ -52,6 +52,82 @@ struct Face {
   ImU32 colour;
 };
 
+// The world as seen by `cam`: the meshes, the floor plane, the cloud, the phone.
+void PaintWorld(ImDrawList& draw, const Snapshot& s, const FrameView* v, const Camera& cam) {
+  // the meshes, far first, shaded by the angle to the light
+  std::vector<Face> faces;
+  if (s.scene) {
+    const Eigen::Vector3f light = Eigen::Vector3f(0.3f, -0.5f, 0.8f).normalized();
+    std::vector<const SceneTriangle*> all;
+    for (const SceneTriangle& t : s.scene->triangles) all.push_back(&t);
+    if (v != nullptr)
+      for (const SceneTriangle& t : v->moving) all.push_back(&t);
+    for (const SceneTriangle* tp : all) {
+      const SceneTriangle& t = *tp;
+      if (t.semantic == 10) continue;  // the ceiling would hide the room
+      Face f;
+      float depth = 0, d = 0;
+      bool visible = true;
+      for (int j = 0; j < 3 && visible; ++j) visible = cam.Project(t.v[j], f.p[j], d), depth += d;
+      if (!visible) continue;
+      const Eigen::Vector3f n = (t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]).normalized();
+      const float shade = 0.45f + 0.55f * std::abs(n.dot(light));
+      f.colour = ClassColour(t.semantic, shade);
+      f.depth = depth / 3;
+      // walls as edges only: the room stays visible from any side, and llvmpipe fills less
+      f.wall = t.semantic == 2;
+      faces.push_back(f);
+    }
+  }
+  std::sort(faces.begin(), faces.end(),
+            [](const Face& a, const Face& b) { return a.depth > b.depth; });
+  for (const Face& f : faces)
+    if (f.wall)
+      draw.AddTriangle(f.p[0], f.p[1], f.p[2], IM_COL32(170, 170, 165, 110));
+    else
+      draw.AddTriangleFilled(f.p[0], f.p[1], f.p[2], f.colour);
+  if (v != nullptr) {
+    // the fitted floor plane: a 3 m square about the user
+    if (v->floor_plane_z_m) {
+      const float z = static_cast<float>(*v->floor_plane_z_m);
+      const Eigen::Vector3f c(static_cast<float>(v->position_m.x()),
+                              static_cast<float>(v->position_m.y()), z);
+      ImVec2 q[4];
+      float d = 0;
+      const float dx[4] = {-1.5f, 1.5f, 1.5f, -1.5f}, dy[4] = {-1.5f, -1.5f, 1.5f, 1.5f};
+      bool ok = true;
+      for (int j = 0; j < 4; ++j)
+        ok = ok && cam.Project(c + Eigen::Vector3f(dx[j], dy[j], 0), q[j], d);
+      if (ok) {
+        draw.AddQuadFilled(q[0], q[1], q[2], q[3], IM_COL32(40, 200, 40, 45));
+        draw.AddQuad(q[0], q[1], q[2], q[3], IM_COL32(40, 220, 40, 160));
+      }
+    }
+    // the labelled cloud
+    for (const CloudPoint& p : v->cloud) {
+      ImVec2 q;
+      float d = 0;
+      if (!cam.Project(p.world_m, q, d)) continue;
+      draw.AddRectFilled(ImVec2(q.x - 1, q.y - 1), ImVec2(q.x + 1, q.y + 1),
+                         IM_COL32(p.colour.r, p.colour.g, p.colour.b, 255));
+    }
+    // the phone and its frustum
+    ImVec2 eye, corner[4];
+    float d = 0;
+    if (cam.Project(v->position_m.cast<float>(), eye, d)) {
+      bool ok = true;
+      for (int j = 0; j < 4; ++j) ok = ok && cam.Project(v->frustum_m[j], corner[j], d);
+      if (ok)
+        for (int j = 0; j < 4; ++j) {
+          draw.AddLine(eye, corner[j], IM_COL32(255, 255, 255, 200), 1.5f);
+          draw.AddLine(corner[j], corner[(j + 1) % 4], IM_COL32(255, 255, 255, 200), 1.5f);
+        }
+      draw.AddRectFilled(ImVec2(eye.x - 5, eye.y - 5), ImVec2(eye.x + 5, eye.y + 5),
+                         IM_COL32(80, 160, 255, 255));
+    }
+  }
+}
+
 }  // namespace
 
 void DrawWorldPanel(const Snapshot& s, UiState& ui) {
@@ -86,78 +162,13 @@ void DrawWorldPanel(const Snapshot& s, UiState& ui) {
     // no anti-aliased fringes on the meshes: llvmpipe pays per thin triangle (2x the frame)
     const ImDrawListFlags flags = draw->Flags;
     draw->Flags &= ~(ImDrawListFlags_AntiAliasedFill | ImDrawListFlags_AntiAliasedLines);
-    // the meshes, far first, shaded by the angle to the light
-    std::vector<Face> faces;
-    if (s.scene) {
-      const Eigen::Vector3f light = Eigen::Vector3f(0.3f, -0.5f, 0.8f).normalized();
-      std::vector<const SceneTriangle*> all;
-      for (const SceneTriangle& t : s.scene->triangles) all.push_back(&t);
-      if (v != nullptr)
-        for (const SceneTriangle& t : v->moving) all.push_back(&t);
-      for (const SceneTriangle* tp : all) {
-        const SceneTriangle& t = *tp;
-        if (t.semantic == 10) continue;  // the ceiling would hide the room
-        Face f;
-        float depth = 0, d = 0;
-        bool visible = true;
-        for (int j = 0; j < 3 && visible; ++j) visible = cam.Project(t.v[j], f.p[j], d), depth += d;
-        if (!visible) continue;
-        const Eigen::Vector3f n = (t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]).normalized();
-        const float shade = 0.45f + 0.55f * std::abs(n.dot(light));
-        f.colour = ClassColour(t.semantic, shade);
-        f.depth = depth / 3;
-        // walls as edges only: the room stays visible from any side, and llvmpipe fills less
-        f.wall = t.semantic == 2;
-        faces.push_back(f);
-      }
-    }
-    std::sort(faces.begin(), faces.end(),
-              [](const Face& a, const Face& b) { return a.depth > b.depth; });
-    for (const Face& f : faces)
-      if (f.wall)
-        draw->AddTriangle(f.p[0], f.p[1], f.p[2], IM_COL32(170, 170, 165, 110));
-      else
-        draw->AddTriangleFilled(f.p[0], f.p[1], f.p[2], f.colour);
-    if (v != nullptr) {
-      // the fitted floor plane: a 3 m square about the user
-      if (v->floor_plane_z_m) {
-        const float z = static_cast<float>(*v->floor_plane_z_m);
-        const Eigen::Vector3f c(static_cast<float>(v->position_m.x()),
-                                static_cast<float>(v->position_m.y()), z);
-        ImVec2 q[4];
-        float d = 0;
-        const float dx[4] = {-1.5f, 1.5f, 1.5f, -1.5f}, dy[4] = {-1.5f, -1.5f, 1.5f, 1.5f};
-        bool ok = true;
-        for (int j = 0; j < 4; ++j)
-          ok = ok && cam.Project(c + Eigen::Vector3f(dx[j], dy[j], 0), q[j], d);
-        if (ok) {
-          draw->AddQuadFilled(q[0], q[1], q[2], q[3], IM_COL32(40, 200, 40, 45));
-          draw->AddQuad(q[0], q[1], q[2], q[3], IM_COL32(40, 220, 40, 160));
-        }
-      }
-      // the labelled cloud
-      for (const CloudPoint& p : v->cloud) {
-        ImVec2 q;
-        float d = 0;
-        if (!cam.Project(p.world_m, q, d)) continue;
-        draw->AddRectFilled(ImVec2(q.x - 1, q.y - 1), ImVec2(q.x + 1, q.y + 1),
-                            IM_COL32(p.colour.r, p.colour.g, p.colour.b, 255));
-      }
-      // the phone and its frustum
-      ImVec2 eye, corner[4];
-      float d = 0;
-      if (cam.Project(v->position_m.cast<float>(), eye, d)) {
-        bool ok = true;
-        for (int j = 0; j < 4; ++j) ok = ok && cam.Project(v->frustum_m[j], corner[j], d);
-        if (ok)
-          for (int j = 0; j < 4; ++j) {
-            draw->AddLine(eye, corner[j], IM_COL32(255, 255, 255, 200), 1.5f);
-            draw->AddLine(corner[j], corner[(j + 1) % 4], IM_COL32(255, 255, 255, 200), 1.5f);
-          }
-        draw->AddRectFilled(ImVec2(eye.x - 5, eye.y - 5), ImVec2(eye.x + 5, eye.y + 5),
-                            IM_COL32(80, 160, 255, 255));
-      }
-    }
+    // the picture, painted again only when the frame or the camera changed
+    CanvasKey key;
+    key.Add(s.scene.get()).Add(v).Add(v != nullptr ? v->index : -1);
+    key.Add(v != nullptr ? v->time_s : 0.0).Add(cam.R).Add(cam.eye).Add(cam.centre);
+    key.Add(cam.focal_px).Add(draw->Flags);
+    ui.canvases->Draw("world", key, origin, size, ui.background, draw,
+                      [&](ImDrawList& list) { PaintWorld(list, s, v, cam); });
     draw->Flags = flags;
     draw->PopClipRect();
   }

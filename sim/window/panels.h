@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/window/canvas_cache.h"
 #include "sim/window/gl_functions.h"
 #include "sim/window/host.h"
 #include "sim/window/snapshot.h"
@@ -63,6 +64,8 @@ struct UiState {
   std::array<float, 4> device_image_rect{};                 // x0, y0, x1, y1
   std::array<PolarPlotGeometry, 2> polar;                   // the CPH, the truth
   Textures* textures = nullptr;
+  CanvasCache* canvases = nullptr;  // the panels' pictures kept between frames
+  ImU32 background = 0;             // the window's clear colour (ImGui's window background)
 };
 
 // The frame the panels show: the scrubbed one, else the latest (null before the first).

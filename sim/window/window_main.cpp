@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -223,15 +224,38 @@ void ApplySettings(const std::map<std::string, std::string>& r, UiState& ui, Hos
 
 // --- one UI frame -------------------------------------------------------------------------------
 
-void DrawFrame(const Snapshot& s, UiState& ui, Host& host) {
-  DrawWorldPanel(s, ui);
-  DrawDeviceViewPanel(s, ui);
-  DrawVDisparityPanel(s, ui);
-  DrawPolarPanel(s, ui);
-  DrawMapPanel(s, ui);
-  DrawTimelinePanel(s, ui);
-  DrawControlsPanel(s, ui, host);
+// `only`: a panel's name to draw that panel alone (VWC_SIM_ONLY_PANEL, for timing one panel),
+// empty for all.
+void DrawFrame(const Snapshot& s, UiState& ui, Host& host, const std::string& only) {
+  auto want = [&only](const char* name) { return only.empty() || only == name; };
+  if (want("World")) DrawWorldPanel(s, ui);
+  if (want("Device view")) DrawDeviceViewPanel(s, ui);
+  if (want("v-disparity")) DrawVDisparityPanel(s, ui);
+  if (want("Polar histogram")) DrawPolarPanel(s, ui);
+  if (want("Map")) DrawMapPanel(s, ui);
+  if (want("Timeline")) DrawTimelinePanel(s, ui);
+  if (want("Controls")) DrawControlsPanel(s, ui, host);
   if (ui.show_help) DrawHelpOverlay(ui);
+}
+
+// What one draw list asks of the rasteriser: triangles and the pixels they cover (overdraw
+// counted), summed over the bench's frames.
+struct DrawListCost {
+  double triangles = 0, covered_px = 0, commands = 0;
+};
+
+void AddDrawCosts(const ImDrawData& d, std::map<std::string, DrawListCost>& costs) {
+  for (int n = 0; n < d.CmdListsCount; ++n) {
+    const ImDrawList& l = *d.CmdLists[n];
+    DrawListCost& c = costs[l._OwnerName != nullptr ? l._OwnerName : "?"];
+    c.commands += l.CmdBuffer.Size;
+    for (int i = 0; i + 2 < l.IdxBuffer.Size; i += 3) {
+      const ImVec2 a = l.VtxBuffer[l.IdxBuffer[i]].pos, b = l.VtxBuffer[l.IdxBuffer[i + 1]].pos,
+                   e = l.VtxBuffer[l.IdxBuffer[i + 2]].pos;
+      c.triangles += 1;
+      c.covered_px += std::abs((b.x - a.x) * (e.y - a.y) - (e.x - a.x) * (b.y - a.y)) / 2;
+    }
+  }
 }
 
 // The back buffer as RGB, top row first.
@@ -396,12 +420,21 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   UiState ui;
   ui.headless = o.headless;
   ui.textures = &textures;
+  CanvasCache canvases(gl);
+  ui.canvases = &canvases;
+  ui.background = ImGui::GetColorU32(ImGuiCol_WindowBg, 1.0f) | IM_COL32_A_MASK;
   // 3. the loop: headless, one device frame per UI step; else the device runs on its own
   const int steps =
       o.headless && !o.bench ? std::max(1, static_cast<int>(std::lround(o.seconds / kPeriodS))) : 0;
   const int settle = 2;  // UI frames after the last step, so that every window has its size
   std::size_t next_event = 0;
   std::vector<double> frame_ms;
+  std::vector<double> ui_cpu_ms;  // of each frame: ImGui's and the panels' CPU part
+  // diagnostics of the bench: one panel alone, the rasteriser's work per draw list
+  const char* only_env = std::getenv("VWC_SIM_ONLY_PANEL");
+  const std::string only_panel = only_env != nullptr ? only_env : "";
+  const bool draw_stats = o.bench && std::getenv("VWC_SIM_DRAW_STATS") != nullptr;
+  std::map<std::string, DrawListCost> draw_costs;
   const Clock::time_point start = Clock::now();
   std::optional<fs::file_time_type> scene_mtime;
   std::string watched;
@@ -451,14 +484,17 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     settling = std::max(0, settling - 1);
     drawn = s, drawn_events = g_input_events, drawn_burst = burst;
     // the UI frame
+    const Clock::time_point ui_start = Clock::now();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (o.headless) io.DeltaTime = 1.0f / 60;  // a fixed clock: the same pictures every run
     ImGui::NewFrame();
     // the keys, as ImGui saw them this frame (a key event always brings a frame)
     if (interactive) ReadKeyboard(w.window, ui, host, *s), host.SetWalkInput(WalkOf(ui.keys_held));
-    DrawFrame(*s, ui, host);
+    DrawFrame(*s, ui, host, only_panel);
     ImGui::Render();
+    const Clock::time_point ui_end = Clock::now();
+    if (draw_stats) AddDrawCosts(*ImGui::GetDrawData(), draw_costs);
     // the settings: the file's once it was read (at the first frame), then kept up to date
     if (io.IniFilename != nullptr) {
       if (!settings_applied) ApplySettings(settings.read, ui, host), settings_applied = true;
@@ -493,9 +529,11 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     }
     glfwSwapBuffers(w.window);
     if (o.bench) gl.Finish();
-    if (ui_frame > 0)  // the first frame builds the font atlas
+    if (ui_frame > 0) {  // the first frame builds the font atlas
       frame_ms.push_back(
           std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count());
+      ui_cpu_ms.push_back(std::chrono::duration<double, std::milli>(ui_end - ui_start).count());
+    }
   }
   if (o.bench) {
     const double median_ms = Percentile(frame_ms, 0.5);
@@ -506,9 +544,18 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
         {"ui_ms_max", frame_ms.empty() ? 0.0 : *std::max_element(frame_ms.begin(), frame_ms.end())},
         {"device_realtime_factor", s->status.realtime_factor},
         {"ui_frames", frame_ms.size()},
+        {"ui_cpu_ms_median", Percentile(ui_cpu_ms, 0.5)},
+        {"canvas_paints", canvases.paints()},
         {"device_frames", s->status.frames},
         {"size", std::to_string(o.width_px) + "x" + std::to_string(o.height_px)},
         {"gl_renderer", reinterpret_cast<const char*>(gl.GetString(GL_RENDERER))}};
+    if (draw_stats) {
+      const double frames = std::max<std::size_t>(1, frame_ms.size() + 1);
+      for (const auto& [name, c] : draw_costs)
+        j["draw_per_frame"][name] = {{"commands", c.commands / frames},
+                                     {"triangles", c.triangles / frames},
+                                     {"covered_px", c.covered_px / frames}};
+    }
     std::printf("%s\n", j.dump().c_str());
   }
   ImGui_ImplOpenGL3_Shutdown();
