@@ -27,7 +27,12 @@ void DrawDeviceViewPanel(const Snapshot& s, UiState& ui) {
           0.1f, std::min((avail.y - 40) / v->image_height_px, avail.x / v->image_width_px));
       const ImVec2 size(v->image_width_px * scale, v->image_height_px * scale);
       const ImVec2 p = ImGui::GetCursorScreenPos();
-      ImGui::Image(tex, size);
+      ImGui::Dummy(size);  // ImGui::Image's place, its picture copied from the canvas
+      CanvasKey key;
+      key.Add(tex).Add(v).Add(v->index).Add(v->time_s);
+      ui.canvases->Draw(
+          "device_view", key, p, size, ui.background, ImGui::GetWindowDrawList(),
+          [&](ImDrawList& list) { list.AddImage(tex, p, ImVec2(p.x + size.x, p.y + size.y)); });
       ui.device_image_rect = {p.x, p.y, p.x + size.x, p.y + size.y};
       ImGui::Text("frame %d  t %.1f s  %s", v->index, v->time_s, v->verdict.c_str());
       ImGui::Text("floor %d  obstacle %d  valid %.0f %%", v->floor_points, v->obstacle_points,

@@ -4,6 +4,7 @@
 // is on, and the radar's bins lit in turn as they sound.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sim/window/panels.h"
 
@@ -34,18 +35,24 @@ void Wedge(ImDrawList* draw, ImVec2 c, float r0, float r1, double b0_deg, double
   }
 }
 
-void Plot(const FrameView& v, const std::vector<double>& sectors, const char* title, bool radar,
-          PolarPlotGeometry& geometry, double ui_time_s) {
-  ImDrawList* draw = ImGui::GetWindowDrawList();
+// The radar's bursts sounding at the UI time, looped over the frame's 0.2 s warning cycle.
+std::vector<const RadarBurst*> Sounding(const FrameView& v, double ui_time_s) {
+  std::vector<const RadarBurst*> now;
+  const double phase_s = std::fmod(ui_time_s, 0.2);
+  for (const RadarBurst& b : v.bursts) {
+    const double t = b.start_s - v.time_s;
+    if (phase_s + 1e-9 < t || phase_s >= t + std::max(b.duration_s, 0.06)) continue;
+    now.push_back(&b);
+  }
+  return now;
+}
+
+// The plot with its title at p (side wide): rings, sectors, the tactile sector, the radar.
+void PaintPlot(ImDrawList* draw, const FrameView& v, const std::vector<double>& sectors,
+               const char* title, const std::vector<const RadarBurst*>& sounding, ImVec2 p,
+               ImVec2 c, float radius) {
   // no anti-aliased fringes on the wedges and rings: llvmpipe pays per thin triangle
-  const ImDrawListFlags flags = draw->Flags;
   draw->Flags &= ~(ImDrawListFlags_AntiAliasedFill | ImDrawListFlags_AntiAliasedLines);
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float side = std::max(40.0f, std::min(avail.x, avail.y - 20));
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float radius = side * 0.46f;
-  const ImVec2 c(p.x + side / 2, p.y + side / 2 + 16);
-  geometry = {c.x, c.y, radius, kMaxRangeM};
   draw->AddText(p, IM_COL32(220, 220, 220, 255), title);
   draw->AddCircleFilled(c, radius, IM_COL32(25, 28, 32, 255), 72);
   const int bins = static_cast<int>(sectors.size());
@@ -74,18 +81,32 @@ void Plot(const FrameView& v, const std::vector<double>& sectors, const char* ti
   draw->PathArcTo(c, tactile_r, static_cast<float>(-M_PI / 2 - w * kDegToRad),
                   static_cast<float>(-M_PI / 2 + w * kDegToRad), 12);
   draw->PathStroke(IM_COL32(80, 160, 255, 255), 0, 2);
-  // the radar: the burst sounding now, looped over the frame's 0.2 s warning cycle
-  if (radar && !v.bursts.empty()) {
-    const double phase_s = std::fmod(ui_time_s, 0.2);
-    for (const RadarBurst& b : v.bursts) {
-      const double t = b.start_s - v.time_s;
-      if (phase_s + 1e-9 < t || phase_s >= t + std::max(b.duration_s, 0.06)) continue;
-      Wedge(draw, c, 0, radius, b.bin * width_deg, (b.bin + 1) * width_deg, h,
-            IM_COL32(255, 255, 255, 110));
-    }
-  }
-  draw->Flags = flags;
-  ImGui::Dummy(ImVec2(side, side + 16));
+  // the radar: the bursts sounding now
+  for (const RadarBurst* b : sounding)
+    Wedge(draw, c, 0, radius, b->bin * width_deg, (b->bin + 1) * width_deg, h,
+          IM_COL32(255, 255, 255, 110));
+}
+
+void Plot(const FrameView& v, const std::vector<double>& sectors, const char* title, bool radar,
+          PolarPlotGeometry& geometry, const UiState& ui) {
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float side = std::max(40.0f, std::min(avail.x, avail.y - 20));
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float radius = side * 0.46f;
+  const ImVec2 c(p.x + side / 2, p.y + side / 2 + 16);
+  geometry = {c.x, c.y, radius, kMaxRangeM};
+  const std::vector<const RadarBurst*> sounding =
+      radar ? Sounding(v, ui.ui_time_s) : std::vector<const RadarBurst*>{};
+  // the picture, painted again only when the frame or the sounding burst changed
+  ImDrawList* target = ImGui::GetWindowDrawList();
+  CanvasKey key;
+  key.Add(&v).Add(v.index).Add(v.time_s).Add(sectors.data()).Add(target->Flags);
+  for (const RadarBurst* b : sounding) key.Add(b);
+  const ImVec2 size(side, side + 16);
+  ui.canvases->Draw(title, key, p, size, ui.background, target, [&](ImDrawList& list) {
+    PaintPlot(&list, v, sectors, title, sounding, p, c, radius);
+  });
+  ImGui::Dummy(size);
 }
 
 }  // namespace
@@ -96,11 +117,11 @@ void DrawPolarPanel(const Snapshot& s, UiState& ui) {
     if (v != nullptr) {
       const float half = ImGui::GetContentRegionAvail().x / 2 - 4;
       ImGui::BeginChild("cph", ImVec2(half, -24), false, ImGuiWindowFlags_NoScrollbar);
-      Plot(*v, v->cph_m, "CPH (device)", true, ui.polar[0], ui.ui_time_s);
+      Plot(*v, v->cph_m, "CPH (device)", true, ui.polar[0], ui);
       ImGui::EndChild();
       ImGui::SameLine();
       ImGui::BeginChild("truth", ImVec2(half, -24), false, ImGuiWindowFlags_NoScrollbar);
-      Plot(*v, v->true_m, "true polar histogram", false, ui.polar[1], ui.ui_time_s);
+      Plot(*v, v->true_m, "true polar histogram", false, ui.polar[1], ui);
       ImGui::EndChild();
       ImGui::Text("vibration %s   %zu radar bursts this cycle", v->vibration ? "ON" : "off",
                   v->bursts.size());
