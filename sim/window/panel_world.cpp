@@ -4,7 +4,9 @@
 // algorithm, far triangles first). Drag: orbit; right drag: pan; wheel: zoom; F: follow the user.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "sim/window/panels.h"
 
@@ -53,7 +55,33 @@ struct Face {
 };
 
 // The world as seen by `cam`: the meshes, the floor plane, the cloud, the phone.
-void PaintWorld(ImDrawList& draw, const Snapshot& s, const FrameView* v, const Camera& cam) {
+// The cloud's 2 x 2 pixel dots (ImGui's AddRectFilled about each point, the same pixels) splatted
+// into an RGBA image of the canvas `rect` (x0, y0, width, height): one rectangle for llvmpipe
+// instead of two thin triangles a point (~12000 of the ~13300 the view had).
+std::vector<std::uint8_t> SplatCloud(const FrameView& v, const Camera& cam,
+                                     const std::array<int, 4>& rect) {
+  const int w = rect[2], h = rect[3];
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4, 0);
+  for (const CloudPoint& p : v.cloud) {
+    ImVec2 q;
+    float d = 0;
+    if (!cam.Project(p.world_m, q, d)) continue;
+    // the pixels whose centres lie in [q - 1, q + 1) (OpenGL's fill rule for the rectangle)
+    const int i0 = static_cast<int>(std::ceil(q.x - 1.5f)) - rect[0];
+    const int j0 = static_cast<int>(std::ceil(q.y - 1.5f)) - rect[1];
+    const int i1 = static_cast<int>(std::ceil(q.x + 0.5f)) - rect[0];
+    const int j1 = static_cast<int>(std::ceil(q.y + 0.5f)) - rect[1];
+    for (int j = std::max(0, j0); j < std::min(h, j1); ++j)
+      for (int i = std::max(0, i0); i < std::min(w, i1); ++i) {
+        std::uint8_t* px = &rgba[(static_cast<std::size_t>(j) * w + i) * 4];
+        px[0] = p.colour.r, px[1] = p.colour.g, px[2] = p.colour.b, px[3] = 255;
+      }
+  }
+  return rgba;
+}
+
+void PaintWorld(ImDrawList& draw, const Snapshot& s, const FrameView* v, const Camera& cam,
+                UiState& ui, const std::array<int, 4>& rect) {
   // the meshes, far first, shaded by the angle to the light
   std::vector<Face> faces;
   if (s.scene) {
@@ -104,13 +132,12 @@ void PaintWorld(ImDrawList& draw, const Snapshot& s, const FrameView* v, const C
       }
     }
     // the labelled cloud
-    for (const CloudPoint& p : v->cloud) {
-      ImVec2 q;
-      float d = 0;
-      if (!cam.Project(p.world_m, q, d)) continue;
-      draw.AddRectFilled(ImVec2(q.x - 1, q.y - 1), ImVec2(q.x + 1, q.y + 1),
-                         IM_COL32(p.colour.r, p.colour.g, p.colour.b, 255));
-    }
+    static long splats = 0;  // the image's version: a new one at each painting
+    const ImTextureID cloud =
+        ui.textures->Get("world_cloud", ++splats, rect[2], rect[3], SplatCloud(*v, cam, rect));
+    draw.AddImage(
+        cloud, ImVec2(static_cast<float>(rect[0]), static_cast<float>(rect[1])),
+        ImVec2(static_cast<float>(rect[0] + rect[2]), static_cast<float>(rect[1] + rect[3])));
     // the phone and its frustum
     ImVec2 eye, corner[4];
     float d = 0;
@@ -167,8 +194,13 @@ void DrawWorldPanel(const Snapshot& s, UiState& ui) {
     key.Add(s.scene.get()).Add(v).Add(v != nullptr ? v->index : -1);
     key.Add(v != nullptr ? v->time_s : 0.0).Add(cam.R).Add(cam.eye).Add(cam.centre);
     key.Add(cam.focal_px).Add(draw->Flags);
-    ui.canvases->Draw("world", key, origin, size, ui.background, draw,
-                      [&](ImDrawList& list) { PaintWorld(list, s, v, cam); });
+    ui.canvases->Draw("world", key, origin, size, ui.background, draw, [&](ImDrawList& list) {
+      const ImVec2 lo = list.GetClipRectMin(), hi = list.GetClipRectMax();
+      const std::array<int, 4> rect = {static_cast<int>(lo.x), static_cast<int>(lo.y),
+                                       static_cast<int>(hi.x - lo.x),
+                                       static_cast<int>(hi.y - lo.y)};
+      PaintWorld(list, s, v, cam, ui, rect);
+    });
     draw->Flags = flags;
     draw->PopClipRect();
   }

@@ -25,7 +25,7 @@ class Textures {
   explicit Textures(const GlFunctions& gl) : gl_(gl) {}
   ~Textures();
   // The texture of `name` holding `rgb` (width x height, top row first), made or updated when
-  // `version` differs from the last upload.
+  // `version` differs from the last upload; `rgb` may be RGBA (width x height x 4 bytes).
   ImTextureID Get(const std::string& name, long version, int width_px, int height_px,
                   const std::vector<std::uint8_t>& rgb);
 

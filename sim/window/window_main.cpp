@@ -581,12 +581,14 @@ ImTextureID Textures::Get(const std::string& name, long version, int width_px, i
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
-  if (e.version != version && !rgb.empty() &&
-      rgb.size() == static_cast<std::size_t>(width_px) * height_px * 3) {
+  const std::size_t pixels = static_cast<std::size_t>(width_px) * height_px;
+  const bool alpha = rgb.size() == pixels * 4;  // RGBA
+  if (e.version != version && !rgb.empty() && (rgb.size() == pixels * 3 || alpha)) {
     gl_.BindTexture(GL_TEXTURE_2D, e.id);
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB, width_px, height_px, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                   rgb.data());
+    const GLenum format = alpha ? GL_RGBA : GL_RGB;
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width_px, height_px, 0, format,
+                   GL_UNSIGNED_BYTE, rgb.data());
     e.version = version;
   }
   return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(e.id));
