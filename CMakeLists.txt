@@ -72,28 +72,25 @@ add_library(vwc_scenes
   scenes/mesh_import.cpp
   scenes/module.cpp
   scenes/yaml_reader.cpp
+  scenes/input_checks.cpp
 )
 target_include_directories(vwc_scenes PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_scenes PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(vwc_scenes PRIVATE
   VWC_SCENE_LIBRARY_DIR="${CMAKE_SOURCE_DIR}/scenes/library"
-  VWC_MODULE_DIR="$<TARGET_FILE_DIR:vwc_mesh_vtk>")
+  VWC_MODULE_DIR="$<TARGET_FILE_DIR:vwc_pcd_pcl>")
 vwc_target_policy(vwc_scenes)
 
-# --- modules: parts opened on first use (scenes/module.h), so that a process loads VTK and
-# PCL's io library (~50 shared objects, ~38 ms per start) only when it reads a mesh or a PCD ----
-add_library(vwc_mesh_vtk MODULE scenes/mesh_import_vtk.cpp)
-target_include_directories(vwc_mesh_vtk PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(vwc_mesh_vtk PRIVATE Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
-  VTK::IOGeometry VTK::IOPLY VTK::FiltersCore)
-vwc_target_policy(vwc_mesh_vtk)
+# --- modules: parts opened on first use (scenes/module.h), so that a process loads PCL's io
+# library (and VTK, OpenNI, boost with it: ~50 shared objects, ~38 ms per start) only when it
+# reads a PCD. Meshes are read by our own code (scenes/mesh_import.cpp) -------------------------
 add_library(vwc_pcd_pcl MODULE sim/pcd_pcl.cpp)
 target_include_directories(vwc_pcd_pcl PRIVATE ${CMAKE_SOURCE_DIR})
 target_include_directories(vwc_pcd_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(vwc_pcd_pcl PRIVATE ${PCL_IO_LIBRARIES})
 vwc_target_policy(vwc_pcd_pcl)
 # whatever uses scenes or sim has its modules built beside it
-add_dependencies(vwc_scenes vwc_mesh_vtk)
+add_dependencies(vwc_scenes vwc_pcd_pcl)
 
 # --- renderer: the simulated ToF sensor (OSMesa, GLM) ----------------------------------------
 add_library(vwc_renderer
@@ -209,6 +206,7 @@ vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/builders_test.cpp
   tests/scenes/scene_file_test.cpp
   tests/scenes/module_test.cpp
+  tests/scenes/hostile_input_test.cpp
 )
 vwc_test_suite(vwc_renderer_tests LIBS vwc_renderer LABELS gl SOURCES
   tests/renderer/gl_renderer_test.cpp

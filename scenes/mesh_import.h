@@ -1,9 +1,12 @@
 // Triangle meshes from files, for the scene format's `mesh` objects: Wavefront OBJ and PLY
-// (ASCII or binary), read with VTK; polygons are split into triangles.
+// (ascii or binary, either byte order), read by our own checked readers (VTK's crashed on broken
+// files, issue 13); polygons are split into triangle fans. Every vertex must be finite and every
+// index in range; the limits are scenes/input_limits.h.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "scenes/scene.h"
 
@@ -12,11 +15,7 @@ namespace vwc::scenes {
 // Reads an .obj or .ply file into a mesh in the file's own coordinates. Throws SceneError with a
 // message that starts with the file name ("PATH: what is wrong").
 TriangleMesh ImportMesh(const std::filesystem::path& path);
+// The same from the file's bytes; `name` gives the format (its extension) and the messages' file.
+TriangleMesh ParseMesh(std::string_view bytes, const std::filesystem::path& name);
 
 }  // namespace vwc::scenes
-
-// The mesh module's entry point, defined in scenes/mesh_import_vtk.cpp and looked up by name at
-// run time (scenes/module.h): the mesh, or false and the message. Declared once here, so that the
-// module and its caller agree on its type.
-extern "C" bool vwc_import_mesh(const char* path, vwc::scenes::TriangleMesh* mesh,
-                                std::string* error) noexcept;

@@ -1,7 +1,7 @@
-// Parts of vwc built as modules (shared objects) and opened on first use: mesh import (VTK) and
-// PCD reading (PCL's io). Their libraries bring in ~50 more shared objects (VTK, OpenNI, boost)
-// whose loading cost every start of every vwc process about 38 ms before `main`; now only a
-// process that reads a mesh or a PCD pays it, when it does.
+// Parts of vwc built as modules (shared objects) and opened on first use: PCD reading (PCL's io).
+// Its libraries bring in ~50 more shared objects (VTK, OpenNI, boost) whose loading cost every
+// start of every vwc process about 38 ms before `main`; now only a process that reads a PCD pays
+// it, when it does. (Mesh import was the other module, with VTK; it is our own code now.)
 #pragma once
 
 #include <stdexcept>

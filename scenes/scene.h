@@ -84,6 +84,7 @@ struct Scene {
   std::string source_file;  // where it was read from ("" for scenes built in code)
   double duration_s = 10.0;
   std::string sensor = "phab2pro";  // sensor profile name or path
+  std::string sensor_origin;        // "FILE:LINE:COL" of the file's `sensor` field; "" if none
   std::vector<Material> materials;
   std::vector<SceneObject> objects;
   Trajectory trajectory;

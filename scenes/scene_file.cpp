@@ -27,8 +27,18 @@ struct DoorFrame {
 };
 
 // What the object readers share: where the file is, and the walls read so far.
+// A stair well's opening in the floor (FORMAT.md "Stairs down"): the centre of its start edge,
+// its direction of travel, its width and length.
+struct Well {
+  Eigen::Vector2d start_m;
+  double yaw_deg, width_m, length_m;
+  YamlNode node;  // the stairs object, for the message
+};
+
 struct Context {
   std::filesystem::path dir;
+  std::vector<Well> wells;                                          // stairs down so far
+  std::vector<std::pair<YamlNode, std::vector<FloorRect>>> floors;  // z = 0 floors so far
   std::map<std::string, std::vector<DoorFrame>> walls;
   std::set<std::string> names;  // object names given so far: unique
 };
@@ -89,8 +99,12 @@ std::vector<FloorRect> Rects(const YamlNode& list) {
   return rects;
 }
 
-Body ReadFloor(const YamlNode& n, Context&) {
-  return {MakeFloor(Rects(n.Required("rects_m")), n.Double("z_m", 0.0)), {}, {}};
+Body ReadFloor(const YamlNode& n, Context& ctx) {
+  const std::vector<FloorRect> rects = Rects(n.Required("rects_m"));
+  const double z_m = n.Double("z_m", 0.0);
+  // the floor level: it must leave every stair well open (checked once all objects are read)
+  if (z_m == 0.0) ctx.floors.emplace_back(n.Required("rects_m"), rects);
+  return {MakeFloor(rects, z_m), {}, {}};
 }
 
 Body ReadCeiling(const YamlNode& n, Context&) {
@@ -203,6 +217,10 @@ Body ReadTable(const YamlNode& n, Context&) {
       n.Double("top_thickness_m", spec.top_thickness_m, Bounds{0, spec.height_m, true});
   spec.leg_radius_m = n.Double("leg_radius_m", spec.leg_radius_m, Bounds::Positive());
   // the legs must stand under the top
+  if (2 * spec.leg_radius_m >= spec.top_size_m.minCoeff())
+    n.Required("leg_radius_m")
+        .Fail("legs " + ShortNumber(2 * spec.leg_radius_m) + " m wide do not fit under a top " +
+              ShortNumber(spec.top_size_m.minCoeff()) + " m wide");
   const double max_inset = spec.top_size_m.minCoeff() / 2 - spec.leg_radius_m;
   spec.leg_inset_m = n.Double("leg_inset_m", std::min(spec.leg_inset_m, max_inset),
                               Bounds::Between(spec.leg_radius_m, max_inset));
@@ -245,7 +263,7 @@ Body ReadShelf(const YamlNode& n, Context&) {
   return {m, {}, {}};
 }
 
-Body ReadStairs(const YamlNode& n, Context&) {
+Body ReadStairs(const YamlNode& n, Context& ctx) {
   StairsSpec spec;
   spec.down = n.Required("going").AsChoice({"up", "down"}) == "down";
   spec.start_m = Point(n, "start_m");
@@ -256,6 +274,9 @@ Body ReadStairs(const YamlNode& n, Context&) {
   spec.width_m = n.Double("width_m", spec.width_m, Bounds::Positive());
   spec.landing_length_m =
       n.Double("landing_length_m", spec.landing_length_m, Bounds::NonNegative());
+  if (spec.down)
+    ctx.wells.push_back({spec.start_m, spec.yaw_deg, spec.width_m,
+                         spec.steps * spec.run_m + spec.landing_length_m, n});
   return {MakeStairs(spec), {}, spec.down ? SemanticClass::kStairsDown : SemanticClass::kStairsUp};
 }
 
@@ -371,7 +392,7 @@ Body ReadMesh(const YamlNode& n, Context& ctx) {
   if (up && up->AsChoice({"z", "y"}) == "y")
     T.linear() = Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitX())
                      .toRotationMatrix();
-  const float scale = static_cast<float>(n.Double("scale", 1.0, Bounds::Positive()));
+  const float scale = static_cast<float>(n.Double("scale", 1.0, Bounds{0, 1000, true}));
   for (Eigen::Vector3f& v : m.vertices) v = scale * (T * v);
   Eigen::Isometry3f P = Eigen::Isometry3f::Identity();
   P.linear() = Eigen::AngleAxisf(static_cast<float>(n.Double("yaw_deg", 0.0) * kDegToRad),
@@ -515,7 +536,9 @@ SceneObject ReadObject(const YamlNode& item, const Scene& scene, Context& ctx) {
   if (entries.size() > 1)
     item.Keys()[1].Fail("unexpected key next to the type '" + entries[0].first +
                         "' (indent the object's fields under it)");
-  const auto& [type_name, n] = entries[0];
+  // not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda
+  const std::string& type_name = entries[0].first;
+  const YamlNode& n = entries[0].second;
   const auto& types = ObjectTypes();
   const auto type = std::find_if(types.begin(), types.end(),
                                  [&](const ObjectType& t) { return t.name == type_name; });
@@ -625,6 +648,37 @@ std::string SensorOf(const YamlNode& root, const std::filesystem::path& dir) {
   return is_file && p.is_relative() ? (dir / p).lexically_normal().string() : s;
 }
 
+// Whether a floor rectangle and a well's opening overlap with some area (touching is fine):
+// separating axes of the two rectangles, the floor's x and y and the well's own two.
+bool Overlaps(const FloorRect& r, const Well& w) {
+  const double a = w.yaw_deg * kDegToRad;
+  const Eigen::Vector2d along(-std::sin(a), std::cos(a)), across(std::cos(a), std::sin(a));
+  const Eigen::Vector2d mid = w.start_m + along * (w.length_m / 2);
+  const Eigen::Vector2d half_along = along * (w.length_m / 2),
+                        half_across = across * (w.width_m / 2);
+  const Eigen::Vector2d centre((r.x0_m + r.x1_m) / 2, (r.y0_m + r.y1_m) / 2);
+  const Eigen::Vector2d half((r.x1_m - r.x0_m) / 2, (r.y1_m - r.y0_m) / 2);
+  constexpr double kTouch_m = 1e-6;
+  for (const Eigen::Vector2d& axis :
+       {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), along, across}) {
+    const double reach = std::abs(axis.dot(half_along)) + std::abs(axis.dot(half_across)) +
+                         std::abs(axis.x()) * half.x() + std::abs(axis.y()) * half.y();
+    if (std::abs(axis.dot(mid - centre)) >= reach - kTouch_m) return false;
+  }
+  return true;
+}
+
+// FORMAT.md "Stairs down": the floor rectangles leave every well open.
+void CheckWellsOpen(const Context& ctx) {
+  for (const Well& w : ctx.wells)
+    for (const auto& [node, rects] : ctx.floors)
+      for (std::size_t i = 0; i < rects.size(); ++i)
+        if (Overlaps(rects[i], w))
+          node.Items()[i].Fail("this floor rectangle covers the stair well of " + w.node.Field() +
+                               " (line " + std::to_string(w.node.Line()) +
+                               "); leave the well open (FORMAT.md, Stairs down)");
+}
+
 Scene ReadScene(const YamlNode& root, const std::filesystem::path& file_name) {
   root.AllowKeys(
       {"name", "description", "duration_s", "sensor", "materials", "objects", "trajectory"});
@@ -638,10 +692,14 @@ Scene ReadScene(const YamlNode& root, const std::filesystem::path& file_name) {
   Context ctx;
   ctx.dir = file_name.parent_path();
   scene.sensor = SensorOf(root, ctx.dir);
+  if (const std::optional<YamlNode> sensor = root.Optional("sensor"))
+    scene.sensor_origin = Printable(file_name.string(), 256) + ":" +
+                          std::to_string(sensor->Line()) + ":" + std::to_string(sensor->Column());
   scene.materials = ReadMaterials(root.Optional("materials"));
   const std::vector<YamlNode> items = root.Required("objects").Items();
   if (items.size() > 65535) root.Required("objects").Fail("more than 65535 objects");
   for (const YamlNode& item : items) scene.objects.push_back(ReadObject(item, scene, ctx));
+  CheckWellsOpen(ctx);
   scene.trajectory = ReadTrajectory(root.Required("trajectory"));
   return scene;
 }

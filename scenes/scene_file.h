@@ -7,15 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "scenes/input_checks.h"
 #include "scenes/scene.h"
 
 namespace vwc::scenes {
 
 // A rejected scene file. what() is the one message a user sees:
 //   FILE:LINE:COL: field: what is wrong
-class SceneError : public std::runtime_error {
+class SceneError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // Parses scene text; `file_name` is used in messages and to resolve relative mesh paths.

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::scenes {
@@ -25,7 +27,7 @@ std::string FormatNumber(double v) {
 std::string OneLine(std::string_view text) {
   std::string s(text);
   std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
+  return Printable(s, 512);
 }
 
 // "a, b or c" for messages that list the accepted words.
@@ -38,25 +40,17 @@ std::string JoinChoices(const std::vector<std::string_view>& words) {
   return s;
 }
 
-// A plain (unquoted) scalar: quoted text is a string even when it looks like a number.
-bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
-
-std::optional<double> ParseNumber(const std::string& text) {
-  double value = 0;
-  const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
+// A plain scalar, untagged and unquoted: quoted text, or `!!str 15`, is a string even when it
+// looks like a number ("?" is yaml-cpp's tag of a plain scalar).
+bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
 }  // namespace
 
 std::string ErrorMessage(const std::filesystem::path& file, int line, int column,
                          std::string_view field, std::string_view what) {
   std::ostringstream out;
-  out << file.string() << ':' << line << ':' << column << ": "
-      << (field.empty() ? std::string_view("document") : field) << ": " << OneLine(what);
+  out << Printable(file.string(), 256) << ':' << line << ':' << column << ": "
+      << (field.empty() ? std::string("document") : Printable(field, 128)) << ": " << OneLine(what);
   return out.str();
 }
 
@@ -70,7 +64,13 @@ YamlNode::YamlNode(YAML::Node node, std::string field,
 YamlNode YamlNode::Parse(const std::string& text, const std::filesystem::path& file_name) {
   auto file = std::make_shared<const std::filesystem::path>(file_name);
   try {
-    const YAML::Node root = YAML::Load(text);
+    // one document per file: a second one (after ---) would be silently ignored
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw SceneError(ErrorMessage(file_name, documents[1].Mark().line + 1,
+                                    documents[1].Mark().column + 1, "document",
+                                    "a second YAML document; a file holds one"));
+    const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
     return YamlNode(root, "", file, root.Mark());
   } catch (const YAML::ParserException& e) {
     // YAML syntax errors carry their own position
@@ -79,11 +79,17 @@ YamlNode YamlNode::Parse(const std::string& text, const std::filesystem::path& f
 }
 
 YamlNode YamlNode::Load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(ErrorMessage(path, 1, 1, "file", "cannot be opened for reading"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path);
+  // a regular file within the limit (never /dev/zero or a FIFO), else an error at 1:1
+  std::string text;
+  try {
+    text = ReadBoundedFile(path, kMaxTextFileBytes);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    const std::string name = Printable(path.string(), 256) + ": ";
+    throw SceneError(ErrorMessage(path, 1, 1, "file",
+                                  what.rfind(name, 0) == 0 ? what.substr(name.size()) : what));
+  }
+  return Parse(text, path);
 }
 
 void YamlNode::Fail(std::string_view what) const {
@@ -103,7 +109,8 @@ std::string YamlNode::Describe() const {
   if (!node_.IsDefined() || node_.IsNull()) return "nothing";
   if (node_.IsMap()) return "a map";
   if (node_.IsSequence()) return "a list";
-  return "'" + node_.Scalar() + "'";
+  const std::string tag = node_.Tag() == "?" || node_.Tag() == "!" ? "" : " tagged " + node_.Tag();
+  return "'" + Printable(node_.Scalar()) + "'" + tag;
 }
 
 bool YamlNode::Has(std::string_view key) const {
@@ -179,11 +186,13 @@ void YamlNode::CheckBounds(double value, const Bounds& bounds) const {
 }
 
 double YamlNode::AsDouble(const Bounds& bounds) const {
-  const std::optional<double> value =
-      IsPlainScalar(node_) ? ParseNumber(node_.Scalar()) : std::nullopt;
-  if (!value) Fail("expected a number, got " + Describe());
-  CheckBounds(*value, bounds);
-  return *value;
+  double value = 0;
+  const NumberText scanned =
+      IsPlainScalar(node_) ? ScanDouble(node_.Scalar(), value) : NumberText::kNotANumber;
+  if (scanned == NumberText::kOutOfRange) Fail("a number beyond any sensible range");
+  if (scanned != NumberText::kOk) Fail("expected a number, got " + Describe());
+  CheckBounds(value, bounds);
+  return value;
 }
 
 int YamlNode::AsInt(const Bounds& bounds) const {

@@ -8,10 +8,10 @@
 namespace vwc::scenes {
 namespace {
 
-TEST(Module, TheMeshModuleOpensAndHasItsEntryPoint) {
-  // built beside the tests (CMakeLists.txt: vwc_scenes depends on vwc_mesh_vtk)
-  EXPECT_NE(OpenModule("vwc_mesh_vtk"), nullptr);
-  EXPECT_NE(ModuleFunction<void (*)()>("vwc_mesh_vtk", "vwc_import_mesh"), nullptr);
+TEST(Module, ThePcdModuleOpensAndHasItsEntryPoint) {
+  // built beside the tests (CMakeLists.txt: vwc_scenes depends on vwc_pcd_pcl)
+  EXPECT_NE(OpenModule("vwc_pcd_pcl"), nullptr);
+  EXPECT_NE(ModuleFunction<void (*)()>("vwc_pcd_pcl", "vwc_read_pcd"), nullptr);
 }
 
 TEST(Module, AMissingModuleOrFunctionIsNamedInTheError) {
@@ -22,7 +22,7 @@ TEST(Module, AMissingModuleOrFunctionIsNamedInTheError) {
     EXPECT_NE(std::string(e.what()).find("vwc_no_such_module"), std::string::npos) << e.what();
   }
   try {
-    ModuleFunction<void (*)()>("vwc_mesh_vtk", "vwc_no_such_function");
+    ModuleFunction<void (*)()>("vwc_pcd_pcl", "vwc_no_such_function");
     FAIL() << "found a function that does not exist";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("vwc_no_such_function"), std::string::npos) << e.what();

@@ -1,0 +1,68 @@
+// The one place for checking untrusted input outside the YAML reader: bounded file reads, numbers
+// parsed with the name of their field, and text made safe to print. The limits are in
+// scenes/input_limits.h. Every failure is an InputError whose what() is the one line a user sees:
+//   FILE: field: what is wrong       (or "--option: what is wrong" for the command line)
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vwc::scenes {
+
+// Bad input: a file, a field or an option that cannot be used. what() names it.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "FILE: field: what" on one line, the field and what made printable (no raw bytes).
+std::string FieldMessage(const std::filesystem::path& file, std::string_view field,
+                         std::string_view what);
+
+// The whole of a regular file of at most `max_bytes`; a device, a FIFO, a folder or a larger file
+// is refused before it is read. Throws InputError "FILE: what is wrong".
+std::string ReadBoundedFile(const std::filesystem::path& path, std::uintmax_t max_bytes);
+
+// Text as it may be echoed in a message: control bytes and invalid UTF-8 become \xNN, and text
+// longer than `max_chars` is cut with "...".
+std::string Printable(std::string_view text, std::size_t max_chars = 64);
+
+// A number in a message: %g, never 309 digits.
+std::string ShortNumber(double v);
+
+// How a text reads as a number: a finite double, not a number at all, or beyond a double's range.
+enum class NumberText { kOk, kNotANumber, kOutOfRange };
+// The text as a double (optional leading '+', from_chars syntax otherwise); denormals (4e-320)
+// are numbers, and read as the tiny values they are.
+NumberText ScanDouble(std::string_view text, double& value);
+
+// A finite number written in full ("1.5", "-2e-3"; no hex, no inf/nan, no trailing text), whose
+// magnitude is at most `max_abs`. Throws InputError "FIELD: 'TEXT' is not a number" or
+// "FIELD: TEXT is out of range".
+double ParseDouble(std::string_view text, std::string_view field, double max_abs = 1e300);
+// A whole number in [min, max]. Throws InputError naming the field.
+std::int64_t ParseInteger(std::string_view text, std::string_view field, std::int64_t min,
+                          std::int64_t max);
+// A non-negative whole number (a seed): "-1" is refused, not wrapped. Throws InputError.
+std::uint64_t ParseUnsigned(std::string_view text, std::string_view field);
+// "a,b,c": each a number (ParseDouble); `counts` lists the accepted list lengths.
+std::vector<double> ParseDoubleList(std::string_view text, std::string_view field,
+                                    const std::vector<std::size_t>& counts);
+
+struct ImageSize {
+  int width_px = 0;
+  int height_px = 0;
+};
+// "WxH", each side a whole number in [1, kMaxImageSidePx]. Throws InputError naming the field.
+ImageSize ParseImageSize(std::string_view text, std::string_view field);
+
+// The deepest nesting of [ and { in JSON text (strings skipped); used to refuse a document
+// before a recursive parser sees it.
+int JsonDepth(std::string_view text);
+
+}  // namespace vwc::scenes

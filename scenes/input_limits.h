@@ -1,0 +1,37 @@
+// The documented limits of every input vwc reads (README "Limits and errors"). Each is checked
+// before anything is allocated for the input, so a hostile file is refused at once instead of
+// exhausting memory or time. They are far above anything the workbench itself writes.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace vwc::scenes {
+
+inline constexpr std::uintmax_t kMiB = 1024 * 1024;
+
+// Text inputs read whole: scene and profile YAML, frames.json, baselines, reports, manifests.
+inline constexpr std::uintmax_t kMaxTextFileBytes = 64 * kMiB;  // bytes
+// JSON nesting: our files nest 6 deep; nlohmann's recursion would overflow the stack far deeper.
+inline constexpr int kMaxJsonDepth = 64;  // levels of [ and {
+// Mesh files (OBJ, PLY) of a scene's `mesh` objects.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = 512 * kMiB;  // bytes
+inline constexpr std::size_t kMaxMeshVertices = 10'000'000;      // vertices
+inline constexpr std::size_t kMaxMeshTriangles = 20'000'000;     // triangles after splitting
+inline constexpr std::size_t kMaxPolygonVertices = 1'000;        // corners of one face
+inline constexpr double kMaxCoordinate = 1e6;  // |x|, |y|, |z| of a mesh vertex, file units
+// PCD files (frames, recordings, --cloud).
+inline constexpr std::uintmax_t kMaxPcdFileBytes = 1024 * kMiB;  // bytes on disk
+inline constexpr std::size_t kMaxPcdPoints = 20'000'000;         // WIDTH x HEIGHT
+inline constexpr std::size_t kMaxPcdFields = 256;                // FIELDS entries
+inline constexpr std::size_t kMaxPcdCount = 1'024;               // COUNT of one field
+inline constexpr std::uintmax_t kMaxPcdDataBytes = 1024 * kMiB;  // points x point size, unpacked
+// Images: a side of a depth PNG, an --size, a sensor's width_px / height_px.
+inline constexpr int kMaxImageSidePx = 16'384;                    // pixels
+inline constexpr std::uintmax_t kMaxImageFileBytes = 256 * kMiB;  // bytes of a PNG
+// A folder of frames (frames.json "frames"), and a preview's length.
+inline constexpr std::size_t kMaxFrames = 1'000'000;  // frames of one folder
+inline constexpr double kMaxTimestampS = 1e7;         // seconds (115 days) of a frame's time
+inline constexpr double kMaxAudioSeconds = 86'400;    // `vwc audio --seconds`, one day
+
+}  // namespace vwc::scenes
