@@ -122,6 +122,8 @@ add_library(vwc_eval
   eval/report.cpp
   eval/report_merge.cpp
   eval/baseline.cpp
+  eval/baseline_json.cpp
+  eval/json_file.cpp
   eval/thesis.cpp
   eval/html_report.cpp
   eval/calibration.cpp
@@ -221,6 +223,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/audio_test.cpp
   tests/sim/validate_command_test.cpp
   tests/sim/depth_png_test.cpp
+  tests/sim/hostile_input_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
@@ -235,6 +238,7 @@ vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/sensor_validation_test.cpp
   tests/eval/params_file_test.cpp
   tests/eval/real_recordings_test.cpp
+  tests/eval/json_input_test.cpp
 )
 vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
   tests/eval/runner_test.cpp

@@ -45,10 +45,34 @@ std::optional<Eigen::Vector2d> Project(const Intrinsics& K, const Eigen::Vector3
 }
 
 Eigen::Vector3d PixelRay(const Intrinsics& K, const Eigen::Vector2d& pixel) {
-  const Eigen::Vector2d distorted((pixel.x() - K.cx_px) / K.fx_px,
-                                  (pixel.y() - K.cy_px) / K.fy_px);
+  const Eigen::Vector2d distorted((pixel.x() - K.cx_px) / K.fx_px, (pixel.y() - K.cy_px) / K.fy_px);
   const Eigen::Vector2d u = Undistort(K, distorted);
   return {u.x(), u.y(), 1.0};
+}
+
+std::string IntrinsicsProblem(const Intrinsics& K) {
+  // the limits of scenes/input_limits.h (core includes nothing from scenes)
+  constexpr int kMaxSidePx = 16384;
+  constexpr double kMaxDistortion = 1e3;
+  if (K.width_px < 1 || K.height_px < 1 || K.width_px > kMaxSidePx || K.height_px > kMaxSidePx)
+    return "the image size must be 1 to 16384 pixels a side";
+  if (!std::isfinite(K.fx_px) || !std::isfinite(K.fy_px) || !(K.fx_px > 0) || !(K.fy_px > 0))
+    return "focal lengths must be positive finite numbers";
+  if (!(K.cx_px >= 0 && K.cx_px <= K.width_px) || !(K.cy_px >= 0 && K.cy_px <= K.height_px))
+    return "the principal point must lie inside the image";
+  for (double k : {K.k1, K.k2, K.p1, K.p2, K.k3})
+    if (!(std::abs(k) <= kMaxDistortion))
+      return "distortion coefficients must be finite, |k| <= 1000";
+  return "";
+}
+
+std::string GravityProblem(const Eigen::Vector3d& g) {
+  if (!g.allFinite()) return "must be finite";
+  // the length as the pipeline computes it: it must neither overflow nor vanish
+  const double norm = g.norm();
+  if (!std::isfinite(norm) || !(norm > 0) || !std::isfinite(1.0 / norm))
+    return "must be a non-zero vector of finite length";
+  return "";
 }
 
 }  // namespace vwc::core

@@ -9,24 +9,33 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 
 namespace vwc::core {
 
 struct Intrinsics {
-  int width_px = 224;        // native image width (§4.4.1)
-  int height_px = 172;       // native image height (§4.4.1)
-  double fx_px = 216.026;    // focal length x, Phab 2 Pro Tango calibration
-  double fy_px = 216.026;    // focal length y
-  double cx_px = 111.951;    // principal point x
-  double cy_px = 85.5796;    // principal point y
-  double k1 = -0.155455;     // radial, Eq. 4.3
-  double k2 = -1.28213;      // radial, Eq. 4.3
-  double p1 = 8.59888e-4;    // tangential (Brown)
-  double p2 = 0.00116285;    // tangential (Brown)
-  double k3 = 2.74844;       // radial, Eq. 4.3
+  int width_px = 224;      // native image width (§4.4.1)
+  int height_px = 172;     // native image height (§4.4.1)
+  double fx_px = 216.026;  // focal length x, Phab 2 Pro Tango calibration
+  double fy_px = 216.026;  // focal length y
+  double cx_px = 111.951;  // principal point x
+  double cy_px = 85.5796;  // principal point y
+  double k1 = -0.155455;   // radial, Eq. 4.3
+  double k2 = -1.28213;    // radial, Eq. 4.3
+  double p1 = 8.59888e-4;  // tangential (Brown)
+  double p2 = 0.00116285;  // tangential (Brown)
+  double k3 = 2.74844;     // radial, Eq. 4.3
 
   bool HasDistortion() const { return k1 != 0 || k2 != 0 || k3 != 0 || p1 != 0 || p2 != 0; }
 };
+
+// Why a camera cannot be used, or "" if it can: a size within 1..16384 pixels, finite positive
+// focal lengths, the principal point inside the image, finite distortion of a sane size.
+std::string IntrinsicsProblem(const Intrinsics& K);
+
+// Why a gravity vector (any unit, pointing down) cannot be used, or "" if it can: finite
+// components, a finite non-zero length (1e200 in each component overflows it).
+std::string GravityProblem(const Eigen::Vector3d& gravity);
 
 // Normalised undistorted image coordinates (X/Z, Y/Z) -> distorted normalised coordinates.
 // Inline: it runs for every point of every frame.

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "scenes/input_checks.h"
+
 namespace vwc::eval {
 
 using nlohmann::json;
@@ -22,18 +24,6 @@ std::optional<double> MetricByName(const Metrics& m, const std::string& name) {
   if (name == "timed_missed_warnings") return static_cast<double>(m.timed_missed_warnings);
   if (name == "min_distance_at_warning_m") return m.timing.distance_min_m;
   return std::nullopt;
-}
-
-const BaselineMetric* FindMetric(const std::string& name) {
-  for (const BaselineMetric& m : BaselineMetrics())
-    if (name == m.name) return &m;
-  return nullptr;
-}
-
-const json& Field(const json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key))
-    throw std::runtime_error(std::string("baseline: missing field \"") + key + "\"");
-  return j.at(key);
 }
 
 std::string Num(double x) {
@@ -61,28 +51,6 @@ std::optional<Regression> Compare(const std::string& scene, const std::string& m
 
 }  // namespace
 
-const std::vector<BaselineMetric>& BaselineMetrics() {
-  // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame; with the
-  // device's timing the missed warnings by one frame and the closest warning come 2 cm nearer
-  static const std::vector<BaselineMetric> metrics = {
-      {"floor_iou", true, 0.01},
-      {"floor_f1", true, 0.01},
-      {"obstacle_recall", true, 0.01},
-      {"obstacle_recall_2m", true, 0.01},
-      {"cph_error_m", false, 0.02},
-      {"missed_warnings", false, 1},
-      {"false_warnings", false, 1},
-      {"timed_missed_warnings", false, 1, true},
-      {"min_distance_at_warning_m", true, 0.02, true},
-  };
-  return metrics;
-}
-
-const std::vector<std::string>& RealBaselineMetrics() {
-  static const std::vector<std::string> metrics = {"floor_iou", "floor_precision", "floor_recall"};
-  return metrics;
-}
-
 namespace {
 
 std::optional<double> RealMetricByName(const Metrics& m, const std::string& name) {
@@ -90,12 +58,6 @@ std::optional<double> RealMetricByName(const Metrics& m, const std::string& name
   if (name == "floor_precision") return m.floor_precision;
   if (name == "floor_recall") return m.floor_recall;
   return std::nullopt;
-}
-
-bool IsRealMetric(const std::string& name) {
-  for (const std::string& m : RealBaselineMetrics())
-    if (m == name) return true;
-  return false;
 }
 
 // The real recordings against the baseline's: every device method both hold, each metric in the
@@ -159,69 +121,6 @@ Baseline BaselineOf(const Report& report) {
         b.real[r.recording][std::string(core::MethodName(report.methods[m]))][name] =
             RealMetricByName(metrics, name);
     }
-  return b;
-}
-
-json ToJson(const Baseline& b) {
-  json scenes = json::object();
-  for (const auto& [scene, methods] : b.values)
-    for (const auto& [method, metrics] : methods)
-      for (const auto& [name, value] : metrics)
-        scenes[scene][method][name] = value ? json(*value) : json();
-  json out = {{"comment",
-               "vwc eval regression baseline: written by `vwc eval --write-baseline`; a run of "
-               "the same frames, seed and seeds fails (exit 3) when a metric is worse than its "
-               "value by more than its tolerance"},
-              {"frames_limit", b.frames_limit},
-              {"seed", b.seed},
-              {"seeds", b.seeds},
-              {"timing", b.timing},
-              {"tolerance", b.tolerance},
-              {"scenes", scenes}};
-  if (!b.real.empty()) {
-    json real = json::object();
-    for (const auto& [recording, methods] : b.real)
-      for (const auto& [method, metrics] : methods)
-        for (const auto& [name, value] : metrics)
-          real[recording][method][name] = value ? json(*value) : json();
-    out["real"] = real;
-  }
-  if (!b.sensor_ablation.is_null()) out["sensor_ablation"] = b.sensor_ablation;
-  return out;
-}
-
-Baseline BaselineFromJson(const json& j) {
-  Baseline b;
-  b.frames_limit = Field(j, "frames_limit").get<int>();
-  b.seed = Field(j, "seed").get<std::uint64_t>();
-  b.seeds = Field(j, "seeds").get<int>();
-  // older baselines have no timed metrics
-  if (j.contains("timing")) b.timing = j.at("timing").get<std::string>();
-  if (j.contains("sensor_ablation")) b.sensor_ablation = j.at("sensor_ablation");
-  for (const auto& [name, tol] : Field(j, "tolerance").items()) {
-    if (!FindMetric(name)) throw std::runtime_error("baseline: tolerance: unknown metric " + name);
-    b.tolerance[name] = tol.get<double>();
-  }
-  for (const auto& [scene, methods] : Field(j, "scenes").items())
-    for (const auto& [method, metrics] : methods.items())
-      for (const auto& [name, value] : metrics.items()) {
-        if (!FindMetric(name))
-          throw std::runtime_error("baseline: " + scene + "." + method + ": unknown metric " +
-                                   name);
-        b.values[scene][method][name] =
-            value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
-      }
-  // older baselines have no real recordings
-  if (j.contains("real"))
-    for (const auto& [recording, methods] : j.at("real").items())
-      for (const auto& [method, metrics] : methods.items())
-        for (const auto& [name, value] : metrics.items()) {
-          if (!IsRealMetric(name))
-            throw std::runtime_error("baseline: real." + recording + "." + method +
-                                     ": unknown metric " + name);
-          b.real[recording][method][name] =
-              value.is_null() ? std::nullopt : std::optional<double>(value.get<double>());
-        }
   return b;
 }
 
@@ -296,7 +195,7 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
       const Metrics metrics = MetricsOf(mr.counts);
       // every metric the baseline defines, in the bad direction beyond its tolerance
       for (const auto& [name, base] : values->second) {
-        const BaselineMetric* metric = FindMetric(name);
+        const BaselineMetric* metric = FindBaselineMetric(name);
         if (!metric || !base || (metric->timed && !same_timing)) continue;
         const auto tol = b.tolerance.find(name);
         const double tolerance = tol != b.tolerance.end() ? tol->second : metric->tolerance;
@@ -309,6 +208,11 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
   }
   CompareReal(report, b, c);
   AblationNotes(report, b, c);
+  // a baseline that shares nothing with the run checks nothing: that is not a pass
+  if (c.compared == 0 && !(report.scenes.empty() && report.real.empty()))
+    throw scenes::InputError(
+        "baseline: none of this run's scenes, methods or recordings is in "
+        "it (0 values compared); a baseline for other scenes?");
   return c;
 }
 

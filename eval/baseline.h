@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,6 +24,9 @@ struct BaselineMetric {
 const std::vector<BaselineMetric>& BaselineMetrics();
 // The metrics of a real recording a baseline holds; each falls with floor_iou's tolerance.
 const std::vector<std::string>& RealBaselineMetrics();
+// The metric of that name, or nullptr; whether a name is one of RealBaselineMetrics.
+const BaselineMetric* FindBaselineMetric(const std::string& name);
+bool IsRealBaselineMetric(const std::string& name);
 
 struct Baseline {
   int frames_limit = 0;  // the sweep it was measured on: a baseline compares only to the same
@@ -46,8 +50,9 @@ constexpr double kAblationNoteIoU = 0.02;
 // The baseline of a report, with the default tolerances.
 Baseline BaselineOf(const Report& report);
 nlohmann::json ToJson(const Baseline& baseline);
-// Throws std::runtime_error naming the field.
-Baseline BaselineFromJson(const nlohmann::json& json);
+// Throws scenes::InputError "FILE: field: what is wrong" (eval/json_file.h).
+Baseline BaselineFromJson(const nlohmann::json& json,
+                          const std::filesystem::path& file = "baseline");
 
 struct Regression {
   std::string scene, method, metric;
@@ -69,7 +74,8 @@ struct BaselineComparison {
 };
 
 // Compares every scene and method both hold. Throws std::runtime_error when the baseline was
-// measured on another sweep (frames, seed or seeds differ): its figures would not apply.
+// measured on another sweep (frames, seed or seeds differ): its figures would not apply; and
+// scenes::InputError when it shares no value with the run (a baseline of other scenes).
 BaselineComparison CompareToBaseline(const Report& report, const Baseline& baseline);
 
 }  // namespace vwc::eval

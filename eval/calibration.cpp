@@ -113,7 +113,7 @@ std::optional<core::HoughLine> StrongestFloorLine(const core::SensorFrame& frame
 CalibrationResult Calibrate(const scenes::Scene& scene, const CalibrationOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("calibration options: " + why);
-  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene.sensor), {o.seed, o.noise, 0.2});
+  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene, ""), {o.seed, o.noise, 0.2});
   const int frames = o.frames > 0 ? std::min(o.frames, sim.FrameCount()) : sim.FrameCount();
   CalibrationResult result;
   std::vector<double> tilts, thetas;

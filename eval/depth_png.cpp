@@ -6,27 +6,41 @@
 #include <stdexcept>
 #include <string>
 
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
+
 namespace vwc::eval {
 
-Gray16Image ReadGray16Png(const std::filesystem::path& png) {
-  const std::string where = png.string() + ": ";
+Gray16Image DecodeGray16Png(std::string_view bytes, const std::filesystem::path& name) {
+  const std::string where = scenes::Printable(name.string(), 256) + ": ";
   // libpng's simplified reader; a 16-bit file without gamma chunks is read as linear, unchanged
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, png.c_str()))
-    throw std::runtime_error(where + "cannot read the depth PNG: " + image.message);
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()))
+    throw scenes::InputError(where +
+                             "cannot read the depth PNG: " + scenes::Printable(image.message));
   const bool gray16 =
       (image.format & PNG_FORMAT_FLAG_COLOR) == 0 && (image.format & PNG_FORMAT_FLAG_LINEAR) != 0;
-  if (!gray16) {
+  // the size within the limit before the pixels are allocated
+  const auto max_side = static_cast<png_uint_32>(scenes::kMaxImageSidePx);
+  if (!gray16 || image.width == 0 || image.height == 0 || image.width > max_side ||
+      image.height > max_side) {
     png_image_free(&image);
-    throw std::runtime_error(where + "not a 16-bit grey PNG");
+    throw scenes::InputError(
+        where + (gray16 ? "image sides must be 1 to " + std::to_string(max_side) + " pixels"
+                        : std::string("not a 16-bit grey PNG")));
   }
   Gray16Image out{static_cast<int>(image.width), static_cast<int>(image.height), {}};
   image.format = PNG_FORMAT_LINEAR_Y;
   out.values.resize(static_cast<std::size_t>(out.width_px) * out.height_px);
   if (!png_image_finish_read(&image, nullptr, out.values.data(), 0, nullptr))
-    throw std::runtime_error(where + "cannot decode the depth PNG: " + image.message);
+    throw scenes::InputError(where +
+                             "cannot decode the depth PNG: " + scenes::Printable(image.message));
   return out;
+}
+
+Gray16Image ReadGray16Png(const std::filesystem::path& png) {
+  return DecodeGray16Png(scenes::ReadBoundedFile(png, scenes::kMaxImageFileBytes), png);
 }
 
 DepthGrid DepthGridOf(const Gray16Image& image, const core::Intrinsics& intrinsics,

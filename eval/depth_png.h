@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include "core/intrinsics.h"
@@ -20,9 +21,11 @@ struct Gray16Image {
   std::vector<std::uint16_t> values;
 };
 
-// Throws std::runtime_error naming the file when it is missing, cannot be decoded or is not
-// 16-bit grey.
+// Throws scenes::InputError naming the file when it is missing, cannot be decoded, is not 16-bit
+// grey or is larger than scenes/input_limits.h allows.
 Gray16Image ReadGray16Png(const std::filesystem::path& png);
+// The same from the file's bytes (`name` for the messages).
+Gray16Image DecodeGray16Png(std::string_view bytes, const std::filesystem::path& name);
 
 // An organized depth image: per pixel z along the optical axis in metres, NaN where invalid.
 struct DepthGrid {

@@ -14,6 +14,8 @@
 #include <stdexcept>
 
 #include "core/pipeline.h"
+#include "eval/json_file.h"
+#include "scenes/input_checks.h"
 
 namespace vwc::eval {
 
@@ -93,7 +95,8 @@ RealRecording RecordingOf(const json& j, const fs::path& folder, const Where& wh
   // gravity, any non-zero length
   const std::vector<double> g = Numbers(j, "gravity_down", 3, where);
   r.gravity_down = Eigen::Vector3d(g[0], g[1], g[2]);
-  if (!(r.gravity_down.norm() > 0)) where.Fail("gravity_down", "must be a non-zero vector");
+  if (const std::string why = core::GravityProblem(r.gravity_down); !why.empty())
+    where.Fail("gravity_down", why);
   // a PNG's scale, and only a PNG's
   const bool png = r.IsPng();
   if (j.contains("depth_scale")) {
@@ -184,17 +187,12 @@ RealManifest RealManifestFromJson(const json& j, const fs::path& path) {
 }
 
 RealManifest ReadRealManifest(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read the manifest");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  json j;
   try {
-    j = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(path.string() + ": not JSON: " + e.what());
+    return RealManifestFromJson(json(ReadJsonFile(path)), path);
+  } catch (const json::exception&) {
+    throw scenes::InputError(scenes::Printable(path.string(), 256) +
+                             ": not a recordings manifest (a field has the wrong type)");
   }
-  return RealManifestFromJson(j, path);
 }
 
 fs::path DefaultRealManifest() {

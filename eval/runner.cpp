@@ -307,7 +307,7 @@ std::vector<scenes::Scene> LoadScenes(const std::vector<std::string>& names) {
 }
 
 renderer::SensorProfile ProfileOf(const scenes::Scene& scene, const EvalOptions& o) {
-  renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor, o.sensor);
+  renderer::SensorProfile profile = renderer::LoadSensorProfile(scene, o.sensor);
   if (!o.sensor_effect_off.empty()) profile = renderer::WithoutEffect(profile, o.sensor_effect_off);
   return profile;
 }

@@ -602,7 +602,7 @@ nlohmann::json ValidateSensorsOf(const std::vector<scenes::Scene>& scenes,
   // each profile the scenes are rendered with once, by name
   std::map<std::string, renderer::SensorProfile> profiles;
   for (const scenes::Scene& s : scenes) {
-    renderer::SensorProfile profile = renderer::LoadSensorProfile(s.sensor, sensor_override);
+    renderer::SensorProfile profile = renderer::LoadSensorProfile(s, sensor_override);
     profiles.emplace(profile.name, std::move(profile));
   }
   nlohmann::json out = nlohmann::json::array();

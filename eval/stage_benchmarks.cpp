@@ -19,7 +19,7 @@ constexpr int kFrames = 20;  // spread over the scene
 // office_clutter, rendered once for every benchmark (the thesis's Table 5.1 scene type).
 struct Fixture {
   scenes::Scene scene = scenes::LoadScene("office_clutter");
-  renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor);
+  renderer::SensorProfile profile = renderer::LoadSensorProfile(scene, "");
   std::vector<renderer::SimFrame> frames;
 
   Fixture() {
@@ -80,7 +80,7 @@ BENCHMARK(BM_ToFPoints)->Unit(benchmark::kMillisecond);
 // `without` names an effect switched off (the effect's cost is the difference).
 void BM_SimulatorFrame(benchmark::State& state, const char* sensor, const char* without) {
   const Fixture& f = Fixture::Get();
-  renderer::SensorProfile profile = renderer::LoadSensorProfile(f.scene.sensor, sensor);
+  renderer::SensorProfile profile = renderer::LoadSensorProfile(f.scene, sensor);
   if (*without != '\0') profile = renderer::WithoutEffect(profile, without);
   renderer::Simulator sim(f.scene, profile, {});
   int i = 0;

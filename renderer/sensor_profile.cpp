@@ -220,4 +220,14 @@ SensorProfile LoadSensorProfile(const std::string& scene_sensor, const std::stri
   return LoadSensorProfile(override_name.empty() ? scene_sensor : override_name);
 }
 
+SensorProfile LoadSensorProfile(const scenes::Scene& scene, const std::string& override_name) {
+  if (!override_name.empty() || scene.sensor_origin.empty())
+    return LoadSensorProfile(scene.sensor, override_name);
+  try {
+    return LoadSensorProfile(scene.sensor);
+  } catch (const scenes::SceneError& e) {
+    throw scenes::SceneError(scene.sensor_origin + ": sensor: " + e.what());
+  }
+}
+
 }  // namespace vwc::renderer

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/intrinsics.h"
+#include "scenes/scene.h"
 
 namespace vwc::renderer {
 
@@ -128,5 +129,8 @@ SensorProfile LoadSensorProfile(const std::string& name_or_path);
 // The profile a command renders `scene_sensor` with: `--sensor` (override) when given, else
 // the scene's own.
 SensorProfile LoadSensorProfile(const std::string& scene_sensor, const std::string& override_name);
+// The same for a scene: a bad profile of the scene's own is reported at its `sensor` field
+// ("SCENE:LINE:COL: sensor: PROFILE...: what is wrong").
+SensorProfile LoadSensorProfile(const scenes::Scene& scene, const std::string& override_name);
 
 }  // namespace vwc::renderer

@@ -9,8 +9,17 @@
 
 namespace vwc::sim {
 
+// The file that marks a folder as vwc's output: only such a folder (or an empty one) is replaced.
+inline constexpr const char* kOutputMarker = ".vwc-output";
+
+// Throws InputError unless `dir` may become an output folder: absent, empty, or marked as one
+// vwc wrote. A file, a device node or a folder of someone else's is never replaced.
+void CheckReplaceableDir(const std::filesystem::path& dir);
+
 // A folder filled in a staging folder `<dir>.partial-<pid>`; Commit() puts it in place of `dir`
-// (replacing an earlier output), destruction without Commit() removes the staging folder.
+// (replacing an earlier output of vwc's, atomically: concurrent writers each leave a whole
+// output, the last one wins), destruction without Commit() removes the staging folder. The
+// staging folders of processes that died are removed on the way.
 class StagedDir {
  public:
   explicit StagedDir(std::filesystem::path final_dir);
@@ -32,7 +41,7 @@ class StagedDir {
 void WriteFile(const std::filesystem::path& path, std::string_view bytes);
 
 // Writes a file through a temporary name and a rename. Throws std::runtime_error naming the file
-// (and leaves no temporary behind).
+// (and leaves no temporary behind); InputError when `path` exists and is not a regular file.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 // The same with the bytes streamed by `write` (a large file need not be built in memory first).
 void WriteFileAtomic(const std::filesystem::path& path,

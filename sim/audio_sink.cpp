@@ -18,6 +18,7 @@
 #include <span>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "sim/prefault.h"
 
@@ -433,9 +434,20 @@ std::size_t LoopbackSink::EventCount() const {
 void LoopbackSink::RenderAhead(double from_s, double expected_to_s) {
   if (thread_.joinable() || !first_) throw std::logic_error("RenderAhead: only once, first");
   ahead_ = std::make_unique<Stream>(std::move(first_), from_s, params_.skip_silence);
-  const auto expected_samples =
-      static_cast<std::size_t>(2 * SampleAt(expected_to_s, from_s, ahead_->audio.rate_hz));
-  thread_ = std::thread([this, expected_samples] { AheadLoop(expected_samples); });
+  // the buffer to reserve: the expected length, at most an hour (a hint, not a limit)
+  const double hour_samples = 2.0 * 3600 * ahead_->audio.rate_hz;
+  const double expected =
+      2.0 * static_cast<double>(SampleAt(expected_to_s, from_s, ahead_->audio.rate_hz));
+  const auto expected_samples = static_cast<std::size_t>(std::clamp(expected, 0.0, hour_samples));
+  thread_ = std::thread([this, expected_samples] {
+    // nothing may escape a thread: a failure is kept for Render
+    try {
+      AheadLoop(expected_samples);
+    } catch (...) {
+      ahead_failure_ = std::current_exception();
+      if (Extensions().set_thread_context) Extensions().set_thread_context(nullptr);
+    }
+  });
 }
 
 void LoopbackSink::AheadLoop(std::size_t expected_samples) {
@@ -474,6 +486,7 @@ StereoAudio LoopbackSink::Render(double from_s, double to_s) {
     wake_.notify_all();
     thread_.join();
     finish_ = false;
+    if (ahead_failure_) std::rethrow_exception(std::exchange(ahead_failure_, nullptr));
     stream = std::move(ahead_);
     if (stream->from_s != from_s) throw std::logic_error("Render: from_s differs from RenderAhead");
   } else {

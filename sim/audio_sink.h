@@ -13,6 +13,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -128,7 +129,8 @@ class LoopbackSink : public core::AudioSink {
   std::vector<core::SoundEvent> events_;
   double horizon_s_ = -std::numeric_limits<double>::infinity();
   bool finish_ = false;
-  std::unique_ptr<Stream> ahead_;  // the stream RenderAhead renders into
+  std::unique_ptr<Stream> ahead_;     // the stream RenderAhead renders into
+  std::exception_ptr ahead_failure_;  // what stopped AheadLoop, rethrown by Render
   std::thread thread_;
 };
 

@@ -1,12 +1,27 @@
 #include "sim/cli.h"
 
+#include <algorithm>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 
+#include "scenes/input_checks.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::sim {
+
+namespace {
+
+// A message as one printable line: no raw bytes of the input, no runaway length.
+std::string OneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return scenes::Printable(text, 600);
+}
+
+}  // namespace
 
 int RunCli(int argc, char** argv) {
   CLI::App app{
@@ -22,17 +37,68 @@ int RunCli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 1;
+    // --help is not an error; any other is one line of ours
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "vwc: " << OneLine(e.what()) << " (see --help)\n";
+    return 1;
   }
   try {
     for (const Command& command : commands)
       if (command.cli->parsed()) return command.run();
+  } catch (const std::bad_alloc&) {
+    std::cerr << "vwc: out of memory: an input is larger than this machine can hold (README, "
+                 "Limits and errors)\n";
+    return 1;
+  } catch (const std::length_error&) {
+    std::cerr << "vwc: an input asks for more memory than any machine has (README, Limits and "
+                 "errors)\n";
+    return 1;
+  } catch (const nlohmann::json::exception&) {
+    std::cerr << "vwc: a JSON input has a value of the wrong type or lacks a field\n";
+    return 1;
   } catch (const std::exception& e) {
     // one clear message; the scene and input errors already name the file, line and field
-    std::cerr << "vwc: " << e.what() << "\n";
+    std::cerr << "vwc: " << OneLine(e.what()) << "\n";
     return 1;
   }
   return 1;
+}
+
+namespace {
+
+// A validator from a check that throws InputError "FIELD: what": CLI11 prefixes the option.
+CLI::Validator Checked(const std::string& description,
+                       std::function<void(const std::string&)> check) {
+  return CLI::Validator(
+      [check](std::string& text) -> std::string {
+        try {
+          check(text);
+          return "";
+        } catch (const scenes::InputError& e) {
+          const std::string what = e.what();
+          return what.substr(what.find(": ") + 2);
+        }
+      },
+      description);
+}
+
+}  // namespace
+
+CLI::Validator SeedValue() {
+  return Checked("UINT", [](const std::string& text) { scenes::ParseUnsigned(text, "seed"); });
+}
+
+CLI::Validator CountUpTo(std::int64_t max) {
+  return Checked("INT in [1, " + std::to_string(max) + "]",
+                 [max](const std::string& text) { scenes::ParseInteger(text, "count", 1, max); });
+}
+
+CLI::Validator PositiveUpTo(double max) {
+  return Checked("NUMBER in (0, " + scenes::ShortNumber(max) + "]", [max](const std::string& text) {
+    const double v = scenes::ParseDouble(text, "number", max);
+    if (!(v > 0))
+      throw scenes::InputError("number: must be > 0, got " + scenes::Printable(text, 24));
+  });
 }
 
 core::TimingProfile TimingOption(const std::string& name) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -28,6 +29,15 @@ Command AddCalibrateCommand(CLI::App& app);
 Command AddAudioCommand(CLI::App& app);
 Command AddValidateCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
+
+// Checks of option values before CLI11 converts them (scenes/input_checks.h), with short
+// messages: a seed is a whole number >= 0 ("-1" is refused, not wrapped to 2^64 - 1), a count a
+// whole number in [1, max], a length of time a finite number in (0, max].
+inline constexpr std::int64_t kMaxCount = 1'000'000;  // --frames, --seeds, --repeat: at most
+inline constexpr std::int64_t kMaxJobs = 1'024;       // --jobs: threads
+CLI::Validator SeedValue();
+CLI::Validator CountUpTo(std::int64_t max);
+CLI::Validator PositiveUpTo(double max);
 
 // The --timing option of eval, run and audio: a profile of core/virtual_clock_runtime.h by name.
 // Throws std::runtime_error naming the option for another name.

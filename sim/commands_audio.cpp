@@ -15,6 +15,7 @@
 #include "core/runtime.h"
 #include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
+#include "scenes/input_limits.h"
 #include "sim/atomic_output.h"
 #include "sim/audio_render.h"
 #include "sim/audio_sink.h"
@@ -75,6 +76,10 @@ fs::path TrackPath(const fs::path& wav, const char* ext) {
 void CheckWritable(const fs::path& out) {
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   if (fs::is_directory(out)) throw InputError("-o " + out.string() + ": is a folder");
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError("-o " + out.string() + ": exists and is not a regular file");
   if (!fs::is_directory(dir))
     throw InputError("-o " + out.string() + ": no folder " + dir.string());
   if (::access(dir.c_str(), W_OK) != 0)
@@ -235,8 +240,8 @@ Command AddAudioCommand(CLI::App& app) {
                   "combined (the thesis), vdisparity, ransac or adaptive (ours)")
       ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
   cmd->add_option("--seconds", o->seconds, "Only the first S seconds of the scene")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");
+      ->check(PositiveUpTo(scenes::kMaxAudioSeconds));
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)")->check(SeedValue());
   cmd->add_option("--sensor", o->sensor,
                   "Sensor profile (phab2pro, realistic or a profile file), instead of the scene's");
   CLI::Option* hrtf = cmd->add_option(

@@ -90,11 +90,11 @@ Command AddBenchCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "bench", "Time the pipeline's stages on a scene's rendered frames (Tables 5.1, 5.2)");
   cmd->add_option("--scene", o->scene, "Library scene or scene file");
-  cmd->add_option("--frames", o->frames, "Frames to render and time")->check(CLI::PositiveNumber);
-  cmd->add_option("--repeat", o->repeat, "Runs per frame")->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", o->frames, "Frames to render and time")->check(CountUpTo(kMaxCount));
+  cmd->add_option("--repeat", o->repeat, "Runs per frame")->check(CountUpTo(kMaxCount));
   cmd->add_option("--method", o->method, "combined, vdisparity, ransac or adaptive")
       ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
-  cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise")->check(SeedValue());
   cmd->add_flag("--json", o->json, "Print one JSON object");
   return {cmd, [o] { return Run(*o); }};
 }

@@ -12,6 +12,7 @@
 #include "eval/bench.h"
 #include "eval/calibration.h"
 #include "eval/html_report.h"
+#include "eval/json_file.h"
 #include "eval/params_file.h"
 #include "eval/real_recordings.h"
 #include "eval/report.h"
@@ -19,6 +20,9 @@
 #include "eval/sensor_ablation.h"
 #include "eval/sensor_validation.h"
 #include "eval/thesis.h"
+#include "renderer/sensor_profile.h"
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
@@ -53,25 +57,14 @@ struct EvalCliOptions {
   bool ablate_sensor = false;
   std::string timing = "phab2pro";
   bool thesis = false;
-  std::string params_file;  // --params: the open pipeline parameters (eval/params_file.h)
+  std::string params_file;    // --params: the open pipeline parameters (eval/params_file.h)
   bool real = false;          // --real given
   std::string real_manifest;  // its value; empty: eval/real/recordings.json
 };
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-nlohmann::ordered_json ReadJson(const fs::path& path) {
-  try {
-    return nlohmann::ordered_json::parse(ReadText(path));
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(path.string() + ": not JSON: " + e.what());
-  }
+// A baseline file, read and checked before any work (a bad one must not cost a whole run).
+eval::Baseline LoadBaseline(const fs::path& file) {
+  return eval::BaselineFromJson(nlohmann::json(eval::ReadJsonFile(file)), file);
 }
 
 std::vector<core::Method> ParseMethods(const std::string& text) {
@@ -215,8 +208,7 @@ void PrintThesis(const eval::Report& r) {
   }
 }
 
-int CheckBaseline(const eval::Report& report, const std::string& file) {
-  const eval::Baseline baseline = eval::BaselineFromJson(nlohmann::json(ReadJson(file)));
+int CheckBaseline(const eval::Report& report, const eval::Baseline& baseline) {
   const eval::BaselineComparison c = eval::CompareToBaseline(report, baseline);
   std::fprintf(stderr, "%s", c.FullReport().c_str());
   return c.ExitStatus();
@@ -225,6 +217,9 @@ int CheckBaseline(const eval::Report& report, const std::string& file) {
 int RunEval(const EvalCliOptions& o) {
   const auto start = Clock::now();
   eval::EvalOptions options = OptionsOf(o);
+  CheckReplaceableDir(o.report_dir);  // before the work, not after it
+  std::optional<eval::Baseline> baseline;
+  if (!o.baseline.empty()) baseline = LoadBaseline(o.baseline);
   // the scenes: as named, the §5.1 scenes for --thesis, else the whole library
   std::vector<std::string> names = o.scenes;
   if (names.empty() && o.thesis) names = eval::ThesisScenes();
@@ -259,16 +254,23 @@ int RunEval(const EvalCliOptions& o) {
     WriteFileAtomic(o.write_baseline, eval::ToJson(eval::BaselineOf(out.report)).dump(2) + "\n");
     std::fprintf(stderr, "eval: baseline written to %s\n", o.write_baseline.c_str());
   }
-  return o.baseline.empty() ? 0 : CheckBaseline(out.report, o.baseline);
+  return baseline ? CheckBaseline(out.report, *baseline) : 0;
 }
 
 // --- report merge ------------------------------------------------------------------------------
 
 int RunMerge(const std::vector<std::string>& inputs, const std::string& report_dir) {
+  CheckReplaceableDir(report_dir);
   std::vector<eval::Report> shards;
   for (const std::string& input : inputs) {
     try {
-      shards.push_back(eval::ReportFromJson(ReadJson(input)));
+      shards.push_back(eval::ReportFromJson(eval::ReadJsonFile(input)));
+    } catch (const scenes::InputError&) {
+      throw;
+    } catch (const json::exception&) {
+      throw scenes::InputError(scenes::Printable(input, 256) +
+                               ": not a report written by vwc eval (a field is missing or has "
+                               "the wrong type)");
     } catch (const std::runtime_error& e) {
       throw std::runtime_error(input + ": " + e.what());
     }
@@ -284,7 +286,7 @@ int RunMerge(const std::vector<std::string>& inputs, const std::string& report_d
         for (const std::string& input : inputs) {
           const fs::path source = fs::path(input).parent_path() / path;
           if (!fs::exists(source)) continue;
-          pictures.push_back({path, ReadText(source)});
+          pictures.push_back({path, scenes::ReadBoundedFile(source, scenes::kMaxImageFileBytes)});
           break;
         }
       }
@@ -308,6 +310,8 @@ struct CalibrateCliOptions {
 };
 
 int RunCalibrate(const CalibrateCliOptions& o) {
+  // only a sensor profile is rewritten: any other file (a binary, a device) is refused first
+  if (!o.no_write) renderer::LoadSensorProfile(o.profile_file);
   eval::CalibrationOptions options;
   options.seed = o.seed, options.noise = o.noise == "on", options.frames = o.frames;
   const eval::CalibrationResult r = eval::Calibrate(scenes::LoadScene(o.scene), options);
@@ -318,8 +322,8 @@ int RunCalibrate(const CalibrateCliOptions& o) {
     std::printf("vwc calibrate %s: %s\n", o.scene.c_str(), r.BriefReport().c_str());
   // where the profile takes them
   if (!o.no_write) {
-    const std::string text =
-        eval::WithHoughCalibration(ReadText(o.profile_file), r.fit.k, r.fit.d_deg);
+    const std::string text = eval::WithHoughCalibration(
+        scenes::ReadBoundedFile(o.profile_file, scenes::kMaxTextFileBytes), r.fit.k, r.fit.d_deg);
     WriteFileAtomic(o.profile_file, text);
     std::fprintf(stderr, "calibrate: hough_k, hough_d_deg written to %s\n", o.profile_file.c_str());
   }
@@ -337,11 +341,12 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("--methods", o->methods,
                   "Comma-separated: combined,vdisparity,ransac,adaptive (default all)");
   cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (the first seed)");
+      ->check(CountUpTo(kMaxCount));
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (the first seed)")
+      ->check(SeedValue());
   cmd->add_option("--seeds", o->seeds, "Number of seeds: seed, seed+1, ...")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CLI::PositiveNumber);
+      ->check(CountUpTo(kMaxCount));
+  cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CountUpTo(kMaxJobs));
   cmd->add_option("--shard", o->shard,
                   "Run the deterministic slice i/N (0 <= i < N) of the (scene, seed) list");
   cmd->add_option("--report", o->report_dir, "Report folder (replaced whole on success)");
@@ -407,8 +412,8 @@ Command AddCalibrateCommand(CLI::App& app) {
                 "With --json: the (tilt, angle) sample of every frame too");
   cmd->add_option("--noise", o->noise, "Sensor noise on (like the phone) or off")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
-  cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise")->check(SeedValue());
+  cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CountUpTo(kMaxCount));
   cmd->add_option("--profile-file", o->profile_file,
                   "The profile YAML that takes hough_k, hough_d_deg");
   cmd->add_flag("--no-write", o->no_write, "Only print the fit");

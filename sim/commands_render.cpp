@@ -39,7 +39,7 @@ int FrameCount(const RenderOptions& o, const renderer::Simulator& sim) {
 
 // Renders one scene into `dir`, with progress on stderr.
 void RenderToDir(const RenderOptions& o, const scenes::Scene& scene, const fs::path& dir) {
-  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene.sensor, o.sensor),
+  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene, o.sensor),
                           {o.seed, o.noise == "on", 0.2});
   FrameWriter writer(dir, {scene.name, o.seed, o.noise == "on", sim.Profile()});
   const int n = FrameCount(o, sim);
@@ -53,7 +53,7 @@ void RenderToDir(const RenderOptions& o, const scenes::Scene& scene, const fs::p
 
 // Renders without writing and prints one JSON line (render + noise, per frame).
 void Bench(const RenderOptions& o, const scenes::Scene& scene) {
-  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene.sensor, o.sensor),
+  renderer::Simulator sim(scene, renderer::LoadSensorProfile(scene, o.sensor),
                           {o.seed, o.noise == "on", 0.2});
   const int n = FrameCount(o, sim);
   const double pixels =
@@ -100,8 +100,8 @@ Command AddRenderCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)");
   cmd->add_option("--frames", o->frames, "Render only the first N frames")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
+      ->check(CountUpTo(kMaxCount));
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise")->check(SeedValue());
   cmd->add_option("--sensor", o->sensor,
                   "Sensor profile (phab2pro, realistic or a profile file), instead of the scene's");
   cmd->add_option("--noise", o->noise, "Sensor noise on or off")

@@ -157,8 +157,8 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--window", o->window, "Hough angle window: thesis (Eq. 3.1) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)")->required();
-  cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)");
+  cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CountUpTo(kMaxCount));
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)")->check(SeedValue());
   cmd->add_option("--sensor", o->sensor,
                   "Sensor profile (phab2pro, realistic or a profile file), instead of the scene's");
   cmd->add_option("--timing", o->timing,

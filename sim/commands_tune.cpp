@@ -118,10 +118,11 @@ Command AddTuneCommand(CLI::App& app) {
   cmd->add_option("--test-seeds", o->test_seeds, "Held-out seeds a-b (default 4-6)");
   cmd->add_option("--budget", o->budget, "Trials, the base set included (default 24)")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--search-seed", o->search_seed, "Seed of the parameter draws");
+  cmd->add_option("--search-seed", o->search_seed, "Seed of the parameter draws")
+      ->check(SeedValue());
   cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CLI::PositiveNumber);
+      ->check(CountUpTo(kMaxCount));
+  cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CountUpTo(kMaxJobs));
   cmd->add_option("--params", o->base_params, "The base set (trial 0) from a params file");
   cmd->add_option("--out", o->out, "The chosen set (default tuned.yaml; the search beside it)");
   return {cmd, [o] { return Run(*o); }};

@@ -44,7 +44,9 @@ Command AddValidateCommand(CLI::App& app) {
   auto o = std::make_shared<ValidateOptions>();
   cmd->add_option("--sensor", o->sensor, "Sensor profile: phab2pro or a profile YAML file")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the simulated frames' noise")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the simulated frames' noise")
+      ->capture_default_str()
+      ->check(SeedValue());
   cmd->add_option("--frames", o->frames, "Simulated frames pooled per case")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();

@@ -4,7 +4,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "eval/json_file.h"
 #include "eval/params_json.h"
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "sim/atomic_output.h"
 #include "sim/pcd_reader.h"
 #include "sim/pcd_writer.h"
@@ -123,65 +126,68 @@ void FrameWriter::Finish() {
 
 namespace {
 
+using eval::JsonIn;
+
 [[noreturn]] void Bad(const fs::path& file, const std::string& field, const std::string& what) {
-  throw InputError(file.string() + ": " + field + ": " + what);
+  throw InputError(scenes::FieldMessage(file, field, what));
 }
 
-const json& Field(const json& j, const char* key, const fs::path& file, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) Bad(file, where + key, "missing");
-  return j.at(key);
-}
-
-double Number(const json& j, const char* key, const fs::path& file, const std::string& where) {
-  const json& v = Field(j, key, file, where);
-  if (!v.is_number()) Bad(file, where + key, "expected a number");
-  return v.get<double>();
-}
-
-core::Intrinsics ParseIntrinsics(const json& j, const fs::path& file) {
-  const std::string w = "sensor.intrinsics.";
+core::Intrinsics ParseIntrinsics(const JsonIn& j) {
   core::Intrinsics K;
-  K.width_px = static_cast<int>(Number(j, "width_px", file, w));
-  K.height_px = static_cast<int>(Number(j, "height_px", file, w));
-  K.fx_px = Number(j, "fx_px", file, w);
-  K.fy_px = Number(j, "fy_px", file, w);
-  K.cx_px = Number(j, "cx_px", file, w);
-  K.cy_px = Number(j, "cy_px", file, w);
-  K.k1 = Number(j, "k1", file, w);
-  K.k2 = Number(j, "k2", file, w);
-  K.p1 = Number(j, "p1", file, w);
-  K.p2 = Number(j, "p2", file, w);
-  K.k3 = Number(j, "k3", file, w);
-  if (K.width_px <= 0 || K.height_px <= 0 || !(K.fx_px > 0) || !(K.fy_px > 0))
-    Bad(file, "sensor.intrinsics", "image size and focal lengths must be positive");
+  const int max_side = scenes::kMaxImageSidePx;
+  K.width_px = static_cast<int>(j.At("width_px").Integer(1, max_side));
+  K.height_px = static_cast<int>(j.At("height_px").Integer(1, max_side));
+  K.fx_px = j.At("fx_px").Number();
+  K.fy_px = j.At("fy_px").Number();
+  K.cx_px = j.At("cx_px").Number();
+  K.cy_px = j.At("cy_px").Number();
+  K.k1 = j.At("k1").Number();
+  K.k2 = j.At("k2").Number();
+  K.p1 = j.At("p1").Number();
+  K.p2 = j.At("p2").Number();
+  K.k3 = j.At("k3").Number();
+  if (const std::string why = core::IntrinsicsProblem(K); !why.empty()) j.Fail(why);
   return K;
 }
 
-Eigen::Matrix4d ParsePose(const json& j, const fs::path& file, const std::string& where) {
-  if (!j.is_array() || j.size() != 4) Bad(file, where, "expected a 4 x 4 matrix");
+Eigen::Matrix4d ParsePose(const JsonIn& j) {
+  if (j.Size() != 4) j.Fail("expected a 4 x 4 matrix");
   Eigen::Matrix4d T;
-  for (int r = 0; r < 4; ++r) {
-    if (!j[r].is_array() || j[r].size() != 4) Bad(file, where, "expected a 4 x 4 matrix");
-    for (int c = 0; c < 4; ++c) {
-      if (!j[r][c].is_number()) Bad(file, where, "expected numbers");
-      T(r, c) = j[r][c].get<double>();
-    }
+  for (std::size_t r = 0; r < 4; ++r) {
+    const JsonIn row = j.At(r);
+    if (row.Size() != 4) row.Fail("expected a row of 4 numbers");
+    for (std::size_t c = 0; c < 4; ++c) T(r, c) = row.At(c).Number(1e9);
   }
   return T;
 }
 
-core::DisplayRotation ParseRotation(const json& j, const fs::path& file, const std::string& where) {
-  if (!j.is_number_integer()) Bad(file, where, "expected 0, 90, 180 or 270");
-  const int deg = j.get<int>();
+core::DisplayRotation ParseRotation(const JsonIn& j) {
+  const auto deg = static_cast<int>(j.Integer(0, 270));
   if (deg != 0 && deg != 90 && deg != 180 && deg != 270)
-    Bad(file, where, "expected 0, 90, 180 or 270, got " + std::to_string(deg));
+    j.Fail("expected 0, 90, 180 or 270, got " + std::to_string(deg));
   return static_cast<core::DisplayRotation>(deg);
+}
+
+Eigen::Vector3d ParseGravity(const JsonIn& j) {
+  if (j.Size() != 3) j.Fail("expected [gx, gy, gz]");
+  const Eigen::Vector3d g(j.At(std::size_t{0}).Number(), j.At(1).Number(), j.At(2).Number());
+  // the same rule as --gravity
+  if (const std::string why = core::GravityProblem(g); !why.empty()) j.Fail(why);
+  return g;
+}
+
+// A frame's file: a plain name inside the folder (never ../ or an absolute path).
+fs::path FrameFile(const fs::path& dir, const JsonIn& j) {
+  const std::string name = j.String();
+  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+    j.Fail("expected a file name inside the folder");
+  return dir / name;
 }
 
 std::vector<core::PointXYZC> ReadCloud(const fs::path& path) {
   const PcdData pcd = ReadPcd(path);
   for (const char* f : {"x", "y", "z"})
-    if (!pcd.Has(f)) throw InputError(path.string() + ": field " + f + " missing");
+    if (!pcd.Has(f)) Bad(path, f, "field missing");
   std::vector<core::PointXYZC> points(pcd.points);
   const bool has_c = pcd.Has("confidence");
   for (std::size_t i = 0; i < pcd.points; ++i)
@@ -190,18 +196,31 @@ std::vector<core::PointXYZC> ReadCloud(const fs::path& path) {
   return points;
 }
 
-std::vector<renderer::PointTruth> ReadTruth(const fs::path& path, std::size_t expected) {
+std::vector<renderer::PointTruth> ReadTruth(const fs::path& path, std::size_t expected,
+                                            std::size_t pixels) {
   const PcdData pcd = ReadPcd(path);
   for (const char* f : {"pixel", "object", "class", "walkable", "flying"})
-    if (!pcd.Has(f)) throw InputError(path.string() + ": field " + f + " missing");
+    if (!pcd.Has(f)) Bad(path, f, "field missing");
   if (pcd.points != expected)
-    throw InputError(path.string() + ": " + std::to_string(pcd.points) + " points, its cloud has " +
-                     std::to_string(expected));
+    Bad(path, "POINTS",
+        std::to_string(pcd.points) + " points, its cloud has " + std::to_string(expected));
   std::vector<renderer::PointTruth> truth(pcd.points);
+  const auto& pixel = pcd.columns.at("pixel");
+  const auto& object = pcd.columns.at("object");
+  const auto& cls = pcd.columns.at("class");
   for (std::size_t i = 0; i < pcd.points; ++i) {
-    truth[i].pixel = static_cast<std::uint32_t>(pcd.columns.at("pixel")[i]);
-    truth[i].object_id = static_cast<std::uint16_t>(pcd.columns.at("object")[i]);
-    truth[i].semantic = static_cast<scenes::SemanticClass>(pcd.columns.at("class")[i]);
+    // every value an index the evaluation may use: a pixel of the image, a known class
+    if (!(pixel[i] >= 0 && pixel[i] < static_cast<float>(pixels)))
+      Bad(path, "pixel", "point " + std::to_string(i) + ": not a pixel of the image");
+    if (!(cls[i] >= 0 && cls[i] < static_cast<float>(scenes::kClassCount)))
+      Bad(path, "class",
+          "point " + std::to_string(i) + ": not a class (0 to " +
+              std::to_string(scenes::kClassCount - 1) + ")");
+    if (!(object[i] >= 0 && object[i] <= 65535))
+      Bad(path, "object", "point " + std::to_string(i) + ": not an object id");
+    truth[i].pixel = static_cast<std::uint32_t>(pixel[i]);
+    truth[i].object_id = static_cast<std::uint16_t>(object[i]);
+    truth[i].semantic = static_cast<scenes::SemanticClass>(cls[i]);
     truth[i].walkable = pcd.columns.at("walkable")[i] != 0;
     truth[i].flying = pcd.columns.at("flying")[i] != 0;
   }
@@ -212,44 +231,36 @@ std::vector<renderer::PointTruth> ReadTruth(const fs::path& path, std::size_t ex
 
 FramesDir ReadFramesDir(const fs::path& dir) {
   const fs::path file = dir / "frames.json";
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": no such file (not a folder written by vwc render)");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(file.string() + ": not valid JSON: " + e.what());
-  }
+  if (!fs::is_regular_file(file))
+    throw InputError(scenes::Printable(file.string(), 256) +
+                     ": no such file (not a folder written by vwc render)");
+  const nlohmann::json document(eval::ReadJsonFile(file));
+  const JsonIn j{document, file, ""};
   FramesDir out;
-  const json& scene = Field(j, "scene", file, "");
-  if (!scene.is_string()) Bad(file, "scene", "expected a string");
-  out.header.scene = scene.get<std::string>();
-  out.header.seed = static_cast<std::uint64_t>(Number(j, "seed", file, ""));
-  const json& sensor = Field(j, "sensor", file, "");
-  out.header.profile.intrinsics =
-      ParseIntrinsics(Field(sensor, "intrinsics", file, "sensor."), file);
-  const json& frames = Field(j, "frames", file, "");
-  if (!frames.is_array()) Bad(file, "frames", "expected a list");
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const json& fj = frames[i];
-    const std::string where = "frames[" + std::to_string(i) + "].";
+  out.header.scene = j.At("scene").String();
+  out.header.seed = j.At("seed").Unsigned();
+  out.header.profile.intrinsics = ParseIntrinsics(j.At("sensor").At("intrinsics"));
+  const core::Intrinsics& K = out.header.profile.intrinsics;
+  const JsonIn frames = j.At("frames");
+  if (frames.Size() > scenes::kMaxFrames)
+    frames.Fail("more than " + std::to_string(scenes::kMaxFrames) + " frames");
+  for (std::size_t i = 0; i < frames.Size(); ++i) {
+    const JsonIn fj = frames.At(i);
     core::SensorFrame f;
-    f.intrinsics = out.header.profile.intrinsics;
-    f.timestamp_s = Number(fj, "timestamp", file, where);
-    f.T_world_device = ParsePose(Field(fj, "pose", file, where), file, where + "pose");
-    const json& g = Field(fj, "gravity", file, where);
-    if (!g.is_array() || g.size() != 3 || !g[0].is_number() || !g[1].is_number() ||
-        !g[2].is_number())
-      Bad(file, where + "gravity", "expected [gx, gy, gz]");
-    f.gravity_camera = {g[0].get<double>(), g[1].get<double>(), g[2].get<double>()};
-    f.display_rotation =
-        ParseRotation(Field(fj, "display_rotation", file, where), file, where + "display_rotation");
-    const json& cloud = Field(fj, "cloud", file, where);
-    if (!cloud.is_string()) Bad(file, where + "cloud", "expected a file name");
-    f.points = ReadCloud(dir / cloud.get<std::string>());
+    f.intrinsics = K;
+    // time runs forward from 0: the audio and the runtime's clock depend on it
+    f.timestamp_s = fj.At("timestamp").Number(scenes::kMaxTimestampS);
+    if (f.timestamp_s < 0) fj.At("timestamp").Fail("must be >= 0");
+    if (!out.frames.empty() && !(f.timestamp_s > out.frames.back().timestamp_s))
+      fj.At("timestamp").Fail("must be later than the frame before");
+    f.T_world_device = ParsePose(fj.At("pose"));
+    f.gravity_camera = ParseGravity(fj.At("gravity"));
+    f.display_rotation = ParseRotation(fj.At("display_rotation"));
+    f.points = ReadCloud(FrameFile(dir, fj.At("cloud")));
     // ground truth is optional: a folder of real recordings has none
-    if (fj.contains("truth") && fj["truth"].is_string())
-      out.truth.push_back(ReadTruth(dir / fj["truth"].get<std::string>(), f.points.size()));
+    if (fj.Has("truth") && fj.value["truth"].is_string())
+      out.truth.push_back(ReadTruth(FrameFile(dir, fj.At("truth")), f.points.size(),
+                                    static_cast<std::size_t>(K.width_px) * K.height_px));
     out.frames.push_back(std::move(f));
   }
   return out;

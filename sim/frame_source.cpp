@@ -10,6 +10,8 @@
 
 #include "eval/depth_png.h"
 #include "renderer/sensor_profile.h"
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 #include "sim/frame_io.h"
 #include "sim/pcd_reader.h"
@@ -30,7 +32,7 @@ class SceneSource : public FrameSource {
  public:
   SceneSource(scenes::Scene scene, SceneSourceOptions options)
       : scene_(std::move(scene)),
-        sim_(scene_, renderer::LoadSensorProfile(scene_.sensor, options.sensor),
+        sim_(scene_, renderer::LoadSensorProfile(scene_, options.sensor),
              {options.seed, options.noise, 0.2, options.truth}),
         count_(options.max_frames > 0 ? std::min(options.max_frames, sim_.FrameCount())
                                       : sim_.FrameCount()) {}
@@ -97,20 +99,12 @@ class CloudSource : public FrameSource {
   core::SensorFrame frame_;
 };
 
-std::vector<double> ParseNumbers(const std::string& text, const std::string& option) {
-  std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InputError(option + ": '" + item + "' is not a number");
-    }
-  }
-  return values;
+// The camera with its image size known: every value checked (core::IntrinsicsProblem).
+core::Intrinsics Checked(const core::Intrinsics& K, const std::string& field) {
+  if (const std::string why = core::IntrinsicsProblem(K); !why.empty())
+    throw InputError(field + ": " + why + " (image " + std::to_string(K.width_px) + "x" +
+                     std::to_string(K.height_px) + ")");
+  return K;
 }
 
 }  // namespace
@@ -198,10 +192,7 @@ core::PipelineParams PipelineParamsFor(const std::string& method, const FrameSou
 }
 
 core::Intrinsics ParseIntrinsicsOption(const std::string& text) {
-  const std::vector<double> v = ParseNumbers(text, "--intrinsics");
-  if (v.size() != 4 && v.size() != 9)
-    throw InputError("--intrinsics: expected fx,fy,cx,cy or fx,fy,cx,cy,k1,k2,p1,p2,k3, got " +
-                     std::to_string(v.size()) + " numbers");
+  const std::vector<double> v = scenes::ParseDoubleList(text, "--intrinsics", {4, 9});
   if (!(v[0] > 0) || !(v[1] > 0)) throw InputError("--intrinsics: focal lengths must be positive");
   if (!(v[2] > 0) || !(v[3] > 0))
     throw InputError("--intrinsics: the principal point must lie inside the image");
@@ -209,14 +200,17 @@ core::Intrinsics ParseIntrinsicsOption(const std::string& text) {
   K.fx_px = v[0], K.fy_px = v[1], K.cx_px = v[2], K.cy_px = v[3];
   K.k1 = K.k2 = K.p1 = K.p2 = K.k3 = 0;
   if (v.size() == 9) K.k1 = v[4], K.k2 = v[5], K.p1 = v[6], K.p2 = v[7], K.k3 = v[8];
+  // the rest once the image size is known (OpenCloud, OpenDepthPng); the size is a stand-in
+  K.width_px = K.height_px = scenes::kMaxImageSidePx;
+  Checked(K, "--intrinsics");
   return K;
 }
 
 Eigen::Vector3d ParseGravityOption(const std::string& text) {
-  const std::vector<double> v = ParseNumbers(text, "--gravity");
-  if (v.size() != 3) throw InputError("--gravity: expected gx,gy,gz");
+  const std::vector<double> v = scenes::ParseDoubleList(text, "--gravity", {3});
   const Eigen::Vector3d g(v[0], v[1], v[2]);
-  if (!(g.norm() > 0) || !g.allFinite()) throw InputError("--gravity: must be a non-zero vector");
+  if (const std::string why = core::GravityProblem(g); !why.empty())
+    throw InputError("--gravity: " + why);
   return g;
 }
 
@@ -235,19 +229,13 @@ std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd, core::I
     K.width_px = static_cast<int>(data.width), K.height_px = static_cast<int>(data.height);
     frame.grid_width_px = K.width_px, frame.grid_height_px = K.height_px;
   } else if (!size.empty()) {
-    const auto x = size.find('x');
-    const std::vector<double> wh =
-        x == std::string::npos ? std::vector<double>{}
-                               : std::vector<double>{ParseNumbers(size.substr(0, x), "--size")[0],
-                                                     ParseNumbers(size.substr(x + 1), "--size")[0]};
-    if (wh.size() != 2 || !(wh[0] >= 1) || !(wh[1] >= 1))
-      throw InputError("--size: expected WxH, e.g. 224x172");
-    K.width_px = static_cast<int>(wh[0]), K.height_px = static_cast<int>(wh[1]);
+    const scenes::ImageSize wh = scenes::ParseImageSize(size, "--size");
+    K.width_px = wh.width_px, K.height_px = wh.height_px;
   } else {
     K.width_px = static_cast<int>(std::ceil(2 * K.cx_px));
     K.height_px = static_cast<int>(std::ceil(2 * K.cy_px));
   }
-  frame.intrinsics = K;
+  frame.intrinsics = Checked(K, "--intrinsics");
   frame.points.resize(data.points);
   const auto& x = data.columns.at("x");
   const auto& y = data.columns.at("y");
@@ -268,6 +256,8 @@ std::unique_ptr<FrameSource> OpenDepthPng(const std::filesystem::path& png, doub
   } catch (const std::runtime_error& e) {
     throw InputError(e.what());
   }
+  K.width_px = image.width_px, K.height_px = image.height_px;
+  Checked(K, "--intrinsics");
   const eval::DepthGrid grid = eval::DepthGridOf(image, K, 1.0 / depth_scale);
   return std::make_unique<CloudSource>(png.stem().string(),
                                        eval::FrameOfDepthGrid(grid, gravity_camera));

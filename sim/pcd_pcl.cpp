@@ -41,8 +41,8 @@ float ReadScalar(const std::uint8_t* data, std::uint8_t datatype) {
       return As<float>(data);
     case pcl::PCLPointField::FLOAT64:
       return As<double>(data);
-    default:
-      return 0.0f;
+    default:  // sim/pcd_reader.cpp lets no other type through
+      throw InputError("a PCD field of an unknown TYPE");
   }
 }
 

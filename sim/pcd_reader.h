@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "scenes/input_checks.h"
+
 namespace vwc::sim {
 
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// Bad input, as everywhere (scenes/input_checks.h): what() names the file or option.
+using InputError = scenes::InputError;
 
 struct PcdData {
   std::size_t width = 0;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenes/input_checks.h"
 #include "tests/eval/report_fixture.h"
 
 namespace vwc::eval {
@@ -101,6 +102,21 @@ TEST(Baseline, OtherSweepIsAnError) {
   const Baseline baseline = BaselineOf(run);
   run.frames_limit = 8;
   EXPECT_THROW(CompareToBaseline(run, baseline), std::runtime_error);
+}
+
+TEST(Baseline, ABaselineOfOtherScenesIsAnError) {
+  // issue 13: it passed with "0 values compared"
+  Report run = TwoScenes(90);
+  Baseline baseline = BaselineOf(run);
+  baseline.values = {{"corridor", baseline.values.begin()->second}};  // another scene's figures
+  try {
+    CompareToBaseline(run, baseline);
+    FAIL() << "a baseline sharing no value with the run passed";
+  } catch (const scenes::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "baseline: none of this run's scenes, methods or recordings is in it (0 values "
+                 "compared); a baseline for other scenes?");
+  }
 }
 
 TEST(Baseline, ScenesMissingOnEitherSideAreNotes) {

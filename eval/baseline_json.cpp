@@ -1,0 +1,130 @@
+// The baseline file (eval/baseline.h): the metrics it holds and its JSON, read through the
+// checked reader of eval/json_file.h. Apart from the comparison so that the JSON side builds alone
+// (the fuzz target tests/fuzz/fuzz_json.cpp).
+#include <cmath>
+#include <stdexcept>
+
+#include "eval/baseline.h"
+#include "eval/json_file.h"
+
+namespace vwc::eval {
+
+using nlohmann::json;
+
+const std::vector<BaselineMetric>& BaselineMetrics() {
+  // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame; with the
+  // device's timing the missed warnings by one frame and the closest warning come 2 cm nearer
+  static const std::vector<BaselineMetric> metrics = {
+      {"floor_iou", true, 0.01},
+      {"floor_f1", true, 0.01},
+      {"obstacle_recall", true, 0.01},
+      {"obstacle_recall_2m", true, 0.01},
+      {"cph_error_m", false, 0.02},
+      {"missed_warnings", false, 1},
+      {"false_warnings", false, 1},
+      {"timed_missed_warnings", false, 1, true},
+      {"min_distance_at_warning_m", true, 0.02, true},
+  };
+  return metrics;
+}
+
+const std::vector<std::string>& RealBaselineMetrics() {
+  static const std::vector<std::string> metrics = {"floor_iou", "floor_precision", "floor_recall"};
+  return metrics;
+}
+
+const BaselineMetric* FindBaselineMetric(const std::string& name) {
+  for (const BaselineMetric& m : BaselineMetrics())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
+bool IsRealBaselineMetric(const std::string& name) {
+  for (const std::string& m : RealBaselineMetrics())
+    if (m == name) return true;
+  return false;
+}
+
+json ToJson(const Baseline& b) {
+  json scenes = json::object();
+  for (const auto& [scene, methods] : b.values)
+    for (const auto& [method, metrics] : methods)
+      for (const auto& [name, value] : metrics)
+        scenes[scene][method][name] = value ? json(*value) : json();
+  json out = {{"comment",
+               "vwc eval regression baseline: written by `vwc eval --write-baseline`; a run of "
+               "the same frames, seed and seeds fails (exit 3) when a metric is worse than its "
+               "value by more than its tolerance"},
+              {"frames_limit", b.frames_limit},
+              {"seed", b.seed},
+              {"seeds", b.seeds},
+              {"timing", b.timing},
+              {"tolerance", b.tolerance},
+              {"scenes", scenes}};
+  if (!b.real.empty()) {
+    json real = json::object();
+    for (const auto& [recording, methods] : b.real)
+      for (const auto& [method, metrics] : methods)
+        for (const auto& [name, value] : metrics)
+          real[recording][method][name] = value ? json(*value) : json();
+    out["real"] = real;
+  }
+  if (!b.sensor_ablation.is_null()) out["sensor_ablation"] = b.sensor_ablation;
+  return out;
+}
+
+namespace {
+
+// A metric's value: a number, or null where the baseline run had none.
+std::optional<double> MetricValue(const JsonIn& v) {
+  if (v.value.is_null()) return std::nullopt;
+  return v.Number();
+}
+
+// scene (or recording) -> method -> metric -> value, each name checked by `known`.
+template <typename Known>
+void ReadValues(
+    const JsonIn& table, Known known,
+    std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>>&
+        out) {
+  if (!table.value.is_object()) table.Fail("expected an object");
+  for (const auto& [scene, methods] : table.value.items()) {
+    const JsonIn m = table.At(scene.c_str());
+    if (!methods.is_object()) m.Fail("expected an object of methods");
+    for (const auto& [method, metrics] : methods.items()) {
+      const JsonIn values = m.At(method.c_str());
+      if (!metrics.is_object()) values.Fail("expected an object of metrics");
+      for (const auto& [name, value] : metrics.items()) {
+        if (!known(name)) values.At(name.c_str()).Fail("unknown metric");
+        out[scene][method][name] = MetricValue(values.At(name.c_str()));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Baseline BaselineFromJson(const json& j, const std::filesystem::path& file) {
+  const JsonIn top{j, file, ""};
+  Baseline b;
+  b.frames_limit = static_cast<int>(top.At("frames_limit").Integer(0, 1'000'000'000));
+  b.seed = top.At("seed").Unsigned();
+  b.seeds = static_cast<int>(top.At("seeds").Integer(1, 1'000'000));
+  // older baselines have no timed metrics
+  if (top.Has("timing")) b.timing = top.At("timing").String();
+  if (top.Has("sensor_ablation")) b.sensor_ablation = j.at("sensor_ablation");
+  const JsonIn tolerance = top.At("tolerance");
+  if (!tolerance.value.is_object()) tolerance.Fail("expected an object");
+  for (const auto& [name, tol] : tolerance.value.items()) {
+    if (!FindBaselineMetric(name)) tolerance.At(name.c_str()).Fail("unknown metric");
+    b.tolerance[name] = tolerance.At(name.c_str()).Number(1e9);
+  }
+  ReadValues(
+      top.At("scenes"), [](const std::string& name) { return FindBaselineMetric(name) != nullptr; },
+      b.values);
+  // older baselines have no real recordings
+  if (top.Has("real")) ReadValues(top.At("real"), IsRealBaselineMetric, b.real);
+  return b;
+}
+
+}  // namespace vwc::eval
