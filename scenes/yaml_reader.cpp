@@ -1,6 +1,7 @@
 #include "scenes/yaml_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -44,6 +45,32 @@ std::string JoinChoices(const std::vector<std::string_view>& words) {
 // looks like a number ("?" is yaml-cpp's tag of a plain scalar).
 bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
+// The line (1-based) where a second document starts, 0 if there is none: a `---` after content,
+// or content after a `...` (markers are three dashes or dots at the start of a line, then a blank
+// or the line's end; YAML allows them nowhere else at column 0).
+int SecondDocumentLine(std::string_view text) {
+  bool content = false, ended = false;
+  int line_no = 0;
+  for (std::size_t start = 0; start < text.size(); ++line_no) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    const std::string_view head = line.substr(0, 3);
+    const bool marker = (head == "---" || head == "...") &&
+                        (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])));
+    // content: anything but blanks, a comment, or a directive before the first document
+    const std::string_view rest = marker ? line.substr(3) : line;
+    const std::size_t first = rest.find_first_not_of(" \t\r");
+    const bool has_content = first != std::string_view::npos && rest[first] != '#' &&
+                             !(!content && !marker && rest[0] == '%');
+    if (marker && head == "---" && content) return line_no + 1;
+    if (marker && head == "...") ended = content;
+    if (!marker && has_content && ended) return line_no + 1;
+    if (!(marker && head == "...")) content |= has_content;
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::string ErrorMessage(const std::filesystem::path& file, int line, int column,
@@ -64,13 +91,12 @@ YamlNode::YamlNode(YAML::Node node, std::string field,
 YamlNode YamlNode::Parse(const std::string& text, const std::filesystem::path& file_name) {
   auto file = std::make_shared<const std::filesystem::path>(file_name);
   try {
-    // one document per file: a second one (after ---) would be silently ignored
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      throw SceneError(ErrorMessage(file_name, documents[1].Mark().line + 1,
-                                    documents[1].Mark().column + 1, "document",
-                                    "a second YAML document; a file holds one"));
-    const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
+    // one document per file: a second one (after ---) would be silently ignored. Found in the
+    // text: yaml-cpp 0.7's LoadAll loops for ever on a lone ',' (found by tests/fuzz)
+    if (const int line = SecondDocumentLine(text); line > 0)
+      throw SceneError(
+          ErrorMessage(file_name, line, 1, "document", "a second YAML document; a file holds one"));
+    const YAML::Node root = YAML::Load(text);
     return YamlNode(root, "", file, root.Mark());
   } catch (const YAML::ParserException& e) {
     // YAML syntax errors carry their own position

@@ -188,7 +188,12 @@ TEST(SceneChecks, TaggedStringsAreNotNumbers) {
 TEST(SceneChecks, ASecondDocumentIsAnError) {
   // it was silently ignored
   EXPECT_EQ(SceneErrorOf("duration_s: 10\nobjects: []\n" + kTrajectory + "---\nduration_s: 5\n"),
-            "s.yaml:5:1: document: a second YAML document; a file holds one");
+            "s.yaml:4:1: document: a second YAML document; a file holds one");  // at its ---
+  // markers around the one document are fine
+  EXPECT_EQ(SceneErrorOf("%YAML 1.2\n---\nduration_s: 10\nobjects: []\n" + kTrajectory + "...\n"),
+            "");
+  // a lone ',' made yaml-cpp's LoadAll loop for ever, allocating (found by fuzz_scene_yaml)
+  EXPECT_EQ(SceneErrorOf(","), "s.yaml:1:1: document: expected a map, got nothing");
 }
 
 TEST(SceneChecks, TableLegsMustFitUnderTheTop) {
