@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev libglm-dev libopenal-dev libopenal-data libimgui-dev libglfw3-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libsndfile1-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,79 @@
+# The parsers under AddressSanitizer + UndefinedBehaviorSanitizer, built with clang on their own
+# (issue 13): a libFuzzer target per reader and the parsers' tests. Only the readers of untrusted
+# input are instrumented, to keep CI's time small; the rest of vwc is not linked in.
+# Configured by scripts/fuzz.sh:  cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
+cmake_minimum_required(VERSION 3.25)
+project(vwc_fuzz LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "tests/fuzz needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+get_filename_component(VWC_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+
+find_package(MPI COMPONENTS C REQUIRED)  # Debian 12: PCL's config needs MPI::MPI_C
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(PCL REQUIRED COMPONENTS common io)
+find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)
+
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+# the readers of untrusted input, with coverage for libFuzzer (harmless without it)
+add_library(vwc_parsers STATIC
+  ${VWC_ROOT}/scenes/scene.cpp
+  ${VWC_ROOT}/scenes/trajectory.cpp
+  ${VWC_ROOT}/scenes/builders.cpp
+  ${VWC_ROOT}/scenes/scene_file.cpp
+  ${VWC_ROOT}/scenes/mesh_import.cpp
+  ${VWC_ROOT}/scenes/module.cpp
+  ${VWC_ROOT}/scenes/yaml_reader.cpp
+  ${VWC_ROOT}/scenes/input_checks.cpp
+  ${VWC_ROOT}/core/intrinsics.cpp
+  ${VWC_ROOT}/eval/json_file.cpp
+  ${VWC_ROOT}/eval/baseline_json.cpp
+  ${VWC_ROOT}/eval/depth_png.cpp
+  ${VWC_ROOT}/sim/pcd_reader.cpp
+)
+target_include_directories(vwc_parsers PUBLIC ${VWC_ROOT})
+target_include_directories(vwc_parsers SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_compile_options(vwc_parsers PUBLIC ${SANITIZE} PRIVATE -fsanitize=fuzzer-no-link -Wall
+                       -Wextra -Werror)
+target_link_options(vwc_parsers PUBLIC -fsanitize=address,undefined)
+target_link_libraries(vwc_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
+                      PNG::PNG ${CMAKE_DL_LIBS})
+target_compile_definitions(vwc_parsers PRIVATE
+  VWC_SCENE_LIBRARY_DIR="${VWC_ROOT}/scenes/library"
+  VWC_MODULE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# PCL's reader, opened by sim/pcd_reader.cpp as in vwc (PCL itself is not instrumented)
+add_library(vwc_pcd_pcl MODULE ${VWC_ROOT}/sim/pcd_pcl.cpp)
+target_include_directories(vwc_pcd_pcl PRIVATE ${VWC_ROOT})
+target_include_directories(vwc_pcd_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_options(vwc_pcd_pcl PRIVATE ${SANITIZE})
+target_link_options(vwc_pcd_pcl PRIVATE -fsanitize=address,undefined)
+target_link_libraries(vwc_pcd_pcl PRIVATE ${PCL_IO_LIBRARIES})
+add_dependencies(vwc_parsers vwc_pcd_pcl)
+
+foreach(target fuzz_scene_yaml fuzz_mesh fuzz_pcd fuzz_json fuzz_cli_numbers)
+  add_executable(${target} ${target}.cpp)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${target} PRIVATE vwc_parsers)
+endforeach()
+
+# the parsers' own tests, under the same sanitizers
+add_executable(vwc_parser_san_tests
+  ${VWC_ROOT}/tests/scenes/hostile_input_test.cpp
+  ${VWC_ROOT}/tests/scenes/trajectory_test.cpp
+  ${VWC_ROOT}/tests/scenes/builders_test.cpp
+  ${VWC_ROOT}/tests/eval/json_input_test.cpp
+)
+target_compile_definitions(vwc_parser_san_tests PRIVATE VWC_SOURCE_DIR="${VWC_ROOT}")
+target_link_libraries(vwc_parser_san_tests PRIVATE vwc_parsers GTest::gtest_main)
