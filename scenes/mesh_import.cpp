@@ -195,7 +195,7 @@ PlyHeader ReadPlyHeader(const std::filesystem::path& path, std::string_view text
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "end_header") {
       if (!has_format) Fail(path, where, "format: missing");
-      h.body = start;
+      h.body = std::min(start, text.size());  // end_header may end the file without a newline
       return h;
     }
     if (w[0] == "format") {

@@ -71,6 +71,57 @@ int SecondDocumentLine(std::string_view text) {
   return 0;
 }
 
+// Where a quoted scalar opens that never closes (yaml-cpp 0.7 lets it run to the end of the file,
+// swallowing every later key, and the error then names one of those as missing): {line, column}
+// of the quote, 1-based, or {0, 0}. A quote opens a scalar only where a value starts (after ": ",
+// "- ", "[", "{", "," or at a line's first non-blank), as in YAML; comments are skipped.
+std::pair<int, int> UnclosedQuote(std::string_view text) {
+  char quote = 0;  // the open quote, 0 outside one
+  int line = 1, column = 0, open_line = 0, open_column = 0;
+  char before = '\n';  // the last character outside a quote that is not a blank
+  bool comment = false, blank_before = true;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line, column = 0, comment = false;
+      if (!quote) before = '\n', blank_before = true;
+      continue;
+    }
+    if (comment) continue;
+    if (quote == '"') {
+      if (c == '\\')
+        ++i, ++column;  // an escape: the next character is part of the scalar
+      else if (c == '"')
+        quote = 0, before = '"';
+      continue;
+    }
+    if (quote == '\'') {
+      if (c == '\'' && i + 1 < text.size() && text[i + 1] == '\'')
+        ++i, ++column;  // '' is a '
+      else if (c == '\'')
+        quote = 0, before = '\'';
+      continue;
+    }
+    if (c == ' ' || c == '\t') {
+      blank_before = true;
+      continue;
+    }
+    if (c == '#' && blank_before) {
+      comment = true;
+      continue;
+    }
+    const bool value_start = before == '\n' || before == '[' || before == '{' || before == ',' ||
+                             ((before == ':' || before == '-' || before == '?') && blank_before);
+    if ((c == '"' || c == '\'') && value_start) {
+      quote = c, open_line = line, open_column = column;
+      continue;
+    }
+    before = c, blank_before = false;
+  }
+  return quote ? std::pair{open_line, open_column} : std::pair{0, 0};
+}
+
 }  // namespace
 
 std::string ErrorMessage(const std::filesystem::path& file, int line, int column,
@@ -96,6 +147,10 @@ YamlNode YamlNode::Parse(const std::string& text, const std::filesystem::path& f
     if (const int line = SecondDocumentLine(text); line > 0)
       throw SceneError(
           ErrorMessage(file_name, line, 1, "document", "a second YAML document; a file holds one"));
+    if (const auto [line, column] = UnclosedQuote(text); line > 0)
+      throw SceneError(ErrorMessage(file_name, line, column, "syntax",
+                                    "a quote that is never closed (it would take in the rest of "
+                                    "the file)"));
     const YAML::Node root = YAML::Load(text);
     return YamlNode(root, "", file, root.Mark());
   } catch (const YAML::ParserException& e) {

@@ -170,6 +170,11 @@ TEST(ParseMesh, BrokenPlyFilesAreErrorsNotCrashes) {
   // a header that lies about its vertex count (VTK printed 3 million lines of log)
   EXPECT_EQ(MeshError(PlyHeader("binary_little_endian", 3000000, 0), "m.ply"),
             "m.ply: element vertex: the file is too short for its 3000000 items");
+  // end_header as the file's last bytes, without a newline (an out_of_range found by fuzz_mesh)
+  EXPECT_EQ(MeshError("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
+                      "y\nproperty float z\nend_header",
+                      "m.ply"),
+            "m.ply: element vertex: the file is too short for its 1 items");
   // an index out of range
   EXPECT_EQ(MeshError(PlyHeader("ascii", 3, 1) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 99999\n", "m.ply"),
             "m.ply:element face 0: vertex index 99999 out of range (3 vertices, counted from 0)");
@@ -194,6 +199,18 @@ TEST(SceneChecks, ASecondDocumentIsAnError) {
             "");
   // a lone ',' made yaml-cpp's LoadAll loop for ever, allocating (found by fuzz_scene_yaml)
   EXPECT_EQ(SceneErrorOf(","), "s.yaml:1:1: document: expected a map, got nothing");
+}
+
+TEST(SceneChecks, AnUnclosedQuoteIsNamedAsSuch) {
+  // it swallowed the rest of the file and the message said "duration_s: missing required field"
+  EXPECT_EQ(SceneErrorOf("name: \"abc\nduration_s: 10\nobjects: []\n" + kTrajectory),
+            "s.yaml:1:7: syntax: a quote that is never closed (it would take in the rest of the "
+            "file)");
+  // quotes inside a plain text, doubled single quotes and quotes in comments are not openings
+  EXPECT_EQ(SceneErrorOf("description: It's here # don't\nname: 'a''b'\nduration_s: 10\n"
+                         "objects: []\n" +
+                         kTrajectory),
+            "");
 }
 
 TEST(SceneChecks, TableLegsMustFitUnderTheTop) {
