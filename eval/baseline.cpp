@@ -168,11 +168,14 @@ void AblationNotes(const Report& report, const Baseline& b, BaselineComparison& 
 
 }  // namespace
 
-BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
-  if (b.frames_limit != report.frames_limit || b.seed != report.seed || b.seeds != report.seeds)
+void CheckSweep(const Baseline& b, int frames_limit, std::uint64_t seed, int seeds) {
+  if (b.frames_limit != frames_limit || b.seed != seed || b.seeds != seeds)
     throw std::runtime_error("baseline: written for " + SweepText(b.frames_limit, b.seed, b.seeds) +
-                             ", this run is " +
-                             SweepText(report.frames_limit, report.seed, report.seeds));
+                             ", this run is " + SweepText(frames_limit, seed, seeds));
+}
+
+BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
+  CheckSweep(b, report.frames_limit, report.seed, report.seeds);
   BaselineComparison c;
   // the timed metrics hold for the timing profile they were measured with
   const bool same_timing = b.timing == report.timing_profile;

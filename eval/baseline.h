@@ -77,5 +77,8 @@ struct BaselineComparison {
 // measured on another sweep (frames, seed or seeds differ): its figures would not apply; and
 // scenes::InputError when it shares no value with the run (a baseline of other scenes).
 BaselineComparison CompareToBaseline(const Report& report, const Baseline& baseline);
+// The first of those checks alone, for a run not yet made: throws std::runtime_error when the
+// baseline was measured with other frames, seed or seeds.
+void CheckSweep(const Baseline& baseline, int frames_limit, std::uint64_t seed, int seeds);
 
 }  // namespace vwc::eval

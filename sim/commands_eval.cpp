@@ -220,6 +220,8 @@ int RunEval(const EvalCliOptions& o) {
   CheckReplaceableDir(o.report_dir);  // before the work, not after it
   std::optional<eval::Baseline> baseline;
   if (!o.baseline.empty()) baseline = LoadBaseline(o.baseline);
+  // a baseline of another sweep would fail only after the whole run
+  if (baseline) eval::CheckSweep(*baseline, options.frames, options.seed, options.seeds);
   // the scenes: as named, the §5.1 scenes for --thesis, else the whole library
   std::vector<std::string> names = o.scenes;
   if (names.empty() && o.thesis) names = eval::ThesisScenes();

@@ -172,6 +172,16 @@ TEST_F(HostileInput, DeepJsonBaselinesFailBeforeTheRun) {
                 typed.string() + ": frames_limit: expected a number", Out());
 }
 
+TEST_F(HostileInput, ABaselineOfAnotherSweepFailsBeforeTheRun) {
+  // eval/baseline_ci.json is of --frames 8: a --frames 1 run learnt so only at its end
+  const std::string baseline = std::string(VWC_SOURCE_DIR) + "/eval/baseline_ci.json";
+  ExpectRefused(
+      RunVwc("eval empty_room --frames 1 --baseline " + baseline + " --report " + Out().string()),
+      "baseline: written for --frames 8 --seed 1 --seeds 1, this run is --frames 1 "
+      "--seed 1 --seeds 1",
+      Out());
+}
+
 TEST_F(HostileInput, ScenesFromDevicesAreRefused) {
   // /dev/zero as a scene ran up to the memory limit
   ExpectRefused(RunVwc("run /dev/zero --out " + Out().string()),
