@@ -47,6 +47,9 @@ nlohmann::ordered_json ParseJsonText(std::string_view text, const std::filesyste
     const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
     throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": syntax: not valid JSON (" + ParseErrorWhat(e.what()) + ")");
+  } catch (const nlohmann::json::out_of_range&) {
+    // 1e400 and the like (found by fuzz_json): nlohmann throws this one, not a parse_error
+    throw InputError(name + ": syntax: a number too large for a double");
   }
 }
 

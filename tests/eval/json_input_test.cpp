@@ -34,6 +34,12 @@ TEST(ParseJsonText, SyntaxErrorsAreLocatedWithoutTheBytesRead) {
             "literal)");
 }
 
+TEST(ParseJsonText, NumbersBeyondADoubleAreErrors) {
+  // nlohmann's out_of_range.406 escaped every handler (found by fuzz_json)
+  EXPECT_EQ(MessageOf([] { ParseJsonText("[1e400]", "f.json"); }),
+            "f.json: syntax: a number too large for a double");
+}
+
 TEST(ParseJsonText, DeepNestingIsRefusedBeforeParsing) {
   // the campaign's 100 000-deep array overflowed the stack
   EXPECT_EQ(MessageOf([] { ParseJsonText(std::string(100000, '['), "f.json"); }),
