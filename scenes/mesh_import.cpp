@@ -357,7 +357,11 @@ TriangleMesh ReadPly(const std::filesystem::path& path, std::string_view text) {
                    std::to_string(kMaxPolygonVertices) + ")");
         for (int i = 0; i < static_cast<int>(n); ++i) {
           const double x = body.Next(p.size, p.is_float, p.is_signed, where);
-          if (k == indices) corners.push_back(static_cast<std::int64_t>(x));
+          if (k != indices) continue;
+          // a whole number a vertex count can reach, before any cast (ascii gives any double)
+          if (!(x >= -1 && x <= static_cast<double>(kMaxMeshVertices)) || x != std::floor(x))
+            Fail(path, "", where + ": '" + ShortNumber(x) + "' is not a vertex index");
+          corners.push_back(static_cast<std::int64_t>(x));
         }
       }
       if (is_vertex) b.AddVertex(v[0], v[1], v[2], where);

@@ -175,6 +175,9 @@ TEST(ParseMesh, BrokenPlyFilesAreErrorsNotCrashes) {
                       "y\nproperty float z\nend_header",
                       "m.ply"),
             "m.ply: element vertex: the file is too short for its 1 items");
+  // an ascii index beyond any integer (undefined behaviour in its cast, found by fuzz_mesh)
+  EXPECT_EQ(MeshError(PlyHeader("ascii", 3, 1) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 6.6e22\n", "m.ply"),
+            "m.ply: element face 0: '6.6e+22' is not a vertex index");
   // an index out of range
   EXPECT_EQ(MeshError(PlyHeader("ascii", 3, 1) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 99999\n", "m.ply"),
             "m.ply:element face 0: vertex index 99999 out of range (3 vertices, counted from 0)");
