@@ -1,12 +1,15 @@
 #include "scenes/yaml_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::scenes {
@@ -25,7 +28,7 @@ std::string FormatNumber(double v) {
 std::string OneLine(std::string_view text) {
   std::string s(text);
   std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
+  return Printable(s, 512);
 }
 
 // "a, b or c" for messages that list the accepted words.
@@ -38,16 +41,85 @@ std::string JoinChoices(const std::vector<std::string_view>& words) {
   return s;
 }
 
-// A plain (unquoted) scalar: quoted text is a string even when it looks like a number.
-bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+// A plain scalar, untagged and unquoted: quoted text, or `!!str 15`, is a string even when it
+// looks like a number ("?" is yaml-cpp's tag of a plain scalar).
+bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
-std::optional<double> ParseNumber(const std::string& text) {
-  double value = 0;
-  const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
-  return value;
+// The line (1-based) where a second document starts, 0 if there is none: a `---` after content,
+// or content after a `...` (markers are three dashes or dots at the start of a line, then a blank
+// or the line's end; YAML allows them nowhere else at column 0).
+int SecondDocumentLine(std::string_view text) {
+  bool content = false, ended = false;
+  int line_no = 0;
+  for (std::size_t start = 0; start < text.size(); ++line_no) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    const std::string_view head = line.substr(0, 3);
+    const bool marker = (head == "---" || head == "...") &&
+                        (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])));
+    // content: anything but blanks, a comment, or a directive before the first document
+    const std::string_view rest = marker ? line.substr(3) : line;
+    const std::size_t first = rest.find_first_not_of(" \t\r");
+    const bool has_content = first != std::string_view::npos && rest[first] != '#' &&
+                             !(!content && !marker && rest[0] == '%');
+    if (marker && head == "---" && content) return line_no + 1;
+    if (marker && head == "...") ended = content;
+    if (!marker && has_content && ended) return line_no + 1;
+    if (!(marker && head == "...")) content |= has_content;
+  }
+  return 0;
+}
+
+// Where a quoted scalar opens that never closes (yaml-cpp 0.7 lets it run to the end of the file,
+// swallowing every later key, and the error then names one of those as missing): {line, column}
+// of the quote, 1-based, or {0, 0}. A quote opens a scalar only where a value starts (after ": ",
+// "- ", "[", "{", "," or at a line's first non-blank), as in YAML; comments are skipped.
+std::pair<int, int> UnclosedQuote(std::string_view text) {
+  char quote = 0;  // the open quote, 0 outside one
+  int line = 1, column = 0, open_line = 0, open_column = 0;
+  char before = '\n';  // the last character outside a quote that is not a blank
+  bool comment = false, blank_before = true;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line, column = 0, comment = false;
+      if (!quote) before = '\n', blank_before = true;
+      continue;
+    }
+    if (comment) continue;
+    if (quote == '"') {
+      if (c == '\\')
+        ++i, ++column;  // an escape: the next character is part of the scalar
+      else if (c == '"')
+        quote = 0, before = '"';
+      continue;
+    }
+    if (quote == '\'') {
+      if (c == '\'' && i + 1 < text.size() && text[i + 1] == '\'')
+        ++i, ++column;  // '' is a '
+      else if (c == '\'')
+        quote = 0, before = '\'';
+      continue;
+    }
+    if (c == ' ' || c == '\t') {
+      blank_before = true;
+      continue;
+    }
+    if (c == '#' && blank_before) {
+      comment = true;
+      continue;
+    }
+    const bool value_start = before == '\n' || before == '[' || before == '{' || before == ',' ||
+                             ((before == ':' || before == '-' || before == '?') && blank_before);
+    if ((c == '"' || c == '\'') && value_start) {
+      quote = c, open_line = line, open_column = column;
+      continue;
+    }
+    before = c, blank_before = false;
+  }
+  return quote ? std::pair{open_line, open_column} : std::pair{0, 0};
 }
 
 }  // namespace
@@ -55,8 +127,8 @@ std::optional<double> ParseNumber(const std::string& text) {
 std::string ErrorMessage(const std::filesystem::path& file, int line, int column,
                          std::string_view field, std::string_view what) {
   std::ostringstream out;
-  out << file.string() << ':' << line << ':' << column << ": "
-      << (field.empty() ? std::string_view("document") : field) << ": " << OneLine(what);
+  out << Printable(file.string(), 256) << ':' << line << ':' << column << ": "
+      << (field.empty() ? std::string("document") : Printable(field, 128)) << ": " << OneLine(what);
   return out.str();
 }
 
@@ -70,6 +142,15 @@ YamlNode::YamlNode(YAML::Node node, std::string field,
 YamlNode YamlNode::Parse(const std::string& text, const std::filesystem::path& file_name) {
   auto file = std::make_shared<const std::filesystem::path>(file_name);
   try {
+    // one document per file: a second one (after ---) would be silently ignored. Found in the
+    // text: yaml-cpp 0.7's LoadAll loops for ever on a lone ',' (found by tests/fuzz)
+    if (const int line = SecondDocumentLine(text); line > 0)
+      throw SceneError(
+          ErrorMessage(file_name, line, 1, "document", "a second YAML document; a file holds one"));
+    if (const auto [line, column] = UnclosedQuote(text); line > 0)
+      throw SceneError(ErrorMessage(file_name, line, column, "syntax",
+                                    "a quote that is never closed (it would take in the rest of "
+                                    "the file)"));
     const YAML::Node root = YAML::Load(text);
     return YamlNode(root, "", file, root.Mark());
   } catch (const YAML::ParserException& e) {
@@ -79,11 +160,17 @@ YamlNode YamlNode::Parse(const std::string& text, const std::filesystem::path& f
 }
 
 YamlNode YamlNode::Load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(ErrorMessage(path, 1, 1, "file", "cannot be opened for reading"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path);
+  // a regular file within the limit (never /dev/zero or a FIFO), else an error at 1:1
+  std::string text;
+  try {
+    text = ReadBoundedFile(path, kMaxTextFileBytes);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    const std::string name = Printable(path.string(), 256) + ": ";
+    throw SceneError(ErrorMessage(path, 1, 1, "file",
+                                  what.rfind(name, 0) == 0 ? what.substr(name.size()) : what));
+  }
+  return Parse(text, path);
 }
 
 void YamlNode::Fail(std::string_view what) const {
@@ -103,7 +190,8 @@ std::string YamlNode::Describe() const {
   if (!node_.IsDefined() || node_.IsNull()) return "nothing";
   if (node_.IsMap()) return "a map";
   if (node_.IsSequence()) return "a list";
-  return "'" + node_.Scalar() + "'";
+  const std::string tag = node_.Tag() == "?" || node_.Tag() == "!" ? "" : " tagged " + node_.Tag();
+  return "'" + Printable(node_.Scalar()) + "'" + tag;
 }
 
 bool YamlNode::Has(std::string_view key) const {
@@ -179,11 +267,13 @@ void YamlNode::CheckBounds(double value, const Bounds& bounds) const {
 }
 
 double YamlNode::AsDouble(const Bounds& bounds) const {
-  const std::optional<double> value =
-      IsPlainScalar(node_) ? ParseNumber(node_.Scalar()) : std::nullopt;
-  if (!value) Fail("expected a number, got " + Describe());
-  CheckBounds(*value, bounds);
-  return *value;
+  double value = 0;
+  const NumberText scanned =
+      IsPlainScalar(node_) ? ScanDouble(node_.Scalar(), value) : NumberText::kNotANumber;
+  if (scanned == NumberText::kOutOfRange) Fail("a number beyond any sensible range");
+  if (scanned != NumberText::kOk) Fail("expected a number, got " + Describe());
+  CheckBounds(value, bounds);
+  return value;
 }
 
 int YamlNode::AsInt(const Bounds& bounds) const {
