@@ -61,14 +61,40 @@ void Assign(T& field, double v) {
     field = static_cast<T>(v);
 }
 
-struct Field {
+// One editable field of a parameter struct T: its name, range, kind, comment and accessors.
+template <typename T>
+struct FieldOf {
   const char* name;
   double min, max;
   bool integer;
   const char* comment;
-  double (*get)(const core::PipelineParams&);
-  void (*set)(core::PipelineParams&, double);
+  double (*get)(const T&);
+  void (*set)(T&, double);
 };
+using Field = FieldOf<core::PipelineParams>;
+using SensorField = FieldOf<renderer::SensorProfile>;
+
+// The table of `fields` for `value` beside `defaults`.
+template <typename T>
+std::vector<ParamValue> TableOf(const std::vector<FieldOf<T>>& fields, const T& value,
+                                const T& defaults) {
+  std::vector<ParamValue> table;
+  for (const FieldOf<T>& f : fields)
+    table.push_back({f.name, f.get(value), f.get(defaults), f.min, f.max, f.integer, f.comment});
+  return table;
+}
+
+// Sets the field `name` of `value`, clamped to its range; false for an unknown name.
+template <typename T>
+bool SetFieldOf(const std::vector<FieldOf<T>>& fields, T& value, const std::string& name,
+                double v) {
+  for (const FieldOf<T>& f : fields)
+    if (name == f.name) {
+      f.set(value, std::clamp(v, f.min, f.max));
+      return true;
+    }
+  return false;
+}
 
 // One entry per field: its path in core::PipelineParams, its range, its comment.
 #define VWC_FIELD(path, lo, hi, comment)                                                        \
@@ -133,15 +159,6 @@ const std::vector<Field>& Fields() {
 }
 
 #undef VWC_FIELD
-
-struct SensorField {
-  const char* name;
-  double min, max;
-  bool integer;
-  const char* comment;
-  double (*get)(const renderer::SensorProfile&);
-  void (*set)(renderer::SensorProfile&, double);
-};
 
 #define VWC_SENSOR_FIELD(path, lo, hi, comment)                                                   \
   SensorField {                                                                                   \
@@ -335,36 +352,20 @@ std::string Number(double v) {
 
 std::vector<ParamValue> ParamTable(const core::PipelineParams& params,
                                    const core::PipelineParams& defaults) {
-  std::vector<ParamValue> table;
-  for (const Field& f : Fields())
-    table.push_back({f.name, f.get(params), f.get(defaults), f.min, f.max, f.integer, f.comment});
-  return table;
+  return TableOf(Fields(), params, defaults);
 }
 
 bool SetParamField(core::PipelineParams& params, const std::string& name, double value) {
-  for (const Field& f : Fields())
-    if (name == f.name) {
-      f.set(params, std::clamp(value, f.min, f.max));
-      return true;
-    }
-  return false;
+  return SetFieldOf(Fields(), params, name, value);
 }
 
 std::vector<ParamValue> SensorParamTable(const renderer::SensorProfile& profile,
                                          const renderer::SensorProfile& defaults) {
-  std::vector<ParamValue> table;
-  for (const SensorField& f : SensorFields())
-    table.push_back({f.name, f.get(profile), f.get(defaults), f.min, f.max, f.integer, f.comment});
-  return table;
+  return TableOf(SensorFields(), profile, defaults);
 }
 
 bool SetSensorField(renderer::SensorProfile& profile, const std::string& name, double value) {
-  for (const SensorField& f : SensorFields())
-    if (name == f.name) {
-      f.set(profile, std::clamp(value, f.min, f.max));
-      return true;
-    }
-  return false;
+  return SetFieldOf(SensorFields(), profile, name, value);
 }
 
 // --- the recorded walk ---------------------------------------------------------------------------
