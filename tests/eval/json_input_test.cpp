@@ -7,20 +7,10 @@
 #include "eval/baseline.h"
 #include "eval/json_file.h"
 #include "scenes/input_checks.h"
+#include "tests/input_error_message.h"
 
 namespace vwc::eval {
 namespace {
-
-// The message of what `f` throws, or "" when it does not.
-template <typename F>
-std::string MessageOf(F&& f) {
-  try {
-    f();
-  } catch (const scenes::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string BaselineError(const std::string& text) {
   return MessageOf(

@@ -11,20 +11,10 @@
 #include "scenes/input_limits.h"
 #include "scenes/mesh_import.h"
 #include "scenes/scene_file.h"
+#include "tests/input_error_message.h"
 
 namespace vwc::scenes {
 namespace {
-
-// The message of what `f` throws, or "" when it does not.
-template <typename F>
-std::string MessageOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string MeshError(const std::string& bytes, const std::string& name) {
   return MessageOf([&] { ParseMesh(bytes, name); });
