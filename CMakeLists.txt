@@ -42,6 +42,7 @@ add_library(vwc_core
   core/pipeline.cpp
   core/polar_histogram.cpp
   core/warnings.cpp
+  core/hazard.cpp
   core/runtime.cpp
   core/virtual_clock_runtime.cpp
 )
@@ -123,6 +124,8 @@ add_library(vwc_eval
   eval/true_polar_histogram.cpp
   eval/metrics.cpp
   eval/timing_metrics.cpp
+  eval/hazard_metrics.cpp
+  eval/hazard_truth.cpp
   eval/runner.cpp
   eval/report.cpp
   eval/report_merge.cpp
@@ -240,6 +243,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/adaptive_ground_test.cpp
   tests/core/polar_histogram_test.cpp
   tests/core/warnings_test.cpp
+  tests/core/hazard_test.cpp
   tests/core/runtime_test.cpp
   tests/core/virtual_clock_runtime_test.cpp
   tests/core/plane_fit_test.cpp
@@ -272,6 +276,7 @@ add_dependencies(vwc_sim_tests vwc)
 vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/metrics_test.cpp
   tests/eval/timing_metrics_test.cpp
+  tests/eval/hazard_truth_test.cpp
   tests/eval/true_polar_histogram_test.cpp
   tests/eval/baseline_test.cpp
   tests/eval/report_test.cpp

@@ -22,7 +22,7 @@ FrameResult RunPipeline(const SensorFrame& frame, const PipelineParams& params,
                         FloorTracker* tracker) {
   // the lockstep driver without warning modules: the same stage code as the runtime (§3.4)
   FloorTracker fresh;
-  LockstepDriver driver({}, DetectGroundStage(params.ground, tracker ? tracker : &fresh),
+  LockstepDriver driver({}, DetectGroundStage(params.ground, tracker ? tracker : &fresh, params.hazard),
                         params.cph);
   return driver.Step(frame);
 }

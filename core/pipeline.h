@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/ground_detection.h"
+#include "core/hazard.h"
 #include "core/polar_histogram.h"
 #include "core/warnings.h"
 
@@ -11,13 +12,16 @@ namespace vwc::core {
 struct PipelineParams {
   GroundDetectionParams ground;
   PolarHistogramParams cph;
+  HazardParams hazard;  // beyond the thesis: where the floor ahead ends (core/hazard.h)
 };
 
 struct FrameResult {
   GroundDetectionResult ground;
   PolarHistogram cph;
   DeviceState device;
+  Hazard hazard;  // the floor's end ahead (core/hazard.h)
   double cph_ms = 0;
+  double hazard_ms = 0;
 };
 
 // Where the device looks at time_s (heading from the optical axis, translation removed).

@@ -44,7 +44,7 @@ PolarHistogram ConservativePolarHistogram::Compute() {
 
 WarningStageResult RunWarningStage(ConservativePolarHistogram& detector,
                                    std::vector<Eigen::Vector3f> obstacles_gl,
-                                   const DeviceState& device,
+                                   const DeviceState& device, const Hazard& hazard,
                                    const std::vector<WarningModule*>& modules) {
   WarningStageResult result;
   // the object detector: the Conservative Polar Histogram of the obstacles (§3.3.1)
@@ -55,6 +55,8 @@ WarningStageResult RunWarningStage(ConservativePolarHistogram& detector,
   result.cph_ms = MillisecondsSince(start);
   // each warning module in turn (§3.4.3, Listing 3.6)
   for (WarningModule* module : modules) module->Warn(result.cph.centroids, device);
+  // then where the floor ahead ends (core/hazard.h)
+  for (WarningModule* module : modules) module->WarnHazard(hazard, device);
   return result;
 }
 
@@ -188,6 +190,7 @@ std::optional<GroundSnapshot> GroundDetectionWorker::SnapshotNewerThan(
   snapshot.timestamp_s = result_timestamp_s_;
   snapshot.obstacles_gl = result_->ground.obstacles_gl;
   snapshot.device = result_->device;
+  snapshot.hazard = result_->hazard;
   return snapshot;
 }
 
@@ -247,7 +250,8 @@ void WarningWorker::Run() {
     if (std::optional<GroundSnapshot> snapshot = ground_.SnapshotNewerThan(last_sequence)) {
       last_sequence = snapshot->sequence;
       // one warning cycle: the CPH, then every warning module (§3.4.3)
-      RunWarningStage(detector_, std::move(snapshot->obstacles_gl), snapshot->device, modules_);
+      RunWarningStage(detector_, std::move(snapshot->obstacles_gl), snapshot->device,
+                      snapshot->hazard, modules_);
       {
         std::lock_guard delivered_lock(mutex_);
         ++cycles_;
@@ -285,11 +289,13 @@ FrameResult LockstepDriver::Step(const SensorFrame& frame) {
   GroundStageResult ground = stage_(frame);
   // the Warning worker's cycle (§3.4.3)
   WarningStageResult warning =
-      RunWarningStage(detector_, ground.ground.obstacles_gl, ground.device, modules_);
+      RunWarningStage(detector_, ground.ground.obstacles_gl, ground.device, ground.hazard, modules_);
   FrameResult result;
   result.ground = std::move(ground.ground);
   result.cph = std::move(warning.cph);
   result.device = ground.device;
+  result.hazard = ground.hazard;
+  result.hazard_ms = ground.hazard_ms;
   result.cph_ms = warning.cph_ms;
   return result;
 }

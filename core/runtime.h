@@ -22,6 +22,7 @@
 #include "core/ground_detection.h"
 #include "core/pipeline.h"
 #include "core/polar_histogram.h"
+#include "core/hazard.h"
 #include "core/sensor_frame.h"
 #include "core/warnings.h"
 
@@ -33,25 +34,33 @@ namespace vwc::core {
 struct GroundStageResult {
   GroundDetectionResult ground;  // obstacles_gl in the translated OpenGL world frame
   DeviceState device;            // time_s = the frame's timestamp
+  Hazard hazard;                 // where the floor ahead ends (core/hazard.h), beyond the thesis
+  double hazard_ms = 0;          // wall-clock time of DetectHazard
 };
 
 // The ground stage as the runtime calls it; injected, so the runtime runs with any detector.
 using GroundStage = std::function<GroundStageResult(const SensorFrame&)>;
 
-// The thesis' ground stage: DetectGround, then DeviceStateOf (core/pipeline.h). Inline, so that
+// The thesis' ground stage: DetectGround, then DeviceStateOf (core/pipeline.h), then the floor's
+// end ahead (DetectHazard, beyond the thesis, with `hazard`). Inline, so that
 // only the code that uses it links the detector. The stage owns the floor tracker of the methods
 // that carry the floor between frames (core/adaptive_ground.h), or uses the caller's `tracker`
 // (not owned; it must outlive the stage). Copies of a stage share its tracker: one stage, one
 // frame sequence.
 inline GroundStage DetectGroundStage(GroundDetectionParams params = {},
-                                     FloorTracker* tracker = nullptr) {
+                                     FloorTracker* tracker = nullptr, HazardParams hazard = {}) {
   std::shared_ptr<FloorTracker> owned = tracker ? nullptr : std::make_shared<FloorTracker>();
-  return [params, owned, tracker](const SensorFrame& frame) {
+  return [params, owned, tracker, hazard](const SensorFrame& frame) {
     GroundStageResult out;
     // floor and obstacles (§3.2), with the floor tracked from the previous frames
     out.ground = DetectGround(frame, params, tracker ? tracker : owned.get());
     // the device's heading and rotation, translation removed (§3.3.2)
     out.device = DeviceStateOf(frame, out.ground.R_gl_camera);
+    // where the floor plane ends ahead: drop-offs and stairs (§6.2's future work)
+    const auto start = std::chrono::steady_clock::now();
+    out.hazard = DetectHazard(frame, out.ground, hazard);
+    out.hazard_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
   };
 }
@@ -91,11 +100,12 @@ struct WarningStageResult {
 };
 
 // One warning cycle (§3.4.3): the object detector over the obstacle cloud (translated OpenGL
-// world frame), then each warning module in turn with the centroids and the device state. The
-// Warning worker and the LockstepDriver both run this.
+// world frame), then each warning module in turn with the centroids and the device state, then
+// with the frame's hazard (WarningModule::WarnHazard). The Warning worker and the LockstepDriver
+// both run this.
 WarningStageResult RunWarningStage(ConservativePolarHistogram& detector,
                                    std::vector<Eigen::Vector3f> obstacles_gl,
-                                   const DeviceState& device,
+                                   const DeviceState& device, const Hazard& hazard,
                                    const std::vector<WarningModule*>& modules);
 
 // --- Point Cloud Provider -------------------------------------------------------------------
@@ -138,6 +148,7 @@ struct GroundSnapshot {
   double timestamp_s = 0;      // the frame's timestamp
   std::vector<Eigen::Vector3f> obstacles_gl;  // translated OpenGL world frame
   DeviceState device;
+  Hazard hazard;
 };
 
 // §3.4.2, §4.3.2, Listing 3.4: a functor subscribed to the provider. The callback only notifies

@@ -109,7 +109,8 @@ void VirtualClockRuntime::Publish(double timestamp_s, std::size_t input_points,
   // zero: the LockstepDriver's path, every frame at once with its capture pose
   if (profile_.IsZero()) {
     ++stats_.frames_processed, ++stats_.warning_cycles;
-    RunWarningStage(detector_, std::move(result.ground.obstacles_gl), result.device, modules_);
+    RunWarningStage(detector_, std::move(result.ground.obstacles_gl), result.device, result.hazard,
+                    modules_);
     return;
   }
   // everything before the frame arrives
@@ -171,7 +172,8 @@ void VirtualClockRuntime::EndCycle() {
     device.time_s = cycle_->end_s;
   // the CPH of the capture's obstacles (translated OpenGL world of the capture), then each
   // module (§3.4.3)
-  RunWarningStage(detector_, std::move(frame.result.ground.obstacles_gl), device, modules_);
+  RunWarningStage(detector_, std::move(frame.result.ground.obstacles_gl), device,
+                  frame.result.hazard, modules_);
   ++stats_.warning_cycles;
   cycle_.reset();
 }
@@ -196,6 +198,7 @@ GroundStageResult WarningInputOf(const FrameResult& result) {
   GroundStageResult input;
   input.ground.obstacles_gl = result.ground.obstacles_gl;
   input.device = result.device;
+  input.hazard = result.hazard;
   return input;
 }
 

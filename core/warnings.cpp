@@ -50,6 +50,18 @@ double HeadingDeg(const Eigen::Vector3d& forward_gl) {
   return Wrap360(std::atan2(z, x) * kRadToDeg);
 }
 
+// --- hazards -------------------------------------------------------------------------------
+
+std::string_view HazardKindName(HazardKind kind) {
+  switch (kind) {
+    case HazardKind::kNone: return "none";
+    case HazardKind::kDrop: return "drop";
+    case HazardKind::kStepUp: return "step_up";
+    case HazardKind::kUnknownGap: return "unknown_gap";
+  }
+  return "none";
+}
+
 // --- tactile ------------------------------------------------------------------------------
 
 bool TactileTriggered(const std::vector<Eigen::Vector4f>& centroids, double heading_deg,
@@ -84,6 +96,23 @@ bool TactileWarning::IsOn() const {
 std::vector<VibrationChange> TactileWarning::Changes() const {
   std::lock_guard lock(mutex_);
   return changes_;
+}
+
+void TactileWarning::WarnHazard(const Hazard& hazard, const DeviceState& device) {
+  if (!hazard.Present()) return;
+  std::lock_guard lock(mutex_);
+  // once per hazard_repeat_s while the hazard lasts (a new one starts at once)
+  if (device.time_s - last_pattern_s_ < params_.hazard_repeat_s) return;
+  last_pattern_s_ = device.time_s;
+  // the double pulse: on, off for the gap, on again
+  pulses_.push_back({device.time_s, params_.hazard_pulse_s, hazard.kind});
+  pulses_.push_back({device.time_s + params_.hazard_pulse_s + params_.hazard_gap_s,
+                     params_.hazard_pulse_s, hazard.kind});
+}
+
+std::vector<HazardPulse> TactileWarning::HazardPulses() const {
+  std::lock_guard lock(mutex_);
+  return pulses_;
 }
 
 // --- acoustic -----------------------------------------------------------------------------
@@ -130,6 +159,29 @@ void AcousticWarning::Warn(const std::vector<Eigen::Vector4f>& centroids,
   // the sink decides how it sounds (HRTF, §3.3.2)
   if (sink_ == nullptr) return;
   for (const SoundEvent& e : cycle) sink_->Play(e, device);
+}
+
+void AcousticWarning::WarnHazard(const Hazard& hazard, const DeviceState& device) {
+  if (!hazard.Present()) return;
+  {
+    std::lock_guard lock(mutex_);
+    // once per hazard_repeat_s while the hazard lasts
+    if (device.time_s - last_hazard_s_ < params_.hazard_repeat_s) return;
+    last_hazard_s_ = device.time_s;
+  }
+  if (sink_ != nullptr) sink_->Play(HazardSound(hazard, device.time_s, params_), device);
+}
+
+SoundEvent HazardSound(const Hazard& hazard, double start_s, const AcousticParams& params) {
+  SoundEvent e;
+  e.kind = hazard.kind == HazardKind::kStepUp ? SoundKind::kHazardStepUp : SoundKind::kHazardDrop;
+  e.position_gl = hazard.position_gl;
+  e.bin = -1;  // not a CPH sector
+  e.distance_m = hazard.distance_m;
+  e.relative_deg = hazard.bearing_deg;
+  e.start_s = start_s;
+  e.duration_s = params.hazard_tone_s;
+  return e;
 }
 
 std::vector<SoundEvent> AcousticWarning::NextCycle(const std::vector<SoundEvent>& sweep,

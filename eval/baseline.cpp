@@ -23,6 +23,8 @@ std::optional<double> MetricByName(const Metrics& m, const std::string& name) {
   if (name == "false_warnings") return static_cast<double>(m.false_warnings);
   if (name == "timed_missed_warnings") return static_cast<double>(m.timed_missed_warnings);
   if (name == "min_distance_at_warning_m") return m.timing.distance_min_m;
+  if (name == "hazard_recall") return m.hazard.recall;
+  if (name == "false_hazard_frames") return static_cast<double>(m.false_hazard_frames);
   return std::nullopt;
 }
 

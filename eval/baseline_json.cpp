@@ -13,7 +13,8 @@ using nlohmann::json;
 
 const std::vector<BaselineMetric>& BaselineMetrics() {
   // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame; with the
-  // device's timing the missed warnings by one frame and the closest warning come 2 cm nearer
+  // device's timing the missed warnings by one frame and the closest warning come 2 cm nearer;
+  // the hazards' recall by 0.02 and their false frames by one
   static const std::vector<BaselineMetric> metrics = {
       {"floor_iou", true, 0.01},
       {"floor_f1", true, 0.01},
@@ -24,6 +25,8 @@ const std::vector<BaselineMetric>& BaselineMetrics() {
       {"false_warnings", false, 1},
       {"timed_missed_warnings", false, 1, true},
       {"min_distance_at_warning_m", true, 0.02, true},
+      {"hazard_recall", true, 0.02},
+      {"false_hazard_frames", false, 1},
   };
   return metrics;
 }

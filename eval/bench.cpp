@@ -31,6 +31,7 @@ void StageSamples::Add(const core::FrameResult& r) {
   }
   cph.push_back(r.cph_ms);
   complete.push_back(t.total_ms + r.cph_ms);
+  hazard.push_back(r.hazard_ms);
   // the sizes the thesis reports beside its times (Tables 5.1, 5.2)
   std::size_t valid = 0;
   for (core::PointLabel l : r.ground.labels) valid += l != core::PointLabel::kNoReturn;
@@ -46,7 +47,7 @@ void StageSamples::Append(const StageSamples& o) {
   append(vdisparity_complete, o.vdisparity_complete), append(ransac, o.ransac);
   append(ransac_transformations, o.ransac_transformations), append(cph, o.cph);
   append(complete, o.complete), append(peer, o.peer), append(cph_points, o.cph_points);
-  append(points, o.points);
+  append(points, o.points), append(hazard, o.hazard);
 }
 
 double Median(std::vector<double> v) {
@@ -67,6 +68,7 @@ StageMedians Medians(const StageSamples& s) {
   m.cph_ms = Median(s.cph);
   m.complete_ms = Median(s.complete);
   m.peer_ms = Median(s.peer);
+  m.hazard_ms = Median(s.hazard);
   m.points = Median(s.points);
   m.cph_points = Median(s.cph_points);
   m.frames = static_cast<int>(s.complete.size());

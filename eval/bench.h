@@ -14,6 +14,7 @@ namespace vwc::eval {
 struct StageSamples {
   std::vector<double> vdisparity, hough, filter, vdisparity_complete, ransac,
       ransac_transformations, cph, complete, peer;
+  std::vector<double> hazard;      // beyond the thesis: core::DetectHazard (not in "complete")
   std::vector<double> cph_points;  // obstacle points the CPH bins (Table 5.2's "points")
   std::vector<double> points;      // valid points of the frame (Table 5.1's "points")
 
@@ -27,6 +28,7 @@ struct StageSamples {
 struct StageMedians {
   double vdisparity_ms = 0, hough_ms = 0, filter_ms = 0, vdisparity_complete_ms = 0;
   double ransac_ms = 0, ransac_transformations_ms = 0, cph_ms = 0, complete_ms = 0, peer_ms = 0;
+  double hazard_ms = 0;  // beyond the thesis: where the floor ahead ends (core/hazard.h)
   double points = 0, cph_points = 0;
   int frames = 0;  // frames timed (samples of "complete")
 };

@@ -126,6 +126,46 @@ std::string TimingCells(const Counts& c) {
   return row;
 }
 
+// The hazards of one method's counts.
+std::string HazardCells(const Counts& c) {
+  const HazardFigures f = FiguresOf(c.hazard);
+  std::string row;
+  for (const std::optional<double>& x : {f.recall, f.false_rate})
+    row += "<td>" + Opt(x) + "</td>";
+  row += "<td>" + std::to_string(c.hazard.approaches_warned) + " / " +
+         std::to_string(c.hazard.approaches) + "</td><td>" + std::to_string(c.hazard.goal_met) +
+         " / " + std::to_string(c.hazard.goal_approaches) + "</td>";
+  for (const std::optional<double>& x :
+       {f.first_warning_median_m, f.first_warning_min_m, f.distance_error_m})
+    row += "<td>" + Opt(x) + "</td>";
+  return row;
+}
+
+// Drop-offs and stairs (issue 14): summary rows, then the scenes with a hazard or a false alarm.
+std::string HazardTable(const Report& r) {
+  std::string out =
+      "<h2>Drop-offs and stairs</h2>\n<p>Where the walkable floor ahead ends within the "
+      "detector's range in the tactile sector, from the scene's geometry, against "
+      "core::DetectHazard on the device's own data. An approach is a run of frames with a true "
+      "hazard; the first warning is the true distance to the edge when the device first "
+      "reports it; the goal counts drops of at least 0.15 m approached from beyond 1.5 m and "
+      "first reported 1.5 m or more before the edge. See the protocol's \"hazards\".</p>\n"
+      "<table><tr><th class=l>scene</th><th class=l>method</th><th>recall (frames)</th><th>false "
+      "rate (frames)</th><th>approaches warned</th><th>goal met</th><th>first warning median "
+      "(m)</th><th>min (m)</th><th>distance error (m)</th></tr>\n";
+  const std::vector<Counts> pooled = SummaryCounts(r);
+  for (std::size_t m = 0; m < r.methods.size(); ++m)
+    out += "<tr><td class=l>summary</td><td class=l>" + Name(r.methods[m]) + "</td>" +
+           HazardCells(pooled[m]) + "</tr>\n";
+  for (const SceneReport& s : r.scenes)
+    for (const MethodResult& m : s.methods) {
+      if (m.counts.hazard.frames_gt == 0 && m.counts.hazard.false_frames == 0) continue;
+      out += "<tr><td class=l>" + Escape(s.scene) + "</td><td class=l>" + Name(m.method) + "</td>" +
+             HazardCells(m.counts) + "</tr>\n";
+    }
+  return out + "</table>\n";
+}
+
 // The device's warning timing (issue 10 §2): summary rows, then per scene.
 std::string TimingTable(const Report& r) {
   const char* header =
@@ -535,7 +575,7 @@ std::string CphSvg(const WorstFrame& w, int size_px) {
 std::string ReportHtml(const Report& r) {
   return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vwc eval report</title>" +
          std::string(kStyle) + "</head><body>\n" + Header(r) + SummaryTable(r) + ClaimsTable(r) +
-         Charts(r) + SceneTable(r) + TimingTable(r) + StageTables(r) + WorstFrames(r) +
+         Charts(r) + SceneTable(r) + TimingTable(r) + HazardTable(r) + StageTables(r) + WorstFrames(r) +
          RealSection(r) + SensorValidationTables(r) + SensorAblationTable(r) + Protocol(r) +
          "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) + "</pre>\n</body></html>\n";
 }

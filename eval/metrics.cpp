@@ -94,6 +94,7 @@ void Counts::Add(const Counts& o) {
   warning_frames_gt += o.warning_frames_gt, warning_frames_on += o.warning_frames_on;
   pipeline_ms += o.pipeline_ms;
   timing.Add(o.timing);
+  hazard.Add(o.hazard);
 }
 
 std::string FigureText(const std::optional<double>& x, const char* format) {
@@ -121,6 +122,8 @@ Metrics MetricsOf(const Counts& c) {
   m.ms_per_frame = c.frames > 0 ? c.pipeline_ms / static_cast<double>(c.frames) : 0.0;
   m.timed_missed_warnings = c.timing.missed_warnings;
   m.timing = FiguresOf(c.timing);
+  m.hazard = FiguresOf(c.hazard);
+  m.false_hazard_frames = c.hazard.false_frames;
   return m;
 }
 

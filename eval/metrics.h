@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/pipeline.h"
+#include "eval/hazard_metrics.h"
 #include "eval/timing_metrics.h"
 #include "eval/true_polar_histogram.h"
 #include "renderer/tof_model.h"
@@ -21,6 +22,7 @@ struct ProtocolParams {
                                    // ground distance from the device
   core::TactileParams tactile;     // the front sector and the 1 m of the tactile module (§3.3.2)
   double warning_margin_m = 0.25;  // a false warning: the truth is clear beyond 1 m + this
+  HazardProtocol hazard;           // drop-offs and stairs (eval/hazard_metrics.h)
 
   bool IsValid(std::string* error) const;
 };
@@ -52,6 +54,7 @@ struct Counts {
   std::int64_t warning_frames_on = 0;  // frames the tactile module was on
   double pipeline_ms = 0;  // timing: summed time of ground detection + CPH (not compared)
   TimingCounts timing;     // the virtual-clock runtime's warnings (eval/timing_metrics.h): results
+  HazardCounts hazard;     // drop-offs and stairs (eval/hazard_metrics.h)
 
   void Add(const Counts& other);
 };
@@ -65,6 +68,8 @@ struct Metrics {
   double ms_per_frame = 0;
   std::int64_t timed_missed_warnings = 0;  // missed_warnings with the device's timing
   TimingFigures timing;
+  HazardFigures hazard;
+  std::int64_t false_hazard_frames = 0;  // hazard reports while the truth has none
 };
 Metrics MetricsOf(const Counts& counts);
 // A figure for a printed table: `format` (printf, one double) of the value, "-" when empty.

@@ -128,7 +128,41 @@ TimingCounts TimingFrom(const json& j) {
   return c;
 }
 
-// The issue's metric keys first, then the counts they come from, then the warning timing.
+// Drop-offs and stairs: the figures, then the counts and samples they come from.
+json HazardJson(const HazardCounts& c) {
+  const HazardFigures f = FiguresOf(c);
+  return {{"recall", Opt(f.recall)},
+          {"false_rate", Opt(f.false_rate)},
+          {"goal_fraction", Opt(f.goal_fraction)},
+          {"first_warning_m", {{"median", Opt(f.first_warning_median_m)}, {"min", Opt(f.first_warning_min_m)}}},
+          {"distance_error_m", Opt(f.distance_error_m)},
+          {"frames_gt", c.frames_gt},
+          {"frames_detected", c.frames_detected},
+          {"frames_clear", c.frames_clear},
+          {"false_frames", c.false_frames},
+          {"approaches", c.approaches},
+          {"approaches_warned", c.approaches_warned},
+          {"goal_approaches", c.goal_approaches},
+          {"goal_met", c.goal_met},
+          {"samples",
+           {{"first_warning_m", c.first_warning_m}, {"distance_error_m", c.distance_error_m}}}};
+}
+
+HazardCounts HazardFrom(const json& j) {
+  HazardCounts c;
+  auto get = [&j](const char* key) { return Field(j, key).get<std::int64_t>(); };
+  c.frames_gt = get("frames_gt"), c.frames_detected = get("frames_detected");
+  c.frames_clear = get("frames_clear"), c.false_frames = get("false_frames");
+  c.approaches = get("approaches"), c.approaches_warned = get("approaches_warned");
+  c.goal_approaches = get("goal_approaches"), c.goal_met = get("goal_met");
+  const json& samples = Field(j, "samples");
+  c.first_warning_m = Field(samples, "first_warning_m").get<std::vector<double>>();
+  c.distance_error_m = Field(samples, "distance_error_m").get<std::vector<double>>();
+  return c;
+}
+
+// The issue's metric keys first, then the counts they come from, then the warning timing and
+// the hazards.
 json MetricsJson(const Counts& c, const std::string& profile) {
   const Metrics m = MetricsOf(c);
   return {{"floor_iou", Opt(m.floor_iou)},
@@ -144,7 +178,8 @@ json MetricsJson(const Counts& c, const std::string& profile) {
           {"ms_per_frame", m.ms_per_frame},
           {"steps_obstacle_fraction", Opt(m.steps_obstacle_fraction)},
           {"counts", ToJson(c)},
-          {"timing", TimingJson(c.timing, profile)}};
+          {"timing", TimingJson(c.timing, profile)},
+          {"hazard", HazardJson(c.hazard)}};
 }
 
 // --- worst frames, series, stages ------------------------------------------------------------
@@ -217,6 +252,7 @@ StageMedians StagesFrom(const json& j) {
   m.ransac_transformations_ms = Field(ms, "ransac_transformations").get<double>();
   m.cph_ms = Field(ms, "cph").get<double>();
   m.complete_ms = Field(ms, "complete").get<double>();
+  m.hazard_ms = Field(ms, "hazard").get<double>();
   return m;
 }
 
@@ -248,6 +284,7 @@ SceneReport SceneFrom(const json& j, const std::vector<core::Method>& methods) {
     r.method = m;
     r.counts = CountsFrom(Field(mj, "counts"));
     r.counts.timing = TimingFrom(Field(mj, "timing"));
+    r.counts.hazard = HazardFrom(Field(mj, "hazard"));
     if (!Field(mj, "worst_frame").is_null()) r.worst = WorstFrom(mj.at("worst_frame"));
     s.methods.push_back(std::move(r));
   }
@@ -268,6 +305,10 @@ ProtocolParams ProtocolFrom(const json& j) {
   p.tactile.distance_m = Field(j, "warning_distance_m").get<double>();
   p.tactile.sector_half_width_deg = Field(j, "sector_half_width_deg").get<double>();
   p.warning_margin_m = Field(j, "warning_margin_m").get<double>();
+  p.hazard.goal_drop_m = Field(j, "hazard_goal_drop_m").get<double>();
+  p.hazard.goal_distance_m = Field(j, "hazard_goal_distance_m").get<double>();
+  p.hazard.false_range_margin_m = Field(j, "hazard_false_range_margin_m").get<double>();
+  p.hazard.false_sector_margin_deg = Field(j, "hazard_false_sector_margin_deg").get<double>();
   return p;
 }
 
@@ -285,7 +326,8 @@ nlohmann::json ToJson(const StageMedians& m) {
             {"ransac", m.ransac_ms},
             {"ransac_transformations", m.ransac_transformations_ms},
             {"cph", m.cph_ms},
-            {"complete", m.complete_ms}}}};
+            {"complete", m.complete_ms},
+            {"hazard", m.hazard_ms}}}};
 }
 
 bool WorseThan(const WorstFrame& a, const WorstFrame& b) {
@@ -350,6 +392,20 @@ json ProtocolJson(const ProtocolParams& p) {
        "missed_warnings: frames where the truth asks and the timed vibrator is off at the "
        "frame's capture time. The floor and CPH scores above use every frame, whatever the "
        "timing."},
+      {"hazards",
+       "Drop-offs and stairs (issue 14). The truth comes from the scene's geometry, not the "
+       "frame: a height map of the surfaces one can stand on (floor, ramps, stair treads, below "
+       "0.5 m), blocked where another solid cuts 0.5 m or 1.0 m; rays fan over the tactile sector "
+       "from the device's place along its heading, and the floor ends where the next 2 cm cell "
+       "lies more than 0.1 m lower or has no floor (a drop) or more than 0.1 m higher (a step "
+       "up), within the detector's range. recall: frames with a true hazard the device reported "
+       "one in (core::DetectHazard, any kind). false_rate: frames with a report while the truth "
+       "has none within the range + hazard_false_range_margin_m and the sector + "
+       "hazard_false_sector_margin_deg. An approach: a run of frames with a true hazard; "
+       "first_warning_m: the true distance to the edge at the approach's first report. "
+       "goal_fraction: of the approaches to drops of at least hazard_goal_drop_m that start "
+       "beyond hazard_goal_distance_m, those first reported at hazard_goal_distance_m or more. "
+       "distance_error_m: median |reported - true distance| where both have one."},
       {"pooling",
        "Per scene, counts are summed over every frame and seed and the ratios taken of the sums "
        "(not averaged over frames); the summary sums over every scene. ms_per_frame is the "
@@ -359,6 +415,10 @@ json ProtocolJson(const ProtocolParams& p) {
       {"sector_half_width_deg", p.tactile.sector_half_width_deg},
       {"warning_margin_m", p.warning_margin_m},
       {"cph_error_resolution_m", ErrorHistogram::kResolutionM},
+      {"hazard_goal_drop_m", p.hazard.goal_drop_m},
+      {"hazard_goal_distance_m", p.hazard.goal_distance_m},
+      {"hazard_false_range_margin_m", p.hazard.false_range_margin_m},
+      {"hazard_false_sector_margin_deg", p.hazard.false_sector_margin_deg},
   };
 }
 

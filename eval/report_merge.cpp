@@ -95,6 +95,16 @@ std::string Row(const std::string& scene, core::Method method, const Counts& c) 
   for (std::int64_t x : {c.timing.frames_dropped, c.timing.missed_warnings, c.timing.episodes,
                          c.timing.missed_episodes})
     row += "," + std::to_string(x);
+  // drop-offs and stairs
+  const HazardFigures& h = m.hazard;
+  for (const std::optional<double>& x : {h.recall, h.false_rate, h.goal_fraction,
+                                         h.first_warning_median_m, h.first_warning_min_m,
+                                         h.distance_error_m})
+    row += "," + Cell(x);
+  for (std::int64_t x : {c.hazard.frames_gt, c.hazard.frames_detected, c.hazard.frames_clear,
+                         c.hazard.false_frames, c.hazard.approaches, c.hazard.approaches_warned,
+                         c.hazard.goal_approaches, c.hazard.goal_met})
+    row += "," + std::to_string(x);
   return row + "\n";
 }
 
@@ -152,7 +162,10 @@ std::string ReportCsv(const Report& report) {
       "floor_fn,floor_tn,obstacles_near,obstacles_near_detected,warning_latency_p50_s,"
       "warning_latency_p95_s,warning_latency_max_s,distance_at_warning_min_m,"
       "distance_at_warning_p5_m,frames_dropped,timed_missed_warnings,warning_episodes,"
-      "missed_episodes\n";
+      "missed_episodes,hazard_recall,hazard_false_rate,hazard_goal_fraction,"
+      "hazard_first_warning_median_m,hazard_first_warning_min_m,hazard_distance_error_m,"
+      "hazard_frames_gt,hazard_frames_detected,hazard_frames_clear,hazard_false_frames,"
+      "hazard_approaches,hazard_approaches_warned,hazard_goal_approaches,hazard_goal_met\n";
   // one row per scene and method, then the pooled rows of the summary (scene "summary")
   for (const SceneReport& s : report.scenes)
     for (const MethodResult& m : s.methods) csv += Row(s.scene, m.method, m.counts);

@@ -1,5 +1,7 @@
 #include "eval/runner.h"
 
+#include "eval/hazard_truth.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -12,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "eval/hazard_truth.h"
 #include "eval/params_json.h"
 #include "renderer/simulator.h"
 #include "scenes/scene_file.h"
@@ -82,6 +85,25 @@ void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hoo
   }
 }
 
+// The hazard truth's reach: the detector's range and sector (core::HazardParams).
+HazardTruthParams HazardTruthOf(const EvalOptions& o) {
+  HazardTruthParams p;
+  p.range_m = o.pipeline.hazard.range_m;
+  p.sector_half_width_deg = o.pipeline.hazard.sector_half_width_deg;
+  return p;
+}
+
+// The true hazard ahead of a frame's true pose: within the detector's reach (recall), and within
+// a widened reach (false alarms: a report just outside the reach is not a false one).
+std::pair<TrueHazard, TrueHazard> TrueHazardsOf(const HazardMap& map, const renderer::SimFrame& f,
+                                                const FrameTruth& truth, const EvalOptions& o) {
+  const Eigen::Vector2d at = TruePoseOf(f).T_world_device.block<2, 1>(0, 3);
+  const HazardProtocol& p = o.protocol.hazard;
+  return {map.Ahead(at, truth.heading_deg),
+          map.Ahead(at, truth.heading_deg, o.pipeline.hazard.range_m + p.false_range_margin_m,
+                    o.pipeline.hazard.sector_half_width_deg + p.false_sector_margin_deg)};
+}
+
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
@@ -114,6 +136,10 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
   // per method the floor tracker of this (scene, seed) run, fed the frames in order
   std::vector<core::FloorTracker> trackers(methods);
   std::vector<TruthSample> truth_series;
+  // where the walkable floor ends, from the scene's geometry (issue 14), and per method the
+  // frames' hazards against it
+  const HazardMap hazard_map(scene, HazardTruthOf(o));
+  std::vector<std::vector<HazardSample>> hazards(methods);
   double end_s = 0;
   for (int i = 0; i < frames; ++i) {
     // render once, then the truth the methods are scored against
@@ -121,6 +147,7 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
     const FrameTruth truth = MakeFrameTruth(TruePoseOf(f), f.truth, rays, profile.max_range_m,
                                             o.pipeline.cph, o.protocol);
     truth_series.push_back({f.frame.timestamp_s, truth.asks_warning, truth.front_m});
+    const auto [hazard_truth, hazard_lenient] = TrueHazardsOf(hazard_map, f, truth, o);
     end_s = f.frame.timestamp_s + kPeriodS;
     for (std::size_t m = 0; m < methods; ++m) {
       // the device pipeline, scored
@@ -130,6 +157,7 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
       u.series[m].push_back(MetricsOf(score.counts).floor_iou);
       if (o.methods[m] == core::Method::kCombined) u.stages.Add(r);
       TrackWorst(score, truth, r, seed, i, worst[m]);
+      hazards[m].push_back({hazard_truth, hazard_lenient, r.hazard});
       // the frame reaches the device's runtime at its timestamp
       runtimes[m]->Publish(f.frame.timestamp_s, f.frame.points.size(), core::WarningInputOf(r),
                            f.frame.has_pose);
@@ -141,6 +169,7 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
     u.counts[m].timing =
         TimingCountsOf(truth_series, tactile[m]->Changes(), runtimes[m]->Stats().frames_dropped,
                        o.protocol.tactile.distance_m);
+    u.counts[m].hazard = HazardCountsOf(hazards[m], o.protocol.hazard);
   }
   // the worst frames' pictures
   for (std::size_t m = 0; m < methods; ++m) {

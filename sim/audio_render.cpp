@@ -137,6 +137,30 @@ std::vector<TimelineStep> ScheduleTimeline(std::span<const core::DeviceState> po
 
 // --- the vibration --------------------------------------------------------------------------
 
+std::vector<float> SynthesizeHazardTone(const HazardToneParams& p, core::SoundKind kind,
+                                        double duration_s, int rate_hz) {
+  const std::int64_t n = SampleAt(duration_s, 0, rate_hz);
+  std::vector<float> out(static_cast<std::size_t>(n));
+  const bool rising = kind == core::SoundKind::kHazardStepUp;
+  double phase = 0, peak = 0;
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / rate_hz, x = n > 1 ? double(i) / double(n - 1) : 0;
+    // the pitch glides exponentially (evenly in octaves) from one end to the other
+    const double f_hz = rising ? p.low_hz * std::pow(p.high_hz / p.low_hz, x)
+                               : p.high_hz * std::pow(p.low_hz / p.high_hz, x);
+    phase += 2 * M_PI * f_hz / rate_hz;
+    // ramps at both ends
+    const double ramp = p.fade_s > 0 ? RaisedCosine(std::min(t, duration_s - t) / p.fade_s) : 1.0;
+    const double v = ramp * (std::sin(phase) + p.octave_gain * std::sin(2 * phase));
+    out[static_cast<std::size_t>(i)] = static_cast<float>(v);
+    peak = std::max(peak, std::abs(v));
+  }
+  // scaled to the peak
+  if (peak > 0)
+    for (float& v : out) v = static_cast<float>(v * p.peak / peak);
+  return out;
+}
+
 std::string VibrationCsv(const std::vector<core::VibrationChange>& changes, double origin_s) {
   std::string csv = "time_s,on\n";
   char line[64];
@@ -154,6 +178,34 @@ nlohmann::json VibrationJson(const std::vector<core::VibrationChange>& changes, 
   for (const core::VibrationChange& c : changes)
     j["changes"].push_back({{"time_s", Microseconds(c.time_s - origin_s)}, {"on", c.on}});
   return j;
+}
+
+std::string HazardPulsesCsv(const std::vector<core::HazardPulse>& pulses, double origin_s) {
+  std::string csv = "start_s,duration_s,kind\n";
+  char line[96];
+  for (const core::HazardPulse& p : pulses) {
+    std::snprintf(line, sizeof(line), "%.6f,%.6f,%s\n", p.start_s - origin_s, p.duration_s,
+                  std::string(core::HazardKindName(p.kind)).c_str());
+    csv += line;
+  }
+  return csv;
+}
+
+nlohmann::json HazardPulsesJson(const std::vector<core::HazardPulse>& pulses, double origin_s) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const core::HazardPulse& p : pulses)
+    j.push_back({{"start_s", Microseconds(p.start_s - origin_s)},
+                 {"duration_s", Microseconds(p.duration_s)},
+                 {"kind", core::HazardKindName(p.kind)}});
+  return j;
+}
+
+void MixHazardPulses(const std::vector<core::HazardPulse>& pulses, double origin_s, int rate_hz,
+                     const RumbleParams& params, std::vector<float>& samples) {
+  // each pulse is the vibrator switched on and off again
+  for (const core::HazardPulse& p : pulses)
+    MixRumble({{p.start_s, true}, {p.start_s + p.duration_s, false}}, origin_s, rate_hz, params,
+              samples);
 }
 
 void MixRumble(const std::vector<core::VibrationChange>& changes, double origin_s, int rate_hz,

@@ -31,6 +31,24 @@ struct BurstParams {
 // `rate_hz`, mono, peak exactly params.peak. Same arguments, same samples.
 std::vector<float> SynthesizeBurst(const BurstParams& params, double duration_s, int rate_hz);
 
+// --- the hazard tone ------------------------------------------------------------------------
+
+// Beyond the thesis (core/hazard.h): the floor's edge has its own timbre, a tone and not noise,
+// so that it is never taken for an obstacle's tick: a glide between two pitches with its
+// octave, falling for a drop or a gap (the floor goes down), rising for a step up.
+struct HazardToneParams {
+  double low_hz = 500.0;    // the glide's ends: well above the rumble, in the ear's best band
+  double high_hz = 1000.0;  //   (one octave)
+  double octave_gain = 0.3;  // the second harmonic, for a clearer pitch
+  double fade_s = 0.01;      // raised-cosine ramps at both ends: no click
+  double peak = 0.4;         // peak amplitude at full gain, under the bursts' 0.5
+};
+
+// One tone of `duration_s` at `rate_hz`, mono, peak at most params.peak; kObstacle gets the
+// falling one too (the caller synthesises bursts for obstacles).
+std::vector<float> SynthesizeHazardTone(const HazardToneParams& params, core::SoundKind kind,
+                                        double duration_s, int rate_hz);
+
 // --- the gain law ---------------------------------------------------------------------------
 
 // Closer is louder (issue 5): gain = (near_m / clamp(d, near_m, far_m))^exponent, 1 at and
@@ -81,6 +99,11 @@ std::string VibrationCsv(const std::vector<core::VibrationChange>& changes, doub
 nlohmann::json VibrationJson(const std::vector<core::VibrationChange>& changes, double origin_s,
                              double duration_s);
 
+// The hazard's double pulses as a track: `start_s` from the preview's start, per pulse its
+// duration and the hazard's kind (core::HazardKindName).
+std::string HazardPulsesCsv(const std::vector<core::HazardPulse>& pulses, double origin_s);
+nlohmann::json HazardPulsesJson(const std::vector<core::HazardPulse>& pulses, double origin_s);
+
 // The vibrator heard: a low buzz on both channels while it is on (--vibration-audio).
 struct RumbleParams {
   double fundamental_hz = 50.0;  // a motor's hum, with its 2nd and 3rd harmonics, below the
@@ -92,5 +115,11 @@ struct RumbleParams {
 // Adds the rumble to interleaved stereo `samples` (left, right) at `rate_hz`.
 void MixRumble(const std::vector<core::VibrationChange>& changes, double origin_s, int rate_hz,
                const RumbleParams& params, std::vector<float>& samples);
+// Adds the hazard's pulses, each a burst of the rumble at `params` (its own pitch, see
+// HazardRumble), to interleaved stereo `samples`.
+void MixHazardPulses(const std::vector<core::HazardPulse>& pulses, double origin_s, int rate_hz,
+                     const RumbleParams& params, std::vector<float>& samples);
+// The hazard pulses' rumble: a motor driven harder, an octave above the steady one.
+inline RumbleParams HazardRumble() { return {100.0, 0.15, 0.005}; }
 
 }  // namespace vwc::sim

@@ -196,14 +196,14 @@ class AlScene {
 
  private:
   void MakeCurrent() const;
-  ALuint BufferFor(double duration_s);
+  ALuint BufferFor(core::SoundKind kind, double duration_s);
   ALuint NextSource();
 
   ALCdevice* device_;
   ALCcontext* context_ = nullptr;
   SoundParams sound_;
   AudioDeviceInfo info_;
-  std::map<std::int64_t, ALuint> buffers_;  // by length in samples
+  std::map<std::pair<core::SoundKind, std::int64_t>, ALuint> buffers_;  // by kind and samples
   std::vector<ALuint> sources_;
   std::size_t next_source_ = 0;
 };
@@ -264,7 +264,7 @@ void AlScene::Listen(const core::DeviceState& device) {
 void AlScene::Start(const core::SoundEvent& e) {
   MakeCurrent();
   const ALuint source = NextSource();
-  alSourcei(source, AL_BUFFER, static_cast<ALint>(BufferFor(e.duration_s)));
+  alSourcei(source, AL_BUFFER, static_cast<ALint>(BufferFor(e.kind, e.duration_s)));
   // where the obstacle is, in the world (the listener turns, the source stays)
   const float y = sound_.ear_level ? 0.0f : e.position_gl.y();
   alSourcei(source, AL_SOURCE_RELATIVE, AL_FALSE);
@@ -283,17 +283,20 @@ void AlScene::RenderInto(float* out, std::int64_t frames) {
                                 static_cast<ALCsizei>(std::min(kChunk, frames - done)));
 }
 
-ALuint AlScene::BufferFor(double duration_s) {
-  const std::int64_t n = SampleAt(duration_s, 0, info_.rate_hz);
-  if (auto it = buffers_.find(n); it != buffers_.end()) return it->second;
-  // the burst, synthesised once per length
-  const std::vector<float> burst = SynthesizeBurst(sound_.burst, duration_s, info_.rate_hz);
+ALuint AlScene::BufferFor(core::SoundKind kind, double duration_s) {
+  const std::pair key(kind, SampleAt(duration_s, 0, info_.rate_hz));
+  if (auto it = buffers_.find(key); it != buffers_.end()) return it->second;
+  // the burst (or the hazard's tone), synthesised once per kind and length
+  const std::vector<float> burst =
+      kind == core::SoundKind::kObstacle
+          ? SynthesizeBurst(sound_.burst, duration_s, info_.rate_hz)
+          : SynthesizeHazardTone(sound_.hazard_tone, kind, duration_s, info_.rate_hz);
   ALuint buffer = 0;
   alGenBuffers(1, &buffer);
   alBufferData(buffer, AL_FORMAT_MONO_FLOAT32, burst.data(),
                static_cast<ALsizei>(burst.size() * sizeof(float)), info_.rate_hz);
   if (alGetError() != AL_NO_ERROR) throw AudioError("OpenAL Soft refused the burst buffer");
-  buffers_[n] = buffer;
+  buffers_[key] = buffer;
   return buffer;
 }
 

@@ -43,6 +43,7 @@ struct AudioOutputParams {
 
 struct SoundParams {
   BurstParams burst;
+  HazardToneParams hazard_tone;  // beyond the thesis: the floor's edge (core/hazard.h)
   DistanceGainParams gain;
   bool ear_level = true;  // sources at the listener's height (y = 0): the CPH's Y = 1 of
                           // Eq. 3.6 is a placeholder, not the obstacle's height, and a source

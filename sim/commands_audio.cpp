@@ -166,18 +166,21 @@ std::pair<double, double> PlayThrough(FrameSource& source, const core::GroundSta
 
 // The WAV and the vibration track beside it, each whole or not at all.
 void WriteOutputs(const AudioOptions& o, const StereoAudio& audio,
-                  const std::vector<core::VibrationChange>& changes, double first_s,
-                  AudioRun& run) {
+                  const std::vector<core::VibrationChange>& changes,
+                  const std::vector<core::HazardPulse>& pulses, double first_s, AudioRun& run) {
   const fs::path out(o.out);
   const SampleFormat format = o.format == "float" ? SampleFormat::kFloat : SampleFormat::kS16;
   WriteFileAtomic(out, [&](std::ostream& file) { WriteWav(file, audio, format); });
   run.csv = TrackPath(out, "csv");
   run.json_track = TrackPath(out, "json");
   json track = VibrationJson(changes, first_s, run.duration_s);
+  // beyond the thesis: the double pulses of the floor's end ahead (core/hazard.h)
+  track["hazard_pulses"] = HazardPulsesJson(pulses, first_s);
   track["source"] = run.source, track["method"] = o.method, track["seed"] = o.seed;
   // the virtual clock's profile; absent for zero, whose track is the lockstep run's byte for byte
   if (o.timing != "zero") track["timing"] = o.timing;
   WriteFileAtomic(run.csv, VibrationCsv(changes, first_s));
+  WriteFileAtomic(TrackPath(out, "hazard.csv"), HazardPulsesCsv(pulses, first_s));
   WriteFileAtomic(run.json_track, track.dump(2) + "\n");
 }
 
@@ -205,7 +208,8 @@ int Run(const AudioOptions& o) {
   AudioRun run;
   run.source = source->Name();
   const auto [first_s, last_s] =
-      PlayThrough(*source, core::DetectGroundStage(params.ground), runtime, sink, frame_period_s);
+      PlayThrough(*source, core::DetectGroundStage(params.ground, nullptr, params.hazard), runtime,
+                  sink, frame_period_s);
   run.frames_s = Seconds(start);
   // the preview: from the first frame to the end of the last warning cycle
   const Clock::time_point audio_start = Clock::now();
@@ -213,8 +217,12 @@ int Run(const AudioOptions& o) {
   StereoAudio audio = sink.Render(first_s, first_s + run.duration_s);
   // the vibrator, heard if asked for, and as a track
   const std::vector<core::VibrationChange> changes = tactile.Changes();
-  if (o.vibration_audio) MixRumble(changes, first_s, audio.rate_hz, RumbleParams{}, audio.samples);
-  WriteOutputs(o, audio, changes, first_s, run);
+  const std::vector<core::HazardPulse> pulses = tactile.HazardPulses();
+  if (o.vibration_audio) {
+    MixRumble(changes, first_s, audio.rate_hz, RumbleParams{}, audio.samples);
+    MixHazardPulses(pulses, first_s, audio.rate_hz, HazardRumble(), audio.samples);
+  }
+  WriteOutputs(o, audio, changes, pulses, first_s, run);
   run.audio_s = Seconds(audio_start);
   run.total_s = Seconds(start);
   run.sound_events = sink.EventCount();

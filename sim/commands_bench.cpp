@@ -39,6 +39,7 @@ void PrintTable(const nlohmann::json& j) {
   for (const eval::PhoneFigure& f : eval::PhoneFigures())
     std::printf("%-26s %12.3f %16s\n", f.row, ms[f.row].get<double>(), f.phone);
   std::printf("%-26s %12.1f %16s\n", "fps", j["fps"].get<double>(), "7.0");
+  std::printf("%-26s %12.3f %16s\n", "hazard (beyond the thesis)", ms["hazard"].get<double>(), "-");
   std::printf("%-26s %12.3f\n", "peer: PCL RANSAC, full cloud",
               j["peer"]["ransac_full_cloud_ms"].get<double>());
   std::printf("%-26s %12.1f\n", "peak RSS (MB)", j["peak_rss_mb"].get<double>());

@@ -153,6 +153,19 @@ void PrintSummary(const eval::Report& r, const fs::path& dir) {
                 static_cast<long long>(t.missed_warnings),
                 static_cast<long long>(t.frames_dropped));
   }
+  // drop-offs and stairs (issue 14)
+  std::printf("%-11s %9s %9s %9s %9s %9s %9s\n", "hazards", "recall", "false", "warned", "goal",
+              "first_med", "first_min");
+  for (std::size_t m = 0; m < r.methods.size(); ++m) {
+    const eval::HazardCounts& h = pooled[m].hazard;
+    const eval::HazardFigures f = eval::FiguresOf(h);
+    const std::string warned = std::to_string(h.approaches_warned) + "/" + std::to_string(h.approaches);
+    const std::string goal = std::to_string(h.goal_met) + "/" + std::to_string(h.goal_approaches);
+    std::printf("%-11s %9.3f %9.4f %9s %9s %9.2f %9.2f\n",
+                std::string(core::MethodName(r.methods[m])).c_str(), num(f.recall),
+                num(f.false_rate), warned.c_str(), goal.c_str(), num(f.first_warning_median_m),
+                num(f.first_warning_min_m));
+  }
 }
 
 // The real recordings: floor IoU per recording and method, the peer last.

@@ -133,6 +133,13 @@ int Run(const RunOptions& o) {
                     f.frame.has_pose);
     end_s = f.frame.timestamp_s + 0.2;
     json j = FrameJson(r, true);
+    // the floor profile the hazard was read from (core/hazard.h), pixels per 0.1 m bin ahead
+    core::FloorProfile profile;
+    core::DetectHazard(f.frame, r.ground, params.hazard, &profile);
+    j["hazard"]["profile"] = {{"expected", profile.expected},
+                              {"floor", profile.floor},
+                              {"below", profile.below},
+                              {"above", profile.above}};
     j["index"] = i;
     j["timestamp"] = f.frame.timestamp_s;
     j["warnings"] = {{"vibration", tactile.IsOn()}, {"sound_events", json::array()}};

@@ -26,7 +26,10 @@ json ToJson(const core::SoundEvent& e) {
           {"bin", e.bin},
           {"distance_m", e.distance_m},
           {"start_s", e.start_s},
-          {"duration_s", e.duration_s}};
+          {"duration_s", e.duration_s},
+          {"kind", e.kind == core::SoundKind::kObstacle     ? "obstacle"
+                   : e.kind == core::SoundKind::kHazardDrop ? "hazard_drop"
+                                                            : "hazard_step_up"}};
 }
 
 json FrameJson(const core::FrameResult& r, bool with_labels) {
@@ -60,6 +63,12 @@ json FrameJson(const core::FrameResult& r, bool with_labels) {
       {"plane", ToJson(g.plane)},
       {"cph", {{"nearest_index", r.cph.nearest_index}, {"centroids", centroids}}},
       {"heading_deg", r.device.heading_deg},
+      {"hazard",
+       {{"kind", core::HazardKindName(r.hazard.kind)},
+        {"distance_m", r.hazard.distance_m},
+        {"bearing_deg", r.hazard.bearing_deg},
+        {"confidence", r.hazard.confidence},
+        {"drop_m", r.hazard.drop_m}}},
       {"times_ms",
        {{"organize", g.times.organize_ms},
         {"vdisparity", g.times.vdisparity_ms},
@@ -69,7 +78,8 @@ json FrameJson(const core::FrameResult& r, bool with_labels) {
         {"ransac", g.times.ransac_ms},
         {"classify", g.times.classify_ms},
         {"ground_total", g.times.total_ms},
-        {"cph", r.cph_ms}}},
+        {"cph", r.cph_ms},
+        {"hazard", r.hazard_ms}}},
   };
   if (with_labels) {
     std::vector<int> labels(g.labels.size());

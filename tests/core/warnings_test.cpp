@@ -225,6 +225,60 @@ TEST(AcousticWarning, RoundRobinCoversEveryBinOverConsecutiveCycles) {
   EXPECT_EQ(sink.played[0].event.bin, 44);
 }
 
+// --- hazards ---
+
+// A drop 2 m ahead, slightly to the right, on the floor 1.1 m below the device.
+Hazard DropAhead() {
+  Hazard h;
+  h.kind = HazardKind::kDrop, h.distance_m = 2.0, h.bearing_deg = 5, h.confidence = 1;
+  h.position_gl = Eigen::Vector3f(0.17f, -1.1f, -1.99f);
+  return h;
+}
+
+TEST(TactileWarning, HazardIsADoublePulseRepeatedWhileItLasts) {
+  TactileWarning tactile;
+  DeviceState device;
+  // warning cycles every 0.2 s (§3.1) with the drop ahead from 1.0 s to 2.0 s, none after
+  for (int i = 0; i <= 15; ++i) {
+    device.time_s = 1.0 + 0.2 * i;
+    tactile.WarnHazard(i <= 5 ? DropAhead() : Hazard{}, device);
+  }
+  const std::vector<HazardPulse> pulses = tactile.HazardPulses();
+  // patterns at 1.0 s and 1.6 s (every hazard_repeat_s = 0.6 s); the one due at 2.2 s is not
+  // played, the hazard is gone
+  ASSERT_EQ(pulses.size(), 4u);
+  const TactileParams p;
+  EXPECT_DOUBLE_EQ(pulses[0].start_s, 1.0);
+  EXPECT_DOUBLE_EQ(pulses[1].start_s, 1.0 + p.hazard_pulse_s + p.hazard_gap_s);  // 1.16 s
+  EXPECT_DOUBLE_EQ(pulses[2].start_s, 1.6);
+  EXPECT_DOUBLE_EQ(pulses[0].duration_s, p.hazard_pulse_s);
+  EXPECT_EQ(pulses[3].kind, HazardKind::kDrop);
+  // the steady vibration is untouched: no obstacle was warned of
+  EXPECT_TRUE(tactile.Changes().empty());
+}
+
+TEST(AcousticWarning, HazardHasItsOwnSoundAtTheEdge) {
+  RecordingSink sink;
+  AcousticWarning acoustic(&sink);
+  DeviceState device;
+  for (int i = 0; i < 4; ++i) {
+    device.time_s = 0.2 * i;
+    acoustic.WarnHazard(DropAhead(), device);
+  }
+  // at 0 and 0.6 s (AcousticParams::hazard_repeat_s), a tone and not an obstacle's burst
+  ASSERT_EQ(sink.played.size(), 2u);
+  const SoundEvent& e = sink.played[0].event;
+  EXPECT_EQ(e.kind, SoundKind::kHazardDrop);
+  EXPECT_EQ(e.position_gl, DropAhead().position_gl);  // where the floor ends
+  EXPECT_DOUBLE_EQ(e.duration_s, AcousticParams{}.hazard_tone_s);
+  EXPECT_DOUBLE_EQ(e.relative_deg, 5);
+  EXPECT_DOUBLE_EQ(sink.played[1].event.start_s, 0.6);
+  // a step up rises instead
+  Hazard up = DropAhead();
+  up.kind = HazardKind::kStepUp;
+  EXPECT_EQ(HazardSound(up, 0, {}).kind, SoundKind::kHazardStepUp);
+}
+
 TEST(AcousticWarning, NullSinkIsAllowed) {
   AcousticWarning acoustic(nullptr);
   acoustic.Warn({BinCentroid(54, 1.0)}, LookingAhead(0.0));  // nothing to play it on: no crash

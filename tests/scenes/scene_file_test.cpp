@@ -303,16 +303,18 @@ trajectory: {keyframes: [{t_s: 0}]}
   EXPECT_NE(at.what.find("mesh file not found"), std::string::npos);
 }
 
-// The built-in library: exactly these sixteen scenes (issue 2, §2; scanner_sweep and
+// The built-in library: exactly these twenty-two scenes (issue 2, §2; scanner_sweep and
 // wall_approach for the warning timing, issue 10 §2; cluttered_floor and low_platform for
-// Figs. 5.2 and 5.3, issue 11 §1).
+// Figs. 5.2 and 5.3, issue 11 §1; corridor_hole, dark_rug, kerb_drop, platform_edge, ramp_walk
+// and stairs_down_side for the drop-offs, issue 14).
 const std::vector<std::string> kLibrary = {
-    "carpet_far",   "cluttered_floor", "corridor",      "empty_room",
-    "height_sweep", "large_table",     "low_platform",  "office_clutter",
-    "overhang",     "rolled_device",   "scanner_sweep", "stairs_down",
-    "stairs_up",    "thin_poles",      "tilt_sweep",    "wall_approach"};
+    "carpet_far",     "cluttered_floor",  "corridor",    "corridor_hole", "dark_rug",
+    "empty_room",     "height_sweep",     "kerb_drop",   "large_table",   "low_platform",
+    "office_clutter", "overhang",         "platform_edge", "ramp_walk",   "rolled_device",
+    "scanner_sweep",  "stairs_down",      "stairs_down_side", "stairs_up", "thin_poles",
+    "tilt_sweep",     "wall_approach"};
 
-TEST(Library, HasTheSixteenScenesSortedByName) {
+TEST(Library, HasTheTwentyTwoScenesSortedByName) {
   std::vector<std::string> names;
   for (const LibraryEntry& e : ListLibrary()) {
     names.push_back(e.name);

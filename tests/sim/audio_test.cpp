@@ -139,6 +139,50 @@ TEST(Burst, IsShortBroadbandAndSeeded) {
   for (double e : band) EXPECT_GT(e / total, 0.02) << "a band within 17 dB of the total";
 }
 
+// The zero crossings of a signal's samples [from, to): twice its pitch times the duration.
+int ZeroCrossings(const std::vector<float>& a, std::size_t from, std::size_t to) {
+  int n = 0;
+  for (std::size_t i = from + 1; i < to; ++i) n += (a[i - 1] < 0) != (a[i] < 0);
+  return n;
+}
+
+TEST(HazardTone, FallsForADropAndRisesForAStepUp) {
+  const HazardToneParams p;
+  const std::vector<float> drop =
+      SynthesizeHazardTone(p, core::SoundKind::kHazardDrop, 0.15, 48000);
+  // 150 ms at 48 kHz (AcousticParams::hazard_tone_s)
+  ASSERT_EQ(drop.size(), 7200u);
+  float peak = 0;
+  for (float v : drop) peak = std::max(peak, std::abs(v));
+  EXPECT_FLOAT_EQ(peak, 0.4f);  // HazardToneParams::peak
+  // the glide from 1000 to 500 Hz: the first 30 ms near 1 kHz, the last near 500 Hz (an
+  // exponential glide is at 1000 x 2^-0.1 = 933 Hz and 536 Hz at those windows' middles)
+  const int first = ZeroCrossings(drop, 0, 1440), last = ZeroCrossings(drop, 5760, 7200);
+  EXPECT_NEAR(first / (2 * 0.03), 933, 60);
+  EXPECT_NEAR(last / (2 * 0.03), 536, 60);
+  const std::vector<float> up =
+      SynthesizeHazardTone(p, core::SoundKind::kHazardStepUp, 0.15, 48000);
+  EXPECT_GT(ZeroCrossings(up, 5760, 7200), ZeroCrossings(up, 0, 1440));  // rising
+}
+
+TEST(Vibration, HazardPulsesAreATrackAndABuzzOfTheirOwn) {
+  const std::vector<core::HazardPulse> pulses = {{1.2, 0.08, core::HazardKind::kDrop},
+                                                 {1.36, 0.08, core::HazardKind::kDrop}};
+  EXPECT_EQ(HazardPulsesCsv(pulses, 1.0),
+            "start_s,duration_s,kind\n0.200000,0.080000,drop\n0.360000,0.080000,drop\n");
+  EXPECT_EQ(HazardPulsesJson(pulses, 1.0)[1]["start_s"], 0.36);
+  // the buzz only within the two pulses: 0.2-0.28 s and 0.36-0.44 s after the start
+  std::vector<float> stereo(2 * 48000, 0.0f);
+  MixHazardPulses(pulses, 1.0, 48000, HazardRumble(), stereo);
+  double inside = 0, between = 0;
+  for (std::size_t i = 0; i < 48000; ++i) {
+    const bool on = (i >= 9600 && i < 13440) || (i >= 17280 && i < 21120);
+    (on ? inside : between) += std::abs(stereo[2 * i]);
+  }
+  EXPECT_GT(inside, 0);
+  EXPECT_EQ(between, 0);
+}
+
 TEST(DistanceGain, CloserIsLouderWithinTheClamp) {
   const DistanceGainParams p;                   // near 0.5 m, far 10 m, inverse distance
   EXPECT_DOUBLE_EQ(DistanceGain(0.2, p), 1.0);  // within near_m: full gain
@@ -187,6 +231,20 @@ TEST(LoopbackSink, ObstacleOnTheLeftIsTheMirrorImage) {
   const double itd = ItdMs(w, win.from, win.to);
   EXPECT_LE(itd, -0.3);
   EXPECT_GE(itd, -0.9);
+}
+
+TEST(LoopbackSink, HazardToneSoundsWhereTheFloorEnds) {
+  // a drop 2 m away on the right (core::HazardSound), the device looking along -z
+  core::Hazard h;
+  h.kind = core::HazardKind::kDrop, h.distance_m = 2, h.bearing_deg = 90;
+  h.position_gl = Eigen::Vector3f(2, -1.1f, 0);
+  const core::SoundEvent e = core::HazardSound(h, 0.1, {});
+  const Wav w = RenderWav({e}, 0.4);
+  const Window win = BurstWindow(e, w.rate_hz);
+  // the tone is heard, and louder on the right: the head shadows 0.5-1 kHz less than a broadband
+  // burst's 6 dB (issue 5), about 5-6 dB in the KEMAR set; 3 dB leaves room for the glide
+  EXPECT_GT(LevelDb(w.right, win.from, win.to), LevelDb(w.right, 0, win.from) + 40);
+  EXPECT_GE(LevelDb(w.right, win.from, win.to) - LevelDb(w.left, win.from, win.to), 3.0);
 }
 
 TEST(LoopbackSink, ObstacleAheadIsBalanced) {

@@ -1,0 +1,341 @@
+#include "core/hazard.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "core/warnings.h"
+
+namespace vwc::core {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// The unit-z rays of a stride grid over a camera's native image, made once per camera.
+const std::vector<Eigen::Vector3f>& RayGrid(const Intrinsics& K, int stride_px) {
+  struct Cache {
+    Intrinsics K;
+    int stride_px = 0;
+    std::vector<Eigen::Vector3f> rays;
+  };
+  thread_local Cache cache;
+  const auto same = [&](const Intrinsics& a) {
+    return a.width_px == K.width_px && a.height_px == K.height_px && a.fx_px == K.fx_px &&
+           a.fy_px == K.fy_px && a.cx_px == K.cx_px && a.cy_px == K.cy_px && a.k1 == K.k1 &&
+           a.k2 == K.k2 && a.k3 == K.k3 && a.p1 == K.p1 && a.p2 == K.p2;
+  };
+  if (cache.stride_px == stride_px && same(cache.K)) return cache.rays;
+  cache.K = K, cache.stride_px = stride_px, cache.rays.clear();
+  for (int v = stride_px / 2; v < K.height_px; v += stride_px)
+    for (int u = stride_px / 2; u < K.width_px; u += stride_px)
+      cache.rays.push_back(PixelRay(K, Eigen::Vector2d(u, v)).cast<float>());
+  return cache.rays;
+}
+
+// The floor plane and the sector, in the translated OpenGL world of the frame (y up).
+struct Sector {
+  Eigen::Matrix3f R;         // R_gl_camera
+  Eigen::Vector3f n;         // plane normal, up
+  float d = 0;               // n.p + d = 0: d is the device's height above the plane
+  Eigen::Vector2f ahead_xz;  // the heading on the ground, unit (x, z)
+  float cos_half = 1;        // cos of the sector's half width
+  float range_m = 0, max_slant_m = 0, bin_m = 0.1f;
+  int bins = 0;
+
+  // The bin where a ray along `dir_g` meets the plane inside the sector, or -1.
+  int BinOf(const Eigen::Vector3f& dir_g, Eigen::Vector3f* meet = nullptr) const {
+    const float down = n.dot(dir_g);
+    if (!(down < 0)) return -1;  // level or rising: it never meets the floor
+    const Eigen::Vector3f e = dir_g * (-d / down);
+    const float ground_m = std::hypot(e.x(), e.z());
+    if (!(ground_m < range_m) || e.norm() > max_slant_m) return -1;
+    if (e.x() * ahead_xz.x() + e.z() * ahead_xz.y() < cos_half * ground_m) return -1;
+    if (meet) *meet = e;
+    return static_cast<int>(ground_m / bin_m);
+  }
+  // The point on the plane at a ground distance and bearing (relative to the heading).
+  Eigen::Vector3f OnPlane(double ground_m, double bearing_deg) const {
+    const double beta = std::atan2(ahead_xz.y(), ahead_xz.x()) + bearing_deg * kDegToRad;
+    const float x = static_cast<float>(ground_m * std::cos(beta));
+    const float z = static_cast<float>(ground_m * std::sin(beta));
+    return {x, -(d + n.x() * x + n.z() * z) / n.y(), z};
+  }
+  // Direction of a ground point relative to the heading, degrees, negative = left (SoundEvent).
+  double RelativeDeg(const Eigen::Vector3f& e) const {
+    const double beta = std::atan2(e.z(), e.x()), ahead = std::atan2(ahead_xz.y(), ahead_xz.x());
+    return std::remainder((beta - ahead) * kRadToDeg, 360.0);
+  }
+};
+
+// The floor plane of a method that labels floor without fitting one (v-disparity alone, §5.1):
+// the least-squares plane of its floor points in the gravity frame, the normal up.
+std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
+                                                  const GroundDetectionResult& ground) {
+  const Eigen::Matrix3f R = ground.R_gl_camera.cast<float>();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < ground.labels.size() && i < frame.points.size(); ++i) {
+    if (ground.labels[i] != PointLabel::kFloor) continue;
+    const PointXYZC& q = frame.points[i];
+    const Eigen::Vector3d g = (R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m)).cast<double>();
+    sum += g, outer += g * g.transpose(), ++n;
+  }
+  if (n < 3) return std::nullopt;
+  // the normal: the covariance's smallest eigenvector
+  const Eigen::Vector3d mean = sum / static_cast<double>(n);
+  const Eigen::Matrix3d cov = outer / static_cast<double>(n) - mean * mean.transpose();
+  Eigen::Vector3d normal =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+  if (normal.y() < 0) normal = -normal;
+  return Eigen::Vector4f(normal.x(), normal.y(), normal.z(), -normal.dot(mean));
+}
+
+std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionResult& ground,
+                               const HazardParams& p) {
+  if (ground.plane.verdict != PlaneVerdict::kAccepted) return std::nullopt;
+  // the method's plane, or the plane of the floor it labelled
+  Eigen::Vector4f plane = ground.plane.coefficients;
+  if (plane.head<3>().squaredNorm() < 0.5f) {
+    const std::optional<Eigen::Vector4f> fitted = PlaneOfFloorPoints(frame, ground);
+    if (!fitted) return std::nullopt;
+    plane = *fitted;
+  }
+  // the heading of the optical axis, as the CPH and the tactile module take it (§3.3.2)
+  const Eigen::Vector3d forward = ground.R_gl_camera.col(2);
+  if (!std::isfinite(HeadingDeg(forward))) return std::nullopt;
+  Sector s;
+  s.R = ground.R_gl_camera.cast<float>();
+  s.n = plane.head<3>();
+  s.d = plane[3];
+  s.ahead_xz = Eigen::Vector2f(forward.x(), forward.z()).normalized();
+  s.cos_half = static_cast<float>(std::cos(p.sector_half_width_deg * kDegToRad));
+  s.range_m = static_cast<float>(p.range_m),
+  s.max_slant_m = static_cast<float>(p.max_slant_range_m);
+  s.bin_m = static_cast<float>(p.bin_m);
+  s.bins = static_cast<int>(std::ceil(p.range_m / p.bin_m));
+  return s;
+}
+
+// Where the returns lie against the plane, per bin of where their rays meet it.
+struct Profile {
+  FloorProfile counts;
+  std::vector<double> below_bearing_sum, below_depth_sum;
+};
+
+Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardParams& p) {
+  Profile out;
+  FloorProfile& c = out.counts;
+  for (auto* v : {&c.expected, &c.floor, &c.below, &c.above}) v->assign(s.bins, 0.0);
+  out.below_bearing_sum.assign(s.bins, 0.0), out.below_depth_sum.assign(s.bins, 0.0);
+  // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
+  const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
+  for (const Eigen::Vector3f& ray : RayGrid(frame.intrinsics, p.ray_stride_px)) {
+    const int b = s.BinOf(s.R * ray);
+    if (b >= 0) c.expected[b] += weight;
+  }
+  // 2. every return, by where its own ray meets the plane and how far it lies from the plane
+  const float band = static_cast<float>(p.floor_band_m);
+  Eigen::Vector3f meet;
+  for (const PointXYZC& q : frame.points) {
+    if (!(q.z_m > 0)) continue;  // an organized grid's holes are NaN
+    const Eigen::Vector3f g = s.R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m);
+    const int b = s.BinOf(g, &meet);
+    if (b < 0) continue;
+    const float h = s.n.dot(g) + s.d;  // height above the plane
+    if (h > band) {
+      c.above[b] += 1;
+    } else if (h >= -band) {
+      c.floor[b] += 1;
+    } else {
+      c.below[b] += 1;
+      out.below_bearing_sum[b] += s.RelativeDeg(meet);
+      out.below_depth_sum[b] += -h;
+    }
+  }
+  return out;
+}
+
+// How often the floor returns with distance, from the floor bins seen so far: fewer and fewer
+// pixels come back as the light falls off (about 1 / r^3 on a floor) and the sensor drops the
+// weak ones. A line in logit(rate) over ln(distance), fitted by weighted least squares to the
+// last floor bins, predicts the next bin; with fewer than three bins the last rate stands.
+class FloorReturnModel {
+ public:
+  void Add(double distance_m, double rate, double weight) {
+    bins_.push_back({std::log(distance_m), Logit(rate), weight, rate});
+    if (bins_.size() > kBins) bins_.erase(bins_.begin());
+  }
+  bool Empty() const { return bins_.empty(); }
+  double RateAt(double distance_m) const {
+    if (bins_.size() < 3) return bins_.back().rate;
+    double w = 0, x = 0, y = 0, xx = 0, xy = 0;
+    for (const Bin& b : bins_) w += b.w, x += b.w * b.x, y += b.w * b.y;
+    const double mx = x / w, my = y / w;
+    for (const Bin& b : bins_)
+      xx += b.w * (b.x - mx) * (b.x - mx), xy += b.w * (b.x - mx) * (b.y - my);
+    const double slope = xx > 0 ? std::min(0.0, xy / xx) : 0.0;  // never rising with distance
+    return 1 / (1 + std::exp(-(my + slope * (std::log(distance_m) - mx))));
+  }
+
+ private:
+  static constexpr std::size_t kBins = 6;
+  static double Logit(double rate) {
+    const double q = std::clamp(rate, 0.01, 0.99);
+    return std::log(q / (1 - q));
+  }
+  struct Bin {
+    double x, y, w, rate;
+  };
+  std::vector<Bin> bins_;
+};
+
+// The floor ends: the first bin after floor where the returns fall below the plane (a drop), or
+// where they stop although the floor's own falloff says they should come back, and no floor
+// comes back farther out (a gap).
+Hazard FloorEnd(const Profile& profile, const HazardParams& p) {
+  const FloorProfile& c = profile.counts;
+  const int bins = static_cast<int>(c.expected.size());
+  const auto unhidden = [&](int b) { return std::max(0.0, c.expected[b] - c.above[b]); };
+  // judged: enough pixels should see the bin, and not most of them hidden (the expected count
+  // is sampled on the ray grid: what an obstacle hides is only known to within its noise)
+  // and most returns not above the plane (an obstacle: its pixels that do not return are its
+  // own, not the floor's)
+  const auto judged = [&](int b) {
+    return c.expected[b] >= p.min_expected_px && unhidden(b) >= p.min_expected_px / 2 &&
+           unhidden(b) >= p.min_unhidden_fraction * c.expected[b] &&
+           c.above[b] <= c.floor[b] + c.below[b];
+  };
+  const auto centre_m = [&](int b) { return (b + 0.5) * p.bin_m; };
+  // the floor comes back beyond a gap: floor-level returns farther out (a dark rug, the far side
+  // of a hole); beyond a drop-off nothing is at the floor's height
+  const auto resumes = [&](int from) {
+    double floor_beyond = 0;
+    for (int f = from; f < bins; ++f) floor_beyond += c.floor[f];
+    return floor_beyond >= p.resume_min_px;
+  };
+  FloorReturnModel model;
+  for (int b = 0; b < bins; ++b) {
+    if (!judged(b)) continue;
+    const double seen = unhidden(b);
+    const double floor = c.floor[b] / seen, below = c.below[b] / seen;
+    // 1. a drop: where the floor should continue, more returns lie below the plane than on it
+    if (!model.Empty() && c.below[b] >= p.min_level_points && c.below[b] >= c.floor[b]) {
+      Hazard h;
+      h.kind = HazardKind::kDrop, h.distance_m = b * p.bin_m;
+      h.bearing_deg = profile.below_bearing_sum[b] / c.below[b];
+      h.drop_m = profile.below_depth_sum[b] / c.below[b];
+      h.confidence = below / (floor + below);
+      return h;
+    }
+    // the floor's rate here, as the floor before predicts it
+    const double predicted = model.Empty() ? floor : model.RateAt(centre_m(b));
+    // 2. still floor: as often as predicted (to within a half), and mostly at the floor's height
+    if (floor > 0 && floor >= 0.5 * predicted && floor >= p.floor_fraction * (floor + below)) {
+      model.Add(centre_m(b), floor, seen);
+      continue;
+    }
+    // 3. a gap: the returns stop where enough should come back, and the floor does not resume
+    if (model.Empty() || predicted * seen < p.min_predicted_returns) continue;
+    if (floor + below > p.gap_return_ratio * predicted || resumes(b + 1)) continue;
+    Hazard h;
+    h.kind = HazardKind::kUnknownGap, h.distance_m = b * p.bin_m;
+    h.confidence = 1.0 - (floor + below) / predicted;
+    return h;
+  }
+  return {};
+}
+
+// A floor that rises in steps: level surfaces above the plane, each higher and farther out.
+Hazard StepsUp(const SensorFrame& frame, const Sector& s, const HazardParams& p) {
+  // 1. the returns above the plane in the sector, binned by height, with their ground distances
+  const double top_m = p.min_step_m + 4 * p.max_step_m;  // up to the fourth step
+  const int levels = static_cast<int>(std::ceil(top_m / p.level_bin_m));
+  std::vector<int> count(levels, 0);
+  std::vector<float> nearest(levels, 1e9f), farthest(levels, -1e9f);
+  for (const PointXYZC& q : frame.points) {
+    if (!(q.z_m > 0)) continue;
+    const Eigen::Vector3f g = s.R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m);
+    const float h = s.n.dot(g) + s.d;
+    if (!(h > p.floor_band_m) || h >= top_m) continue;
+    const float ground_m = std::hypot(g.x(), g.z());
+    if (ground_m > s.range_m ||
+        g.x() * s.ahead_xz.x() + g.z() * s.ahead_xz.y() < s.cos_half * ground_m)
+      continue;
+    const int k = static_cast<int>(h / p.level_bin_m);
+    ++count[k];
+    nearest[k] = std::min(nearest[k], ground_m), farthest[k] = std::max(farthest[k], ground_m);
+  }
+  // 2. level surfaces: a peak of returns over three height bins that runs away from the user
+  struct Level {
+    double height_m, nearest_m;
+  };
+  std::vector<Level> found;
+  std::vector<int> peak;  // the height bin of each level
+  const auto sum3 = [&](int k) { return count[k - 1] + count[k] + count[k + 1]; };
+  for (int k = 1; k + 1 < levels; ++k) {
+    if (sum3(k) < p.min_level_points) continue;
+    if (sum3(k) < sum3(k - 1) || (k + 2 < levels && sum3(k) <= sum3(k + 1))) continue;
+    const float near_m = std::min({nearest[k - 1], nearest[k], nearest[k + 1]});
+    const float far_m = std::max({farthest[k - 1], farthest[k], farthest[k + 1]});
+    if (far_m - near_m < p.min_level_depth_m) continue;
+    // a step, not a slope: between two levels the returns thin out to under half of either
+    // peak (a ramp's heights run on without a valley)
+    if (!peak.empty()) {
+      const int valley = *std::min_element(count.begin() + peak.back() + 1, count.begin() + k);
+      if (k - peak.back() < 2 || 2 * valley > std::min(count[k], count[peak.back()])) continue;
+    }
+    found.push_back({(k + 0.5) * p.level_bin_m, near_m});
+    peak.push_back(k);
+  }
+  // 3. stairs: the lowest level one step above the floor, and each next one a step higher and
+  if (found.empty() || found[0].height_m < p.min_step_m ||
+      found[0].height_m > p.max_step_m + p.floor_band_m)
+    return {};
+  //    farther away, by the same rise as the first step (a flight's steps are alike)
+  int steps = 1;
+  for (std::size_t i = 1; i < found.size(); ++i) {
+    const double rise = found[i].height_m - found[steps - 1].height_m;
+    if (rise < p.min_step_m) continue;
+    if (rise > p.max_step_m) break;
+    if (found[i].nearest_m <= found[steps - 1].nearest_m) continue;
+    if (steps >= 2 && std::abs(rise - (found[1].height_m - found[0].height_m)) > p.rise_tolerance_m)
+      continue;
+    found[steps++] = found[i];
+  }
+  // two levels at least; one raised surface is an obstacle (a box, a platform) for the CPH
+  if (steps < 2) return {};
+  Hazard h;
+  h.kind = HazardKind::kStepUp;
+  h.distance_m = found[0].nearest_m;
+  h.confidence = std::min(1.0, (steps + 1) / 3.0);
+  return h;
+}
+
+}  // namespace
+
+Hazard DetectHazard(const SensorFrame& frame, const GroundDetectionResult& ground,
+                    const HazardParams& params, FloorProfile* profile) {
+  // the floor plane and the sector ahead; no plane, no floor to follow
+  const std::optional<Sector> sector = SectorOf(frame, ground, params);
+  if (!sector) return {};
+  // 1. the floor profile along the heading, and where the floor ends
+  const Profile measured = MeasureProfile(frame, *sector, params);
+  if (profile) *profile = measured.counts;
+  const Hazard end = FloorEnd(measured, params);
+  // 2. stairs up
+  const Hazard steps = StepsUp(frame, *sector, params);
+  // the nearer of the two, if it is confident enough
+  Hazard nearest = end;
+  if (steps.Present() && (!end.Present() || steps.distance_m < end.distance_m)) nearest = steps;
+  if (!(nearest.confidence >= params.min_confidence)) return {};
+  // where it is, for the sound
+  nearest.position_gl = sector->OnPlane(nearest.distance_m, nearest.bearing_deg);
+  return nearest;
+}
+
+}  // namespace vwc::core

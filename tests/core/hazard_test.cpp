@@ -1,0 +1,148 @@
+#include "core/hazard.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+namespace vwc::core {
+namespace {
+
+constexpr double kHeightM = 1.1;  // the library's holding height (scenes/library/stairs_down.yaml)
+constexpr double kTiltDeg = 35;   // and tilt
+
+// A pinhole camera of the Phab 2 Pro's size without distortion.
+Intrinsics Pinhole() {
+  Intrinsics K;
+  K.k1 = K.k2 = K.k3 = K.p1 = K.p2 = 0;
+  return K;
+}
+
+// R_gl_camera of a camera looking along -z_G, tilted down by tilt_deg: columns x_C (right),
+// y_C (down), z_C (forward) in the OpenGL world (core/frames.h).
+Eigen::Matrix3d Tilted(double tilt_deg) {
+  const double t = tilt_deg * std::numbers::pi / 180;
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(1, 0, 0);
+  R.col(1) = Eigen::Vector3d(0, -std::cos(t), std::sin(t));
+  R.col(2) = Eigen::Vector3d(0, -std::sin(t), -std::cos(t));
+  return R;
+}
+
+// A world that varies only ahead of the device: the ground's height (relative to the floor, NaN
+// where nothing is) at a forward distance, and whether a return there comes back.
+struct Corridor {
+  std::function<double(double)> ground_m;  // height of the surface at forward distance f
+  std::function<bool(double)> returns = [](double) { return true; };
+};
+
+// Every pixel's return, marched along its ray in 1 cm steps until it passes under the ground.
+SensorFrame Render(const Corridor& world, double tilt_deg = kTiltDeg) {
+  SensorFrame frame;
+  frame.intrinsics = Pinhole();
+  const Eigen::Matrix3d R = Tilted(tilt_deg);
+  for (int v = 0; v < frame.intrinsics.height_px; ++v)
+    for (int u = 0; u < frame.intrinsics.width_px; ++u) {
+      const Eigen::Vector3d ray = PixelRay(frame.intrinsics, Eigen::Vector2d(u, v));
+      const Eigen::Vector3d dir = R * ray;  // p_G = t dir, p_C = t ray
+      if (dir.y() >= 0) continue;
+      for (double t = 0.05; t < 6; t += 0.01) {
+        const double f = -t * dir.z(), y = kHeightM + t * dir.y();  // above the floor
+        const double g = world.ground_m(f);
+        if (std::isnan(g) ? y < -10 : y > g) continue;
+        if (!std::isnan(g) && world.returns(f)) {
+          const Eigen::Vector3d p = t * ray;
+          frame.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1.0f});
+        }
+        break;
+      }
+    }
+  return frame;
+}
+
+// What a method found: the floor plane kHeightM below the device, accepted.
+GroundDetectionResult FloorFound(double tilt_deg = kTiltDeg) {
+  GroundDetectionResult g;
+  g.R_gl_camera = Tilted(tilt_deg);
+  g.plane.verdict = PlaneVerdict::kAccepted;
+  g.plane.coefficients = Eigen::Vector4f(0, 1, 0, static_cast<float>(kHeightM));
+  return g;
+}
+
+TEST(HazardDetection, FlatFloorIsNoHazard) {
+  const SensorFrame frame = Render({[](double) { return 0.0; }});
+  EXPECT_FALSE(DetectHazard(frame, FloorFound()).Present());
+}
+
+TEST(HazardDetection, ReportsTheDropWhereTheFloorEnds) {
+  // the floor ends 2.0 m ahead; beyond, a level 0.5 m lower
+  const SensorFrame frame = Render({[](double f) { return f < 2.0 ? 0.0 : -0.5; }});
+  const Hazard h = DetectHazard(frame, FloorFound());
+  EXPECT_EQ(h.kind, HazardKind::kDrop);
+  EXPECT_NEAR(h.distance_m, 2.0, 0.1);  // the edge, to one 0.1 m bin (HazardParams::bin_m)
+  EXPECT_NEAR(h.drop_m, 0.5, 0.1);      // the returns beyond lie 0.5 m below the plane
+  EXPECT_NEAR(h.bearing_deg, 0, 2);     // straight ahead: the corridor is the same across
+  EXPECT_GE(h.confidence, HazardParams{}.min_confidence);
+  // the sound's place: on the floor plane (y = -1.1 m), 2 m ahead (-z)
+  EXPECT_NEAR(h.position_gl.y(), -kHeightM, 1e-4);
+  EXPECT_NEAR(h.position_gl.z(), -h.distance_m, 1e-3);
+}
+
+TEST(HazardDetection, ReportsAGapWhenNothingReturnsBeyondTheEdge) {
+  // a platform's edge 2.0 m ahead over nothing in range
+  const SensorFrame frame = Render({[](double f) { return f < 2.0 ? 0.0 : NAN; }});
+  const Hazard h = DetectHazard(frame, FloorFound());
+  EXPECT_EQ(h.kind, HazardKind::kUnknownGap);
+  EXPECT_NEAR(h.distance_m, 2.0, 0.1);  // to one bin
+}
+
+TEST(HazardDetection, DarkPatchTheFloorResumesAfterIsNoHazard) {
+  // no returns from 1.5 to 2.0 m (a black rug), the floor again beyond
+  Corridor rug{[](double) { return 0.0; }, [](double f) { return f < 1.5 || f > 2.0; }};
+  EXPECT_FALSE(DetectHazard(Render(rug), FloorFound()).Present());
+}
+
+TEST(HazardDetection, StairsUpAreAStepUp) {
+  // steps of 0.17 x 0.28 m (the library's stairs) from 2.0 m ahead
+  const SensorFrame frame = Render({[](double f) {
+    if (f < 2.0) return 0.0;
+    return 0.17 * std::min(8.0, 1 + std::floor((f - 2.0) / 0.28));
+  }});
+  const Hazard h = DetectHazard(frame, FloorFound());
+  EXPECT_EQ(h.kind, HazardKind::kStepUp);
+  EXPECT_NEAR(h.distance_m, 2.0, 0.05);  // the first riser: the nearest return of the first tread
+}
+
+TEST(HazardDetection, RampIsNoHazard) {
+  // rising 0.25 m over 3 m from 1.5 m ahead (the library's ramp), level beyond
+  const SensorFrame frame =
+      Render({[](double f) { return std::clamp((f - 1.5) / 3.0, 0.0, 1.0) * 0.25; }});
+  const Hazard h = DetectHazard(frame, FloorFound());
+  EXPECT_FALSE(h.Present()) << HazardKindName(h.kind) << " at " << h.distance_m;
+}
+
+TEST(HazardDetection, NeedsAnAcceptedPlane) {
+  const SensorFrame frame = Render({[](double f) { return f < 2.0 ? 0.0 : -0.5; }});
+  GroundDetectionResult none = FloorFound();
+  none.plane.verdict = PlaneVerdict::kNoLine;  // no floor line: everything is an obstacle
+  EXPECT_FALSE(DetectHazard(frame, none).Present());
+}
+
+TEST(HazardDetection, ProfileCountsThePixelsThatShouldSeeTheFloor) {
+  const SensorFrame frame = Render({[](double) { return 0.0; }});
+  FloorProfile profile;
+  DetectHazard(frame, FloorFound(), {}, &profile);
+  ASSERT_EQ(profile.expected.size(), 30u);  // 3 m in 0.1 m bins (HazardParams)
+  // a flat floor returns everywhere it is expected: floor and expected agree to the ray grid's
+  // sampling (every 2nd pixel stands for 4), and nothing lies below or above it
+  double expected = 0, floor = 0, other = 0;
+  for (std::size_t b = 0; b < profile.expected.size(); ++b)
+    expected += profile.expected[b], floor += profile.floor[b],
+        other += profile.below[b] + profile.above[b];
+  EXPECT_NEAR(floor / expected, 1.0, 0.05);
+  EXPECT_EQ(other, 0);
+}
+
+}  // namespace
+}  // namespace vwc::core
