@@ -286,6 +286,7 @@ vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
   tests/eval/runner_test.cpp
   tests/eval/eval_command_test.cpp
   tests/eval/tune_test.cpp
+  tests/eval/tune_command_test.cpp
 )
 target_compile_definitions(vwc_eval_gl_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_eval_gl_tests vwc)
@@ -302,3 +303,10 @@ vwc_target_policy(vwc_window_tests)
 add_test(NAME vwc_window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24"
   $<TARGET_FILE:vwc_window_tests>)
 set_tests_properties(vwc_window_tests PROPERTIES LABELS "gl;window" TIMEOUT 300)
+
+# the sharded evaluation on a real Slurm the test starts itself (issue 15): munged, slurmctld and
+# slurmd on loopback, a 4-shard eval, the merge against the unsharded report; it uses both CPUs
+add_test(NAME vwc_slurm_integration
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_integration.sh $<TARGET_FILE:vwc>)
+set_tests_properties(vwc_slurm_integration PROPERTIES LABELS "gl;slurm" TIMEOUT 120
+  RUN_SERIAL TRUE)

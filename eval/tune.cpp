@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "eval/params_json.h"
@@ -158,13 +159,18 @@ core::PipelineParams TrialParams(const core::PipelineParams& base, std::uint64_t
   return p;
 }
 
-TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& o,
-                   const std::function<void(const TrialResult&)>& progress) {
+std::vector<TrialResult> RunTrials(const std::vector<scenes::Scene>& scenes, const TuneOptions& o,
+                                   int first, int last,
+                                   const std::function<void(const TrialResult&)>& progress) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("tune: " + why);
-  TuneResult result;
-  // every trial on the training seeds, the combined method
-  for (int t = 0; t < o.budget; ++t) {
+  if (first < 0 || last < first || last >= o.budget)
+    throw std::invalid_argument("tune: trials " + std::to_string(first) + "-" +
+                                std::to_string(last) + " do not lie in 0-" +
+                                std::to_string(o.budget - 1));
+  std::vector<TrialResult> trials;
+  // each trial on the training seeds, the combined method
+  for (int t = first; t <= last; ++t) {
     TrialResult trial{t, TrialParams(o.base.pipeline, o.search_seed, t), {}, false, 0};
     const EvalOptions e =
         StageOptions(o, trial.params, o.train_seed, o.train_seeds, {core::Method::kCombined});
@@ -173,9 +179,25 @@ TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& 
     trial.feasible = trial.train.missed_warnings == 0;
     trial.noisy_scenes = NoisyScenes(train, o.max_false_fraction);
     if (progress) progress(trial);
-    result.trials.push_back(trial);
-    if (Better(trial, result.trials[result.best])) result.best = t;
+    trials.push_back(trial);
   }
+  return trials;
+}
+
+TuneResult ChooseAndHoldOut(const std::vector<scenes::Scene>& scenes, const TuneOptions& o,
+                            std::vector<TrialResult> trials) {
+  // every trial of the budget, once, in order
+  if (trials.size() != static_cast<std::size_t>(o.budget))
+    throw std::invalid_argument("tune: " + std::to_string(trials.size()) +
+                                " trials for a budget of " + std::to_string(o.budget));
+  for (std::size_t t = 0; t < trials.size(); ++t)
+    if (trials[t].trial != static_cast<int>(t))
+      throw std::invalid_argument("tune: trial " + std::to_string(t) + " is missing");
+  TuneResult result;
+  result.trials = std::move(trials);
+  // the best trial, ties to the earlier one
+  for (std::size_t t = 1; t < result.trials.size(); ++t)
+    if (Better(result.trials[t], result.trials[result.best])) result.best = static_cast<int>(t);
   // the chosen and the base set on the held-out seeds, every method
   const std::vector<core::Method> methods = o.base.methods;
   result.test_best = RunEvaluation(scenes, StageOptions(o, result.trials[result.best].params,
@@ -187,14 +209,42 @@ TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& 
   return result;
 }
 
+TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& o,
+                   const std::function<void(const TrialResult&)>& progress) {
+  return ChooseAndHoldOut(scenes, o, RunTrials(scenes, o, 0, o.budget - 1, progress));
+}
+
+nlohmann::ordered_json TrialJson(const TrialResult& t) {
+  return {{"trial", t.trial},
+          {"params", ToJson(t.params)},
+          {"train", MetricsJson(t.train)},
+          {"feasible", t.feasible},
+          {"noisy_scenes", t.noisy_scenes}};
+}
+
+TrialResult TrialFromJson(const OrderedJsonIn& in, const core::PipelineParams& base,
+                          std::uint64_t search_seed) {
+  TrialResult t;
+  t.trial = static_cast<int>(in.At("trial").Integer(0, 100000));
+  // the draw again: a trial of another search or another build of vwc is refused
+  t.params = TrialParams(base, search_seed, t.trial);
+  if (nlohmann::json(in.At("params").value) != ToJson(t.params))
+    in.At("params").Fail("not the parameters of trial " + std::to_string(t.trial) +
+                         " of this search (another search seed, base set or build of vwc)");
+  // the figures the choice and the search JSON use
+  const OrderedJsonIn train = in.At("train");
+  const OrderedJsonIn iou = train.At("floor_iou");
+  if (!iou.value.is_null()) t.train.floor_iou = iou.Number(1);
+  t.train.missed_warnings = train.At("missed_warnings").Integer(0, INT64_MAX);
+  t.train.false_warnings = train.At("false_warnings").Integer(0, INT64_MAX);
+  t.feasible = t.train.missed_warnings == 0;
+  t.noisy_scenes = static_cast<int>(in.At("noisy_scenes").Integer(0, INT32_MAX));
+  return t;
+}
+
 nlohmann::ordered_json TuneJson(const TuneResult& result, const TuneOptions& o) {
   nlohmann::ordered_json trials = nlohmann::ordered_json::array();
-  for (const TrialResult& t : result.trials)
-    trials.push_back({{"trial", t.trial},
-                      {"params", ToJson(t.params)},
-                      {"train", MetricsJson(t.train)},
-                      {"feasible", t.feasible},
-                      {"noisy_scenes", t.noisy_scenes}});
+  for (const TrialResult& t : result.trials) trials.push_back(TrialJson(t));
   nlohmann::ordered_json scene_names = nlohmann::ordered_json::array();
   for (const SceneReport& s : result.test_best.scenes) scene_names.push_back(s.scene);
   return {

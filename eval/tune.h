@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "eval/json_file.h"
 #include "eval/runner.h"
 
 namespace vwc::eval {
@@ -53,6 +54,25 @@ struct TuneResult {
 // Runs the search and the held-out evaluation. `progress` (may be empty) hears each trial.
 TuneResult RunTune(const std::vector<scenes::Scene>& scenes, const TuneOptions& options,
                    const std::function<void(const TrialResult&)>& progress = {});
+
+// The search split into independent pieces (issue 15: array tasks on a cluster); RunTune is
+// ChooseAndHoldOut(RunTrials(0, budget - 1)).
+// Trials first..last (0 <= first <= last < budget) on the training seeds, in trial order.
+std::vector<TrialResult> RunTrials(const std::vector<scenes::Scene>& scenes,
+                                   const TuneOptions& options, int first, int last,
+                                   const std::function<void(const TrialResult&)>& progress = {});
+// The choice among every trial 0..budget-1 (in trial order), and the held-out run of the chosen
+// and the base set. Throws std::invalid_argument unless the trials are exactly 0..budget-1.
+TuneResult ChooseAndHoldOut(const std::vector<scenes::Scene>& scenes, const TuneOptions& options,
+                            std::vector<TrialResult> trials);
+
+// One trial's figures as JSON (its entry of the search JSON), and back: the parameters are
+// redrawn from (base, search seed, trial) and must equal the recorded ones, so that a trial run
+// by another build of vwc is not merged. `in` names the file and field in the messages; throws
+// scenes::InputError.
+nlohmann::ordered_json TrialJson(const TrialResult& trial);
+TrialResult TrialFromJson(const JsonAt<nlohmann::ordered_json>& in,
+                          const core::PipelineParams& base, std::uint64_t search_seed);
 
 // The search as JSON: options, every trial's parameters and training figures, the choice, and
 // the held-out figures of the chosen and the base set per method.

@@ -1,6 +1,6 @@
-// `vwc eval`, `vwc report merge` and `vwc calibrate`: the evaluation workbench (issue 4) on the
-// command line. The work is in eval/; this file parses options, draws the worst frames with
-// sim/overlay.h, and writes the report folder whole or not at all.
+// `vwc eval`, `vwc report merge`, `vwc report compare` and `vwc calibrate`: the evaluation
+// workbench (issue 4) on the command line. The work is in eval/; this file parses options, draws
+// the worst frames with sim/overlay.h, and writes the report folder whole or not at all.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -298,6 +298,24 @@ int RunMerge(const std::vector<std::string>& inputs, const std::string& report_d
   return 0;
 }
 
+// --- report compare ------------------------------------------------------------------------------
+
+// Whether two reports are identical apart from their recorded times (eval::WithoutTiming): exit
+// 0, or 1 naming the first field that differs (a sharded run against the unsharded one).
+int RunCompare(const std::string& a, const std::string& b) {
+  const nlohmann::ordered_json x = eval::WithoutTiming(eval::ReadJsonFile(a));
+  const nlohmann::ordered_json y = eval::WithoutTiming(eval::ReadJsonFile(b));
+  if (x == y) {
+    std::printf("vwc report compare: %s and %s are identical apart from the recorded times\n",
+                a.c_str(), b.c_str());
+    return 0;
+  }
+  const nlohmann::ordered_json patch = nlohmann::ordered_json::diff(x, y);
+  std::fprintf(stderr, "vwc report compare: %s and %s differ (%zu field(s)), first at %s\n",
+               a.c_str(), b.c_str(), patch.size(), patch[0]["path"].get<std::string>().c_str());
+  return 1;
+}
+
 // --- calibrate ---------------------------------------------------------------------------------
 
 struct CalibrateCliOptions {
@@ -401,7 +419,19 @@ Command AddReportCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   merge->add_option("--report", *report_dir, "Report folder (replaced whole on success)");
-  return {cmd, [inputs, report_dir] { return RunMerge(*inputs, *report_dir); }};
+  auto pair = std::make_shared<std::vector<std::string>>();
+  CLI::App* compare = cmd->add_subcommand(
+      "compare",
+      "Exit 0 when two report.json are identical apart from the recorded times, else 1 naming "
+      "the first field that differs");
+  compare->add_option("reports", *pair, "Two report.json")
+      ->required()
+      ->expected(2)
+      ->check(CLI::ExistingFile);
+  return {cmd, [inputs, report_dir, compare, pair] {
+            if (compare->parsed()) return RunCompare((*pair)[0], (*pair)[1]);
+            return RunMerge(*inputs, *report_dir);
+          }};
 }
 
 Command AddCalibrateCommand(CLI::App& app) {

@@ -3,10 +3,16 @@
 // the search as JSON beside it (eval/tune.h).
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
+#include "eval/json_file.h"
 #include "eval/params_file.h"
 #include "eval/tune.h"
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
 
@@ -23,9 +29,15 @@ struct TuneCliOptions {
   std::uint64_t search_seed = 1;
   int frames = 0;
   int jobs = 0;
-  std::string base_params;  // --params: the base set (trial 0)
+  std::string base_params;       // --params: the base set (trial 0)
+  std::string base_params_text;  // its text (read once: a part records it)
+  std::string trials;            // --trials A-B: a part of the search; empty: all of it
   std::string out = "tuned.yaml";
 };
+
+// A part's file inside its folder (`vwc tune --trials A-B --out DIR`).
+constexpr const char* kPartFile = "trials.json";
+constexpr int kMaxBudget = 100000;
 
 // "a-b" (or "a") -> (first, count).
 std::pair<std::uint64_t, int> ParseSeedRange(const std::string& option, const std::string& text) {
@@ -69,28 +81,33 @@ std::string Header(const eval::TuneResult& r, const eval::TuneOptions& o) {
   return h.str();
 }
 
-int Run(const TuneCliOptions& c) {
+// The search's options from the command line (a part of a split search records them).
+eval::TuneOptions OptionsOf(const TuneCliOptions& c) {
   eval::TuneOptions o;
   std::tie(o.train_seed, o.train_seeds) = ParseSeedRange("--train-seeds", c.train_seeds);
   std::tie(o.test_seed, o.test_seeds) = ParseSeedRange("--test-seeds", c.test_seeds);
   o.budget = c.budget, o.search_seed = c.search_seed;
   o.base.frames = c.frames, o.base.jobs = c.jobs;
-  if (!c.base_params.empty()) o.base.pipeline = eval::LoadPipelineParams(c.base_params);
+  if (!c.base_params_text.empty())
+    o.base.pipeline = eval::ParsePipelineParams(c.base_params_text, c.base_params);
   std::string why;
   if (!o.IsValid(&why)) throw std::runtime_error("vwc tune: " + why);
-  const std::vector<scenes::Scene> scenes = eval::LoadScenes(c.scenes);
-  // the search, one line per trial
-  const eval::TuneResult result = eval::RunTune(scenes, o, [&](const eval::TrialResult& t) {
-    std::fprintf(stderr,
-                 "tune: trial %3d of %d: combined floor IoU %s, missed %lld, false %lld, %d "
-                 "scene(s) over the false-vibration limit%s\n",
-                 t.trial, o.budget, eval::FigureText(t.train.floor_iou).c_str(),
-                 static_cast<long long>(t.train.missed_warnings),
-                 static_cast<long long>(t.train.false_warnings), t.noisy_scenes,
-                 t.feasible ? "" : " (infeasible)");
-  });
-  // the chosen set, and the search beside it; both or neither
-  const fs::path out = c.out;
+  return o;
+}
+
+// One line per trial on stderr.
+void PrintTrial(const eval::TrialResult& t, int budget) {
+  std::fprintf(stderr,
+               "tune: trial %3d of %d: combined floor IoU %s, missed %lld, false %lld, %d "
+               "scene(s) over the false-vibration limit%s\n",
+               t.trial, budget, eval::FigureText(t.train.floor_iou).c_str(),
+               static_cast<long long>(t.train.missed_warnings),
+               static_cast<long long>(t.train.false_warnings), t.noisy_scenes,
+               t.feasible ? "" : " (infeasible)");
+}
+
+// The chosen set, and the search beside it; both or neither.
+void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, const fs::path& out) {
   fs::path record = out;
   record.replace_extension(".search.json");
   const std::string yaml =
@@ -102,6 +119,119 @@ int Run(const TuneCliOptions& c) {
   std::printf("vwc tune: trial %d chosen -> %s (search: %s)\n", result.trials[result.best].trial,
               out.c_str(), record.c_str());
   PrintHeldOut(result);
+}
+
+// What a part of a split search records of its command line: every option that changes a
+// trial's figures or the held-out run (not --jobs: the figures do not depend on it).
+nlohmann::ordered_json SearchJson(const TuneCliOptions& c) {
+  // the seed ranges as "a-b" (given as "a" or "a-b")
+  const auto range = [](const std::string& option, const std::string& text) {
+    const auto [first, count] = ParseSeedRange(option, text);
+    return std::to_string(first) + "-" + std::to_string(first + count - 1);
+  };
+  return {{"scenes", c.scenes},
+          {"train_seeds", range("--train-seeds", c.train_seeds)},
+          {"test_seeds", range("--test-seeds", c.test_seeds)},
+          {"budget", c.budget},
+          {"search_seed", c.search_seed},
+          {"frames", c.frames},
+          {"params_file", c.base_params},
+          {"params_text", c.base_params_text}};
+}
+
+// The command line back from a part's record (the same checks as the options').
+TuneCliOptions SearchOf(const eval::OrderedJsonIn& in) {
+  TuneCliOptions c;
+  const eval::OrderedJsonIn scenes = in.At("scenes");
+  for (std::size_t i = 0; i < scenes.Size(); ++i) c.scenes.push_back(scenes.At(i).String());
+  c.train_seeds = in.At("train_seeds").String();
+  c.test_seeds = in.At("test_seeds").String();
+  c.budget = static_cast<int>(in.At("budget").Integer(1, kMaxBudget));
+  c.search_seed = in.At("search_seed").Unsigned();
+  c.frames = static_cast<int>(in.At("frames").Integer(0, kMaxCount));
+  c.base_params = in.At("params_file").String();
+  c.base_params_text = in.At("params_text").String();
+  return c;
+}
+
+int Run(const TuneCliOptions& c) {
+  const eval::TuneOptions o = OptionsOf(c);
+  const std::vector<scenes::Scene> scenes = eval::LoadScenes(c.scenes);
+  // the search, one line per trial
+  const eval::TuneResult result =
+      eval::RunTune(scenes, o, [&](const eval::TrialResult& t) { PrintTrial(t, o.budget); });
+  WriteChoice(result, o, c.out);
+  return 0;
+}
+
+// `vwc tune --trials A-B --out DIR`: a part of the search, DIR/trials.json (a folder of vwc's,
+// replaced whole: a rerun of a failed array task is safe).
+int RunPart(const TuneCliOptions& c) {
+  const eval::TuneOptions o = OptionsOf(c);
+  const auto [first, count] = ParseSeedRange("--trials", c.trials);
+  const int last = static_cast<int>(first) + count - 1;
+  if (last >= o.budget)
+    throw std::runtime_error("--trials: " + c.trials + " goes past the budget's last trial " +
+                             std::to_string(o.budget - 1));
+  CheckReplaceableDir(c.out);  // before the work, not after it
+  const std::vector<scenes::Scene> scenes = eval::LoadScenes(c.scenes);
+  const std::vector<eval::TrialResult> trials =
+      eval::RunTrials(scenes, o, static_cast<int>(first), last,
+                      [&](const eval::TrialResult& t) { PrintTrial(t, o.budget); });
+  nlohmann::ordered_json part = {{"search", SearchJson(c)},
+                                 {"trials", nlohmann::ordered_json::array()}};
+  for (const eval::TrialResult& t : trials) part["trials"].push_back(eval::TrialJson(t));
+  StagedDir staged(c.out);
+  WriteFile(staged.Path() / kPartFile, part.dump(1) + "\n");
+  staged.Commit();
+  std::printf("vwc tune: trials %d-%d of %d -> %s\n", static_cast<int>(first), last, o.budget,
+              (fs::path(c.out) / kPartFile).c_str());
+  return 0;
+}
+
+// `vwc tune merge DIR... --out FILE`: the parts of one search, every trial once, chosen and
+// held out as `vwc tune` does: the same params file and search JSON, byte for byte.
+int RunMerge(const std::vector<std::string>& dirs, const std::string& out, int jobs) {
+  std::optional<TuneCliOptions> search;
+  nlohmann::ordered_json first_search;
+  std::string first_file;
+  std::map<int, std::pair<eval::TrialResult, std::string>> trials;  // by trial: figures, file
+  for (const std::string& dir : dirs) {
+    const fs::path file = fs::path(dir) / kPartFile;
+    const nlohmann::ordered_json part = eval::ReadJsonFile(file);
+    const eval::OrderedJsonIn in{part, file, ""};
+    // every part of one search
+    if (!search) {
+      search = SearchOf(in.At("search"));
+      first_search = in.At("search").value, first_file = file.string();
+    } else if (in.At("search").value != first_search) {
+      in.At("search").Fail("another search than " + first_file + "'s");
+    }
+    const eval::TuneOptions o = OptionsOf(*search);
+    const eval::OrderedJsonIn list = in.At("trials");
+    for (std::size_t i = 0; i < list.Size(); ++i) {
+      eval::TrialResult t = eval::TrialFromJson(list.At(i), o.base.pipeline, o.search_seed);
+      if (t.trial >= o.budget)
+        list.At(i).Fail("trial " + std::to_string(t.trial) + " is past the budget");
+      const auto [it, added] = trials.try_emplace(t.trial, std::move(t), file.string());
+      if (!added)
+        list.At(i).Fail("trial " + std::to_string(it->first) + " again (also in " +
+                        it->second.second + ")");
+    }
+  }
+  search->jobs = jobs;
+  const eval::TuneOptions o = OptionsOf(*search);
+  // every trial of the budget
+  std::vector<eval::TrialResult> all;
+  for (int t = 0; t < o.budget; ++t) {
+    const auto it = trials.find(t);
+    if (it == trials.end())
+      throw std::runtime_error("tune merge: trial " + std::to_string(t) + " of " +
+                               std::to_string(o.budget) + " is in none of the parts");
+    all.push_back(it->second.first);
+  }
+  const std::vector<scenes::Scene> scenes = eval::LoadScenes(search->scenes);
+  WriteChoice(eval::ChooseAndHoldOut(scenes, o, std::move(all)), o, out);
   return 0;
 }
 
@@ -117,15 +247,43 @@ Command AddTuneCommand(CLI::App& app) {
   cmd->add_option("--train-seeds", o->train_seeds, "Training seeds a-b (default 1-3)");
   cmd->add_option("--test-seeds", o->test_seeds, "Held-out seeds a-b (default 4-6)");
   cmd->add_option("--budget", o->budget, "Trials, the base set included (default 24)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, kMaxBudget));
   cmd->add_option("--search-seed", o->search_seed, "Seed of the parameter draws")
       ->check(SeedValue());
   cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
       ->check(CountUpTo(kMaxCount));
   cmd->add_option("--jobs", o->jobs, "Threads (default: one per core)")->check(CountUpTo(kMaxJobs));
   cmd->add_option("--params", o->base_params, "The base set (trial 0) from a params file");
-  cmd->add_option("--out", o->out, "The chosen set (default tuned.yaml; the search beside it)");
-  return {cmd, [o] { return Run(*o); }};
+  cmd->add_option("--trials", o->trials,
+                  "Only trials A-B (0-based, at most 1000) of the budget, a part of the search "
+                  "for an array task: --out is then a folder, DIR/trials.json, for `vwc tune "
+                  "merge`");
+  cmd->add_option("--out", o->out,
+                  "The chosen set (default tuned.yaml; the search beside it), or with --trials "
+                  "the part's folder (replaced whole on success)");
+  // the parts of a split search, merged
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto merge_out = std::make_shared<std::string>("tuned.yaml");
+  auto merge_jobs = std::make_shared<int>(0);
+  CLI::App* merge = cmd->add_subcommand(
+      "merge",
+      "Merge the parts of a split search (vwc tune --trials A-B --out DIR): the choice, the "
+      "held-out run and the files `vwc tune` writes, identical to the single run's");
+  merge->add_option("parts", *dirs, "The parts' folders, every trial of the budget once")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", *merge_out,
+                    "The chosen set (default tuned.yaml; the search beside it)");
+  merge->add_option("--jobs", *merge_jobs, "Threads of the held-out run (default: one per core)")
+      ->check(CountUpTo(kMaxJobs));
+  return {cmd, [o, merge, dirs, merge_out, merge_jobs] {
+            if (merge->parsed()) return RunMerge(*dirs, *merge_out, *merge_jobs);
+            // the base set's file, read once (a part records its text)
+            if (!o->base_params.empty())
+              o->base_params_text =
+                  scenes::ReadBoundedFile(o->base_params, scenes::kMaxTextFileBytes);
+            return o->trials.empty() ? Run(*o) : RunPart(*o);
+          }};
 }
 
 }  // namespace vwc::sim
