@@ -5,15 +5,17 @@
 # VWC (the vwc binary) and VWC_RUN_DIR. A rerun of a failed task is safe: vwc writes the shard's
 # folder whole or not at all and replaces only a folder it marked as its own (sim/atomic_output.h).
 #
-# Resources, from a measured shard (README, "Sweeps on a cluster"): the whole library at every
-# frame, all four methods, one seed, as shard 0 of 4 with --jobs 1 took 236 s wall and 432 MB
-# max RSS (/usr/bin/time -v, 2-core machine at load ~2); a shard's cost grows with its frames
-# and seeds, and memory with --jobs (one simulator a thread). --time and --mem below leave
-# about 2.5x headroom for that shard; give more with sbatch's own options for larger shards.
+# Resources, measured (README, "Sweeps on a cluster"; /usr/bin/time -v on a 2-core machine at
+# load ~10 from other work): the four shards of the whole library at every frame, all four
+# methods, seed 1, --jobs 1, each 4 (scene, seed) units, took 10.2-15.7 s wall (6.3-9.0 s CPU)
+# and 125-127 MB max RSS. So: 1 CPU; 512 MB (4x; memory grows with --jobs, one simulator a
+# thread, not with the units); 30 min, a shard of up to ~450 units at the worst measured
+# 3.9 s wall a unit (the library x 100 seeds = 1600 units fits in 4 shards). Larger shards:
+# sbatch --time (or SBATCH_TIMELIMIT) overrides it.
 #SBATCH --job-name=vwc-eval
 #SBATCH --cpus-per-task=1
-#SBATCH --mem=1G
-#SBATCH --time=00:10:00
+#SBATCH --mem=512M
+#SBATCH --time=00:30:00
 set -euo pipefail
 : "${VWC:?VWC: the vwc binary (set by submit-eval.sh)}"
 : "${VWC_RUN_DIR:?VWC_RUN_DIR: the run folder (set by submit-eval.sh)}"

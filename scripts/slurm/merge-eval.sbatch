@@ -3,11 +3,12 @@
 # report as the unsharded run's apart from the recorded times (vwc report merge). Submitted by
 # scripts/slurm/submit-eval.sh with --dependency=afterok on the array job.
 #
-# Resources: merging the 4 shards of the whole library took under 1 s and 60 MB max RSS
-# (/usr/bin/time -v; it reads JSON and copies the worst frames' pictures).
+# Resources, measured: merging the 4 shards of the whole library took 0.42 s wall and 76 MB max
+# RSS (/usr/bin/time -v; it reads JSON and copies the worst frames' pictures), so 1 CPU, 256 MB
+# and 5 minutes are plenty for hundreds of shards.
 #SBATCH --job-name=vwc-eval-merge
 #SBATCH --cpus-per-task=1
-#SBATCH --mem=512M
+#SBATCH --mem=256M
 #SBATCH --time=00:05:00
 set -euo pipefail
 : "${VWC:?VWC: the vwc binary (set by submit-eval.sh)}"

@@ -4,12 +4,13 @@
 # (vwc tune merge: the choice, then the held-out run of the chosen and the base set). Submitted
 # by scripts/slurm/submit-tune.sh with --dependency=afterok on the array job.
 #
-# Resources: the held-out run is two sweeps of every method on the test seeds; for the whole
-# library, every frame, test seeds 4-6 that is about 2 x 3 x 4 / (3 x 1) = 8 trials' work with
-# one thread, so it asks for 2 CPUs and the time of ~4 trials.
+# Resources, measured: the held-out run is two sweeps of every method on the test seeds; for the
+# whole library, every frame, test seeds 4-6, --jobs 2 it took 300 s wall (148 s CPU) and 147 MB
+# max RSS (/usr/bin/time -v, 2-core machine at load ~10 from other work). So: 2 CPUs, 512 MB,
+# 30 min (6x: the held-out seeds are the option most likely to grow).
 #SBATCH --job-name=vwc-tune-merge
 #SBATCH --cpus-per-task=2
-#SBATCH --mem=2G
+#SBATCH --mem=512M
 #SBATCH --time=00:30:00
 set -euo pipefail
 : "${VWC:?VWC: the vwc binary (set by submit-tune.sh)}"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Submits a sharded `vwc eval` sweep to Slurm (issue 15): an array job of N shards
 # (scripts/slurm/eval.sbatch) and a merge job (scripts/slurm/merge-eval.sbatch) that runs once
-# every shard has succeeded (--dependency=afterok). Prints the two job ids on stdout ("ARRAY MERGE"), what it did on stderr.
+# every shard has succeeded (--dependency=afterok). Prints the two job ids on stdout
+# ("ARRAY MERGE"), what it did on stderr.
 #
 # Usage: scripts/slurm/submit-eval.sh --shards N --run-dir DIR [--vwc PATH] [-- EVAL_ARGS...]
 #        scripts/slurm/submit-eval.sh --rerun LIST --run-dir DIR [--vwc PATH]
@@ -13,6 +14,8 @@
 # SBATCH_TIMELIMIT, ...).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+name=submit-eval
+source "$here/submit_common.sh"
 vwc="$here/../../build/vwc"
 shards="" run_dir="" rerun=""
 while (($#)); do
@@ -22,35 +25,21 @@ while (($#)); do
     --vwc) vwc=$2; shift 2 ;;
     --rerun) rerun=$2; shift 2 ;;
     --) shift; break ;;
-    *) echo "submit-eval: unknown option '$1' (see the usage at the top of $0)" >&2; exit 1 ;;
+    *) Fail "unknown option '$1' (see the usage at the top of $0)" ;;
   esac
 done
-[[ -n $run_dir ]] || { echo "submit-eval: --run-dir is required" >&2; exit 1; }
-[[ -x $vwc ]] || { echo "submit-eval: $vwc: no vwc binary (build it, or give --vwc)" >&2; exit 1; }
-mkdir -p "$run_dir/logs"
-run_dir=$(cd "$run_dir" && pwd) vwc=$(cd "$(dirname "$vwc")" && pwd)/$(basename "$vwc")
+CheckRunFolder
 if [[ -n $rerun ]]; then
   # the run folder's arguments, as the first submission wrote them
   [[ -f $run_dir/eval.args && -f $run_dir/shard_count ]] ||
-    { echo "submit-eval: $run_dir: no earlier submission to rerun" >&2; exit 1; }
+    Fail "$run_dir: no earlier submission to rerun"
   array=$rerun
 else
-  [[ $shards =~ ^[1-9][0-9]*$ ]] || { echo "submit-eval: --shards: expected N >= 1" >&2; exit 1; }
-  for a in "$@"; do
-    case "$a" in
-      --shard | --shard=* | --report | --report=* | --jobs | --jobs=*)
-        echo "submit-eval: $a: set by the tasks, not an argument of the sweep" >&2; exit 1 ;;
-    esac
-  done
-  printf '%s\0' "$@" >"$run_dir/eval.args"
+  [[ $shards =~ ^[1-9][0-9]*$ ]] || Fail "--shards: expected N >= 1"
+  RefuseOptions "--shard --report --jobs" "$@"
+  : >"$run_dir/eval.args"  # no arguments: the whole library, as `vwc eval` alone
+  (($# == 0)) || printf '%s\0' "$@" >"$run_dir/eval.args"
   echo "$shards" >"$run_dir/shard_count"
   array=0-$((shards - 1))
 fi
-export VWC=$vwc VWC_RUN_DIR=$run_dir
-array_job=$(sbatch --parsable --array="$array" --output="$run_dir/logs/eval-%A_%a.out" \
-  "$here/eval.sbatch")
-array_job=${array_job%%;*}  # "id;cluster" on a federation
-merge_job=$(sbatch --parsable --dependency="afterok:$array_job" --kill-on-invalid-dep=yes \
-  --output="$run_dir/logs/merge-%j.out" "$here/merge-eval.sbatch")
-echo "submit-eval: shards: job $array_job (array $array), merge: job ${merge_job%%;*} -> $run_dir/report" >&2
-echo "$array_job ${merge_job%%;*}"
+SubmitWithMerge "$array" "$here/eval.sbatch" "$here/merge-eval.sbatch" "$run_dir/report"

@@ -8,12 +8,13 @@
 # whole or not at all, replacing only a folder of vwc's.
 #
 # Resources, measured: one trial renders and scores every training scene and seed with the
-# combined method; the whole library, every frame, training seeds 1-3, --jobs 1 took 118 s a
-# trial and 420 MB max RSS (/usr/bin/time -v, 2-core machine at load ~2). --time below is for
-# parts of up to 4 trials with 2x headroom; give more with sbatch's --time for larger parts.
+# combined method; the whole library, every frame, training seeds 1-3, --jobs 1 took 90 s wall
+# (44 s CPU) and 111 MB max RSS (/usr/bin/time -v, 2-core machine at load ~10 from other work).
+# So: 1 CPU; 512 MB; 20 min, a part of up to 8 trials with 1.7x headroom (the default budget
+# 24 in 3+ tasks). Larger parts: sbatch --time (or SBATCH_TIMELIMIT) overrides it.
 #SBATCH --job-name=vwc-tune
 #SBATCH --cpus-per-task=1
-#SBATCH --mem=1G
+#SBATCH --mem=512M
 #SBATCH --time=00:20:00
 set -euo pipefail
 : "${VWC:?VWC: the vwc binary (set by submit-tune.sh)}"

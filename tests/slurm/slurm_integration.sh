@@ -4,17 +4,23 @@
 # all state in a fresh temporary folder, on free ports. It submits a 4-shard `vwc eval` with
 # scripts/slurm/submit-eval.sh, waits for the dependent merge job, compares the merged report with
 # the unsharded one (identical apart from the recorded times: vwc report compare), reruns one
-# shard and merges again (a rerun is safe), and stops the daemons whatever happens (trap, by the
-# pids it started). Daemons that cannot start fail the test with the reason; nothing is skipped.
+# shard and merges again (a rerun is safe), runs a 4-trial `vwc tune` split into 2 array tasks
+# with scripts/slurm/submit-tune.sh against the single run's files, and stops the daemons
+# whatever happens (trap, by the pids it started). Daemons that cannot start fail the test with
+# the reason; nothing is skipped.
 #
-# Usage: tests/slurm/slurm_integration.sh VWC_BINARY   (ctest: vwc_slurm_integration)
+# Usage: tests/slurm/slurm_integration.sh VWC_BINARY [EVAL_ARGS...]  (ctest vwc_slurm_integration)
+#   EVAL_ARGS  another sweep to measure (e.g. none but --frames 100 for the whole library); then
+#              VWC_SLURM_DEADLINE_S (default 90) may need raising
 set -euo pipefail
-vwc=$(realpath "${1:?usage: $0 VWC_BINARY}")
+vwc=$(realpath "${1:?usage: $0 VWC_BINARY [EVAL_ARGS...]}")
+shift
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 # the sweep: 2 scenes x 2 seeds = 4 (scene, seed) units, one a shard
 sweep=(thin_poles carpet_far --seeds 2 --frames 3)
+(($#)) && sweep=("$@")
 shards=4
-deadline_s=90  # for the daemons and the jobs; ctest's TIMEOUT is 120 s
+deadline_s=${VWC_SLURM_DEADLINE_S:-90}  # for the daemons and the jobs; ctest's TIMEOUT is 120 s
 
 fail() {
   echo "slurm_integration: FAILED: $*" >&2
@@ -138,16 +144,21 @@ slurmd -D -f "$SLURM_CONF" >"$tmp/log/slurmd.out" 2>&1 &
 pids+=($!)
 NodeIdle() { [[ $(sinfo -h -n "$host" -o %t) == idle ]]; }
 WaitFor slurmd "${pids[2]}" "$tmp/log/slurmd.out" NodeIdle
-echo "slurm_integration: munged, slurmctld (port $ctld_port), slurmd (port $slurmd_port) up in ${SECONDS} s"
+echo "slurm_integration: munged, slurmctld (port $ctld_port), slurmd (port $slurmd_port)" \
+  "up in ${SECONDS} s"
 
 # The state of a job ("COMPLETED", ...), or of the worst task of an array job.
-JobState() { scontrol show job -o "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort -u | tr '\n' ' '; }
+JobState() {
+  scontrol show job -o "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort -u |
+    tr '\n' ' '
+}
 # Waits until job $1 (every task of it) has ended; fails unless it COMPLETED.
 WaitForJob() {
   local states
   while :; do
     states=$(JobState "$1")
-    [[ -z $states || $states =~ PENDING|RUNNING|CONFIGURING|COMPLETING|REQUEUE|SUSPENDED ]] || break
+    local active='PENDING|RUNNING|CONFIGURING|COMPLETING|REQUEUE|SUSPENDED'
+    [[ -z $states || $states =~ $active ]] || break
     ((SECONDS < deadline_s)) || fail "job $1 not done within ${deadline_s} s (state: $states)"
     sleep 0.2
   done
@@ -184,4 +195,16 @@ read -r array_job merge_job < <("$repo/scripts/slurm/submit-eval.sh" --rerun 1 \
 WaitForJob "$merge_job"
 "$vwc" report compare "$tmp/run/report/report.json" "$tmp/whole/report.json" ||
   fail "after the rerun of shard 1 the merged report differs from the unsharded one"
+# the split search: 4 trials in 2 array tasks, merged, the single run's params file byte for byte
+search=(--scenes thin_poles --frames 2 --train-seeds 1 --test-seeds 2 --search-seed 3)
+"$vwc" tune "${search[@]}" --budget 4 --jobs 2 --out "$tmp/tune/tuned.yaml" \
+  >"$tmp/log/tune.out" 2>&1 || fail "the single vwc tune failed: $(tail -n 3 "$tmp/log/tune.out")"
+read -r array_job merge_job < <("$repo/scripts/slurm/submit-tune.sh" --tasks 2 --budget 4 \
+  --run-dir "$tmp/tune_run" --vwc "$vwc" -- "${search[@]}")
+[[ -n ${merge_job:-} ]] || fail "submit-tune.sh printed no job ids"
+WaitForJob "$merge_job"
+for f in tuned.yaml tuned.search.json; do
+  cmp "$tmp/tune_run/$f" "$tmp/tune/$f" || fail "the split search's $f is not the single run's"
+done
+echo "slurm_integration: the split search (2 tasks of 2 trials) gave the single run's tuned.yaml"
 echo "slurm_integration: passed in ${SECONDS} s"
