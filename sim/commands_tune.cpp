@@ -1,11 +1,11 @@
 // `vwc tune`: the pipeline's open parameters searched on training seeds of the library, the
 // chosen set's figures on held-out seeds, written as a params file `vwc eval --params` reads and
-// the search as JSON beside it (eval/tune.h).
+// the search as JSON beside it (eval/tune.h). `--trials A-B --out DIR` runs a part of the search
+// and `vwc tune merge DIR...` the choice over the parts, the same files as one run (issue 15).
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <sstream>
 
 #include "eval/json_file.h"
@@ -189,48 +189,61 @@ int RunPart(const TuneCliOptions& c) {
   return 0;
 }
 
-// `vwc tune merge DIR... --out FILE`: the parts of one search, every trial once, chosen and
-// held out as `vwc tune` does: the same params file and search JSON, byte for byte.
-int RunMerge(const std::vector<std::string>& dirs, const std::string& out, int jobs) {
-  std::optional<TuneCliOptions> search;
+// The parts of a split search: its options, and its trials by number with the file of each.
+struct Parts {
+  TuneCliOptions search;
+  std::map<int, std::pair<eval::TrialResult, std::string>> trials;
+};
+
+// Reads every part; all must be of one search, and no trial may come twice.
+Parts ReadParts(const std::vector<std::string>& dirs) {
+  Parts parts;
   nlohmann::ordered_json first_search;
   std::string first_file;
-  std::map<int, std::pair<eval::TrialResult, std::string>> trials;  // by trial: figures, file
   for (const std::string& dir : dirs) {
     const fs::path file = fs::path(dir) / kPartFile;
     const nlohmann::ordered_json part = eval::ReadJsonFile(file);
     const eval::OrderedJsonIn in{part, file, ""};
     // every part of one search
-    if (!search) {
-      search = SearchOf(in.At("search"));
+    if (first_file.empty()) {
+      parts.search = SearchOf(in.At("search"));
       first_search = in.At("search").value, first_file = file.string();
     } else if (in.At("search").value != first_search) {
       in.At("search").Fail("another search than " + first_file + "'s");
     }
-    const eval::TuneOptions o = OptionsOf(*search);
+    // its trials, each the draw of its number and not seen before
+    const eval::TuneOptions o = OptionsOf(parts.search);
     const eval::OrderedJsonIn list = in.At("trials");
     for (std::size_t i = 0; i < list.Size(); ++i) {
       eval::TrialResult t = eval::TrialFromJson(list.At(i), o.base.pipeline, o.search_seed);
       if (t.trial >= o.budget)
         list.At(i).Fail("trial " + std::to_string(t.trial) + " is past the budget");
-      const auto [it, added] = trials.try_emplace(t.trial, std::move(t), file.string());
+      const auto [it, added] = parts.trials.try_emplace(t.trial, std::move(t), file.string());
       if (!added)
         list.At(i).Fail("trial " + std::to_string(it->first) + " again (also in " +
                         it->second.second + ")");
     }
   }
-  search->jobs = jobs;
-  const eval::TuneOptions o = OptionsOf(*search);
-  // every trial of the budget
+  return parts;
+}
+
+// `vwc tune merge DIR... --out FILE`: the parts of one search, every trial once, chosen and
+// held out as `vwc tune` does: the same params file and search JSON, byte for byte.
+int RunMerge(const std::vector<std::string>& dirs, const std::string& out, int jobs) {
+  Parts parts = ReadParts(dirs);
+  parts.search.jobs = jobs;
+  const eval::TuneOptions o = OptionsOf(parts.search);
+  // every trial of the budget, in order
   std::vector<eval::TrialResult> all;
   for (int t = 0; t < o.budget; ++t) {
-    const auto it = trials.find(t);
-    if (it == trials.end())
+    const auto it = parts.trials.find(t);
+    if (it == parts.trials.end())
       throw std::runtime_error("tune merge: trial " + std::to_string(t) + " of " +
                                std::to_string(o.budget) + " is in none of the parts");
     all.push_back(it->second.first);
   }
-  const std::vector<scenes::Scene> scenes = eval::LoadScenes(search->scenes);
+  // the choice and the held-out run
+  const std::vector<scenes::Scene> scenes = eval::LoadScenes(parts.search.scenes);
   WriteChoice(eval::ChooseAndHoldOut(scenes, o, std::move(all)), o, out);
   return 0;
 }

@@ -170,6 +170,29 @@ TEST(ReportMergeCommand, MissingShardIsAnError) {
   EXPECT_FALSE(fs::exists(tmp / "m"));  // no half-written output
 }
 
+TEST(ReportCompareCommand, IgnoresTheRecordedTimesAndNamesTheFirstFieldThatDiffers) {
+  const fs::path tmp = TempDir("report_compare");
+  const sim::Result r =
+      RunVwc("eval thin_poles --frames 1 --methods combined --report " + (tmp / "r").string());
+  SKIP_WITHOUT_GL(r);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path a = tmp / "r" / "report.json";
+  nlohmann::ordered_json j = ReadReport(tmp / "r");
+  // another run time: the same report apart from the recorded times (eval/report.h)
+  j["run"]["wall_s"] = j["run"]["wall_s"].get<double>() + 1;
+  std::ofstream(tmp / "timed.json") << j.dump();
+  const sim::Result same =
+      RunVwc("report compare " + a.string() + " " + (tmp / "timed.json").string());
+  EXPECT_EQ(same.status, 0) << same.output;
+  // another seed: a different report, the field named
+  j["seed"] = 2;
+  std::ofstream(tmp / "seed.json") << j.dump();
+  const sim::Result other =
+      RunVwc("report compare " + a.string() + " " + (tmp / "seed.json").string());
+  EXPECT_EQ(other.status, 1) << other.output;
+  EXPECT_NE(other.output.find("first at /seed"), std::string::npos) << other.output;
+}
+
 TEST(EvalCommand, BadInputIsOneMessageAndStatusOne) {
   const sim::Result scene =
       RunVwc("eval no_such_scene --frames 1 --report " + (TempDir("eval_bad") / "r").string());

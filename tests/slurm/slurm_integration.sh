@@ -53,7 +53,7 @@ cleanup() {
   done
   if ((status)); then
     echo "--- logs of the test's daemons and jobs ($tmp) ---" >&2
-    tail -n 15 "$tmp"/log/* "$tmp"/run/logs/* 2>/dev/null >&2 || true
+    tail -n 15 "$tmp"/log/* "$tmp"/run/logs/* "$tmp"/tune_run/logs/* >&2 2>/dev/null || true
   fi
   rm -rf "$tmp"
   exit "$status"
