@@ -7,7 +7,8 @@
 # Usage: scripts/slurm/submit-eval.sh --shards N --run-dir DIR [--vwc PATH] [-- EVAL_ARGS...]
 #        scripts/slurm/submit-eval.sh --rerun LIST --run-dir DIR [--vwc PATH]
 #   EVAL_ARGS   `vwc eval` arguments (scenes, --frames, --seeds, --methods, ...), not --shard,
-#               --report or --jobs: the tasks set those (--jobs from --cpus-per-task)
+#               --report or --jobs: the tasks set those (--jobs from --cpus-per-task); nor
+#               --baseline or --write-baseline: a baseline is of a whole sweep, not a shard
 #   --rerun 2,5 the shards 2 and 5 again, with the run folder's arguments, and the merge again
 #   DIR         shared by the nodes: DIR/shards/i, DIR/report (the merged report), DIR/logs
 # sbatch's own environment variables reach both jobs (SBATCH_PARTITION, SBATCH_ACCOUNT,
@@ -36,7 +37,8 @@ if [[ -n $rerun ]]; then
   array=$rerun
 else
   [[ $shards =~ ^[1-9][0-9]*$ ]] || Fail "--shards: expected N >= 1"
-  RefuseOptions "--shard --report --jobs" "$@"
+  RefuseOptions "--shard --report --jobs" "set by the tasks, not an argument of the sweep" "$@"
+  RefuseOptions "--baseline --write-baseline" "a baseline is of a whole sweep, not a shard" "$@"
   : >"$run_dir/eval.args"  # no arguments: the whole library, as `vwc eval` alone
   (($# == 0)) || printf '%s\0' "$@" >"$run_dir/eval.args"
   echo "$shards" >"$run_dir/shard_count"

@@ -37,7 +37,7 @@ if [[ -n $rerun ]]; then
 else
   [[ $budget =~ ^[1-9][0-9]*$ ]] || Fail "--budget: expected B >= 1"
   [[ $tasks =~ ^[1-9][0-9]*$ ]] && ((tasks <= budget)) || Fail "--tasks: expected 1 <= K <= B"
-  RefuseOptions "--budget --trials --out --jobs" "$@"
+  RefuseOptions "--budget --trials --out --jobs" "set by the script or the tasks" "$@"
   printf '%s\0' "$@" --budget "$budget" >"$run_dir/tune.args"
   echo "$budget" >"$run_dir/budget"
   echo "$tasks" >"$run_dir/task_count"

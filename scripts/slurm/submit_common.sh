@@ -17,14 +17,14 @@ CheckRunFolder() {
   vwc=$(cd "$(dirname "$vwc")" && pwd)/$(basename "$vwc")
 }
 
-# RefuseOptions "OPT ..." ARGS...: fails on any of the options (as OPT or OPT=...) in ARGS,
-# which the script or its tasks set themselves.
+# RefuseOptions "OPT ..." WHY ARGS...: fails on any of the options (as OPT or OPT=...) in ARGS,
+# saying why.
 RefuseOptions() {
-  local options=$1 a o
-  shift
+  local options=$1 why=$2 a o
+  shift 2
   for a in "$@"; do
     for o in $options; do
-      [[ $a == "$o" || $a == "$o="* ]] && Fail "$a: set by the script or its tasks, not an argument"
+      [[ $a == "$o" || $a == "$o="* ]] && Fail "$a: $why"
     done
   done
   return 0
