@@ -156,6 +156,18 @@ nlohmann::json VibrationJson(const std::vector<core::VibrationChange>& changes, 
   return j;
 }
 
+std::vector<float> RumbleLoop(const RumbleParams& p, int rate_hz) {
+  // a whole number of periods, so that the loop joins without a click (50 Hz at 48 kHz: 960
+  // samples a period, 5 periods)
+  const double periods = std::max(1.0, std::round(0.1 * p.fundamental_hz));
+  const auto n = static_cast<std::size_t>(std::llround(periods * rate_hz / p.fundamental_hz));
+  const double f_hz = periods * rate_hz / static_cast<double>(n);  // the period rounded to samples
+  std::vector<float> loop(n);
+  for (std::size_t i = 0; i < n; ++i)
+    loop[i] = static_cast<float>(p.amplitude * Buzz(f_hz, double(i) / rate_hz));
+  return loop;
+}
+
 void MixRumble(const std::vector<core::VibrationChange>& changes, double origin_s, int rate_hz,
                const RumbleParams& p, std::vector<float>& samples) {
   const auto frames = static_cast<std::int64_t>(samples.size() / 2);

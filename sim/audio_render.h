@@ -89,6 +89,10 @@ struct RumbleParams {
   double fade_s = 0.01;          // raised-cosine ramps at on and off
 };
 
+// The rumble as a mono loop for an OpenAL source that loops while the vibrator is on (the
+// simulator window's buzz): whole periods of the fundamental, about 0.1 s, peak params.amplitude.
+std::vector<float> RumbleLoop(const RumbleParams& params, int rate_hz);
+
 // Adds the rumble to interleaved stereo `samples` (left, right) at `rate_hz`.
 void MixRumble(const std::vector<core::VibrationChange>& changes, double origin_s, int rate_hz,
                const RumbleParams& params, std::vector<float>& samples);

@@ -190,6 +190,8 @@ class AlScene {
   void Listen(const core::DeviceState& device);
   // A burst at the event's world position, its gain from the distance law.
   void Start(const core::SoundEvent& event);
+  // The vibrator's buzz: a looping source at the listener, on or off.
+  void Buzz(bool on);
   // The next `frames` stereo frames of a loopback device.
   void RenderInto(float* out, std::int64_t frames);
   const AudioDeviceInfo& Info() const { return info_; }
@@ -206,6 +208,7 @@ class AlScene {
   std::map<std::int64_t, ALuint> buffers_;  // by length in samples
   std::vector<ALuint> sources_;
   std::size_t next_source_ = 0;
+  ALuint buzz_source_ = 0, buzz_buffer_ = 0;  // made on the first Buzz(true)
 };
 
 AlScene::AlScene(ALCdevice* device, const AudioSinkParams& params, bool loopback)
@@ -236,6 +239,8 @@ AlScene::~AlScene() {
   for (ALuint s : sources_) alSourceStop(s);
   if (!sources_.empty()) alDeleteSources(static_cast<ALsizei>(sources_.size()), sources_.data());
   for (const auto& [n, b] : buffers_) alDeleteBuffers(1, &b);
+  if (buzz_source_ != 0) alSourceStop(buzz_source_), alDeleteSources(1, &buzz_source_);
+  if (buzz_buffer_ != 0) alDeleteBuffers(1, &buzz_buffer_);
   if (Extensions().set_thread_context) Extensions().set_thread_context(nullptr);
   alcMakeContextCurrent(nullptr);
   alcDestroyContext(context_);
@@ -272,6 +277,28 @@ void AlScene::Start(const core::SoundEvent& e) {
   // closer is louder
   alSourcef(source, AL_GAIN, static_cast<ALfloat>(DistanceGain(e.distance_m, sound_.gain)));
   alSourcePlay(source);
+}
+
+void AlScene::Buzz(bool on) {
+  MakeCurrent();
+  if (buzz_source_ == 0) {
+    if (!on) return;
+    // the rumble's loop on a source that moves with the listener, at its centre
+    const std::vector<float> loop = RumbleLoop(RumbleParams{}, info_.rate_hz);
+    alGenBuffers(1, &buzz_buffer_);
+    alBufferData(buzz_buffer_, AL_FORMAT_MONO_FLOAT32, loop.data(),
+                 static_cast<ALsizei>(loop.size() * sizeof(float)), info_.rate_hz);
+    alGenSources(1, &buzz_source_);
+    alSourcei(buzz_source_, AL_BUFFER, static_cast<ALint>(buzz_buffer_));
+    alSourcei(buzz_source_, AL_LOOPING, AL_TRUE);
+    alSourcei(buzz_source_, AL_SOURCE_RELATIVE, AL_TRUE);
+    alSource3f(buzz_source_, AL_POSITION, 0, 0, 0);
+    if (alGetError() != AL_NO_ERROR) throw AudioError("OpenAL Soft refused the buzz source");
+  }
+  ALint state = AL_STOPPED;
+  alGetSourcei(buzz_source_, AL_SOURCE_STATE, &state);
+  if (on && state != AL_PLAYING) alSourcePlay(buzz_source_);
+  if (!on && state == AL_PLAYING) alSourceStop(buzz_source_);
 }
 
 void AlScene::RenderInto(float* out, std::int64_t frames) {
@@ -331,7 +358,10 @@ struct LoopbackSink::Stream {
 
   // What was recorded since the last look, merged into the steps still to come.
   void Take(std::span<const core::DeviceState> new_poses,
-            std::span<const core::SoundEvent> new_events) {
+            std::span<const core::SoundEvent> new_events,
+            std::span<const core::VibrationChange> new_buzz) {
+    for (const core::VibrationChange& b : new_buzz)
+      buzz.emplace_back(SampleAt(b.time_s, from_s, audio.rate_hz), b.on);
     const std::vector<TimelineStep> steps =
         ScheduleTimeline(new_poses, new_events, from_s, audio.rate_hz,
                          std::numeric_limits<std::int64_t>::max(), poses.size(), events.size());
@@ -351,6 +381,7 @@ struct LoopbackSink::Stream {
     for (; next < pending.size() && pending[next].sample < horizon; ++next) {
       // mix up to the step, then take it
       const TimelineStep& step = pending[next];
+      BuzzBefore(step.sample);
       RenderTo(step.sample);
       if (step.kind == TimelineStep::Kind::kListener) {
         al->Listen(poses[step.index]);
@@ -362,14 +393,27 @@ struct LoopbackSink::Stream {
                                  step.sample + SampleAt(e.duration_s + kTailS, 0, audio.rate_hz));
       }
     }
+    BuzzBefore(horizon);
     RenderTo(horizon);
+  }
+
+  // Takes the buzz's changes before the sample `before`, each at its own sample.
+  void BuzzBefore(std::int64_t before) {
+    for (; next_buzz < buzz.size() && buzz[next_buzz].first < before; ++next_buzz) {
+      const auto [sample, on] = buzz[next_buzz];
+      RenderTo(sample);
+      al->Buzz(on);
+      buzzing = on;
+      // the buzz's tail, as a burst's
+      if (!on) audible_until = std::max(audible_until, sample + SampleAt(kTailS, 0, audio.rate_hz));
+    }
   }
 
   // Mixes up to `sample`; what lies past the last audible sample stays zero unmixed.
   void RenderTo(std::int64_t sample) {
     if (sample <= rendered) return;
     const std::int64_t mixed_to =
-        skip_silence ? std::clamp(audible_until, rendered, sample) : sample;
+        skip_silence && !buzzing ? std::clamp(audible_until, rendered, sample) : sample;
     if (mixed_to > rendered)
       al->RenderInto(audio.samples.data() + 2 * rendered, mixed_to - rendered);
     rendered = sample;
@@ -384,7 +428,10 @@ struct LoopbackSink::Stream {
   std::vector<TimelineStep> pending;  // in RendersBefore order, from `next` on
   std::size_t next = 0;
   bool skip_silence = true;
-  std::int64_t audible_until = 0;  // no burst or tail sounds from this sample on
+  std::int64_t audible_until = 0;                   // no burst or tail sounds from this sample on
+  std::vector<std::pair<std::int64_t, bool>> buzz;  // the buzz's changes by sample, as taken
+  std::size_t next_buzz = 0;
+  bool buzzing = false;
 };
 
 LoopbackSink::LoopbackSink(AudioSinkParams params)
@@ -426,6 +473,11 @@ void LoopbackSink::MoveListener(const core::DeviceState& device) {
   wake_.notify_all();
 }
 
+void LoopbackSink::SetBuzz(double t_s, bool on) {
+  std::lock_guard lock(mutex_);
+  buzz_.push_back({std::max(t_s, horizon_s_), on});
+}
+
 std::size_t LoopbackSink::EventCount() const {
   std::lock_guard lock(mutex_);
   return events_.size();
@@ -465,9 +517,10 @@ void LoopbackSink::AheadLoop(std::size_t expected_samples) {
     const std::vector<core::DeviceState> poses(poses_.begin() + ahead_->poses.size(), poses_.end());
     const std::vector<core::SoundEvent> events(events_.begin() + ahead_->events.size(),
                                                events_.end());
+    const std::vector<core::VibrationChange> buzz(buzz_.begin() + ahead_->buzz.size(), buzz_.end());
     rendered_to_s = horizon_s_;
     lock.unlock();
-    ahead_->Take(poses, events);
+    ahead_->Take(poses, events, buzz);
     ahead_->AdvanceTo(SampleAt(rendered_to_s, ahead_->from_s, ahead_->audio.rate_hz));
     lock.lock();
   }
@@ -500,7 +553,8 @@ StereoAudio LoopbackSink::Render(double from_s, double to_s) {
   {
     std::lock_guard lock(mutex_);
     stream->Take(std::span(poses_).subspan(stream->poses.size()),
-                 std::span(events_).subspan(stream->events.size()));
+                 std::span(events_).subspan(stream->events.size()),
+                 std::span(buzz_).subspan(stream->buzz.size()));
   }
   const std::int64_t end = SampleAt(to_s, from_s, stream->audio.rate_hz);
   stream->AdvanceTo(end);
@@ -514,7 +568,8 @@ StereoAudio LoopbackSink::Render(double from_s, double to_s) {
 struct LiveSink::Scheduler {
   using Clock = std::chrono::steady_clock;
   struct Item {
-    bool burst = false;
+    enum class Kind { kListener, kBurst, kBuzzOn, kBuzzOff };
+    Kind kind = Kind::kListener;
     core::SoundEvent event;
     core::DeviceState device;
   };
@@ -573,10 +628,12 @@ struct LiveSink::Scheduler {
       queue.erase(queue.begin());
       // play it outside the lock
       lock.unlock();
-      if (item.burst)
+      if (item.kind == Item::Kind::kBurst)
         al.Start(item.event);
-      else
+      else if (item.kind == Item::Kind::kListener)
         al.Listen(item.device);
+      else
+        al.Buzz(item.kind == Item::Kind::kBuzzOn);
       lock.lock();
     }
     // this thread lets go of the context
@@ -597,12 +654,18 @@ LiveSink::LiveSink(AudioSinkParams params) : scheduler_(std::make_unique<Schedul
 LiveSink::~LiveSink() = default;
 
 void LiveSink::Play(const core::SoundEvent& event, const core::DeviceState& device) {
-  scheduler_->Push(device.time_s, device.time_s, {false, {}, device});
-  scheduler_->Push(event.start_s, device.time_s, {true, event, {}});
+  using Kind = Scheduler::Item::Kind;
+  scheduler_->Push(device.time_s, device.time_s, {Kind::kListener, {}, device});
+  scheduler_->Push(event.start_s, device.time_s, {Kind::kBurst, event, {}});
 }
 
 void LiveSink::MoveListener(const core::DeviceState& device) {
-  scheduler_->Push(device.time_s, device.time_s, {false, {}, device});
+  scheduler_->Push(device.time_s, device.time_s, {Scheduler::Item::Kind::kListener, {}, device});
+}
+
+void LiveSink::SetBuzz(double t_s, bool on) {
+  using Kind = Scheduler::Item::Kind;
+  scheduler_->Push(t_s, t_s, {on ? Kind::kBuzzOn : Kind::kBuzzOff, {}, {}});
 }
 
 const AudioDeviceInfo& LiveSink::Info() const { return scheduler_->al.Info(); }

@@ -82,6 +82,16 @@ struct StereoAudio {
   std::size_t Frames() const { return samples.size() / 2; }
 };
 
+// What both sinks do beyond the acoustic module's bursts: follow the device, and buzz while the
+// vibrator is on (RumbleParams, on both ears, where the user is; the window's optional buzz).
+class RadarSink : public core::AudioSink {
+ public:
+  // The listener takes the device's pose at device.time_s (once per frame).
+  virtual void MoveListener(const core::DeviceState& device) = 0;
+  // From simulated time t_s on the buzz sounds (on) or is silent; off at first.
+  virtual void SetBuzz(double t_s, bool on) = 0;
+};
+
 // The offline sink: records the poses and the events as the warning modules run and renders them
 // through an OpenAL Soft loopback device (ALC_SOFT_loopback, stereo float, no output limiter),
 // each step at the sample ScheduleTimeline gives: either all at once in Render, or, after
@@ -90,7 +100,7 @@ struct StereoAudio {
 // samples. Throws AudioError from the constructor when the device, the format or the HRTF is not
 // available (HRTF asked for and not enabled is an error, never a silent fallback to panning).
 // Play, MoveListener and RenderAhead are for one thread (the warning modules').
-class LoopbackSink : public core::AudioSink {
+class LoopbackSink : public RadarSink {
  public:
   explicit LoopbackSink(AudioSinkParams params = {});
   ~LoopbackSink() override;
@@ -102,7 +112,9 @@ class LoopbackSink : public core::AudioSink {
   void Play(const core::SoundEvent& event, const core::DeviceState& device) override;
   // The listener takes the device's pose at device.time_s (once per frame); the time is also the
   // horizon up to which RenderAhead may render.
-  void MoveListener(const core::DeviceState& device);
+  void MoveListener(const core::DeviceState& device) override;
+  // The buzz from t_s on (not before the listener's latest pose, as Play).
+  void SetBuzz(double t_s, bool on) override;
   // From now on render on a thread, from_s being the first sample (Render's from_s); that thread
   // allocates the samples up to expected_to_s at once (a growing buffer costs a copy and page
   // faults), so the caller goes on at once.
@@ -127,6 +139,7 @@ class LoopbackSink : public core::AudioSink {
   std::condition_variable wake_;
   std::vector<core::DeviceState> poses_;
   std::vector<core::SoundEvent> events_;
+  std::vector<core::VibrationChange> buzz_;  // SetBuzz's calls, in time order
   double horizon_s_ = -std::numeric_limits<double>::infinity();
   bool finish_ = false;
   std::unique_ptr<Stream> ahead_;     // the stream RenderAhead renders into
@@ -137,7 +150,7 @@ class LoopbackSink : public core::AudioSink {
 // The live sink: the default playback device, bursts played at their start times on the wall
 // clock (simulated time is mapped to the wall clock at the first call), from a thread of its
 // own. Throws AudioError with a clear message when there is no playback device.
-class LiveSink : public core::AudioSink {
+class LiveSink : public RadarSink {
  public:
   explicit LiveSink(AudioSinkParams params = {});
   ~LiveSink() override;
@@ -145,7 +158,8 @@ class LiveSink : public core::AudioSink {
   LiveSink& operator=(const LiveSink&) = delete;
 
   void Play(const core::SoundEvent& event, const core::DeviceState& device) override;
-  void MoveListener(const core::DeviceState& device);
+  void MoveListener(const core::DeviceState& device) override;
+  void SetBuzz(double t_s, bool on) override;
   const AudioDeviceInfo& Info() const;
 
  private:

@@ -1,6 +1,6 @@
-// `vwc sim`: the desktop simulator window (issue 12). The device runs here (sim/window/engine.h);
-// the window is the module vwc_window (GLFW, OpenGL 3.3, Dear ImGui), opened on first use, so
-// that no other command loads an X, GLFW or GL library.
+// `vwc sim [SCENE | scene.yaml | frames DIR]`: the desktop simulator window (issue 12). The device
+// runs here (sim/window/engine.h); the window is the module vwc_window (GLFW, OpenGL 3.3, Dear
+// ImGui), opened on first use, so that no other command loads an X, GLFW or GL library.
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -16,6 +16,7 @@ namespace {
 
 struct SimOptions {
   std::string scene = "office_clutter";
+  std::string frames_dir;  // `vwc sim frames DIR`
   std::string screenshot, state, script, size = "1600x900";
   double seconds = 0;  // 0: 4 s for a screenshot, 10 s for --bench
   bool bench = false;
@@ -68,6 +69,11 @@ int Run(const SimOptions& o) {
   // the device: the scene is read here (a bad file fails before a window opens); headless
   // screenshots step it frame by frame, the bench and the window run it on the wall clock
   window::EngineOptions e;
+  if (o.scene == "frames" && o.frames_dir.empty())
+    throw InputError("vwc sim frames DIR: the folder (written by vwc render) is missing");
+  if (o.scene != "frames" && !o.frames_dir.empty())
+    throw InputError("vwc sim: " + o.frames_dir + ": a second argument only after 'frames'");
+  if (o.scene == "frames") e.frames_dir = o.frames_dir;
   e.scene = o.scene, e.method = o.method, e.window_mode = o.window, e.timing = o.timing;
   e.seed = o.seed, e.noise = !o.no_noise, e.audio = !o.no_audio && !w.headless;
   e.manual = w.headless && !o.bench;
@@ -87,7 +93,11 @@ Command AddSimCommand(CLI::App& app) {
   auto o = std::make_shared<SimOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sim", "The desktop simulator: walk a scene, see, hear and tune the device pipeline live");
-  cmd->add_option("scene", o->scene, "Library scene or scene file (default office_clutter)");
+  cmd->add_option("scene", o->scene,
+                  "Library scene or scene file (default office_clutter), or 'frames' and a "
+                  "folder");
+  cmd->add_option("dir", o->frames_dir,
+                  "After 'frames': a folder written by vwc render, played in a loop");
   cmd->add_option("--screenshot", o->screenshot,
                   "Headless: step --seconds of simulated time, apply --script, write the window "
                   "as a PNG and exit");

@@ -21,6 +21,7 @@
 #include "scenes/scene_file.h"
 #include "sim/atomic_output.h"
 #include "sim/audio_sink.h"
+#include "sim/frame_source.h"
 #include "sim/overlay.h"
 #include "sim/png_io.h"
 
@@ -38,6 +39,9 @@ constexpr std::size_t kMaxCloudPoints = 6000;      // the world view's cloud, a 
 constexpr std::size_t kMaxSceneTriangles = 40000;  // the world view's meshes
 constexpr double kFrustumDepthM = 2.0;             // the view frustum drawn 2 m deep
 constexpr double kObstacleColourRangeM = 3.0;      // red at the device, yellow from 3 m
+constexpr double kFramesMarginM = 1.0;             // a frames folder's map: its path +- 1 m
+constexpr const char* kNoWalkInFrames =
+    "walk and record are off: a frames folder has no scene to walk through";
 
 // --- the parameter table --------------------------------------------------------------------
 
@@ -167,12 +171,25 @@ const std::vector<Field>& Fields() {
         [](renderer::SensorProfile& p, double v) { Assign(p.path, v); }                           \
   }
 
-// The sensor profile's range and ToF noise fields (renderer/sensor_profile.h); the motion and
-// pose errors are left out: the window renders each frame at one pose.
+// Every field of the sensor profile but its name (renderer/sensor_profile.h): the camera, its
+// range and Eq. 3.1 line, the ToF noise, the motion over the exposure and the pose errors.
 const std::vector<SensorField>& SensorFields() {
   static const std::vector<SensorField> fields = {
+      VWC_SENSOR_FIELD(intrinsics.width_px, 1, 4096, "px, native image width (§4.4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.height_px, 1, 4096, "px, native image height (§4.4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.fx_px, 1, 4000, "px, focal length x (Eq. 4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.fy_px, 1, 4000, "px, focal length y (Eq. 4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.cx_px, 0, 4096, "px, principal point x (Eq. 4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.cy_px, 0, 4096, "px, principal point y (Eq. 4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.k1, -10, 10, "radial distortion (Eq. 4.3)"),
+      VWC_SENSOR_FIELD(intrinsics.k2, -10, 10, "radial distortion (Eq. 4.3)"),
+      VWC_SENSOR_FIELD(intrinsics.k3, -10, 10, "radial distortion (Eq. 4.3)"),
+      VWC_SENSOR_FIELD(intrinsics.p1, -1, 1, "tangential distortion (Brown)"),
+      VWC_SENSOR_FIELD(intrinsics.p2, -1, 1, "tangential distortion (Brown)"),
       VWC_SENSOR_FIELD(min_range_m, 0, 1, "m, saturation below (§4.4.1)"),
       VWC_SENSOR_FIELD(max_range_m, 0.5, 10, "m, no return beyond"),
+      VWC_SENSOR_FIELD(hough_k, -1, 1, "Eq. 3.1 slope of this camera (§3.1)"),
+      VWC_SENSOR_FIELD(hough_d_deg, 0, 180, "deg, Eq. 3.1 offset of this camera (§3.1)"),
       VWC_SENSOR_FIELD(noise.axial_noise, 0, 1, "shot noise along the ray"),
       VWC_SENSOR_FIELD(noise.read_noise, 0, 1, "read and background noise"),
       VWC_SENSOR_FIELD(noise.dropout, 0, 1, "no return at low signal"),
@@ -200,11 +217,41 @@ const std::vector<SensorField>& SensorFields() {
       VWC_SENSOR_FIELD(noise.confidence_amplitude, 0.001, 1, "confidence scale"),
       VWC_SENSOR_FIELD(noise.illumination_falloff, 0, 8, "cos^n falloff to the edges"),
       VWC_SENSOR_FIELD(noise.multipath_block_px, 4, 32, "px, multipath block size"),
+      VWC_SENSOR_FIELD(motion.enabled, 0, 1, "the phone moves over the exposure"),
+      VWC_SENSOR_FIELD(motion.exposure_s, 0, 0.2, "s, first to last raw phase image"),
+      VWC_SENSOR_FIELD(pose.enabled, 0, 1, "pose and gravity errors as Tango delivers them"),
+      VWC_SENSOR_FIELD(pose.gravity_noise_deg, 0, 45, "deg, white tilt noise per frame"),
+      VWC_SENSOR_FIELD(pose.gravity_bias_deg, 0, 45, "deg, Gauss-Markov tilt bias sigma"),
+      VWC_SENSOR_FIELD(pose.gravity_bias_time_s, 0.01, 1e6, "s, tilt bias correlation time"),
+      VWC_SENSOR_FIELD(pose.heading_noise_deg, 0, 90, "deg, white yaw noise per frame"),
+      VWC_SENSOR_FIELD(pose.heading_bias_deg, 0, 90, "deg, Gauss-Markov yaw bias sigma"),
+      VWC_SENSOR_FIELD(pose.heading_bias_time_s, 0.01, 1e6, "s, yaw bias correlation time"),
+      VWC_SENSOR_FIELD(pose.latency_s, 0, 1, "s, the delivered pose is this old"),
   };
   return fields;
 }
 
 #undef VWC_SENSOR_FIELD
+
+// `base` with the fields `names` taken from `overrides`.
+renderer::SensorProfile WithFields(renderer::SensorProfile base,
+                                   const renderer::SensorProfile& overrides,
+                                   const std::vector<std::string>& names) {
+  for (const std::string& name : names)
+    for (const SensorField& f : SensorFields())
+      if (name == f.name) f.set(base, f.get(overrides));
+  return base;
+}
+
+// Why a profile cannot be rendered, or "": the checks of a profile file (renderer/
+// sensor_profile.cpp) and of a camera on the command line (core::IntrinsicsProblem).
+std::string SensorProblem(const renderer::SensorProfile& p) {
+  if (const std::string why = core::IntrinsicsProblem(p.intrinsics); !why.empty())
+    return "sensor.intrinsics: " + why + " (image " + std::to_string(p.intrinsics.width_px) + "x" +
+           std::to_string(p.intrinsics.height_px) + ")";
+  if (p.max_range_m <= p.min_range_m) return "sensor.max_range_m: must be larger than min_range_m";
+  return "";
+}
 
 // --- pictures ---------------------------------------------------------------------------------
 
@@ -328,6 +375,53 @@ scenes::DeviceKeyframe KeyframeOf(const scenes::DevicePose& pose, double t_s) {
   return k;
 }
 
+// A recorded frame as the simulator would have made it: its delivered pose taken as the true
+// one (nothing else is known of it), its per-point truth when the folder has it.
+renderer::SimFrame SimFrameOf(SourceFrame source, int index, double t_s) {
+  renderer::SimFrame f;
+  f.index = index;
+  f.frame = std::move(source.frame);
+  f.frame.timestamp_s = t_s;  // the folder loops: the device's clock keeps running
+  f.truth.points = std::move(source.truth);
+  const Eigen::Isometry3d T_world_device(f.frame.T_world_device);
+  f.pose.T_world_device = T_world_device;
+  f.pose.T_world_camera = T_world_device * Eigen::Isometry3d(core::RotationDeviceCamera());
+  f.pose.position_world_m = T_world_device.translation();
+  // how it is held: the optical axis's heading (yaw 0 looks along +y, §4.2.3) and its tilt
+  const Eigen::Vector3d axis = f.pose.T_world_camera.linear().col(2);
+  f.pose.yaw_deg = std::atan2(-axis.x(), axis.y()) * 180 / M_PI;
+  f.pose.tilt_deg = std::asin(std::clamp(-axis.z(), -1.0, 1.0)) * 180 / M_PI;
+  f.pose.display_rotation = f.frame.display_rotation;
+  return f;
+}
+
+// A frames folder as a scene with nothing in it: its name, and a footprint around its path.
+std::shared_ptr<const SceneGeometry> FramesGeometryOf(FrameSource& source) {
+  auto g = std::make_shared<SceneGeometry>();
+  g->name = source.Name() + " (frames)";
+  Eigen::Vector2f lo = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
+  Eigen::Vector2f hi = -lo;
+  for (int i = 0; i < source.Count(); ++i) {
+    const Eigen::Vector2f p = source.Frame(i).frame.T_world_device.block<2, 1>(0, 3).cast<float>();
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  if (source.Count() == 0) lo = hi = Eigen::Vector2f::Zero();
+  g->min_m = lo - Eigen::Vector2f::Constant(kFramesMarginM);
+  g->max_m = hi + Eigen::Vector2f::Constant(kFramesMarginM);
+  return g;
+}
+
+// The walked pose `dt_s` later with the keys `in` held (panel 8).
+scenes::DeviceKeyframe Walked(scenes::DeviceKeyframe k, const WalkInput& in, double dt_s) {
+  const double yaw = k.yaw_deg * M_PI / 180;
+  k.position_m += in.forward_m_s * dt_s * Eigen::Vector2d(-std::sin(yaw), std::cos(yaw));
+  k.yaw_deg += in.turn_deg_s * dt_s;
+  k.tilt_deg = std::clamp(k.tilt_deg + in.tilt_deg_s * dt_s, -89.0, 89.0);
+  k.roll_deg = std::clamp(k.roll_deg + in.roll_deg_s * dt_s, -89.0, 89.0);
+  k.t_s += dt_s;
+  return k;
+}
+
 // The acoustic module's bursts of a frame, and live to the default output when there is one.
 class BurstSink : public core::AudioSink {
  public:
@@ -336,7 +430,7 @@ class BurstSink : public core::AudioSink {
     if (live != nullptr && !muted) live->Play(e, d);
   }
   std::vector<core::SoundEvent> events;
-  LiveSink* live = nullptr;
+  RadarSink* live = nullptr;  // the default output, or the test's loopback device
   bool muted = false;
 };
 
@@ -366,6 +460,22 @@ std::vector<ParamValue> SensorParamTable(const renderer::SensorProfile& profile,
 
 bool SetSensorField(renderer::SensorProfile& profile, const std::string& name, double value) {
   return SetFieldOf(SensorFields(), profile, name, value);
+}
+
+std::uint64_t FrameHash(const core::SensorFrame& frame) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64-bit offset basis
+  const auto add = [&h](const void* data, std::size_t bytes) {
+    for (std::size_t i = 0; i < bytes; ++i)
+      h = (h ^ static_cast<const unsigned char*>(data)[i]) * 1099511628211ull;  // FNV prime
+  };
+  add(frame.points.data(), frame.points.size() * sizeof(core::PointXYZC));
+  add(frame.T_world_device.data(), sizeof(double) * 16);
+  add(frame.gravity_camera.data(), sizeof(double) * 3);
+  const core::Intrinsics& K = frame.intrinsics;
+  for (double v : {double(K.width_px), double(K.height_px), K.fx_px, K.fy_px, K.cx_px, K.cy_px,
+                   K.k1, K.k2, K.k3, K.p1, K.p2})
+    add(&v, sizeof v);
+  return h;
 }
 
 // --- the recorded walk ---------------------------------------------------------------------------
@@ -429,10 +539,13 @@ struct Engine::Device {
   std::unique_ptr<core::VirtualClockRuntime> runtime;
   std::unique_ptr<LiveSink> audio;
   std::string audio_line;
-  bool audio_wanted = false;  // the last frame played sound live
-  bool audio_failed = false;  // no output device: not tried again
+  bool audio_wanted = false;      // the last frame played sound live
+  bool audio_failed = false;      // no output device: not tried again
+  bool buzzing = false;           // the buzz follows the vibrator
+  std::size_t changes_heard = 0;  // the tactile module's changes passed to the buzz
   // what the device was built with
   std::string scene_name, method, window_mode, timing;
+  bool frames = false;  // playing the frames folder
   std::uint64_t seed = 0;
   bool noise = true;
   double volume = -1;
@@ -455,14 +568,27 @@ Engine::Engine(EngineOptions options) : options_(std::move(options)) {
   controls_.timing = options_.timing;
   controls_.seed = options_.seed;
   controls_.noise = options_.noise;
-  // the scene is read here, so that a bad file fails the command before a window opens
-  scene_ = std::make_shared<const scenes::Scene>(scenes::LoadScene(options_.scene));
+  // the scene or the folder is read here, so that a bad file fails the command before a window
+  // opens
+  if (!options_.frames_dir.empty()) {
+    frames_ = OpenFramesDir(options_.frames_dir);
+    if (frames_->Count() == 0)
+      throw scenes::InputError(options_.frames_dir + "/frames.json: frames: no frames to play");
+    frames_geometry_ = FramesGeometryOf(*frames_);
+    scenes::Scene empty;
+    empty.name = frames_geometry_->name;
+    scene_ = frames_scene_ = std::make_shared<const scenes::Scene>(empty);
+    controls_.frames = true;
+  } else {
+    scene_ = std::make_shared<const scenes::Scene>(scenes::LoadScene(options_.scene));
+    base_profile_ = renderer::LoadSensorProfile(scene_->sensor);
+  }
   if (!core::MethodFromName(options_.method))
     throw std::runtime_error("--method: unknown method " + options_.method);
   if (!core::TimingProfileByName(options_.timing))
     throw std::runtime_error("--timing: unknown profile " + options_.timing);
   auto empty = std::make_shared<Snapshot>();
-  empty->scene = GeometryOf(*scene_);
+  empty->scene = frames_geometry_ ? frames_geometry_ : GeometryOf(*scene_);
   empty->status.manual = options_.manual;
   latest_ = empty;
   thread_ = std::thread([this] { Run(); });
@@ -544,20 +670,27 @@ void Engine::ProcessFrame(const Controls& c) {
   std::string message = c.message;
   try {
     // (re)build the device: the scene, its sensor, the renderer (its GL context on this thread)
-    const bool restart = c.restart || !device_ || c.scene != device_->scene_name;
+    const bool restart =
+        c.restart || !device_ || c.scene != device_->scene_name || c.frames != device_->frames;
     if (restart) {
       auto d = std::make_unique<Device>();
-      d->scene = c.scene == options_.scene && !device_
-                     ? scene_
-                     : std::make_shared<const scenes::Scene>(scenes::LoadScene(c.scene));
+      d->frames = c.frames;
+      if (c.frames)
+        d->scene = frames_scene_;
+      else
+        d->scene = c.scene == options_.scene && !device_
+                       ? scene_
+                       : std::make_shared<const scenes::Scene>(scenes::LoadScene(c.scene));
       d->scene_name = c.scene;
       d->live = *d->scene;
       d->live.duration_s = kLiveDurationS;
-      d->live.trajectory.walking = {};
-      d->base_profile = renderer::LoadSensorProfile(d->scene->sensor);
+      // a frames folder: the camera its frames were taken with
+      d->base_profile =
+          c.frames ? renderer::Phab2ProProfile() : renderer::LoadSensorProfile(d->scene->sensor);
+      if (c.frames) d->base_profile.intrinsics = frames_->Frame(0).frame.intrinsics;
       d->profile = d->base_profile;
       d->rays = eval::MakeRayTable(d->profile.intrinsics);
-      d->geometry = GeometryOf(*d->scene);
+      d->geometry = c.frames ? frames_geometry_ : GeometryOf(*d->scene);
       // keep the audio device over a restart
       if (device_)
         d->audio = std::move(device_->audio), d->audio_line = device_->audio_line,
@@ -565,15 +698,16 @@ void Engine::ProcessFrame(const Controls& c) {
       device_ = std::move(d);
       std::lock_guard lock(mutex_);
       scene_ = device_->scene;
+      base_profile_ = device_->base_profile;
       history_.clear();
     }
     Device& d = *device_;
-    if (restart || c.seed != d.seed || c.noise != d.noise || c.sensor_serial != d.sensor_serial) {
-      // the scene's profile with the fields set by hand
-      d.profile = d.base_profile;
-      for (const std::string& name : c.sensor_set_fields)
-        for (const SensorField& f : SensorFields())
-          if (name == f.name) f.set(d.profile, f.get(c.sensor_overrides));
+    if (!d.frames &&
+        (restart || c.seed != d.seed || c.noise != d.noise || c.sensor_serial != d.sensor_serial)) {
+      // the scene's profile with the fields set by hand (checked when set), and what depends on
+      // its camera: the truth's ray table (the simulator is made anew below)
+      d.profile = WithFields(d.base_profile, c.sensor_overrides, c.sensor_set_fields);
+      d.rays = eval::MakeRayTable(d.profile.intrinsics);
       d.sensor_serial = c.sensor_serial;
       d.sim.reset();
       d.sim = std::make_unique<renderer::Simulator>(d.live, d.profile,
@@ -583,20 +717,26 @@ void Engine::ProcessFrame(const Controls& c) {
     // the warning modules on the device's runtime with the timing profile (§3.4)
     if (restart || c.timing != d.timing) {
       d.tactile = std::make_unique<core::TactileWarning>();
+      d.changes_heard = 0;
       d.acoustic = std::make_unique<core::AcousticWarning>(&d.sink);
       d.runtime = std::make_unique<core::VirtualClockRuntime>(
           std::vector<core::WarningModule*>{d.tactile.get(), d.acoustic.get()},
           *core::TimingProfileByName(c.timing), d.params.cph,
-          [&d](double t_s) { return d.sim->ReportedDevicePose(t_s); });
+          d.frames ? core::PoseAt{}  // recorded frames: each keeps its capture pose
+                   : core::PoseAt([&d](double t_s) { return d.sim->ReportedDevicePose(t_s); }));
       d.timing = c.timing;
     }
     // the method's parameters for this camera, then the fields set by hand
     if (restart || c.method != d.method || c.window_mode != d.window_mode) d.tracker.Reset();
-    d.defaults = {};
-    d.defaults.ground.method = *core::MethodFromName(c.method);
-    d.defaults.ground.line = eval::LineSearchFor(d.profile, d.defaults.ground.line);
-    if (c.window_mode == "geometric") d.defaults.ground.line.mode = core::WindowMode::kGeometric;
-    if (c.window_mode == "thesis") d.defaults.ground.line.mode = core::WindowMode::kThesis;
+    if (d.frames) {
+      d.defaults = PipelineParamsFor(c.method, *frames_, c.window_mode);  // as `vwc run DIR`
+    } else {
+      d.defaults = {};
+      d.defaults.ground.method = *core::MethodFromName(c.method);
+      d.defaults.ground.line = eval::LineSearchFor(d.profile, d.defaults.ground.line);
+      if (c.window_mode == "geometric") d.defaults.ground.line.mode = core::WindowMode::kGeometric;
+      if (c.window_mode == "thesis") d.defaults.ground.line.mode = core::WindowMode::kThesis;
+    }
     d.params = d.defaults;
     for (const std::string& name : c.set_fields)
       for (const Field& f : Fields())
@@ -624,41 +764,50 @@ void Engine::ProcessFrame(const Controls& c) {
       d.volume = c.volume;
     }
     if (!options_.audio) d.audio_line = "audio: off (headless)";
-    d.sink.live = want_audio ? d.audio.get() : nullptr;
+    d.sink.live = options_.sound != nullptr ? options_.sound : want_audio ? d.audio.get() : nullptr;
+    if (options_.sound != nullptr) d.audio_line = "audio: to the loopback device (a test)";
     d.sink.muted = c.muted;
 
     // 1. where the phone is: the scene's trajectory, or the walk (the previous keys, one period)
     const int i = d.next_index;
     const double t_s = i * kPeriodS;
     scenes::DeviceKeyframe pose = KeyframeOf(d.scene->trajectory.At(t_s), t_s);
-    if (c.walking) {
+    if (c.walking && !d.frames) {
       if (!d.walk) {
         std::lock_guard lock(mutex_);
         d.walk = history_.empty() ? pose : history_.back();
       } else {
-        const double yaw = d.walk->yaw_deg * M_PI / 180;
-        d.walk->position_m +=
-            d.walk_input.forward_m_s * kPeriodS * Eigen::Vector2d(-std::sin(yaw), std::cos(yaw));
-        d.walk->yaw_deg += d.walk_input.turn_deg_s * kPeriodS;
-        d.walk->tilt_deg =
-            std::clamp(d.walk->tilt_deg + d.walk_input.tilt_deg_s * kPeriodS, -89.0, 89.0);
-        d.walk->roll_deg =
-            std::clamp(d.walk->roll_deg + d.walk_input.roll_deg_s * kPeriodS, -89.0, 89.0);
+        d.walk = Walked(*d.walk, d.walk_input, kPeriodS);
       }
       if (c.walk_height_m > 0) d.walk->height_m = std::clamp(c.walk_height_m, 0.3, 2.5);
       d.walk->t_s = t_s;
       pose = *d.walk;
       d.walk_input = c.walk;
+      // the walk as the previous frame's pose, this one and the one the keys lead to, so that
+      // the profile's pose latency and motion over the exposure see the phone move
+      std::lock_guard lock(mutex_);
+      d.live.trajectory.keyframes.clear();
+      if (!history_.empty() && history_.back().t_s < t_s)
+        d.live.trajectory.keyframes.push_back(history_.back());
+      d.live.trajectory.keyframes.push_back(pose);
+      d.live.trajectory.keyframes.push_back(Walked(pose, c.walk, kPeriodS));
+      d.live.trajectory.walking = {};
     } else {
+      // the scene's own trajectory, as renderer::Simulator plays the scene
       d.walk.reset();
+      d.live.trajectory = d.scene->trajectory;
     }
-    d.live.trajectory.keyframes = {pose};
 
-    // 2. what the phone delivers, and its truth
-    const renderer::SimFrame f = d.sim->Frame(i);
+    // 2. what the phone delivers, and its truth (a frames folder: the next frame, round again
+    // at its end; its points' truth when it has it, no true polar histogram: no clean depth)
+    const renderer::SimFrame f =
+        d.frames ? SimFrameOf(frames_->Frame(i % frames_->Count()), i, t_s) : d.sim->Frame(i);
+    if (d.frames) pose = KeyframeOf(f.pose, t_s);
     const eval::ProtocolParams protocol;
-    const eval::FrameTruth truth = eval::MakeFrameTruth(
-        eval::TruePoseOf(f), f.truth, d.rays, d.profile.max_range_m, d.params.cph, protocol);
+    const bool has_truth = !f.truth.points.empty();
+    const eval::FrameTruth truth =
+        eval::MakeFrameTruth(d.frames ? f.frame : eval::TruePoseOf(f), f.truth, d.rays,
+                             d.profile.max_range_m, d.params.cph, protocol);
     // 3. the pipeline (§3.2, §3.3), scored
     const core::FrameResult r = core::RunPipeline(f.frame, d.params, &d.tracker);
     const eval::FrameScore score = eval::ScoreFrame(r, truth, d.params.cph, protocol);
@@ -666,7 +815,17 @@ void Engine::ProcessFrame(const Controls& c) {
     d.sink.events.clear();
     d.runtime->Publish(t_s, f.frame.points.size(), core::WarningInputOf(r), f.frame.has_pose);
     d.runtime->AdvanceTo(t_s + kPeriodS * 0.999);
-    if (d.sink.live != nullptr) d.audio->MoveListener(r.device);
+    if (d.sink.live != nullptr) d.sink.live->MoveListener(r.device);
+    // the vibrator heard, when asked for: the buzz follows the tactile module's changes
+    const bool buzz = c.buzz && !c.muted && d.sink.live != nullptr;
+    const std::vector<core::VibrationChange> changes = d.tactile->Changes();
+    const bool was_on = d.changes_heard > 0 && changes[d.changes_heard - 1].on;
+    if (buzz != d.buzzing && d.sink.live != nullptr)
+      d.sink.live->SetBuzz(t_s, buzz && was_on), d.buzzing = buzz;
+    if (buzz)
+      for (std::size_t k = d.changes_heard; k < changes.size(); ++k)
+        d.sink.live->SetBuzz(changes[k].time_s, changes[k].on);
+    d.changes_heard = changes.size();
 
     // 5. what the panels show of it
     auto v = std::make_shared<FrameView>();
@@ -707,7 +866,7 @@ void Engine::ProcessFrame(const Controls& c) {
     v->vibration = d.tactile->IsOn();
     for (const core::SoundEvent& e : d.sink.events)
       v->bursts.push_back({e.bin, e.start_s, e.duration_s, e.distance_m});
-    v->floor_iou = eval::MetricsOf(score.counts).floor_iou;
+    if (has_truth) v->floor_iou = eval::MetricsOf(score.counts).floor_iou;
     const double pixels =
         static_cast<double>(d.profile.intrinsics.width_px) * d.profile.intrinsics.height_px;
     v->valid_fraction = f.frame.points.size() / pixels;
@@ -718,7 +877,7 @@ void Engine::ProcessFrame(const Controls& c) {
       v->obstacle_points += l == core::PointLabel::kObstacle;
     }
     v->cloud = CloudOf(f.frame, r.ground.labels, f.pose.T_world_camera);
-    v->moving = MovingTriangles(*d.scene, t_s);
+    if (!d.frames) v->moving = MovingTriangles(*d.scene, t_s);
     if (r.ground.plane.verdict == core::PlaneVerdict::kAccepted)
       v->floor_plane_z_m = f.pose.position_world_m.z() - r.ground.plane.height_m;
 
@@ -728,7 +887,8 @@ void Engine::ProcessFrame(const Controls& c) {
     d.timeline.push_back({t_s, v->floor_iou ? static_cast<float>(*v->floor_iou) : -1.0f,
                           static_cast<float>(v->valid_fraction),
                           static_cast<float>(v->times.total_ms), v->vibration,
-                          static_cast<int>(v->bursts.size()), v->floor_points, v->obstacle_points});
+                          static_cast<int>(v->bursts.size()), v->floor_points, v->obstacle_points,
+                          FrameHash(f.frame)});
     d.path.push_back(f.pose.position_world_m.head<2>().cast<float>());
     if (v->vibration && !d.was_vibrating) d.warnings.push_back(d.path.back());
     d.was_vibrating = v->vibration;
@@ -766,7 +926,8 @@ void Engine::Publish(const Controls& c) {
   s->path_m = d.path;
   s->warnings_m = d.warnings;
   s->params = ParamTable(d.params, d.defaults);
-  for (ParamValue& p : SensorParamTable(d.profile, d.base_profile)) s->params.push_back(p);
+  if (!d.frames)  // the sensor's fields change nothing in frames already taken
+    for (ParamValue& p : SensorParamTable(d.profile, d.base_profile)) s->params.push_back(p);
   EngineStatus& st = s->status;
   st.playing = c.playing, st.speed = c.speed, st.walking = c.walking, st.manual = options_.manual;
   st.frames = d.next_index;
@@ -774,9 +935,10 @@ void Engine::Publish(const Controls& c) {
   st.method = c.method, st.window_mode = c.window_mode, st.timing = c.timing;
   st.seed = c.seed, st.noise = c.noise;
   st.audio = d.audio_line;
-  st.muted = c.muted, st.volume = c.volume;
+  st.muted = c.muted, st.volume = c.volume, st.buzz = c.buzz;
   st.walk_height_m =
       d.walk ? d.walk->height_m : (d.recent.empty() ? 0 : d.recent.back()->position_m.z());
+  if (d.frames) st.no_walk = kNoWalkInFrames;
   st.message = c.message;
   std::lock_guard lock(mutex_);
   latest_ = std::move(s);
@@ -841,6 +1003,7 @@ void Engine::OpenScene(const std::string& name_or_path) {
   {
     std::lock_guard lock(mutex_);
     controls_.scene = name_or_path;
+    controls_.frames = false;
     controls_.restart = true;
     controls_.message.clear();
   }
@@ -868,7 +1031,17 @@ void Engine::SetTiming(const std::string& name) {
 
 void Engine::SetSeed(std::uint64_t seed) { VWC_CONTROL(seed, seed); }
 void Engine::SetNoise(bool on) { VWC_CONTROL(noise, on); }
-void Engine::SetWalking(bool on) { VWC_CONTROL(walking, on); }
+void Engine::SetBuzz(bool on) { VWC_CONTROL(buzz, on); }
+void Engine::SetWalking(bool on) {
+  {
+    std::lock_guard lock(mutex_);
+    if (on && controls_.frames) {
+      controls_.message = kNoWalkInFrames;
+      return;
+    }
+  }
+  VWC_CONTROL(walking, on);
+}
 void Engine::SetWalkInput(const WalkInput& input) { VWC_CONTROL(walk, input); }
 void Engine::SetWalkHeight(double height_m) { VWC_CONTROL(walk_height_m, height_m); }
 
@@ -883,13 +1056,25 @@ bool Engine::SetParam(const std::string& name, double value) {
     remember(controls_.set_fields);
     return true;
   }
-  // a sensor field: the simulator is built again at the next frame
-  if (SetSensorField(controls_.sensor_overrides, name, value)) {
-    remember(controls_.sensor_set_fields);
-    ++controls_.sensor_serial;
+  // a sensor field: checked as a profile file would be, and the simulator built again at the
+  // next frame; an impossible camera is refused with one line on screen
+  renderer::SensorProfile overrides = controls_.sensor_overrides;
+  if (!SetSensorField(overrides, name, value)) return false;
+  if (controls_.frames) {
+    controls_.message = name + ": the sensor's fields change nothing in frames already taken";
     return true;
   }
-  return false;
+  std::vector<std::string> fields = controls_.sensor_set_fields;
+  remember(fields);
+  if (const std::string why = SensorProblem(WithFields(base_profile_, overrides, fields));
+      !why.empty()) {
+    controls_.message = name + " " + Number(value) + " refused: " + why;
+    return true;
+  }
+  controls_.sensor_overrides = overrides;
+  controls_.sensor_set_fields = fields;
+  ++controls_.sensor_serial;
+  return true;
 }
 
 void Engine::ResetParams() {
@@ -912,6 +1097,7 @@ std::string Engine::RecordWalk(const std::string& path) {
   std::shared_ptr<const scenes::Scene> scene;
   {
     std::lock_guard lock(mutex_);
+    if (controls_.frames) return kNoWalkInFrames;
     keyframes = history_;
     scene = scene_;
   }

@@ -25,17 +25,25 @@
 #include "scenes/scene.h"
 #include "sim/window/host.h"
 
+namespace vwc::sim {
+class FrameSource;  // sim/frame_source.h
+class RadarSink;    // sim/audio_sink.h
+}  // namespace vwc::sim
+
 namespace vwc::sim::window {
 
 struct EngineOptions {
-  std::string scene;  // library name or scene file
+  std::string scene;       // library name or scene file
+  std::string frames_dir;  // a folder written by `vwc render`, played instead of a scene
   std::string method = "combined";
   std::string window_mode;          // thesis | geometric; empty: the camera's own
   std::string timing = "phab2pro";  // core::TimingProfileByName
   std::uint64_t seed = 1;
   bool noise = true;
-  bool manual = false;  // headless: frames run only in AdvanceFrames
-  bool audio = true;    // live HRTF radar to the default output device (never when manual)
+  bool manual = false;         // headless: frames run only in AdvanceFrames
+  bool audio = true;           // live HRTF radar to the default output device (never when manual)
+  RadarSink* sound = nullptr;  // tests: the radar and the buzz into this sink (a loopback
+                               // device) on every frame, manual too; not owned
 };
 
 // The pipeline's fields as Snapshot::params lists them (name, default, range, comment), with
@@ -49,6 +57,10 @@ bool SetParamField(core::PipelineParams& params, const std::string& name, double
 std::vector<ParamValue> SensorParamTable(const renderer::SensorProfile& profile,
                                          const renderer::SensorProfile& defaults);
 bool SetSensorField(renderer::SensorProfile& profile, const std::string& name, double value);
+
+// FNV-1a over what a frame delivers (its points, pose, gravity and camera): the same frame, the
+// same number; for the tests to compare the window's frames with the simulator's.
+std::uint64_t FrameHash(const core::SensorFrame& frame);
 
 // A recorded walk as a scene file: `scene`'s own file (or its objects as built) with the
 // trajectory replaced by one keyframe per frame, duration_s = frames * period_s.
@@ -76,6 +88,7 @@ class Engine final : public Host {
   void SetTiming(const std::string& name) override;
   void SetSeed(std::uint64_t seed) override;
   void SetNoise(bool on) override;
+  void SetBuzz(bool on) override;
   bool SetParam(const std::string& name, double value) override;
   void ResetParams() override;
   void SetWalking(bool on) override;
@@ -95,11 +108,13 @@ class Engine final : public Host {
     int steps = 0;        // frames asked for by StepFrame / AdvanceFrames
     bool restart = true;  // rebuild the device at the next frame (also the first)
     std::string scene;
+    bool frames = false;  // playing the frames folder (EngineOptions::frames_dir), not the scene
     std::string method, window_mode, timing;
     std::uint64_t seed = 1;
     bool noise = true;
     bool muted = false;
     double volume = 1;
+    bool buzz = false;  // the vibrator heard as a buzz (off by default)
     bool walking = false;
     WalkInput walk;
     double walk_height_m = 0;        // > 0: set by the slider
@@ -128,6 +143,10 @@ class Engine final : public Host {
   std::shared_ptr<const Snapshot> latest_;
   std::vector<scenes::DeviceKeyframe> history_;  // every frame's pose since the start
   std::shared_ptr<const scenes::Scene> scene_;   // the scene as loaded (for RecordWalk)
+  renderer::SensorProfile base_profile_;         // the scene's, for checking the sensor's fields
+  std::shared_ptr<FrameSource> frames_;          // the frames folder, when one was opened
+  std::shared_ptr<const scenes::Scene> frames_scene_;     // its stand-in: a scene of nothing
+  std::shared_ptr<const SceneGeometry> frames_geometry_;  // its footprint: the path +- 1 m
 
   std::thread thread_;  // last: starts when everything above is built
 };

@@ -58,6 +58,8 @@ class Host {
 
   // --- hearing (panel 9)
   virtual void SetAudio(bool muted, double volume) = 0;
+  // The vibrator also heard as a short low buzz while it is on (off by default).
+  virtual void SetBuzz(bool on) = 0;
 
   // --- helpers
   // Writes an RGB image (top row first) as a PNG, atomically; returns "" or the error.

@@ -79,6 +79,8 @@ void DrawControlsPanel(const Snapshot& s, UiState& ui, Host& host) {
     }
     // walk mode and recording
     if (ImGui::CollapsingHeader("Walk", ImGuiTreeNodeFlags_DefaultOpen)) {
+      if (!st.no_walk.empty()) ImGui::TextDisabled("%s", st.no_walk.c_str());
+      ImGui::BeginDisabled(!st.no_walk.empty());
       bool walking = st.walking;
       if (ImGui::Checkbox("walk mode (tab): W/S walk, A/D turn, Up/Down tilt, Q/E roll", &walking))
         host.SetWalking(walking);
@@ -90,6 +92,7 @@ void DrawControlsPanel(const Snapshot& s, UiState& ui, Host& host) {
         const std::string error = host.RecordWalk(ui.record_path);
         ui.notice = error.empty() ? "walk recorded: " + ui.record_path : error;
       }
+      ImGui::EndDisabled();
     }
     // hearing and feeling
     if (ImGui::CollapsingHeader("Hearing and feeling", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -100,6 +103,8 @@ void DrawControlsPanel(const Snapshot& s, UiState& ui, Host& host) {
       float volume = static_cast<float>(st.volume);
       ImGui::SetNextItemWidth(100);
       if (ImGui::SliderFloat("volume", &volume, 0, 2, "%.2f")) host.SetAudio(st.muted, volume);
+      bool buzz = st.buzz;
+      if (ImGui::Checkbox("buzz while vibrating (B)", &buzz)) host.SetBuzz(buzz);
       const FrameView* v = s.Latest();
       const bool on = v != nullptr && v->vibration;
       ImGui::PushStyleColor(ImGuiCol_Button,

@@ -16,7 +16,7 @@ const std::map<std::string, int>& Arity() {
       {"key", 2},    {"walk", 1},    {"height", 1}, {"set", 2},   {"method", 1}, {"window", 1},
       {"timing", 1}, {"seed", 1},    {"noise", 1},  {"play", 0},  {"pause", 0},  {"step", 0},
       {"speed", 1},  {"restart", 0}, {"view", 1},   {"mouse", 2}, {"follow", 1}, {"record", 1},
-      {"open", 1},   {"help", 1},    {"mute", 1},
+      {"open", 1},   {"help", 1},    {"mute", 1},   {"buzz", 1},  {"reset", 0},
   };
   return arity;
 }
@@ -40,7 +40,8 @@ std::string Check(const ScriptEvent& e) {
     if (!known) return "key: unknown key " + a[0] + " (W S A D UP DOWN Q E)";
     if (!OneOf(a[1], {"down", "up"})) return "key: expected down or up, got " + a[1];
   }
-  if (OneOf(e.command, {"walk", "noise", "follow", "help", "mute"}) && !OneOf(a[0], {"on", "off"}))
+  if (OneOf(e.command, {"walk", "noise", "follow", "help", "mute", "buzz"}) &&
+      !OneOf(a[0], {"on", "off"}))
     return e.command + ": expected on or off, got " + a[0];
   if (OneOf(e.command, {"height", "seed", "speed"}) && !IsNumber(a[0]))
     return e.command + ": expected a number, got " + a[0];

@@ -4,7 +4,7 @@
 // Commands: key NAME down|up, walk on|off, height METRES, set FIELD VALUE, method NAME,
 // window NAME, timing NAME, seed N, noise on|off, play, pause, step, speed X, restart,
 // view depth|labels|truth|error, mouse drag DX DY, mouse wheel STEPS, follow on|off,
-// record PATH, open SCENE, help on|off, mute on|off.
+// record PATH, open SCENE, help on|off, mute on|off, buzz on|off, reset (every parameter).
 #pragma once
 
 #include <string>

@@ -105,6 +105,7 @@ struct TimelineSample {
   bool vibration = false;
   int bursts = 0;
   int floor_points = 0, obstacle_points = 0;  // the frame's labels
+  std::uint64_t frame_hash = 0;               // what the sensor delivered (FrameHash)
 };
 
 // A field of the pipeline's parameters, editable live (panel 7).
@@ -131,7 +132,9 @@ struct EngineStatus {
   std::string audio;  // one line: the output device, or why there is none
   bool muted = false;
   double volume = 1;
+  bool buzz = false;  // the vibrator also heard (Host::SetBuzz)
   double walk_height_m = 1.1;
+  std::string no_walk;  // why walk mode and recording are off (a frames folder); "": they are on
   std::string message;  // the last error or notice (a bad scene file, a recorded walk)
 };
 

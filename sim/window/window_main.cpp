@@ -110,6 +110,10 @@ void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
   } else if (c == "mute") {
     const auto s = host.Latest();
     host.SetAudio(a[0] == "on", s->status.volume);
+  } else if (c == "buzz") {
+    host.SetBuzz(a[0] == "on");
+  } else if (c == "reset") {
+    host.ResetParams();
   }
 }
 
@@ -146,6 +150,7 @@ void ReadKeyboard(GLFWwindow* window, UiState& ui, Host& host, const Snapshot& s
         static_cast<DeviceViewMode>((static_cast<int>(ui.view_mode) + 1) % kDeviceViewModes);
   if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) ui.follow = !ui.follow;
   if (ImGui::IsKeyPressed(GLFW_KEY_M, false)) host.SetAudio(!s.status.muted, s.status.volume);
+  if (ImGui::IsKeyPressed(GLFW_KEY_B, false)) host.SetBuzz(!s.status.buzz);
   if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) {
     const std::string error = host.RecordWalk(ui.record_path);
     ui.notice = error.empty() ? "walk recorded: " + ui.record_path : error;
@@ -194,6 +199,7 @@ std::map<std::string, std::string> SettingsOf(const Snapshot& s, const UiState& 
           {"noise", st.noise ? "1" : "0"},
           {"muted", st.muted ? "1" : "0"},
           {"volume", std::to_string(st.volume)},
+          {"buzz", st.buzz ? "1" : "0"},
           {"speed", std::to_string(st.speed)},
           {"view", kDeviceViewModeNames[static_cast<int>(ui.view_mode)]},
           {"follow", ui.follow ? "1" : "0"}};
@@ -217,6 +223,7 @@ void ApplySettings(const std::map<std::string, std::string>& r, UiState& ui, Hos
       for (int m = 0; m < kDeviceViewModes; ++m)
         if (*v == kDeviceViewModeNames[m]) ui.view_mode = static_cast<DeviceViewMode>(m);
     if (auto v = get("follow")) ui.follow = *v == "1";
+    if (auto v = get("buzz")) host.SetBuzz(*v == "1");
   } catch (const std::exception&) {
     ui.notice = "the settings in the layout file are damaged: defaults used";
   }
@@ -279,6 +286,9 @@ std::string StateJson(const Snapshot& s, const UiState& ui) {
   j["frames"] = s.status.frames;
   j["message"] = s.status.message;
   j["notice"] = ui.notice;
+  j["walking"] = s.status.walking;
+  j["no_walk"] = s.status.no_walk;
+  for (const ParamValue& p : s.params) j["params"][p.name] = p.value;
   j["view_mode"] = kDeviceViewModeNames[static_cast<int>(ui.view_mode)];
   for (const auto& [name, r] : ui.panel_rects) j["panels"][name] = {r[0], r[1], r[2], r[3]};
   j["device_image"] = {ui.device_image_rect[0], ui.device_image_rect[1], ui.device_image_rect[2],
@@ -307,6 +317,7 @@ std::string StateJson(const Snapshot& s, const UiState& ui) {
                              {"floor_points", t.floor_points},
                              {"obstacle_points", t.obstacle_points},
                              {"floor_iou", t.floor_iou},
+                             {"frame_hash", t.frame_hash},
                              {"vibration", t.vibration}});
   return j.dump(1);
 }

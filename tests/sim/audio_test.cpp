@@ -402,6 +402,39 @@ TEST(Vibration, TrackAndRumbleFollowTheChanges) {
   EXPECT_EQ(outside, 0);
 }
 
+TEST(LoopbackSink, BuzzSoundsOnlyWhileOn) {
+  // the window's buzz: on from 0.5 s to 1.0 s, through the loopback device
+  LoopbackSink sink;
+  sink.MoveListener(Device(0));
+  sink.SetBuzz(0.5, true);
+  sink.SetBuzz(1.0, false);
+  sink.MoveListener(Device(1.5));
+  const StereoAudio audio = sink.Render(0, 1.5);
+  ASSERT_EQ(audio.Frames(), 72000u);  // 1.5 s at the default 48 kHz
+  const auto peak = [&audio](double from_s, double to_s) {
+    float p = 0;
+    for (std::size_t i = At(from_s, 48000); i < At(to_s, 48000); ++i)
+      p = std::max({p, std::abs(audio.samples[2 * i]), std::abs(audio.samples[2 * i + 1])});
+    return p;
+  };
+  EXPECT_EQ(peak(0, 0.5), 0.0f);  // off: exact silence before (nothing mixed)
+  // on: the rumble's -20 dBFS peak (RumbleParams::amplitude 0.1), the HRTF's gain at the
+  // listener's centre within a factor of 3
+  EXPECT_GT(peak(0.55, 0.95), 0.03f);
+  EXPECT_LT(peak(0.55, 0.95), 0.3f);
+  EXPECT_EQ(peak(1.01, 1.5), 0.0f);  // off again: silence after its 5 ms tail
+}
+
+TEST(Vibration, RumbleLoopIsWholePeriods) {
+  // 50 Hz at 48 kHz: 960 samples a period (RumbleParams), 5 periods in about 0.1 s
+  const std::vector<float> loop = RumbleLoop({}, 48000);
+  ASSERT_EQ(loop.size(), 4800u);
+  // it joins without a jump: the sample after the last is the first (sin(0) = 0)
+  EXPECT_EQ(loop.front(), 0.0f);
+  EXPECT_LT(std::abs(loop.back()), 0.01f);  // one sample before a zero crossing of the sum
+  EXPECT_NEAR(*std::max_element(loop.begin(), loop.end()), 0.1f, 1e-3);  // peak: the amplitude
+}
+
 // --- vwc audio ------------------------------------------------------------------------------
 
 TEST(AudioCommand, RendersAShortSceneWithItsVibrationTrack) {

@@ -14,6 +14,8 @@
 #include "renderer/sensor_profile.h"
 #include "renderer/simulator.h"
 #include "scenes/scene_file.h"
+#include "sim/audio_sink.h"
+#include "sim/frame_source.h"
 #include "sim/window/engine.h"
 #include "tests/sim/vwc_process.h"
 
@@ -195,6 +197,73 @@ TEST(SimWindow, BadScriptLineIsNamed) {
   EXPECT_FALSE(fs::exists(dir / "x.png"));  // no half-written output
 }
 
+// The floor points of every frame of a folder through the pipeline alone, `params` from frame
+// `from` on (the tracker carried over, as the window's device does).
+std::vector<int> FloorPointsOfFolder(const fs::path& dir, const core::PipelineParams& params,
+                                     const core::PipelineParams& changed, int from) {
+  const std::unique_ptr<FrameSource> source = OpenFramesDir(dir);
+  core::FloorTracker tracker;
+  std::vector<int> floor;
+  for (int i = 0; i < source->Count(); ++i) {
+    const core::FrameResult r =
+        core::RunPipeline(source->Frame(i).frame, i < from ? params : changed, &tracker);
+    floor.push_back(0);
+    for (core::PointLabel l : r.ground.labels) floor.back() += l == core::PointLabel::kFloor;
+  }
+  return floor;
+}
+
+TEST(SimWindow, PlaysARenderedFramesFolderAndReRunsThePipeline) {
+  const fs::path dir = TempDir("sim_frames");
+  const fs::path frames = dir / "frames";
+  const Result render = RunVwc("render office_clutter --frames 6 --out " + frames.string());
+  ASSERT_EQ(render.status, 0) << render.output;
+  // the floor band narrowed from 7 cm (§3.2.2) to 2 cm at 0.6 s: from frame 3 on
+  const json state = Sim(dir, "frames " + frames.string() + " --seconds 1.2",
+                         "0.6 set ground.classify.floor_band_m 0.02\n0 walk on\n");
+  ASSERT_EQ(state["timeline"].size(), 6u);  // 1.2 s at 5 FPS, the folder's 6 frames
+  // the same frames through the pipeline alone, with the parameters `vwc run DIR` uses
+  const std::unique_ptr<FrameSource> source = OpenFramesDir(frames);
+  const core::PipelineParams params = PipelineParamsFor("combined", *source);
+  core::PipelineParams narrow = params;
+  narrow.ground.classify.floor_band_m = 0.02;
+  const std::vector<int> expected = FloorPointsOfFolder(frames, params, narrow, 3);
+  const std::vector<int> wide = FloorPointsOfFolder(frames, params, params, 3);
+  int differs = 0;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(state["timeline"][i]["floor_points"].get<int>(), expected[i]) << i;
+    differs += expected[i] != wide[i];
+    // the folder carries the truth: every frame is scored
+    EXPECT_GE(state["timeline"][i]["floor_iou"].get<double>(), 0) << i;
+  }
+  EXPECT_GE(differs, 2);  // the narrow band drops floor points after the change
+  // walk mode is refused, with the reason on screen; the user stays on the recorded path
+  EXPECT_FALSE(state["walking"].get<bool>());
+  EXPECT_NE(state["message"].get<std::string>().find("frames folder"), std::string::npos)
+      << state["message"];
+  // the device view: floor green where the folder's frames have floor
+  const Image shot = ReadPng(dir / "shot.png");
+  const json d = state["device_image"];
+  int green = 0, pixels = 0;
+  for (int y = d[1].get<int>(); y < d[3].get<int>(); ++y)
+    for (int x = d[0].get<int>(); x < d[2].get<int>(); ++x)
+      green += IsGreen(shot.At(x, y)), ++pixels;
+  ASSERT_GT(pixels, 1000);  // the image drawn at least 1:1 (172 x 224)
+  EXPECT_GT(green, pixels / 10) << "the labels view shows little floor green";
+}
+
+TEST(SimWindow, FramesNeedsAFolder) {
+  const fs::path dir = TempDir("sim_frames_bad");
+  const Result missing = RunVwc("sim frames --screenshot " + (dir / "x.png").string());
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.output.find("vwc sim frames DIR"), std::string::npos) << missing.output;
+  const Result empty =
+      RunVwc("sim frames " + dir.string() + " --screenshot " + (dir / "x.png").string());
+  EXPECT_EQ(empty.status, 1);
+  EXPECT_NE(empty.output.find("frames.json"), std::string::npos) << empty.output;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));  // no half-written output
+}
+
 std::string Output(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");
   std::string out;
@@ -269,6 +338,130 @@ TEST(SimWindow, ScriptedSensorRangeChangesTheFrames) {
            state["timeline"][i]["obstacle_points"].get<int>();
   };
   EXPECT_LT(points(2), points(1) * 0.9);  // the floor beyond 1.5 m is gone (it reaches ~4 m)
+}
+
+// wall_approach's frames (window::FrameHash) and their floor and obstacle points through the
+// simulator and the pipeline alone, the sensor profile `changed` from frame `from` on.
+struct FrameLabels {
+  std::uint64_t hash = 0;
+  int floor = 0, obstacle = 0;
+  bool operator==(const FrameLabels&) const = default;
+};
+std::vector<FrameLabels> LabelsWithSensor(const renderer::SensorProfile& changed, int from,
+                                          int frames) {
+  const scenes::Scene scene = scenes::LoadScene("wall_approach");
+  const renderer::SensorProfile profile = renderer::LoadSensorProfile(scene.sensor);
+  renderer::Simulator before(scene, profile, {1, true, 0.2});
+  renderer::Simulator after(scene, changed, {1, true, 0.2});
+  core::PipelineParams params;
+  params.ground.line = eval::LineSearchFor(profile, params.ground.line);
+  core::FloorTracker tracker;
+  std::vector<FrameLabels> labels;
+  for (int i = 0; i < frames; ++i) {
+    const renderer::SimFrame f = (i < from ? before : after).Frame(i);
+    const core::FrameResult r = core::RunPipeline(f.frame, params, &tracker);
+    labels.push_back({window::FrameHash(f.frame)});
+    for (core::PointLabel l : r.ground.labels) {
+      labels.back().floor += l == core::PointLabel::kFloor;
+      labels.back().obstacle += l == core::PointLabel::kObstacle;
+    }
+  }
+  return labels;
+}
+
+TEST(SimWindow, ScriptedSensorFieldsOfEveryGroupChangeTheFramesAsTheSimulatorWould) {
+  // one new field per group, set at 0.4 s (frame 2 on): the motion over the exposure, the pose
+  // errors (a Gauss-Markov tilt bias), the camera's focal length; in wall_approach, whose phone
+  // walks towards the wall from 1.2 s on (the motion needs it to move)
+  renderer::SensorProfile motion = renderer::LoadSensorProfile("phab2pro");
+  renderer::SensorProfile pose = motion, camera = motion;
+  motion.motion.enabled = true, motion.motion.exposure_s = 0.1;
+  pose.pose.enabled = true, pose.pose.gravity_bias_deg = 5;
+  camera.intrinsics.fx_px = camera.intrinsics.fy_px = 180;
+  const std::vector<std::pair<std::string, renderer::SensorProfile>> cases = {
+      {"0.4 set sensor.motion.enabled 1\n0.4 set sensor.motion.exposure_s 0.1\n", motion},
+      {"0.4 set sensor.pose.enabled 1\n0.4 set sensor.pose.gravity_bias_deg 5\n", pose},
+      // and an impossible principal point (outside the 224 px wide image) refused on screen
+      {"0.4 set sensor.intrinsics.fx_px 180\n0.4 set sensor.intrinsics.fy_px 180\n"
+       "0.6 set sensor.intrinsics.cx_px 300\n",
+       camera}};
+  const std::vector<FrameLabels> unchanged =
+      LabelsWithSensor(renderer::LoadSensorProfile("phab2pro"), 0, 12);
+  for (const auto& [script, profile] : cases) {
+    const fs::path dir = TempDir("sim_sensor_group");
+    const json state = Sim(dir, "wall_approach --seconds 2.4", script);
+    ASSERT_EQ(state["timeline"].size(), 12u) << script;  // 2.4 s at 5 FPS
+    const std::vector<FrameLabels> expected = LabelsWithSensor(profile, 2, 12);
+    int differs = 0;
+    for (int i = 0; i < 12; ++i) {
+      EXPECT_EQ(state["timeline"][i]["frame_hash"].get<std::uint64_t>(), expected[i].hash)
+          << script << i;
+      EXPECT_EQ(state["timeline"][i]["floor_points"].get<int>(), expected[i].floor) << script << i;
+      EXPECT_EQ(state["timeline"][i]["obstacle_points"].get<int>(), expected[i].obstacle)
+          << script << i;
+      differs += expected[i].hash != unchanged[i].hash;
+    }
+    EXPECT_GE(differs, 8) << script;  // the field changes every frame from the change on (10)
+  }
+  const fs::path dir = TempDir("sim_sensor_refused");
+  const json state = Sim(dir, "wall_approach --seconds 0.8", cases[2].first);
+  EXPECT_NE(state["message"].get<std::string>().find("sensor.intrinsics.cx_px 300 refused"),
+            std::string::npos)
+      << state["message"];
+  EXPECT_EQ(state["params"]["sensor.intrinsics.cx_px"].get<double>(),
+            camera.intrinsics.cx_px);  // kept: the Phab 2 Pro's 111.951 (core/intrinsics.h)
+}
+
+// scanner_sweep's first 6 s through the engine (the device alone, no window), its radar and
+// buzz into a loopback device; the frames' vibration in `vibrating`.
+StereoAudio EngineSound(bool buzz, std::vector<bool>& vibrating) {
+  constexpr int kFrames = 30;  // 6 s at 5 FPS
+  LoopbackSink sink;
+  {
+    window::EngineOptions o;
+    o.scene = "scanner_sweep";
+    o.manual = true;
+    o.sound = &sink;
+    window::Engine engine(o);
+    engine.SetBuzz(buzz);
+    engine.AdvanceFrames(kFrames);
+    vibrating.clear();
+    for (const window::TimelineSample& t : engine.Latest()->timeline)
+      vibrating.push_back(t.vibration);
+  }
+  return sink.Render(0, kFrames * 0.2);
+}
+
+TEST(SimWindow, BuzzSoundsThroughTheLoopbackDeviceWhileVibrating) {
+  std::vector<bool> vibrating, vibrating_quiet;
+  const StereoAudio loud = EngineSound(true, vibrating);
+  const StereoAudio quiet = EngineSound(false, vibrating_quiet);
+  ASSERT_EQ(vibrating, vibrating_quiet);
+  ASSERT_EQ(loud.samples.size(), quiet.samples.size());
+  // what the buzz adds per frame: its peak over the frame (the radar is the same in both runs)
+  const auto added = [&](int frame, double from_s, double to_s) {
+    float peak = 0;
+    const auto first = static_cast<std::size_t>((frame * 0.2 + from_s) * loud.rate_hz);
+    const auto last = static_cast<std::size_t>((frame * 0.2 + to_s) * loud.rate_hz);
+    for (std::size_t i = 2 * first; i < 2 * last; ++i)
+      peak = std::max(peak, std::abs(loud.samples[i] - quiet.samples[i]));
+    return peak;
+  };
+  int on = 0, off = 0;
+  for (int i = 1; i < 30; ++i) {
+    if (vibrating[i - 1] && vibrating[i]) {
+      // on through the whole frame: the rumble's -20 dBFS (RumbleParams), within a factor of 3
+      EXPECT_GT(added(i, 0, 0.2), 0.03f) << i;
+      ++on;
+    }
+    if (!vibrating[i - 1] && !vibrating[i]) {
+      // off through the frame, after the 5 ms tail of a buzz that stopped before it: silence
+      EXPECT_LT(added(i, 0.01, 0.2), 1e-4f) << i;
+      ++off;
+    }
+  }
+  EXPECT_GE(on, 2);    // scanner_sweep vibrates for 4 frames from 4 s on (the sweep's obstacle)
+  EXPECT_GE(off, 20);  // and not before
 }
 
 }  // namespace
