@@ -26,6 +26,7 @@ struct SimOptions {
   std::uint64_t seed = 1;
   bool no_noise = false;
   bool no_audio = false;
+  bool keep_params = false;  // headless runs too read and write the kept parameter values
 };
 
 // "WxH" -> the window size; throws InputError naming the option.
@@ -46,12 +47,13 @@ std::string ReadText(const std::string& path, const char* option) {
   return text.str();
 }
 
-// Where the layout is kept between runs: $XDG_CONFIG_HOME/vwc or ~/.config/vwc.
-std::string IniPath() {
+// Where the layout and the edited parameters are kept between runs: $XDG_CONFIG_HOME/vwc or
+// ~/.config/vwc; "" without either variable.
+std::string ConfigPath(const char* file) {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   const char* home = std::getenv("HOME");
-  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/vwc/sim_layout.ini";
-  if (home != nullptr && *home != '\0') return std::string(home) + "/.config/vwc/sim_layout.ini";
+  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/vwc/" + file;
+  if (home != nullptr && *home != '\0') return std::string(home) + "/.config/vwc/" + file;
   return "";
 }
 
@@ -65,7 +67,10 @@ int Run(const SimOptions& o) {
   if (o.seconds < 0) throw InputError("--seconds: must be positive");
   w.seconds = o.seconds > 0 ? o.seconds : (o.bench ? 10 : 4);
   if (!o.script.empty()) w.script_text = ReadText(o.script, "--script"), w.script_name = o.script;
-  w.ini_path = IniPath();
+  w.ini_path = ConfigPath("sim_layout.ini");
+  // the parameters are kept by the window, and by a headless run only when asked (the same
+  // script must give the same frames whatever was edited before)
+  if (!w.headless || o.keep_params) w.params_path = ConfigPath("sim_params.ini");
   // the device: the scene is read here (a bad file fails before a window opens); headless
   // screenshots step it frame by frame, the bench and the window run it on the wall clock
   window::EngineOptions e;
@@ -121,6 +126,9 @@ Command AddSimCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
   cmd->add_flag("--no-noise", o->no_noise, "Clean depth (range limits and holes still apply)");
   cmd->add_flag("--no-audio", o->no_audio, "No live radar sound");
+  cmd->add_flag("--keep-params", o->keep_params,
+                "Headless: read and write the kept parameter values (sim_params.ini beside the "
+                "layout) as the window does");
   return {cmd, [o] { return Run(*o); }};
 }
 

@@ -80,6 +80,7 @@ struct WindowOptions {
   std::string script_text;  // the --script file's text
   std::string script_name;  // its name, for messages
   std::string ini_path;     // the layout file (interactive runs)
+  std::string params_path;  // the edited parameter values kept between runs; "": not kept
 };
 
 // The module's entry: runs the window until it is closed (or the headless run ends). Returns the

@@ -114,7 +114,7 @@ void DrawControlsPanel(const Snapshot& s, UiState& ui, Host& host) {
     }
     // every parameter, its default, a reset
     if (ImGui::CollapsingHeader("Pipeline and sensor parameters")) {
-      if (ImGui::Button("reset all to defaults")) host.ResetParams();
+      if (ImGui::Button("reset all to defaults")) host.ResetParams(), ui.params_notice.clear();
       for (const ParamValue& p : s.params) {
         ImGui::PushID(p.name.c_str());
         double value = p.value;
@@ -138,6 +138,8 @@ void DrawControlsPanel(const Snapshot& s, UiState& ui, Host& host) {
       }
     }
     if (!st.message.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", st.message.c_str());
+    if (!ui.params_notice.empty())
+      ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", ui.params_notice.c_str());
     if (!ui.notice.empty()) ImGui::TextWrapped("%s", ui.notice.c_str());
     ImGui::TextDisabled("F1: help");
   }

@@ -55,7 +55,8 @@ struct UiState {
   std::set<std::string> keys_held;  // the walk keys (script or keyboard)
   std::string scene_path;           // the scene picker's text field
   std::string record_path = "walk.yaml";
-  std::string notice;  // the last UI notice (a screenshot written, a walk recorded)
+  std::string notice;         // the last UI notice (a screenshot written, a walk recorded)
+  std::string params_notice;  // why the kept parameters were not used (a damaged file)
   bool screenshot_requested = false;
   bool headless = false;
   double ui_time_s = 0;  // the UI's clock (fixed steps when headless), for the radar animation

@@ -12,9 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "sim/window/gl_functions.h"
 #include "sim/window/panels.h"
@@ -229,6 +231,67 @@ void ApplySettings(const std::map<std::string, std::string>& r, UiState& ui, Hos
   }
 }
 
+// --- the edited parameters, kept between runs (sim_params.ini beside the layout) ---------------
+
+// "name=value" lines, '#' comments; a damaged file (a line without '=', a value that is no
+// number) throws std::runtime_error "FILE:LINE: what is wrong".
+std::vector<std::pair<std::string, double>> ParseKeptParams(const std::string& text,
+                                                            const std::string& file) {
+  std::vector<std::pair<std::string, double>> kept;
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t eq = line.find('=');
+    const std::string value = eq == std::string::npos ? "" : line.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (eq == std::string::npos || eq == 0 || value.empty() || *end != '\0' || !std::isfinite(v))
+      throw std::runtime_error(file + ":" + std::to_string(n) + ": expected NAME=NUMBER");
+    kept.emplace_back(line.substr(0, eq), v);
+  }
+  return kept;
+}
+
+// Reads the kept values and sets them; a damaged file or an unknown name: one line on screen
+// and every parameter at its default. Returns what was read (to keep the names this run lacks).
+std::vector<std::pair<std::string, double>> LoadKeptParams(const std::string& path, UiState& ui,
+                                                           Host& host) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};  // none kept yet
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    const std::vector<std::pair<std::string, double>> kept = ParseKeptParams(text.str(), path);
+    for (const auto& [name, value] : kept)
+      if (!host.SetParam(name, value)) throw std::runtime_error(path + ": unknown field " + name);
+    return kept;
+  } catch (const std::exception& e) {
+    host.ResetParams();
+    ui.params_notice = std::string(e.what()) + "; the parameters are at their defaults";
+    return {};
+  }
+}
+
+// The values that differ from their defaults, and those read that this run does not list (the
+// sensor's while a frames folder plays).
+std::string KeptParamsText(const Snapshot& s,
+                           const std::vector<std::pair<std::string, double>>& read) {
+  std::string text = "# vwc sim: the edited parameters, NAME=VALUE (reset all in Controls)\n";
+  char value[32];
+  auto add = [&](const std::string& name, double v) {
+    std::snprintf(value, sizeof value, "%.17g", v);
+    text += name + "=" + value + "\n";
+  };
+  for (const ParamValue& p : s.params)
+    if (p.value != p.default_value) add(p.name, p.value);
+  for (const auto& [name, v] : read)
+    if (std::none_of(s.params.begin(), s.params.end(),
+                     [&name](const ParamValue& p) { return p.name == name; }))
+      add(name, v);
+  return text;
+}
+
 // --- one UI frame -------------------------------------------------------------------------------
 
 // `only`: a panel's name to draw that panel alone (VWC_SIM_ONLY_PANEL, for timing one panel),
@@ -286,6 +349,7 @@ std::string StateJson(const Snapshot& s, const UiState& ui) {
   j["frames"] = s.status.frames;
   j["message"] = s.status.message;
   j["notice"] = ui.notice;
+  j["params_notice"] = ui.params_notice;
   j["walking"] = s.status.walking;
   j["no_walk"] = s.status.no_walk;
   for (const ParamValue& p : s.params) j["params"][p.name] = p.value;
@@ -425,10 +489,13 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   if (io.IniFilename != nullptr) InstallSettingsHandler(settings);
   bool settings_applied = false;
   ImGui::StyleColorsDark();
+  UiState ui;
+  // the edited parameters of the last run
+  std::vector<std::pair<std::string, double>> kept;
+  if (!o.params_path.empty()) kept = LoadKeptParams(o.params_path, ui, host);
   ImGui_ImplGlfw_InitForOpenGL(w.window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   Textures textures(gl);
-  UiState ui;
   ui.headless = o.headless;
   ui.textures = &textures;
   CanvasCache canvases(gl);
@@ -545,6 +612,13 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
           std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count());
       ui_cpu_ms.push_back(std::chrono::duration<double, std::milli>(ui_end - ui_start).count());
     }
+  }
+  // the edited parameters for the next run (once the device has shown its parameters)
+  if (const auto s = host.Latest(); !o.params_path.empty() && !s->params.empty()) {
+    std::error_code ec;
+    fs::create_directories(fs::path(o.params_path).parent_path(), ec);
+    const std::string e = host.WriteText(o.params_path, KeptParamsText(*s, kept));
+    if (!e.empty()) std::fprintf(stderr, "vwc sim: the parameters were not kept: %s\n", e.c_str());
   }
   if (o.bench) {
     const double median_ms = Percentile(frame_ms, 0.5);

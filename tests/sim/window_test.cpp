@@ -412,6 +412,36 @@ TEST(SimWindow, ScriptedSensorFieldsOfEveryGroupChangeTheFramesAsTheSimulatorWou
             camera.intrinsics.cx_px);  // kept: the Phab 2 Pro's 111.951 (core/intrinsics.h)
 }
 
+TEST(SimWindow, EditedParametersAreKeptBetweenRunsAndADamagedFileFallsBack) {
+  const fs::path dir = TempDir("sim_kept");
+  setenv("XDG_CONFIG_HOME", dir.c_str(), 1);  // the kept values beside the layout, here
+  const fs::path file = dir / "vwc" / "sim_params.ini";
+  const std::string band = "ground.classify.floor_band_m";
+  const std::string args = "empty_room --seconds 0.4 --keep-params";
+  // set, exit, reopen: the value kept (2 cm instead of the 7 cm floor band of §3.2.2)
+  Sim(dir, args, "0 set " + band + " 0.02\n");
+  EXPECT_NE(ReadAll(file).find(band + "=0.02"), std::string::npos) << ReadAll(file);
+  EXPECT_DOUBLE_EQ(Sim(dir, args)["params"][band].get<double>(), 0.02);
+  // a run without --keep-params neither reads nor writes them (headless runs are reproducible)
+  EXPECT_DOUBLE_EQ(Sim(dir, "empty_room --seconds 0.4")["params"][band].get<double>(), 0.07);
+  // reset all: the next run starts from the defaults
+  Sim(dir, args, "0 reset\n");
+  EXPECT_DOUBLE_EQ(Sim(dir, args)["params"][band].get<double>(), 0.07);
+  // a damaged file: one line on screen naming it, the defaults, no crash
+  std::ofstream(file) << band << "=0.02\nground.ransac.max_iterations=many\n";
+  const json damaged = Sim(dir, args);
+  EXPECT_NE(damaged["params_notice"].get<std::string>().find("sim_params.ini:2"), std::string::npos)
+      << damaged["params_notice"];
+  EXPECT_DOUBLE_EQ(damaged["params"][band].get<double>(), 0.07);  // the first line undone too
+  // an unknown field the same
+  std::ofstream(file) << "ground.no_such_field=1\n";
+  const json unknown = Sim(dir, args);
+  EXPECT_NE(unknown["params_notice"].get<std::string>().find("unknown field ground.no_such_field"),
+            std::string::npos)
+      << unknown["params_notice"];
+  unsetenv("XDG_CONFIG_HOME");
+}
+
 // scanner_sweep's first 6 s through the engine (the device alone, no window), its radar and
 // buzz into a loopback device; the frames' vibration in `vibrating`.
 StereoAudio EngineSound(bool buzz, std::vector<bool>& vibrating) {
