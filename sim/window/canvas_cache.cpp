@@ -15,6 +15,22 @@ CanvasCache::~CanvasCache() {
   }
 }
 
+void CanvasCache::NewFrame() {
+  ++frame_;
+  budget_ = per_frame_;
+  // the outdated canvas drawn last frame that has waited longest
+  turn_.clear();
+  int longest = 0;
+  for (const auto& [name, e] : entries_)
+    if (e.drawn_frame == frame_ - 1 && e.waiting > longest) longest = e.waiting, turn_ = name;
+}
+
+bool CanvasCache::Pending() const {
+  return std::any_of(entries_.begin(), entries_.end(), [this](const auto& n) {
+    return n.second.waiting > 0 && n.second.drawn_frame == frame_;
+  });
+}
+
 void CanvasCache::Draw(const std::string& name, const CanvasKey& key, ImVec2 origin, ImVec2 size,
                        ImU32 clear, ImDrawList* target,
                        const std::function<void(ImDrawList&)>& paint) {
@@ -27,6 +43,7 @@ void CanvasCache::Draw(const std::string& name, const CanvasKey& key, ImVec2 ori
   e.gl = &gl_;
   // 2. a texture of that size as the framebuffer to paint in
   const bool moved = e.x0 != x0 || e.y0 != y0 || e.width != w || e.height != h;
+  e.drawn_frame = frame_;
   if (e.texture == 0 || e.width != w || e.height != h) {
     if (e.texture == 0) gl_.GenTextures(1, &e.texture), gl_.GenFramebuffers(1, &e.framebuffer);
     gl_.BindTexture(GL_TEXTURE_2D, e.texture);
@@ -38,8 +55,14 @@ void CanvasCache::Draw(const std::string& name, const CanvasKey& key, ImVec2 ori
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   e.x0 = x0, e.y0 = y0, e.width = w, e.height = h;
-  // 3. painted again when what it shows changed
-  if (moved || e.key != key.bytes()) {
+  // 3. painted again when what it shows changed: at once when it moved, else in its turn
+  const bool outdated = e.key != key.bytes();
+  const bool my_turn = per_frame_ <= 0 || (budget_ > 0 && (turn_.empty() || turn_ == name));
+  if (outdated && !moved && !my_turn) ++e.waiting;
+  if (moved || (outdated && my_turn)) {
+    --budget_;
+    if (turn_ == name) turn_.clear();  // the rest of the budget to whoever comes next
+    e.waiting = 0;
     ImDrawList list(ImGui::GetDrawListSharedData());
     list._ResetForNewFrame();
     list.Flags = target->Flags;

@@ -498,7 +498,13 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   Textures textures(gl);
   ui.headless = o.headless;
   ui.textures = &textures;
-  CanvasCache canvases(gl);
+  // the canvases' repaintings spread over UI frames (one per frame; VWC_SIM_PAINTS_PER_FRAME=0:
+  // all at once, as before), never in a headless screenshot, whose frames must be complete
+  const char* paints_env = std::getenv("VWC_SIM_PAINTS_PER_FRAME");
+  const int paints_per_frame = o.headless && !o.bench  ? 0
+                               : paints_env != nullptr ? std::atoi(paints_env)
+                                                       : 1;
+  CanvasCache canvases(gl, paints_per_frame);
   ui.canvases = &canvases;
   ui.background = ImGui::GetColorU32(ImGuiCol_WindowBg, 1.0f) | IM_COL32_A_MASK;
   // 3. the loop: headless, one device frame per UI step; else the device runs on its own
@@ -558,6 +564,7 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     ui.ui_time_s = o.headless ? ui_frame * kPeriodS : wall_s;
     const int burst = SoundingBurst(*s, ui);
     if (s != drawn || g_input_events != drawn_events || burst != drawn_burst) settling = 3;
+    if (canvases.Pending()) settling = std::max(settling, 1);  // a canvas still to repaint
     if (interactive && settling == 0 && !ui.screenshot_requested) continue;
     settling = std::max(0, settling - 1);
     drawn = s, drawn_events = g_input_events, drawn_burst = burst;
@@ -567,6 +574,7 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     ImGui_ImplGlfw_NewFrame();
     if (o.headless) io.DeltaTime = 1.0f / 60;  // a fixed clock: the same pictures every run
     ImGui::NewFrame();
+    canvases.NewFrame();
     // the keys, as ImGui saw them this frame (a key event always brings a frame)
     if (interactive) ReadKeyboard(w.window, ui, host, *s), host.SetWalkInput(WalkOf(ui.keys_held));
     DrawFrame(*s, ui, host, only_panel);
