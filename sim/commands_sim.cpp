@@ -1,6 +1,6 @@
-// `vwc sim`: the desktop simulator window (issue 12). The device runs here (sim/window/engine.h);
-// the window is the module vwc_window (GLFW, OpenGL 3.3, Dear ImGui), opened on first use, so
-// that no other command loads an X, GLFW or GL library.
+// `vwc sim [SCENE | scene.yaml | frames DIR]`: the desktop simulator window (issue 12). The device
+// runs here (sim/window/engine.h); the window is the module vwc_window (GLFW, OpenGL 3.3, Dear
+// ImGui), opened on first use, so that no other command loads an X, GLFW or GL library.
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -16,6 +16,7 @@ namespace {
 
 struct SimOptions {
   std::string scene = "office_clutter";
+  std::string frames_dir;  // `vwc sim frames DIR`
   std::string screenshot, state, script, size = "1600x900";
   double seconds = 0;  // 0: 4 s for a screenshot, 10 s for --bench
   bool bench = false;
@@ -25,6 +26,7 @@ struct SimOptions {
   std::uint64_t seed = 1;
   bool no_noise = false;
   bool no_audio = false;
+  bool keep_params = false;  // headless runs too read and write the kept parameter values
 };
 
 // "WxH" -> the window size; throws InputError naming the option.
@@ -45,12 +47,13 @@ std::string ReadText(const std::string& path, const char* option) {
   return text.str();
 }
 
-// Where the layout is kept between runs: $XDG_CONFIG_HOME/vwc or ~/.config/vwc.
-std::string IniPath() {
+// Where the layout and the edited parameters are kept between runs: $XDG_CONFIG_HOME/vwc or
+// ~/.config/vwc; "" without either variable.
+std::string ConfigPath(const char* file) {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   const char* home = std::getenv("HOME");
-  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/vwc/sim_layout.ini";
-  if (home != nullptr && *home != '\0') return std::string(home) + "/.config/vwc/sim_layout.ini";
+  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/vwc/" + file;
+  if (home != nullptr && *home != '\0') return std::string(home) + "/.config/vwc/" + file;
   return "";
 }
 
@@ -64,10 +67,18 @@ int Run(const SimOptions& o) {
   if (o.seconds < 0) throw InputError("--seconds: must be positive");
   w.seconds = o.seconds > 0 ? o.seconds : (o.bench ? 10 : 4);
   if (!o.script.empty()) w.script_text = ReadText(o.script, "--script"), w.script_name = o.script;
-  w.ini_path = IniPath();
+  w.ini_path = ConfigPath("sim_layout.ini");
+  // the parameters are kept by the window, and by a headless run only when asked (the same
+  // script must give the same frames whatever was edited before)
+  if (!w.headless || o.keep_params) w.params_path = ConfigPath("sim_params.ini");
   // the device: the scene is read here (a bad file fails before a window opens); headless
   // screenshots step it frame by frame, the bench and the window run it on the wall clock
   window::EngineOptions e;
+  if (o.scene == "frames" && o.frames_dir.empty())
+    throw InputError("vwc sim frames DIR: the folder (written by vwc render) is missing");
+  if (o.scene != "frames" && !o.frames_dir.empty())
+    throw InputError("vwc sim: " + o.frames_dir + ": a second argument only after 'frames'");
+  if (o.scene == "frames") e.frames_dir = o.frames_dir;
   e.scene = o.scene, e.method = o.method, e.window_mode = o.window, e.timing = o.timing;
   e.seed = o.seed, e.noise = !o.no_noise, e.audio = !o.no_audio && !w.headless;
   e.manual = w.headless && !o.bench;
@@ -87,7 +98,11 @@ Command AddSimCommand(CLI::App& app) {
   auto o = std::make_shared<SimOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sim", "The desktop simulator: walk a scene, see, hear and tune the device pipeline live");
-  cmd->add_option("scene", o->scene, "Library scene or scene file (default office_clutter)");
+  cmd->add_option("scene", o->scene,
+                  "Library scene or scene file (default office_clutter), or 'frames' and a "
+                  "folder");
+  cmd->add_option("dir", o->frames_dir,
+                  "After 'frames': a folder written by vwc render, played in a loop");
   cmd->add_option("--screenshot", o->screenshot,
                   "Headless: step --seconds of simulated time, apply --script, write the window "
                   "as a PNG and exit");
@@ -111,6 +126,9 @@ Command AddSimCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
   cmd->add_flag("--no-noise", o->no_noise, "Clean depth (range limits and holes still apply)");
   cmd->add_flag("--no-audio", o->no_audio, "No live radar sound");
+  cmd->add_flag("--keep-params", o->keep_params,
+                "Headless: read and write the kept parameter values (sim_params.ini beside the "
+                "layout) as the window does");
   return {cmd, [o] { return Run(*o); }};
 }
 

@@ -58,6 +58,8 @@ class Host {
 
   // --- hearing (panel 9)
   virtual void SetAudio(bool muted, double volume) = 0;
+  // The vibrator also heard as a short low buzz while it is on (off by default).
+  virtual void SetBuzz(bool on) = 0;
 
   // --- helpers
   // Writes an RGB image (top row first) as a PNG, atomically; returns "" or the error.
@@ -78,6 +80,7 @@ struct WindowOptions {
   std::string script_text;  // the --script file's text
   std::string script_name;  // its name, for messages
   std::string ini_path;     // the layout file (interactive runs)
+  std::string params_path;  // the edited parameter values kept between runs; "": not kept
 };
 
 // The module's entry: runs the window until it is closed (or the headless run ends). Returns the

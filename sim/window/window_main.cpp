@@ -12,9 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "sim/window/gl_functions.h"
 #include "sim/window/panels.h"
@@ -110,6 +112,10 @@ void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
   } else if (c == "mute") {
     const auto s = host.Latest();
     host.SetAudio(a[0] == "on", s->status.volume);
+  } else if (c == "buzz") {
+    host.SetBuzz(a[0] == "on");
+  } else if (c == "reset") {
+    host.ResetParams();
   }
 }
 
@@ -146,6 +152,7 @@ void ReadKeyboard(GLFWwindow* window, UiState& ui, Host& host, const Snapshot& s
         static_cast<DeviceViewMode>((static_cast<int>(ui.view_mode) + 1) % kDeviceViewModes);
   if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) ui.follow = !ui.follow;
   if (ImGui::IsKeyPressed(GLFW_KEY_M, false)) host.SetAudio(!s.status.muted, s.status.volume);
+  if (ImGui::IsKeyPressed(GLFW_KEY_B, false)) host.SetBuzz(!s.status.buzz);
   if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) {
     const std::string error = host.RecordWalk(ui.record_path);
     ui.notice = error.empty() ? "walk recorded: " + ui.record_path : error;
@@ -194,6 +201,7 @@ std::map<std::string, std::string> SettingsOf(const Snapshot& s, const UiState& 
           {"noise", st.noise ? "1" : "0"},
           {"muted", st.muted ? "1" : "0"},
           {"volume", std::to_string(st.volume)},
+          {"buzz", st.buzz ? "1" : "0"},
           {"speed", std::to_string(st.speed)},
           {"view", kDeviceViewModeNames[static_cast<int>(ui.view_mode)]},
           {"follow", ui.follow ? "1" : "0"}};
@@ -217,9 +225,71 @@ void ApplySettings(const std::map<std::string, std::string>& r, UiState& ui, Hos
       for (int m = 0; m < kDeviceViewModes; ++m)
         if (*v == kDeviceViewModeNames[m]) ui.view_mode = static_cast<DeviceViewMode>(m);
     if (auto v = get("follow")) ui.follow = *v == "1";
+    if (auto v = get("buzz")) host.SetBuzz(*v == "1");
   } catch (const std::exception&) {
     ui.notice = "the settings in the layout file are damaged: defaults used";
   }
+}
+
+// --- the edited parameters, kept between runs (sim_params.ini beside the layout) ---------------
+
+// "name=value" lines, '#' comments; a damaged file (a line without '=', a value that is no
+// number) throws std::runtime_error "FILE:LINE: what is wrong".
+std::vector<std::pair<std::string, double>> ParseKeptParams(const std::string& text,
+                                                            const std::string& file) {
+  std::vector<std::pair<std::string, double>> kept;
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t eq = line.find('=');
+    const std::string value = eq == std::string::npos ? "" : line.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (eq == std::string::npos || eq == 0 || value.empty() || *end != '\0' || !std::isfinite(v))
+      throw std::runtime_error(file + ":" + std::to_string(n) + ": expected NAME=NUMBER");
+    kept.emplace_back(line.substr(0, eq), v);
+  }
+  return kept;
+}
+
+// Reads the kept values and sets them; a damaged file or an unknown name: one line on screen
+// and every parameter at its default. Returns what was read (to keep the names this run lacks).
+std::vector<std::pair<std::string, double>> LoadKeptParams(const std::string& path, UiState& ui,
+                                                           Host& host) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};  // none kept yet
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    const std::vector<std::pair<std::string, double>> kept = ParseKeptParams(text.str(), path);
+    for (const auto& [name, value] : kept)
+      if (!host.SetParam(name, value)) throw std::runtime_error(path + ": unknown field " + name);
+    return kept;
+  } catch (const std::exception& e) {
+    host.ResetParams();
+    ui.params_notice = std::string(e.what()) + "; the parameters are at their defaults";
+    return {};
+  }
+}
+
+// The values that differ from their defaults, and those read that this run does not list (the
+// sensor's while a frames folder plays).
+std::string KeptParamsText(const Snapshot& s,
+                           const std::vector<std::pair<std::string, double>>& read) {
+  std::string text = "# vwc sim: the edited parameters, NAME=VALUE (reset all in Controls)\n";
+  char value[32];
+  auto add = [&](const std::string& name, double v) {
+    std::snprintf(value, sizeof value, "%.17g", v);
+    text += name + "=" + value + "\n";
+  };
+  for (const ParamValue& p : s.params)
+    if (p.value != p.default_value) add(p.name, p.value);
+  for (const auto& [name, v] : read)
+    if (std::none_of(s.params.begin(), s.params.end(),
+                     [&name](const ParamValue& p) { return p.name == name; }))
+      add(name, v);
+  return text;
 }
 
 // --- one UI frame -------------------------------------------------------------------------------
@@ -279,6 +349,10 @@ std::string StateJson(const Snapshot& s, const UiState& ui) {
   j["frames"] = s.status.frames;
   j["message"] = s.status.message;
   j["notice"] = ui.notice;
+  j["params_notice"] = ui.params_notice;
+  j["walking"] = s.status.walking;
+  j["no_walk"] = s.status.no_walk;
+  for (const ParamValue& p : s.params) j["params"][p.name] = p.value;
   j["view_mode"] = kDeviceViewModeNames[static_cast<int>(ui.view_mode)];
   for (const auto& [name, r] : ui.panel_rects) j["panels"][name] = {r[0], r[1], r[2], r[3]};
   j["device_image"] = {ui.device_image_rect[0], ui.device_image_rect[1], ui.device_image_rect[2],
@@ -307,6 +381,7 @@ std::string StateJson(const Snapshot& s, const UiState& ui) {
                              {"floor_points", t.floor_points},
                              {"obstacle_points", t.obstacle_points},
                              {"floor_iou", t.floor_iou},
+                             {"frame_hash", t.frame_hash},
                              {"vibration", t.vibration}});
   return j.dump(1);
 }
@@ -414,13 +489,22 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   if (io.IniFilename != nullptr) InstallSettingsHandler(settings);
   bool settings_applied = false;
   ImGui::StyleColorsDark();
+  UiState ui;
+  // the edited parameters of the last run
+  std::vector<std::pair<std::string, double>> kept;
+  if (!o.params_path.empty()) kept = LoadKeptParams(o.params_path, ui, host);
   ImGui_ImplGlfw_InitForOpenGL(w.window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   Textures textures(gl);
-  UiState ui;
   ui.headless = o.headless;
   ui.textures = &textures;
-  CanvasCache canvases(gl);
+  // the canvases' repaintings spread over UI frames (one per frame; VWC_SIM_PAINTS_PER_FRAME=0:
+  // all at once, as before), never in a headless screenshot, whose frames must be complete
+  const char* paints_env = std::getenv("VWC_SIM_PAINTS_PER_FRAME");
+  const int paints_per_frame = o.headless && !o.bench  ? 0
+                               : paints_env != nullptr ? std::atoi(paints_env)
+                                                       : 1;
+  CanvasCache canvases(gl, paints_per_frame);
   ui.canvases = &canvases;
   ui.background = ImGui::GetColorU32(ImGuiCol_WindowBg, 1.0f) | IM_COL32_A_MASK;
   // 3. the loop: headless, one device frame per UI step; else the device runs on its own
@@ -480,6 +564,7 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     ui.ui_time_s = o.headless ? ui_frame * kPeriodS : wall_s;
     const int burst = SoundingBurst(*s, ui);
     if (s != drawn || g_input_events != drawn_events || burst != drawn_burst) settling = 3;
+    if (canvases.Pending()) settling = std::max(settling, 1);  // a canvas still to repaint
     if (interactive && settling == 0 && !ui.screenshot_requested) continue;
     settling = std::max(0, settling - 1);
     drawn = s, drawn_events = g_input_events, drawn_burst = burst;
@@ -489,6 +574,7 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     ImGui_ImplGlfw_NewFrame();
     if (o.headless) io.DeltaTime = 1.0f / 60;  // a fixed clock: the same pictures every run
     ImGui::NewFrame();
+    canvases.NewFrame();
     // the keys, as ImGui saw them this frame (a key event always brings a frame)
     if (interactive) ReadKeyboard(w.window, ui, host, *s), host.SetWalkInput(WalkOf(ui.keys_held));
     DrawFrame(*s, ui, host, only_panel);
@@ -534,6 +620,13 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
           std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count());
       ui_cpu_ms.push_back(std::chrono::duration<double, std::milli>(ui_end - ui_start).count());
     }
+  }
+  // the edited parameters for the next run (once the device has shown its parameters)
+  if (const auto s = host.Latest(); !o.params_path.empty() && !s->params.empty()) {
+    std::error_code ec;
+    fs::create_directories(fs::path(o.params_path).parent_path(), ec);
+    const std::string e = host.WriteText(o.params_path, KeptParamsText(*s, kept));
+    if (!e.empty()) std::fprintf(stderr, "vwc sim: the parameters were not kept: %s\n", e.c_str());
   }
   if (o.bench) {
     const double median_ms = Percentile(frame_ms, 0.5);
