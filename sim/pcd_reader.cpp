@@ -24,9 +24,9 @@ void ThrowIfFailed(PcdStatus status, const std::string& error) {
 }
 
 [[noreturn]] void HeaderError(const std::filesystem::path& path, int line, const std::string& key,
-                              const std::string& what) {
-  throw InputError(scenes::Printable(path.string(), 256) + ":" + std::to_string(line) +
-                   ":1: " + scenes::Printable(key, 32) + ": " + what);
+                              const std::string& what, int column = 1) {
+  throw InputError(scenes::Printable(path.string(), 256) + ":" + std::to_string(line) + ":" +
+                   std::to_string(column) + ": " + scenes::Printable(key, 32) + ": " + what);
 }
 
 // The header keywords of PCD v0.7, in their required order.
@@ -45,6 +45,7 @@ bool KnownType(const std::string& type, std::size_t size) {
 // The header's text lines up to DATA, each with its keyword; never more than kMaxHeaderBytes.
 struct HeaderLines {
   std::map<std::string, std::vector<std::string>> values;
+  std::map<std::string, std::vector<int>> columns;  // 1-based column of each value
   std::map<std::string, int> lines;
   int last_line = 0;
   std::uint64_t body = 0;  // byte offset of the data
@@ -68,13 +69,18 @@ HeaderLines ReadHeaderLines(const std::filesystem::path& path, std::ifstream& in
     std::istringstream words(line);
     std::string key, word;
     words >> key;
+    // where a value starts on its line, for the messages
+    const auto column = [&words, &line, &word] {
+      const auto end = words.eof() ? line.size() : static_cast<std::size_t>(words.tellg());
+      return static_cast<int>(end - word.size()) + 1;
+    };
     if (key != "VERSION" && key != "VIEWPOINT" &&
         std::find(kHeaderKeys.begin(), kHeaderKeys.end(), key) == kHeaderKeys.end())
       HeaderError(path, h.last_line, key, "not a PCD header keyword");
     if (h.lines.count(key)) HeaderError(path, h.last_line, key, "given twice");
     std::vector<std::string>& v = h.values[key];
     while (words >> word)
-      if (v.size() <= kMaxPcdFields) v.push_back(word);
+      if (v.size() <= kMaxPcdFields) v.push_back(word), h.columns[key].push_back(column());
     h.lines[key] = h.last_line;
   }
   h.body = read;
@@ -84,7 +90,8 @@ HeaderLines ReadHeaderLines(const std::filesystem::path& path, std::ifstream& in
 // Checks the text header before PCL sees the file (PCL's reader crashes or allocates without
 // bound on broken headers): every keyword present once, the per-field lists of equal length,
 // known types and sizes, counts within scenes/input_limits.h with no overflow, and enough data
-// behind the header for what it declares. Throws InputError "FILE:LINE:1: KEYWORD: what".
+// behind the header for what it declares. Throws InputError "FILE:LINE:COL: KEYWORD: what", COL
+// the value's column where one value is wrong, else the keyword's.
 void ValidatePcdHeader(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(scenes::Printable(path.string(), 256) + ": cannot be opened");
@@ -104,30 +111,32 @@ void ValidatePcdHeader(const std::filesystem::path& path) {
                     " fields");
   for (const char* key : {"WIDTH", "HEIGHT", "POINTS", "DATA"})
     if (values[key].size() != 1) fail(key, "expected one value");
-  auto number = [&](const std::string& key, const std::string& text, std::int64_t min,
-                    std::int64_t max) {
+  // the value of `key` at `index`, a whole number in [min, max]
+  auto number = [&](const std::string& key, std::size_t index, std::int64_t min, std::int64_t max) {
     try {
-      return static_cast<std::uint64_t>(scenes::ParseInteger(text, key, min, max));
+      return static_cast<std::uint64_t>(scenes::ParseInteger(values[key][index], key, min, max));
     } catch (const InputError& e) {
       const std::string what = e.what();
-      HeaderError(path, h.lines[key], key, what.substr(key.size() + 2));
+      HeaderError(path, h.lines[key], key, what.substr(key.size() + 2), h.columns[key][index]);
     }
   };
   // the bytes of one point: every field's size times its count (bounded, no overflow)
   std::uint64_t point_bytes = 0;
   for (std::size_t f = 0; f < fields; ++f) {
-    const std::uint64_t size = number("SIZE", values["SIZE"][f], 1, 8);
+    const std::uint64_t size = number("SIZE", f, 1, 8);
     if (!KnownType(values["TYPE"][f], size))
-      fail("TYPE", "field " + scenes::Printable(values["FIELDS"][f], 32) + ": TYPE '" +
-                       scenes::Printable(values["TYPE"][f], 8) + "' of SIZE " +
-                       std::to_string(size) + " (expected I or U of 1, 2 or 4 bytes, F of 4 or 8)");
-    point_bytes += size * number("COUNT", values["COUNT"][f], 1, kMaxPcdCount);
+      HeaderError(path, h.lines["TYPE"], "TYPE",
+                  "field " + scenes::Printable(values["FIELDS"][f], 32) + ": TYPE '" +
+                      scenes::Printable(values["TYPE"][f], 8) + "' of SIZE " +
+                      std::to_string(size) + " (expected I or U of 1, 2 or 4 bytes, F of 4 or 8)",
+                  h.columns["TYPE"][f]);
+    point_bytes += size * number("COUNT", f, 1, kMaxPcdCount);
   }
   // the points: WIDTH x HEIGHT, each bounded first so that the product cannot wrap
   const auto max_points = static_cast<std::int64_t>(kMaxPcdPoints);
-  const std::uint64_t width = number("WIDTH", values["WIDTH"][0], 0, max_points);
-  const std::uint64_t height = number("HEIGHT", values["HEIGHT"][0], 0, max_points);
-  const std::uint64_t points = number("POINTS", values["POINTS"][0], 0, max_points);
+  const std::uint64_t width = number("WIDTH", 0, 0, max_points);
+  const std::uint64_t height = number("HEIGHT", 0, 0, max_points);
+  const std::uint64_t points = number("POINTS", 0, 0, max_points);
   if (width * height != points) fail("POINTS", "WIDTH x HEIGHT is not the number of points");
   const std::uint64_t data_bytes = points * point_bytes;
   if (data_bytes > kMaxPcdDataBytes)
@@ -145,8 +154,7 @@ void ValidatePcdHeader(const std::filesystem::path& path) {
   if (data == "binary" && body < data_bytes) fail("DATA", short_body);
   // ascii: at least a digit and a separator per value
   std::uint64_t values_per_point = 0;
-  for (std::size_t f = 0; f < fields; ++f)
-    values_per_point += number("COUNT", values["COUNT"][f], 1, kMaxPcdCount);
+  for (std::size_t f = 0; f < fields; ++f) values_per_point += number("COUNT", f, 1, kMaxPcdCount);
   if (data == "ascii" && points > 0 && body + 1 < 2 * points * values_per_point)
     fail("DATA", short_body);
   if (data == "binary_compressed") {

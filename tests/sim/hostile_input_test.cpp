@@ -66,14 +66,16 @@ TEST_F(HostileInput, PcdSizesThatWrapAroundAreRefused) {
       dir_ / "wrap.pcd",
       PcdHeader("x y z", "4 4 4", "F F F", "1 1 4611686018427387904", "1", "1", "binary"));
   ExpectRefused(RunCloud(pcd),
-                pcd.string() + ":5:1: COUNT: must be between 1 and 1024, got 4611686018427387904",
+                // line 5 "COUNT 1 1 4611...": the third value starts at column 11
+                pcd.string() + ":5:11: COUNT: must be between 1 and 1024, got 4611686018427387904",
                 Out());
   const fs::path big = WriteFile(
       dir_ / "big.pcd", PcdHeader("x y z", "4 4 4", "F F F", "1 1 1", "18446744073709551615",
                                   "18446744073709551615", "binary"));
   ExpectRefused(
       RunCloud(big),
-      big.string() + ":6:1: WIDTH: must be between 0 and 20000000, got 18446744073709551615",
+      // line 6 "WIDTH 1844...": the value at column 7
+      big.string() + ":6:7: WIDTH: must be between 0 and 20000000, got 18446744073709551615",
       Out());
 }
 
@@ -82,17 +84,19 @@ TEST_F(HostileInput, PcdTypesMustBeKnown) {
   const fs::path pcd =
       WriteFile(dir_ / "type.pcd",
                 PcdHeader("x y z", "4 4 4", "F F Q", "1 1 1", "1", "1", "ascii") + "0 0 1\n");
+  // line 4 "TYPE F F Q": z's TYPE at column 10
   ExpectRefused(RunCloud(pcd),
                 pcd.string() +
-                    ":4:1: TYPE: field z: TYPE 'Q' of SIZE 4 (expected I or U of 1, 2 "
+                    ":4:10: TYPE: field z: TYPE 'Q' of SIZE 4 (expected I or U of 1, 2 "
                     "or 4 bytes, F of 4 or 8)",
                 Out());
   const fs::path size =
       WriteFile(dir_ / "size.pcd",
                 PcdHeader("x y z", "4 4 3", "F F F", "1 1 1", "1", "1", "ascii") + "0 0 1\n");
+  // line 4 "TYPE F F F": z's TYPE at column 10
   ExpectRefused(RunCloud(size),
                 size.string() +
-                    ":4:1: TYPE: field z: TYPE 'F' of SIZE 3 (expected I or U of 1, 2 "
+                    ":4:10: TYPE: field z: TYPE 'F' of SIZE 3 (expected I or U of 1, 2 "
                     "or 4 bytes, F of 4 or 8)",
                 Out());
 }
