@@ -22,7 +22,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(VWC_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -170,6 +172,7 @@ add_library(vwc_sim
   sim/commands_validate.cpp
   sim/vtk_export.cpp
   sim/commands_sim.cpp
+  sim/commands_soak.cpp
   sim/window/engine.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
@@ -216,9 +219,11 @@ target_link_libraries(vwc PRIVATE vwc_sim)
 vwc_target_policy(vwc)
 
 # --- benchmarks: Google Benchmark of the stages (`vwc bench` is the Table 5.1 view) -----------
-add_executable(vwc_benchmarks eval/stage_benchmarks.cpp)
-target_link_libraries(vwc_benchmarks PRIVATE vwc_renderer benchmark::benchmark)
-vwc_target_policy(vwc_benchmarks)
+if(VWC_BENCHMARKS)
+  add_executable(vwc_benchmarks eval/stage_benchmarks.cpp)
+  target_link_libraries(vwc_benchmarks PRIVATE vwc_renderer benchmark::benchmark)
+  vwc_target_policy(vwc_benchmarks)
+endif()
 
 # --- tests: one executable per folder, so the folders build and fail independently -------------
 enable_testing()

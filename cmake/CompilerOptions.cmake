@@ -1,6 +1,10 @@
 # The build policy of the project's own targets, in one place.
 option(VWC_WERROR "Treat warnings as errors on the project's own targets" ON)
-option(VWC_TSAN "Build with ThreadSanitizer" OFF)
+# Sanitizers of the project's own targets (issue 13), for a build folder of their own:
+# address,undefined (the whole test suite, scripts/test.sh) or thread (the runtime tests). Their
+# code is compiled at -O1 -g1: the test suite's time in CI, with line numbers in the reports.
+set(VWC_SANITIZE "" CACHE STRING "Sanitizers for the project's own targets: address,undefined or thread")
+option(VWC_BENCHMARKS "Build the Google Benchmark executable (not needed in a sanitizer build)" ON)
 
 function(vwc_target_policy target)
   target_compile_features(${target} PUBLIC cxx_std_20)
@@ -8,8 +12,10 @@ function(vwc_target_policy target)
   # (GCC bug 105329) and -Wmaybe-uninitialized inside nlohmann::json iterators
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-restrict -Wno-maybe-uninitialized
                                            $<$<BOOL:${VWC_WERROR}>:-Werror>)
-  if(VWC_TSAN)
-    target_compile_options(${target} PRIVATE -fsanitize=thread -g)
-    target_link_options(${target} PUBLIC -fsanitize=thread)
+  if(VWC_SANITIZE)
+    # an error of UBSan stops the test as ASan's do; frame pointers for the stacks
+    target_compile_options(${target} PRIVATE -fsanitize=${VWC_SANITIZE} -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all -O1 -g1)
+    target_link_options(${target} PUBLIC -fsanitize=${VWC_SANITIZE})
   endif()
 endfunction()

@@ -32,7 +32,7 @@ int RunCli(int argc, char** argv) {
       AddScenesCommand(app),    AddRenderCommand(app), AddRunCommand(app),
       AddBenchCommand(app),     AddEvalCommand(app),   AddReportCommand(app),
       AddCalibrateCommand(app), AddAudioCommand(app),  AddValidateCommand(app),
-      AddTuneCommand(app),      AddSimCommand(app),
+      AddTuneCommand(app),      AddSimCommand(app),    AddSoakCommand(app),
   };
   try {
     app.parse(argc, argv);
