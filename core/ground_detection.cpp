@@ -20,14 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kDegToRad = M_PI / 180.0;
 
-// OpenCV runs Canny on its thread pool (TBB on Debian), whose workers spin between calls; at the
-// v-disparity map's size that costs more than it gives, and the pipeline already runs its stages
-// on threads of its own (§3.4.3). Sequential OpenCV, set during static initialisation.
-[[maybe_unused]] const bool kSequentialOpenCv = [] {
-  cv::setNumThreads(0);
-  return true;
-}();
-
 double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }

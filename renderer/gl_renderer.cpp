@@ -40,11 +40,6 @@ constexpr double kDefaultSupersampling = 1.0;
 // Render pixels kept around the distorted field of view, so every lookup stays inside.
 constexpr int kMarginPx = 2;
 
-// llvmpipe rasterises on threads of its own (LP_NUM_THREADS, one per core by default); at this
-// image size their hand-offs cost more than they give (BM_GlRender: 0.47 ms on the calling
-// thread, 0.55-0.63 ms with two) and they compete with the pipeline for the cores. Set during
-// static initialisation, while the process has one thread; a value the user set is kept.
-[[maybe_unused]] const bool kRasteriseOnTheCallingThread = ::setenv("LP_NUM_THREADS", "0", 0) == 0;
 // The shaders are two lines each: LLVM's optimisation passes add about 5 ms to the start of every
 // renderer (llvmpipe compiles its shader variants at the first draw) and nothing per frame
 // (BM_GlRender 0.476 ms with and without them). Kept if the user set GALLIVM_PERF.
