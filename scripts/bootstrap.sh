@@ -12,7 +12,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libsndfile1-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libasan8 libubsan1 libtsan2
 )
 missing=()
 for p in "${packages[@]}"; do

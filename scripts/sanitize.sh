@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds the project's own code under sanitizers in a build folder of its own (VWC_SANITIZE in
+# cmake/CompilerOptions.cmake: -O1 -g1, no benchmarks) and runs tests there:
+#   address: AddressSanitizer + UndefinedBehaviorSanitizer (with LeakSanitizer), in build-asan;
+#            every test binary (all of CTest) unless TARGETs are given;
+#   thread:  ThreadSanitizer, in build-tsan: the tests of the threaded code (core's runtime and
+#            virtual clock, sim's audio sink and `vwc audio`/`vwc run`, eval's runner jobs) of
+#            TARGETs (default vwc_core_tests vwc_sim_tests vwc_eval_gl_tests).
+# A finding fails its test (halt_on_error). tests/lsan.supp and tests/tsan.supp name only libraries
+# that are not built with the sanitizer, never our code.
+# Usage: scripts/sanitize.sh address|thread [TARGET...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:?usage: scripts/sanitize.sh address|thread [TARGET...]}
+shift
+targets=("$@")
+filter='*'
+case $kind in
+  address)
+    sanitize=address,undefined
+    build=${VWC_ASAN_BUILD:-build-asan}
+    ;;
+  thread)
+    sanitize=thread
+    build=${VWC_TSAN_BUILD:-build-tsan}
+    ((${#targets[@]})) || targets=(vwc_core_tests vwc_sim_tests vwc_eval_gl_tests)
+    filter='PointCloudProvider.*:Runtime.*:LockstepDriver.*:VirtualClockRuntime.*:LoopbackSink.*'
+    filter+=':LiveSink.*:AudioCommand.*:RunCommand.*:Runner.*'
+    ;;
+  *)
+    echo "sanitize: unknown kind '$kind' (address or thread)" >&2
+    exit 1
+    ;;
+esac
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+# the tests are listed at build time (gtest_discover_tests), so the options hold for the build too
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$PWD/tests/tsan.supp:halt_on_error=1}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVWC_SANITIZE="$sanitize" -DVWC_BENCHMARKS=OFF \
+  "${launcher[@]}" >/dev/null
+# The one exception: Debian's PCL is built as C++14, where Eigen gives its classes an aligned
+# operator new (malloc); our C++20 code deletes them with the standard one. Only the test that
+# compares with pcl::SACSegmentation (whose model PCL's library allocates) meets it: it runs with
+# ASan's alloc_dealloc_mismatch check off, every other test with it on.
+pcl_alloc_tests='SegmentPlanePcl.*'
+if ((${#targets[@]} == 0)); then
+  cmake --build "$build" -j"$(nproc)"
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -E "${pcl_alloc_tests%.*}"
+  ASAN_OPTIONS=$ASAN_OPTIONS:alloc_dealloc_mismatch=0 \
+    ctest --test-dir "$build" --output-on-failure -R "${pcl_alloc_tests%.*}"
+  exit
+fi
+# (the tests that spawn `vwc` depend on it: they run the sanitized one)
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
+for target in "${targets[@]}"; do
+  echo "sanitize ($sanitize): $target"
+  "$build/$target" --gtest_brief=1 --gtest_filter="$filter-$pcl_alloc_tests"
+  [[ $kind == thread ]] && continue
+  ASAN_OPTIONS=$ASAN_OPTIONS:alloc_dealloc_mismatch=0 \
+    "$build/$target" --gtest_brief=1 --gtest_filter="$pcl_alloc_tests"
+done
