@@ -20,6 +20,7 @@
 #include "sim/cli.h"
 #include "sim/frame_source.h"
 #include "sim/pcd_reader.h"
+#include "sim/prefault.h"
 
 namespace vwc::sim {
 
@@ -79,6 +80,9 @@ std::string Csv(const std::vector<Sample>& samples) {
 }
 
 int Run(const SoakOptions& o) {
+  // the heap of `vwc audio` and `sim`, whose threads this runs (sim/prefault.h): without it glibc
+  // gives the threads of each lap arenas of their own, and RSS climbs to a plateau 3 MB higher
+  UseHugePageHeap();
   const Clock::time_point start = Clock::now();
   const core::AcousticParams acoustic;                    // the radar's defaults (core/warnings.h)
   const double frame_period_s = acoustic.cycle_period_s;  // 5 FPS (§3.1)
