@@ -46,14 +46,18 @@ struct Sector {
   float range_m = 0, max_slant_m = 0, bin_m = 0.1f;
   int bins = 0;
 
+  // Whether a point at a ground distance lies in the sector ahead.
+  bool Ahead(const Eigen::Vector3f& g, float ground_m) const {
+    return g.x() * ahead_xz.x() + g.z() * ahead_xz.y() >= cos_half * ground_m;
+  }
   // The bin where a ray along `dir_g` meets the plane inside the sector, or -1.
   int BinOf(const Eigen::Vector3f& dir_g, Eigen::Vector3f* meet = nullptr) const {
     const float down = n.dot(dir_g);
     if (!(down < 0)) return -1;  // level or rising: it never meets the floor
     const Eigen::Vector3f e = dir_g * (-d / down);
-    const float ground_m = std::hypot(e.x(), e.z());
-    if (!(ground_m < range_m) || e.norm() > max_slant_m) return -1;
-    if (e.x() * ahead_xz.x() + e.z() * ahead_xz.y() < cos_half * ground_m) return -1;
+    const float ground_m = std::sqrt(e.x() * e.x() + e.z() * e.z());
+    if (!(ground_m < range_m) || e.squaredNorm() > max_slant_m * max_slant_m) return -1;
+    if (!Ahead(e, ground_m)) return -1;
     if (meet) *meet = e;
     return static_cast<int>(ground_m / bin_m);
   }
@@ -71,28 +75,54 @@ struct Sector {
   }
 };
 
-// The floor plane of a method that labels floor without fitting one (v-disparity alone, §5.1):
-// the least-squares plane of its floor points in the gravity frame, the normal up.
-std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
-                                                  const GroundDetectionResult& ground) {
-  const Eigen::Matrix3f R = ground.R_gl_camera.cast<float>();
+// The least-squares plane of points (the covariance's smallest eigenvector), the normal up.
+std::optional<Eigen::Vector4f> LeastSquaresPlane(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 3) return std::nullopt;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < ground.labels.size() && i < frame.points.size(); ++i) {
-    if (ground.labels[i] != PointLabel::kFloor) continue;
-    const PointXYZC& q = frame.points[i];
-    const Eigen::Vector3d g = (R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m)).cast<double>();
-    sum += g, outer += g * g.transpose(), ++n;
-  }
-  if (n < 3) return std::nullopt;
-  // the normal: the covariance's smallest eigenvector
-  const Eigen::Vector3d mean = sum / static_cast<double>(n);
-  const Eigen::Matrix3d cov = outer / static_cast<double>(n) - mean * mean.transpose();
+  for (const Eigen::Vector3d& g : points) sum += g, outer += g * g.transpose();
+  const double n = static_cast<double>(points.size());
+  const Eigen::Vector3d mean = sum / n;
+  const Eigen::Matrix3d cov = outer / n - mean * mean.transpose();
   Eigen::Vector3d normal =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
   if (normal.y() < 0) normal = -normal;
   return Eigen::Vector4f(normal.x(), normal.y(), normal.z(), -normal.dot(mean));
+}
+
+// The floor plane of a method that labels floor without fitting one (v-disparity alone, §5.1),
+// in the gravity frame, the normal up. Its floor holds the feet of obstacles and low clutter
+// (§5.1, Fig. 5.2), which tilt a plain least-squares fit, so the fit is trimmed: it starts level at
+// the median height of the floor points and is refitted to the points within the floor band of
+// the last plane (a ramp's tilt is found in the refits).
+std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
+                                                  const GroundDetectionResult& ground,
+                                                  const HazardParams& p) {
+  // 1. the floor points in the gravity frame
+  const Eigen::Matrix3f R = ground.R_gl_camera.cast<float>();
+  std::vector<Eigen::Vector3d> floor;
+  for (std::size_t i = 0; i < ground.labels.size() && i < frame.points.size(); ++i) {
+    if (ground.labels[i] != PointLabel::kFloor) continue;
+    const PointXYZC& q = frame.points[i];
+    floor.push_back((R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m)).cast<double>());
+  }
+  if (floor.size() < 3) return std::nullopt;
+  // 2. level, at the median height
+  std::vector<double> heights;
+  for (const Eigen::Vector3d& g : floor) heights.push_back(g.y());
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  std::optional<Eigen::Vector4f> plane =
+      Eigen::Vector4f(0, 1, 0, static_cast<float>(-heights[heights.size() / 2]));
+  // 3. refitted to the points within the floor band of the last plane
+  std::vector<Eigen::Vector3d> inliers;
+  for (int round = 0; round < 3 && plane; ++round) {
+    inliers.clear();
+    for (const Eigen::Vector3d& g : floor)
+      if (std::abs(plane->head<3>().cast<double>().dot(g) + (*plane)[3]) <= p.floor_band_m)
+        inliers.push_back(g);
+    plane = LeastSquaresPlane(inliers);
+  }
+  return plane;
 }
 
 std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionResult& ground,
@@ -101,7 +131,7 @@ std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionRe
   // the method's plane, or the plane of the floor it labelled
   Eigen::Vector4f plane = ground.plane.coefficients;
   if (plane.head<3>().squaredNorm() < 0.5f) {
-    const std::optional<Eigen::Vector4f> fitted = PlaneOfFloorPoints(frame, ground);
+    const std::optional<Eigen::Vector4f> fitted = PlaneOfFloorPoints(frame, ground, p);
     if (!fitted) return std::nullopt;
     plane = *fitted;
   }
@@ -121,14 +151,43 @@ std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionRe
   return s;
 }
 
-// Where the returns lie against the plane, per bin of where their rays meet it.
+// The returns above the plane in the sector by height, for the level search of StepsUp.
+struct Levels {
+  double top_m = 0;  // up to the fourth step
+  std::vector<int> count;
+  std::vector<float> nearest_m, farthest_m;  // ground distances of each height bin's returns
+
+  explicit Levels(const HazardParams& p)
+      : top_m(p.min_step_m + 4 * p.max_step_m),
+        count(static_cast<int>(std::ceil(top_m / p.level_bin_m)), 0),
+        nearest_m(count.size(), 1e9f),
+        farthest_m(count.size(), -1e9f) {}
+  void Add(float height_m, float ground_m, const HazardParams& p) {
+    const int k = static_cast<int>(height_m / p.level_bin_m);
+    ++count[k];
+    nearest_m[k] = std::min(nearest_m[k], ground_m);
+    farthest_m[k] = std::max(farthest_m[k], ground_m);
+  }
+};
+
+// Where the returns lie against the plane, per bin of where their rays meet it, and the raised
+// returns by height.
 struct Profile {
   FloorProfile counts;
   std::vector<double> below_bearing_sum, below_depth_sum;
+  Levels levels;
 };
 
+// A return above the floor band and below the levels' top: a candidate for a raised level (the
+// step search), by its own ground distance.
+void AddRaised(float height_m, float ground_m, const Sector& s, const HazardParams& p,
+               Levels& levels) {
+  if (!(height_m > p.floor_band_m) || height_m >= levels.top_m || ground_m > s.range_m) return;
+  levels.Add(height_m, ground_m, p);
+}
+
 Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardParams& p) {
-  Profile out;
+  Profile out{{}, {}, {}, Levels(p)};
   FloorProfile& c = out.counts;
   for (auto* v : {&c.expected, &c.floor, &c.below, &c.above}) v->assign(s.bins, 0.0);
   out.below_bearing_sum.assign(s.bins, 0.0), out.below_depth_sum.assign(s.bins, 0.0);
@@ -138,15 +197,20 @@ Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardPa
     const int b = s.BinOf(s.R * ray);
     if (b >= 0) c.expected[b] += weight;
   }
-  // 2. every return, by where its own ray meets the plane and how far it lies from the plane
+  // 2. every return, once: by where its own ray meets the plane and how far it lies from the
+  //    plane, and, when raised, by its height for the step search
   const float band = static_cast<float>(p.floor_band_m);
   Eigen::Vector3f meet;
   for (const PointXYZC& q : frame.points) {
     if (!(q.z_m > 0)) continue;  // an organized grid's holes are NaN
     const Eigen::Vector3f g = s.R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m);
+    // outside the sector (most returns): neither in the profile nor in the step search
+    const float ground_m = std::sqrt(g.x() * g.x() + g.z() * g.z());
+    if (!s.Ahead(g, ground_m)) continue;
+    const float h = s.n.dot(g) + s.d;  // height above the plane
+    AddRaised(h, ground_m, s, p, out.levels);
     const int b = s.BinOf(g, &meet);
     if (b < 0) continue;
-    const float h = s.n.dot(g) + s.d;  // height above the plane
     if (h > band) {
       c.above[b] += 1;
     } else if (h >= -band) {
@@ -251,25 +315,11 @@ Hazard FloorEnd(const Profile& profile, const HazardParams& p) {
 }
 
 // A floor that rises in steps: level surfaces above the plane, each higher and farther out.
-Hazard StepsUp(const SensorFrame& frame, const Sector& s, const HazardParams& p) {
-  // 1. the returns above the plane in the sector, binned by height, with their ground distances
-  const double top_m = p.min_step_m + 4 * p.max_step_m;  // up to the fourth step
-  const int levels = static_cast<int>(std::ceil(top_m / p.level_bin_m));
-  std::vector<int> count(levels, 0);
-  std::vector<float> nearest(levels, 1e9f), farthest(levels, -1e9f);
-  for (const PointXYZC& q : frame.points) {
-    if (!(q.z_m > 0)) continue;
-    const Eigen::Vector3f g = s.R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m);
-    const float h = s.n.dot(g) + s.d;
-    if (!(h > p.floor_band_m) || h >= top_m) continue;
-    const float ground_m = std::hypot(g.x(), g.z());
-    if (ground_m > s.range_m ||
-        g.x() * s.ahead_xz.x() + g.z() * s.ahead_xz.y() < s.cos_half * ground_m)
-      continue;
-    const int k = static_cast<int>(h / p.level_bin_m);
-    ++count[k];
-    nearest[k] = std::min(nearest[k], ground_m), farthest[k] = std::max(farthest[k], ground_m);
-  }
+Hazard StepsUp(const Levels& in, const HazardParams& p) {
+  // 1. the returns above the plane in the sector, by height (MeasureProfile)
+  const std::vector<int>& count = in.count;
+  const std::vector<float>&nearest = in.nearest_m, &farthest = in.farthest_m;
+  const int levels = static_cast<int>(count.size());
   // 2. level surfaces: a peak of returns over three height bins that runs away from the user
   struct Level {
     double height_m, nearest_m;
@@ -323,12 +373,12 @@ Hazard DetectHazard(const SensorFrame& frame, const GroundDetectionResult& groun
   // the floor plane and the sector ahead; no plane, no floor to follow
   const std::optional<Sector> sector = SectorOf(frame, ground, params);
   if (!sector) return {};
-  // 1. the floor profile along the heading, and where the floor ends
+  // 1. the floor profile along the heading (one pass over the returns), and where the floor ends
   const Profile measured = MeasureProfile(frame, *sector, params);
   if (profile) *profile = measured.counts;
   const Hazard end = FloorEnd(measured, params);
   // 2. stairs up
-  const Hazard steps = StepsUp(frame, *sector, params);
+  const Hazard steps = StepsUp(measured.levels, params);
   // the nearer of the two, if it is confident enough
   Hazard nearest = end;
   if (steps.Present() && (!end.Present() || steps.distance_m < end.distance_m)) nearest = steps;

@@ -19,7 +19,8 @@ struct FrameResult {
   GroundDetectionResult ground;
   PolarHistogram cph;
   DeviceState device;
-  Hazard hazard;  // the floor's end ahead (core/hazard.h)
+  Hazard hazard;               // the floor's end ahead (core/hazard.h)
+  FloorProfile floor_profile;  // the floor profile the hazard was read from
   double cph_ms = 0;
   double hazard_ms = 0;
 };

@@ -288,13 +288,14 @@ FrameResult LockstepDriver::Step(const SensorFrame& frame) {
   // the Ground Detection worker's stage (§3.4.2)
   GroundStageResult ground = stage_(frame);
   // the Warning worker's cycle (§3.4.3)
-  WarningStageResult warning =
-      RunWarningStage(detector_, ground.ground.obstacles_gl, ground.device, ground.hazard, modules_);
+  WarningStageResult warning = RunWarningStage(detector_, ground.ground.obstacles_gl, ground.device,
+                                               ground.hazard, modules_);
   FrameResult result;
   result.ground = std::move(ground.ground);
   result.cph = std::move(warning.cph);
   result.device = ground.device;
   result.hazard = ground.hazard;
+  result.floor_profile = std::move(ground.floor_profile);
   result.hazard_ms = ground.hazard_ms;
   result.cph_ms = warning.cph_ms;
   return result;

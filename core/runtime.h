@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "core/ground_detection.h"
+#include "core/hazard.h"
 #include "core/pipeline.h"
 #include "core/polar_histogram.h"
-#include "core/hazard.h"
 #include "core/sensor_frame.h"
 #include "core/warnings.h"
 
@@ -35,6 +35,7 @@ struct GroundStageResult {
   GroundDetectionResult ground;  // obstacles_gl in the translated OpenGL world frame
   DeviceState device;            // time_s = the frame's timestamp
   Hazard hazard;                 // where the floor ahead ends (core/hazard.h), beyond the thesis
+  FloorProfile floor_profile;    // the floor profile the hazard was read from
   double hazard_ms = 0;          // wall-clock time of DetectHazard
 };
 
@@ -58,7 +59,7 @@ inline GroundStage DetectGroundStage(GroundDetectionParams params = {},
     out.device = DeviceStateOf(frame, out.ground.R_gl_camera);
     // where the floor plane ends ahead: drop-offs and stairs (§6.2's future work)
     const auto start = std::chrono::steady_clock::now();
-    out.hazard = DetectHazard(frame, out.ground, hazard);
+    out.hazard = DetectHazard(frame, out.ground, hazard, &out.floor_profile);
     out.hazard_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;

@@ -134,8 +134,7 @@ int Run(const RunOptions& o) {
     end_s = f.frame.timestamp_s + 0.2;
     json j = FrameJson(r, true);
     // the floor profile the hazard was read from (core/hazard.h), pixels per 0.1 m bin ahead
-    core::FloorProfile profile;
-    core::DetectHazard(f.frame, r.ground, params.hazard, &profile);
+    const core::FloorProfile& profile = r.floor_profile;
     j["hazard"]["profile"] = {{"expected", profile.expected},
                               {"floor", profile.floor},
                               {"below", profile.below},
