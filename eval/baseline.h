@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "eval/json_file.h"
 #include "eval/report.h"
 
 namespace vwc::eval {
@@ -50,9 +52,18 @@ constexpr double kAblationNoteIoU = 0.02;
 // The baseline of a report, with the default tolerances.
 Baseline BaselineOf(const Report& report);
 nlohmann::json ToJson(const Baseline& baseline);
-// Throws scenes::InputError "FILE: field: what is wrong" (eval/json_file.h).
+// Throws scenes::InputError "FILE:LINE:COL: field: what is wrong" (eval/json_file.h); without
+// the file's text (a baseline made in memory) "FILE: field: what is wrong".
 Baseline BaselineFromJson(const nlohmann::json& json,
-                          const std::filesystem::path& file = "baseline");
+                          const std::filesystem::path& file = "baseline",
+                          std::string_view text = {});
+
+// Checks the fields of a sensitivity report (eval/sensor_ablation.h, "sensor_ablation" of a report
+// or a baseline) that the comparison and the HTML page read: {"effects": [{"effect", "active",
+// "methods": {NAME: {"delta_floor_iou", "delta_missed_warnings", ...}}}]}; null (not run) passes.
+// Throws scenes::InputError naming the field.
+template <typename Json>
+void CheckAblationJson(const JsonAt<Json>& ablation);
 
 struct Regression {
   std::string scene, method, metric;

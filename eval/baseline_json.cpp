@@ -107,15 +107,42 @@ void ReadValues(
 
 }  // namespace
 
-Baseline BaselineFromJson(const json& j, const std::filesystem::path& file) {
-  const JsonIn top{j, file, ""};
+template <typename Json>
+void CheckAblationJson(const JsonAt<Json>& ablation) {
+  if (ablation.value.is_null()) return;
+  const JsonAt<Json> effects = ablation.At("effects");
+  for (std::size_t i = 0; i < effects.Size(); ++i) {
+    // an effect: its name, whether the profile has it, the changes per method
+    const JsonAt<Json> row = effects.At(i);
+    row.At("effect").String();
+    row.At("active").Bool();
+    const JsonAt<Json> methods = row.At("methods");
+    if (!methods.value.is_object()) methods.Fail("expected an object of methods");
+    for (const auto& [name, figures] : methods.value.items()) {
+      const JsonAt<Json> m = methods.At(name.c_str());
+      if (const JsonAt<Json> iou = m.At("delta_floor_iou"); !iou.value.is_null()) iou.Number();
+      for (const char* key :
+           {"delta_missed_warnings", "delta_false_warnings", "delta_timed_missed_warnings"})
+        m.At(key).Integer(-kMaxJsonCount, kMaxJsonCount);
+    }
+  }
+}
+
+template void CheckAblationJson(const JsonAt<nlohmann::json>&);
+template void CheckAblationJson(const JsonAt<nlohmann::ordered_json>&);
+
+Baseline BaselineFromJson(const json& j, const std::filesystem::path& file, std::string_view text) {
+  const JsonIn top{j, file, text};
   Baseline b;
   b.frames_limit = static_cast<int>(top.At("frames_limit").Integer(0, 1'000'000'000));
   b.seed = top.At("seed").Unsigned();
   b.seeds = static_cast<int>(top.At("seeds").Integer(1, 1'000'000));
   // older baselines have no timed metrics
   if (top.Has("timing")) b.timing = top.At("timing").String();
-  if (top.Has("sensor_ablation")) b.sensor_ablation = j.at("sensor_ablation");
+  if (top.Has("sensor_ablation")) {
+    CheckAblationJson(top.At("sensor_ablation"));
+    b.sensor_ablation = j.at("sensor_ablation");
+  }
   const JsonIn tolerance = top.At("tolerance");
   if (!tolerance.value.is_object()) tolerance.Fail("expected an object");
   for (const auto& [name, tol] : tolerance.value.items()) {

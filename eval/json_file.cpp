@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
@@ -57,35 +61,208 @@ nlohmann::ordered_json ReadJsonFile(const std::filesystem::path& file) {
   return ParseJsonText(scenes::ReadBoundedFile(file, scenes::kMaxTextFileBytes), file);
 }
 
+JsonDocument ReadJsonDocument(const std::filesystem::path& file) {
+  JsonDocument d{file, scenes::ReadBoundedFile(file, scenes::kMaxTextFileBytes), {}};
+  d.value = ParseJsonText(d.text, file);
+  return d;
+}
+
+OrderedJsonIn JsonDocument::In() const { return {value, file, text}; }
+
+// --- where a value starts in the text ------------------------------------------------------------
+
+namespace {
+
+// The text after the whitespace at `at`.
+std::size_t SkipSpace(std::string_view text, std::size_t at) {
+  while (at < text.size() &&
+         (text[at] == ' ' || text[at] == '\t' || text[at] == '\n' || text[at] == '\r'))
+    ++at;
+  return at;
+}
+
+// The end of the string that starts at `at` (its opening quote): past its closing quote.
+std::size_t SkipString(std::string_view text, std::size_t at) {
+  for (++at; at < text.size(); ++at) {
+    if (text[at] == '\\')
+      ++at;  // an escape: the next byte is never the end
+    else if (text[at] == '"')
+      return at + 1;
+  }
+  return at;
+}
+
+// The end of the value that starts at `at`: a string, a nested object or array, a number or a
+// literal (valid JSON: a number or literal ends at whitespace, ',', ']' or '}').
+std::size_t SkipValue(std::string_view text, std::size_t at) {
+  if (at >= text.size()) return at;
+  if (text[at] == '"') return SkipString(text, at);
+  if (text[at] != '{' && text[at] != '[') {
+    while (at < text.size() && text[at] != ',' && text[at] != ']' && text[at] != '}' &&
+           SkipSpace(text, at) == at)
+      ++at;
+    return at;
+  }
+  // nested: count the brackets outside strings
+  int depth = 0;
+  while (at < text.size()) {
+    const char c = text[at];
+    if (c == '"') {
+      at = SkipString(text, at);
+      continue;
+    }
+    if (c == '{' || c == '[') ++depth;
+    if ((c == '}' || c == ']') && --depth == 0) return at + 1;
+    ++at;
+  }
+  return at;
+}
+
+// The key of the quoted string [start, end) as nlohmann reads it (escapes decoded).
+std::string KeyText(std::string_view text, std::size_t start, std::size_t end) {
+  const std::string_view quoted = text.substr(start, end - start);
+  if (quoted.find('\\') == std::string_view::npos)
+    return std::string(quoted.substr(1, quoted.size() - 2));
+  try {
+    return nlohmann::json::parse(quoted).get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    return std::string(quoted);  // text that does not parse has no such key
+  }
+}
+
+// The start of the value of `key` in the object at `at`: the last of repeated keys.
+std::optional<std::size_t> MemberAt(std::string_view text, std::size_t at, const std::string& key) {
+  if (at >= text.size() || text[at] != '{') return std::nullopt;
+  std::optional<std::size_t> found;
+  at = SkipSpace(text, at + 1);
+  while (at < text.size() && text[at] == '"') {
+    // "key" : value ,
+    const std::size_t key_end = SkipString(text, at);
+    const bool match = KeyText(text, at, key_end) == key;
+    const std::size_t value = SkipSpace(text, SkipSpace(text, key_end) + 1);
+    if (match) found = value;
+    at = SkipSpace(text, SkipValue(text, value));
+    if (at < text.size() && text[at] == ',') at = SkipSpace(text, at + 1);
+  }
+  return found;
+}
+
+// The start of item `index` of the array at `at`.
+std::optional<std::size_t> ItemAt(std::string_view text, std::size_t at, std::size_t index) {
+  if (at >= text.size() || text[at] != '[') return std::nullopt;
+  at = SkipSpace(text, at + 1);
+  for (std::size_t i = 0; at < text.size() && text[at] != ']'; ++i) {
+    if (i == index) return at;
+    at = SkipSpace(text, SkipValue(text, at));
+    if (at < text.size() && text[at] == ',') at = SkipSpace(text, at + 1);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::size_t> LocateJson(std::string_view text, const std::vector<JsonStep>& path) {
+  // the document's value, after a byte order mark (nlohmann skips one) and whitespace
+  std::optional<std::size_t> at = SkipSpace(text, text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0);
+  // one step at a time
+  for (const JsonStep& step : path) {
+    if (const auto* key = std::get_if<std::string>(&step))
+      at = MemberAt(text, *at, *key);
+    else
+      at = ItemAt(text, *at, std::get<std::size_t>(step));
+    if (!at) return std::nullopt;
+  }
+  return at;
+}
+
+// --- typed reads ---------------------------------------------------------------------------------
+
+namespace {
+
+// What a value is, for "expected a number, got a text".
+template <typename Json>
+std::string KindOf(const Json& value) {
+  if (value.is_string()) return "a text";
+  if (value.is_array()) return "a list";
+  if (value.is_object()) return "an object";
+  if (value.is_boolean()) return value.template get<bool>() ? "true" : "false";
+  if (value.is_null()) return "null";
+  return "a number";
+}
+
+// The field's path as it reads: frames[3].gravity.
+std::string FieldText(const std::vector<JsonStep>& path) {
+  std::string out;
+  for (const JsonStep& step : path) {
+    if (const auto* key = std::get_if<std::string>(&step))
+      out += (out.empty() ? "" : ".") + *key;
+    else
+      out += "[" + std::to_string(std::get<std::size_t>(step)) + "]";
+  }
+  return out;
+}
+
+// "FILE:LINE:COL: field: what", at where the value `at` leads to starts; "FILE: field: what"
+// without text (or where the text has no such value).
+[[noreturn]] void ThrowAt(const std::filesystem::path& file, std::string_view text,
+                          const std::vector<JsonStep>& at, const std::string& field,
+                          std::string_view what) {
+  const std::string name = field.empty() ? "document" : field;
+  const std::optional<std::size_t> offset = text.empty() ? std::nullopt : LocateJson(text, at);
+  if (!offset) throw InputError(scenes::FieldMessage(file, name, what));
+  const auto [line, column] = LineColumn(text, *offset);
+  throw InputError(Printable(file.string(), 256) + ":" + std::to_string(line) + ":" +
+                   std::to_string(column) + ": " + Printable(name, 128) + ": " +
+                   Printable(what, 512));
+}
+
+}  // namespace
+
+template <typename Json>
+JsonAt<Json>::JsonAt(const JsonAt& parent, const Json& child, JsonStep step)
+    : value(child), file(parent.file), text(parent.text), path(parent.path) {
+  path.push_back(std::move(step));
+}
+
+template <typename Json>
+std::string JsonAt<Json>::Field() const {
+  return FieldText(path);
+}
+
 template <typename Json>
 void JsonAt<Json>::Fail(std::string_view what) const {
-  throw InputError(scenes::FieldMessage(file, field.empty() ? "document" : field, what));
+  ThrowAt(file, text, path, Field(), what);
 }
 
 template <typename Json>
 JsonAt<Json> JsonAt<Json>::At(const char* key) const {
-  const std::string child = field.empty() ? key : field + "." + key;
-  if (!value.is_object()) Fail("expected an object with \"" + std::string(key) + "\"");
+  if (!value.is_object())
+    Fail("expected an object with \"" + std::string(key) + "\", got " + KindOf(value));
   const auto it = value.find(key);
-  if (it == value.end()) JsonAt{value, file, child}.Fail("missing");
-  return {*it, file, child};
+  if (it == value.end()) {
+    // a missing member at its object's opening brace
+    std::vector<JsonStep> child = path;
+    child.emplace_back(std::string(key));
+    ThrowAt(file, text, path, FieldText(child), "missing");
+  }
+  return {*this, *it, std::string(key)};
 }
 
 template <typename Json>
 JsonAt<Json> JsonAt<Json>::At(std::size_t index) const {
   if (index >= Size()) Fail("has no item " + std::to_string(index));
-  return {value[index], file, field + "[" + std::to_string(index) + "]"};
+  return {*this, value[index], index};
 }
 
 template <typename Json>
 std::size_t JsonAt<Json>::Size() const {
-  if (!value.is_array()) Fail("expected a list");
+  if (!value.is_array()) Fail("expected a list, got " + KindOf(value));
   return value.size();
 }
 
 template <typename Json>
 double JsonAt<Json>::Number(double max_abs) const {
-  if (!value.is_number()) Fail("expected a number");
+  if (!value.is_number()) Fail("expected a number, got " + KindOf(value));
   const double x = value.template get<double>();
   if (!(std::abs(x) <= max_abs))
     Fail(scenes::ShortNumber(x) + " is out of range (at most " + scenes::ShortNumber(max_abs) +
@@ -95,25 +272,55 @@ double JsonAt<Json>::Number(double max_abs) const {
 
 template <typename Json>
 std::int64_t JsonAt<Json>::Integer(std::int64_t min, std::int64_t max) const {
-  // a whole number, also when written 3.0; never a cast of 1e300
-  const double x = Number();
-  if (x != std::floor(x) || x < static_cast<double>(min) || x > static_cast<double>(max))
-    Fail("expected a whole number between " + std::to_string(min) + " and " + std::to_string(max) +
-         ", got " + scenes::ShortNumber(x));
-  return value.is_number_integer() ? value.template get<std::int64_t>()
-                                   : static_cast<std::int64_t>(x);
+  const std::string expected =
+      "expected a whole number between " + std::to_string(min) + " and " + std::to_string(max);
+  if (!value.is_number()) Fail(expected + ", got " + KindOf(value));
+  // written as a whole number: compared exactly, beyond a double's 53 bits too
+  if (value.is_number_unsigned()) {
+    const auto u = value.template get<std::uint64_t>();
+    if (max < 0 || u > static_cast<std::uint64_t>(max) || static_cast<std::int64_t>(u) < min)
+      Fail(expected + ", got " + std::to_string(u));
+    return static_cast<std::int64_t>(u);
+  }
+  if (value.is_number_integer()) {
+    const auto n = value.template get<std::int64_t>();
+    if (n < min || n > max) Fail(expected + ", got " + std::to_string(n));
+    return n;
+  }
+  // written with a fraction or exponent (3.0, 1e300): whole and in range, never a cast past it
+  const double x = value.template get<double>();
+  if (x != std::floor(x) || x < static_cast<double>(min) || x > static_cast<double>(max) ||
+      std::abs(x) >= 0x1p63)
+    Fail(expected + ", got " + scenes::ShortNumber(x));
+  return static_cast<std::int64_t>(x);
+}
+
+template <typename Json>
+std::int64_t JsonAt<Json>::Count() const {
+  return Integer(0, kMaxJsonCount);
 }
 
 template <typename Json>
 std::uint64_t JsonAt<Json>::Unsigned() const {
-  if (!value.is_number_unsigned()) Fail("expected a whole number >= 0");
+  // unsigned as parsed; a signed integer >= 0 as made in memory
+  const bool whole = value.is_number_integer() &&
+                     (value.is_number_unsigned() || value.template get<std::int64_t>() >= 0);
+  if (!whole)
+    Fail("expected a whole number >= 0, got " +
+         (value.is_number() ? scenes::ShortNumber(value.template get<double>()) : KindOf(value)));
   return value.template get<std::uint64_t>();
 }
 
 template <typename Json>
 std::string JsonAt<Json>::String() const {
-  if (!value.is_string()) Fail("expected a text");
+  if (!value.is_string()) Fail("expected a text, got " + KindOf(value));
   return value.template get<std::string>();
+}
+
+template <typename Json>
+bool JsonAt<Json>::Bool() const {
+  if (!value.is_boolean()) Fail("expected true or false, got " + KindOf(value));
+  return value.template get<bool>();
 }
 
 template struct JsonAt<nlohmann::json>;

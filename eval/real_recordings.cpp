@@ -137,26 +137,20 @@ nlohmann::ordered_json ScoreJson(const RealScore& s, bool device) {
   return j;
 }
 
-const nlohmann::ordered_json& Field(const nlohmann::ordered_json& j, const std::string& key) {
-  if (!j.is_object() || !j.contains(key))
-    throw std::runtime_error("real: missing field \"" + key + "\"");
-  return j.at(key);
-}
-
-RealScore ScoreFrom(const nlohmann::ordered_json& j, std::int64_t valid_points, bool device) {
+RealScore ScoreFrom(const OrderedJsonIn& j, std::int64_t valid_points, bool device) {
   RealScore s;
   s.counts.frames = 1;
   s.counts.valid_points = valid_points;
-  s.counts.floor_tp = Field(j, "floor_tp").get<std::int64_t>();
-  s.counts.floor_fp = Field(j, "floor_fp").get<std::int64_t>();
-  s.counts.floor_fn = Field(j, "floor_fn").get<std::int64_t>();
-  s.counts.floor_tn = Field(j, "floor_tn").get<std::int64_t>();
-  s.counts.pipeline_ms = Field(j, "ms").get<double>();
+  s.counts.floor_tp = j.At("floor_tp").Count();
+  s.counts.floor_fp = j.At("floor_fp").Count();
+  s.counts.floor_fn = j.At("floor_fn").Count();
+  s.counts.floor_tn = j.At("floor_tn").Count();
+  s.counts.pipeline_ms = j.At("ms").Number();
   if (device) {
-    s.verdict = Field(j, "verdict").get<std::string>();
-    s.plane_height_m = Field(j, "plane_height_m").get<double>();
+    s.verdict = j.At("verdict").String();
+    s.plane_height_m = j.At("plane_height_m").Number();
   }
-  s.overlay_png = Field(j, "overlay_png").get<std::string>();
+  s.overlay_png = j.At("overlay_png").String();
   return s;
 }
 
@@ -324,16 +318,15 @@ nlohmann::ordered_json ToJson(const RealResult& r, const std::vector<core::Metho
           {"peer", ScoreJson(r.peer, false)}};
 }
 
-RealResult RealResultFromJson(const nlohmann::ordered_json& j,
-                              const std::vector<core::Method>& methods) {
+RealResult RealResultFromJson(const OrderedJsonIn& j, const std::vector<core::Method>& methods) {
   RealResult r;
-  r.recording = Field(j, "recording").get<std::string>();
-  r.valid_points = Field(j, "valid_points").get<std::int64_t>();
-  r.floor_points = Field(j, "floor_points").get<std::int64_t>();
-  const nlohmann::ordered_json& by_method = Field(j, "methods");
+  r.recording = j.At("recording").String();
+  r.valid_points = j.At("valid_points").Count();
+  r.floor_points = j.At("floor_points").Count();
+  const OrderedJsonIn by_method = j.At("methods");
   for (core::Method m : methods)
-    r.methods.push_back(ScoreFrom(Field(by_method, Key(m)), r.valid_points, true));
-  r.peer = ScoreFrom(Field(j, "peer"), r.valid_points, false);
+    r.methods.push_back(ScoreFrom(by_method.At(Key(m).c_str()), r.valid_points, true));
+  r.peer = ScoreFrom(j.At("peer"), r.valid_points, false);
   return r;
 }
 

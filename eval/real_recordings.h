@@ -17,6 +17,7 @@
 #include "core/ground_detection.h"
 #include "core/intrinsics.h"
 #include "core/sensor_frame.h"
+#include "eval/json_file.h"
 #include "eval/metrics.h"
 
 namespace vwc::eval {
@@ -113,10 +114,10 @@ RealScored ScoreRecording(const RealRecording& recording, const core::SensorFram
                           const std::vector<core::Method>& methods,
                           const ErrorPictureHook& picture = {}, const RealScoreParams& params = {});
 
-// report.json's "real" entry of one recording, and back (throws std::runtime_error naming the
-// missing field).
+// report.json's "real" entry of one recording, and back (every field typed and checked; throws
+// scenes::InputError naming the field and, with the file's text, its position).
 nlohmann::ordered_json ToJson(const RealResult& result, const std::vector<core::Method>& methods);
-RealResult RealResultFromJson(const nlohmann::ordered_json& json,
+RealResult RealResultFromJson(const JsonAt<nlohmann::ordered_json>& json,
                               const std::vector<core::Method>& methods);
 
 // real.csv: one row per recording and method (the peer last, as peer_gravity_ransac).

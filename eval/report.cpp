@@ -4,13 +4,22 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "eval/baseline.h"
+#include "eval/json_file.h"
 #include "eval/thesis.h"
+#include "scenes/input_limits.h"
 
 namespace vwc::eval {
 
 using json = nlohmann::ordered_json;
+using In = OrderedJsonIn;
 
 namespace {
+
+// What `vwc eval` can have written (sim/cli.h: --frames and --seeds at most 1 000 000, --jobs
+// at most 1 024).
+constexpr std::int64_t kMaxRunCount = 1'000'000;
+constexpr std::int64_t kMaxJobs = 1'024;
 
 json Opt(const std::optional<double>& x) { return x ? json(*x) : json(); }
 
@@ -21,22 +30,36 @@ json Distances(const std::vector<double>& d) {
   return out;
 }
 
-std::vector<double> DistancesFrom(const json& j) {
+// A number, or null where there is none.
+std::optional<double> OptionalFrom(const In& j) {
+  if (j.value.is_null()) return std::nullopt;
+  return j.Number();
+}
+
+std::vector<double> NumbersFrom(const In& j) {
   std::vector<double> out;
-  for (const json& x : j) out.push_back(x.is_null() ? INFINITY : x.get<double>());
+  for (std::size_t i = 0; i < j.Size(); ++i) out.push_back(j.At(i).Number());
   return out;
 }
 
-// A required field, with a message naming it when it is missing.
-const json& Field(const json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key))
-    throw std::runtime_error(std::string("report: missing field \"") + key + "\"");
-  return j.at(key);
+// null (an empty sector) is read back as +inf.
+std::vector<double> DistancesFrom(const In& j) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < j.Size(); ++i)
+    out.push_back(OptionalFrom(j.At(i)).value_or(INFINITY));
+  return out;
 }
 
-core::Method MethodOf(const std::string& name) {
+std::vector<std::uint64_t> SeedsFrom(const In& j) {
+  std::vector<std::uint64_t> out;
+  for (std::size_t i = 0; i < j.Size(); ++i) out.push_back(j.At(i).Unsigned());
+  return out;
+}
+
+core::Method MethodOf(const In& j) {
+  const std::string name = j.String();
   const auto m = core::MethodFromName(name);
-  if (!m) throw std::runtime_error("report: unknown method \"" + name + "\"");
+  if (!m) j.Fail("unknown method \"" + name + "\" (combined, vdisparity, ransac, adaptive)");
   return *m;
 }
 
@@ -51,12 +74,16 @@ json ToJson(const ErrorHistogram& h) {
   return bins;
 }
 
-ErrorHistogram HistogramFrom(const json& j) {
+ErrorHistogram HistogramFrom(const In& j) {
+  // the last bin ErrorHistogram::Add fills
+  const auto last = static_cast<std::int64_t>(ErrorHistogram::kMaxM / ErrorHistogram::kResolutionM);
   ErrorHistogram h;
-  for (const json& pair : j) {
-    const auto bin = pair.at(0).get<std::size_t>();
+  for (std::size_t i = 0; i < j.Size(); ++i) {
+    const In pair = j.At(i);
+    if (pair.Size() != 2) pair.Fail("expected [bin, count]");
+    const auto bin = static_cast<std::size_t>(pair.At(std::size_t{0}).Integer(0, last));
     if (h.counts.size() <= bin) h.counts.resize(bin + 1, 0);
-    h.counts[bin] = pair.at(1).get<std::int64_t>();
+    h.counts[bin] = pair.At(1).Count();
   }
   return h;
 }
@@ -81,9 +108,9 @@ json ToJson(const Counts& c) {
           {"pipeline_ms", c.pipeline_ms}};
 }
 
-Counts CountsFrom(const json& j) {
+Counts CountsFrom(const In& j) {
   Counts c;
-  auto get = [&j](const char* key) { return Field(j, key).get<std::int64_t>(); };
+  auto get = [&j](const char* key) { return j.At(key).Count(); };
   c.frames = get("frames");
   c.valid_points = get("valid_points");
   c.excluded_points = get("excluded_points");
@@ -92,10 +119,10 @@ Counts CountsFrom(const json& j) {
   c.obstacles_near = get("obstacles_near");
   c.obstacles_near_detected = get("obstacles_near_detected");
   c.steps = get("steps"), c.steps_detected = get("steps_detected");
-  c.cph_error = HistogramFrom(Field(j, "cph_error_histogram"));
+  c.cph_error = HistogramFrom(j.At("cph_error_histogram"));
   c.missed_warnings = get("missed_warnings"), c.false_warnings = get("false_warnings");
   c.warning_frames_gt = get("warning_frames_gt"), c.warning_frames_on = get("warning_frames_on");
-  c.pipeline_ms = Field(j, "pipeline_ms").get<double>();
+  c.pipeline_ms = j.At("pipeline_ms").Number();
   return c;
 }
 
@@ -116,15 +143,15 @@ json TimingJson(const TimingCounts& c, const std::string& profile) {
            {{"latency_s", c.latency_s}, {"distance_at_warning_m", c.distance_at_warning_m}}}};
 }
 
-TimingCounts TimingFrom(const json& j) {
+TimingCounts TimingFrom(const In& j) {
   TimingCounts c;
-  c.frames_dropped = Field(j, "frames_dropped").get<std::int64_t>();
-  c.missed_warnings = Field(j, "missed_warnings").get<std::int64_t>();
-  c.episodes = Field(j, "episodes").get<std::int64_t>();
-  c.missed_episodes = Field(j, "missed_episodes").get<std::int64_t>();
-  const json& samples = Field(j, "samples");
-  c.latency_s = Field(samples, "latency_s").get<std::vector<double>>();
-  c.distance_at_warning_m = Field(samples, "distance_at_warning_m").get<std::vector<double>>();
+  c.frames_dropped = j.At("frames_dropped").Count();
+  c.missed_warnings = j.At("missed_warnings").Count();
+  c.episodes = j.At("episodes").Count();
+  c.missed_episodes = j.At("missed_episodes").Count();
+  const In samples = j.At("samples");
+  c.latency_s = NumbersFrom(samples.At("latency_s"));
+  c.distance_at_warning_m = NumbersFrom(samples.At("distance_at_warning_m"));
   return c;
 }
 
@@ -134,7 +161,8 @@ json HazardJson(const HazardCounts& c) {
   return {{"recall", Opt(f.recall)},
           {"false_rate", Opt(f.false_rate)},
           {"goal_fraction", Opt(f.goal_fraction)},
-          {"first_warning_m", {{"median", Opt(f.first_warning_median_m)}, {"min", Opt(f.first_warning_min_m)}}},
+          {"first_warning_m",
+           {{"median", Opt(f.first_warning_median_m)}, {"min", Opt(f.first_warning_min_m)}}},
           {"distance_error_m", Opt(f.distance_error_m)},
           {"frames_gt", c.frames_gt},
           {"frames_detected", c.frames_detected},
@@ -148,16 +176,16 @@ json HazardJson(const HazardCounts& c) {
            {{"first_warning_m", c.first_warning_m}, {"distance_error_m", c.distance_error_m}}}};
 }
 
-HazardCounts HazardFrom(const json& j) {
+HazardCounts HazardFrom(const In& j) {
   HazardCounts c;
-  auto get = [&j](const char* key) { return Field(j, key).get<std::int64_t>(); };
+  auto get = [&j](const char* key) { return j.At(key).Count(); };
   c.frames_gt = get("frames_gt"), c.frames_detected = get("frames_detected");
   c.frames_clear = get("frames_clear"), c.false_frames = get("false_frames");
   c.approaches = get("approaches"), c.approaches_warned = get("approaches_warned");
   c.goal_approaches = get("goal_approaches"), c.goal_met = get("goal_met");
-  const json& samples = Field(j, "samples");
-  c.first_warning_m = Field(samples, "first_warning_m").get<std::vector<double>>();
-  c.distance_error_m = Field(samples, "distance_error_m").get<std::vector<double>>();
+  const In samples = j.At("samples");
+  c.first_warning_m = NumbersFrom(samples.At("first_warning_m"));
+  c.distance_error_m = NumbersFrom(samples.At("distance_error_m"));
   return c;
 }
 
@@ -195,16 +223,16 @@ json ToJson(const WorstFrame& w) {
           {"vdisparity_png", w.vdisparity_png}};
 }
 
-WorstFrame WorstFrom(const json& j) {
+WorstFrame WorstFrom(const In& j) {
   WorstFrame w;
-  w.seed = Field(j, "seed").get<std::uint64_t>();
-  w.frame = Field(j, "frame").get<int>();
-  w.floor_iou = Field(j, "floor_iou").get<double>();
-  w.heading_deg = Field(j, "heading_deg").get<double>();
-  w.cph_m = DistancesFrom(Field(j, "cph_m"));
-  w.true_m = DistancesFrom(Field(j, "true_m"));
-  w.overlay_png = Field(j, "overlay_png").get<std::string>();
-  w.vdisparity_png = Field(j, "vdisparity_png").get<std::string>();
+  w.seed = j.At("seed").Unsigned();
+  w.frame = static_cast<int>(j.At("frame").Integer(0, scenes::kMaxFrames));
+  w.floor_iou = j.At("floor_iou").Number();
+  w.heading_deg = j.At("heading_deg").Number();
+  w.cph_m = DistancesFrom(j.At("cph_m"));
+  w.true_m = DistancesFrom(j.At("true_m"));
+  w.overlay_png = j.At("overlay_png").String();
+  w.vdisparity_png = j.At("vdisparity_png").String();
   return w;
 }
 
@@ -222,37 +250,40 @@ json SeriesJson(const SceneReport& s, const std::vector<core::Method>& methods) 
   return out;
 }
 
-std::vector<SeedSeries> SeriesFrom(const json& j, const std::vector<core::Method>& methods) {
+// One method's per-frame floor IoU (null: no value that frame).
+std::vector<std::optional<double>> IouSeriesFrom(const In& j) {
+  std::vector<std::optional<double>> values;
+  for (std::size_t i = 0; i < j.Size(); ++i) values.push_back(OptionalFrom(j.At(i)));
+  return values;
+}
+
+std::vector<SeedSeries> SeriesFrom(const In& j, const std::vector<core::Method>& methods) {
   std::vector<SeedSeries> out;
-  for (const json& s : j) {
+  for (std::size_t i = 0; i < j.Size(); ++i) {
+    const In s = j.At(i);
     SeedSeries series;
-    series.seed = Field(s, "seed").get<std::uint64_t>();
-    for (core::Method m : methods) {
-      std::vector<std::optional<double>> values;
-      for (const json& x : Field(s, Key(m).c_str()))
-        values.push_back(x.is_null() ? std::nullopt : std::optional<double>(x.get<double>()));
-      series.floor_iou.push_back(std::move(values));
-    }
+    series.seed = s.At("seed").Unsigned();
+    for (core::Method m : methods) series.floor_iou.push_back(IouSeriesFrom(s.At(Key(m).c_str())));
     out.push_back(std::move(series));
   }
   return out;
 }
 
-StageMedians StagesFrom(const json& j) {
+StageMedians StagesFrom(const In& j) {
   StageMedians m;
-  m.frames = Field(j, "frames").get<int>();
-  m.points = Field(j, "points").get<double>();
-  m.cph_points = Field(j, "cph_points").get<double>();
-  const json& ms = Field(j, "ms");
-  m.vdisparity_ms = Field(ms, "vdisparity").get<double>();
-  m.hough_ms = Field(ms, "hough").get<double>();
-  m.filter_ms = Field(ms, "filter").get<double>();
-  m.vdisparity_complete_ms = Field(ms, "vdisparity_complete").get<double>();
-  m.ransac_ms = Field(ms, "ransac").get<double>();
-  m.ransac_transformations_ms = Field(ms, "ransac_transformations").get<double>();
-  m.cph_ms = Field(ms, "cph").get<double>();
-  m.complete_ms = Field(ms, "complete").get<double>();
-  m.hazard_ms = Field(ms, "hazard").get<double>();
+  m.frames = static_cast<int>(j.At("frames").Integer(0, scenes::kMaxFrames));
+  m.points = j.At("points").Number();
+  m.cph_points = j.At("cph_points").Number();
+  const In ms = j.At("ms");
+  m.vdisparity_ms = ms.At("vdisparity").Number();
+  m.hough_ms = ms.At("hough").Number();
+  m.filter_ms = ms.At("filter").Number();
+  m.vdisparity_complete_ms = ms.At("vdisparity_complete").Number();
+  m.ransac_ms = ms.At("ransac").Number();
+  m.ransac_transformations_ms = ms.At("ransac_transformations").Number();
+  m.cph_ms = ms.At("cph").Number();
+  m.complete_ms = ms.At("complete").Number();
+  m.hazard_ms = ms.At("hazard").Number();
   return m;
 }
 
@@ -273,22 +304,23 @@ json SceneJson(const SceneReport& s, const std::vector<core::Method>& methods,
           {"floor_iou_series", SeriesJson(s, methods)}};
 }
 
-SceneReport SceneFrom(const json& j, const std::vector<core::Method>& methods) {
+MethodResult MethodFrom(const In& j, core::Method method) {
+  MethodResult r;
+  r.method = method;
+  r.counts = CountsFrom(j.At("counts"));
+  r.counts.timing = TimingFrom(j.At("timing"));
+  r.counts.hazard = HazardFrom(j.At("hazard"));
+  if (const In worst = j.At("worst_frame"); !worst.value.is_null()) r.worst = WorstFrom(worst);
+  return r;
+}
+
+SceneReport SceneFrom(const In& j, const std::vector<core::Method>& methods) {
   SceneReport s;
-  s.scene = Field(j, "scene").get<std::string>();
-  s.seeds = Field(j, "seeds").get<std::vector<std::uint64_t>>();
-  const json& by_method = Field(j, "methods");
-  for (core::Method m : methods) {
-    const json& mj = Field(by_method, Key(m).c_str());
-    MethodResult r;
-    r.method = m;
-    r.counts = CountsFrom(Field(mj, "counts"));
-    r.counts.timing = TimingFrom(Field(mj, "timing"));
-    r.counts.hazard = HazardFrom(Field(mj, "hazard"));
-    if (!Field(mj, "worst_frame").is_null()) r.worst = WorstFrom(mj.at("worst_frame"));
-    s.methods.push_back(std::move(r));
-  }
-  s.series = SeriesFrom(Field(j, "floor_iou_series"), methods);
+  s.scene = j.At("scene").String();
+  s.seeds = SeedsFrom(j.At("seeds"));
+  const In by_method = j.At("methods");
+  for (core::Method m : methods) s.methods.push_back(MethodFrom(by_method.At(Key(m).c_str()), m));
+  s.series = SeriesFrom(j.At("floor_iou_series"), methods);
   return s;
 }
 
@@ -299,17 +331,65 @@ json RunJson(const Report& r) {
           {"shard", r.run.shard},   {"sources", r.run.sources},         {"stages", stages}};
 }
 
-ProtocolParams ProtocolFrom(const json& j) {
+ProtocolParams ProtocolFrom(const In& j) {
   ProtocolParams p;
-  p.near_radius_m = Field(j, "near_radius_m").get<double>();
-  p.tactile.distance_m = Field(j, "warning_distance_m").get<double>();
-  p.tactile.sector_half_width_deg = Field(j, "sector_half_width_deg").get<double>();
-  p.warning_margin_m = Field(j, "warning_margin_m").get<double>();
-  p.hazard.goal_drop_m = Field(j, "hazard_goal_drop_m").get<double>();
-  p.hazard.goal_distance_m = Field(j, "hazard_goal_distance_m").get<double>();
-  p.hazard.false_range_margin_m = Field(j, "hazard_false_range_margin_m").get<double>();
-  p.hazard.false_sector_margin_deg = Field(j, "hazard_false_sector_margin_deg").get<double>();
+  p.near_radius_m = j.At("near_radius_m").Number();
+  p.tactile.distance_m = j.At("warning_distance_m").Number();
+  p.tactile.sector_half_width_deg = j.At("sector_half_width_deg").Number();
+  p.warning_margin_m = j.At("warning_margin_m").Number();
+  p.hazard.goal_drop_m = j.At("hazard_goal_drop_m").Number();
+  p.hazard.goal_distance_m = j.At("hazard_goal_distance_m").Number();
+  p.hazard.false_range_margin_m = j.At("hazard_false_range_margin_m").Number();
+  p.hazard.false_sector_margin_deg = j.At("hazard_false_sector_margin_deg").Number();
   return p;
+}
+
+// The scenes, each with its stage times from run.stages where the run measured them.
+std::vector<SceneReport> ScenesFrom(const In& j, const In& stages,
+                                    const std::vector<core::Method>& methods) {
+  if (!stages.value.is_object()) stages.Fail("expected an object of scenes");
+  std::vector<SceneReport> out;
+  for (std::size_t i = 0; i < j.Size(); ++i) {
+    out.push_back(SceneFrom(j.At(i), methods));
+    const std::string& scene = out.back().scene;
+    if (stages.Has(scene.c_str())) out.back().stages = StagesFrom(stages.At(scene.c_str()));
+  }
+  return out;
+}
+
+// The fields of the sensor validation (eval/sensor_validation.h ValidationJson) that merging and
+// the HTML page read: per profile its name, seed, frames, the Kinect floor, and its cases (a
+// case's figures may be null; a band is [low, high] or null).
+void CheckValidationJson(const In& j) {
+  for (std::size_t i = 0; i < j.Size(); ++i) {
+    const In v = j.At(i);
+    v.At("sensor").String();
+    v.At("seed").Unsigned();
+    v.At("frames").Integer(0, kMaxRunCount);
+    v.At("kinect_height_m").Number();
+    v.At("kinect_tilt_deg").Number();
+    const In cases = v.At("cases");
+    for (std::size_t c = 0; c < cases.Size(); ++c) {
+      const In one = cases.At(c);
+      one.At("name").String();
+      for (const char* key : {"distance_m", "real_sigma_mm", "sim_sigma_mm", "real_valid",
+                              "sim_valid", "sim_within_datasheet", "sigma_inside", "valid_inside"})
+        one.At(key);  // present: a figure or null
+      for (const char* key : {"sigma_band_mm", "valid_band"})
+        if (const In band = one.At(key); band.value.is_array() && band.Size() != 2)
+          band.Fail("expected [low, high] or null");
+    }
+  }
+}
+
+RunInfo RunFrom(const In& j) {
+  RunInfo run;
+  run.wall_s = j.At("wall_s").Number();
+  run.peak_rss_mb = j.At("peak_rss_mb").Number();
+  run.jobs = static_cast<int>(j.At("jobs").Integer(0, kMaxJobs));
+  run.shard = j.At("shard").String();
+  run.sources = j.At("sources").String();
+  return run;
 }
 
 }  // namespace
@@ -448,35 +528,47 @@ json ToJson(const Report& r) {
           {"run", RunJson(r)}};
 }
 
-Report ReportFromJson(const json& j) {
+Report ReportFromJson(const OrderedJsonIn& j) {
   Report r;
-  r.protocol = ProtocolFrom(Field(j, "protocol"));
-  r.params = nlohmann::json(Field(j, "params"));
-  r.timing_profile = Field(Field(Field(j, "params"), "timing"), "name").get<std::string>();
-  r.seed = Field(j, "seed").get<std::uint64_t>();
-  r.seeds = Field(j, "seeds").get<int>();
-  r.frames_limit = Field(j, "frames_limit").get<int>();
-  for (const json& m : Field(j, "methods")) r.methods.push_back(MethodOf(m.get<std::string>()));
-  r.scene_order = Field(j, "scene_order").get<std::vector<std::string>>();
+  r.protocol = ProtocolFrom(j.At("protocol"));
+  const In params = j.At("params");
+  r.params = nlohmann::json(params.value);
+  r.timing_profile = params.At("timing").At("name").String();
+  r.seed = j.At("seed").Unsigned();
+  r.seeds = static_cast<int>(j.At("seeds").Integer(1, kMaxRunCount));
+  r.frames_limit = static_cast<int>(j.At("frames_limit").Integer(0, kMaxRunCount));
+  const In methods = j.At("methods");
+  for (std::size_t i = 0; i < methods.Size(); ++i) r.methods.push_back(MethodOf(methods.At(i)));
+  const In order = j.At("scene_order");
+  for (std::size_t i = 0; i < order.Size(); ++i) r.scene_order.push_back(order.At(i).String());
   // reports written before the sensor validation have none
-  if (j.contains("sensor_validation")) r.sensor_validation = nlohmann::json(j["sensor_validation"]);
-  if (j.contains("sensor_ablation")) r.sensor_ablation = nlohmann::json(j["sensor_ablation"]);
-  // reports written before the real recordings have none
-  if (j.contains("real"))
-    for (const json& x : j["real"]) r.real.push_back(RealResultFromJson(x, r.methods));
-  const json& run = Field(j, "run");
-  for (const json& s : Field(j, "scenes")) {
-    r.scenes.push_back(SceneFrom(s, r.methods));
-    const json& stages = Field(run, "stages");
-    if (stages.contains(r.scenes.back().scene))
-      r.scenes.back().stages = StagesFrom(stages.at(r.scenes.back().scene));
+  if (j.Has("sensor_validation")) {
+    CheckValidationJson(j.At("sensor_validation"));
+    r.sensor_validation = nlohmann::json(j.At("sensor_validation").value);
   }
-  r.run.wall_s = Field(run, "wall_s").get<double>();
-  r.run.peak_rss_mb = Field(run, "peak_rss_mb").get<double>();
-  r.run.jobs = Field(run, "jobs").get<int>();
-  r.run.shard = Field(run, "shard").get<std::string>();
-  r.run.sources = Field(run, "sources").get<std::string>();
+  if (j.Has("sensor_ablation")) {
+    CheckAblationJson(j.At("sensor_ablation"));
+    r.sensor_ablation = nlohmann::json(j.At("sensor_ablation").value);
+  }
+  // reports written before the real recordings have none
+  if (j.Has("real")) {
+    const In real = j.At("real");
+    for (std::size_t i = 0; i < real.Size(); ++i)
+      r.real.push_back(RealResultFromJson(real.At(i), r.methods));
+  }
+  const In run = j.At("run");
+  r.scenes = ScenesFrom(j.At("scenes"), run.At("stages"), r.methods);
+  r.run = RunFrom(run);
   return r;
+}
+
+Report ReportFromJson(const nlohmann::ordered_json& json, const std::filesystem::path& file) {
+  return ReportFromJson(OrderedJsonIn(json, file));
+}
+
+Report ReadReport(const std::filesystem::path& file) {
+  const JsonDocument document = ReadJsonDocument(file);
+  return ReportFromJson(document.In());
 }
 
 json WithoutTiming(json j) {

@@ -65,7 +65,8 @@ struct EvalCliOptions {
 
 // A baseline file, read and checked before any work (a bad one must not cost a whole run).
 eval::Baseline LoadBaseline(const fs::path& file) {
-  return eval::BaselineFromJson(nlohmann::json(eval::ReadJsonFile(file)), file);
+  const eval::JsonDocument document = eval::ReadJsonDocument(file);
+  return eval::BaselineFromJson(nlohmann::json(document.value), file, document.text);
 }
 
 std::vector<core::Method> ParseMethods(const std::string& text) {
@@ -160,7 +161,8 @@ void PrintSummary(const eval::Report& r, const fs::path& dir) {
   for (std::size_t m = 0; m < r.methods.size(); ++m) {
     const eval::HazardCounts& h = pooled[m].hazard;
     const eval::HazardFigures f = eval::FiguresOf(h);
-    const std::string warned = std::to_string(h.approaches_warned) + "/" + std::to_string(h.approaches);
+    const std::string warned =
+        std::to_string(h.approaches_warned) + "/" + std::to_string(h.approaches);
     const std::string goal = std::to_string(h.goal_met) + "/" + std::to_string(h.goal_approaches);
     std::printf("%-11s %9.3f %9.4f %9s %9s %9.2f %9.2f\n",
                 std::string(core::MethodName(r.methods[m])).c_str(), num(f.recall),
@@ -280,19 +282,8 @@ int RunEval(const EvalCliOptions& o) {
 int RunMerge(const std::vector<std::string>& inputs, const std::string& report_dir) {
   CheckReplaceableDir(report_dir);
   std::vector<eval::Report> shards;
-  for (const std::string& input : inputs) {
-    try {
-      shards.push_back(eval::ReportFromJson(eval::ReadJsonFile(input)));
-    } catch (const scenes::InputError&) {
-      throw;
-    } catch (const json::exception&) {
-      throw scenes::InputError(scenes::Printable(input, 256) +
-                               ": not a report written by vwc eval (a field is missing or has "
-                               "the wrong type)");
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error(input + ": " + e.what());
-    }
-  }
+  // every field typed and checked: a bad one is "FILE:LINE:COL: field: what is wrong"
+  for (const std::string& input : inputs) shards.push_back(eval::ReadReport(input));
   const eval::Report merged = eval::MergeReports(shards);
   // the worst frames' pictures, from the folder of the shard that drew them
   std::vector<eval::Picture> pictures;

@@ -202,8 +202,8 @@ Parts ReadParts(const std::vector<std::string>& dirs) {
   std::string first_file;
   for (const std::string& dir : dirs) {
     const fs::path file = fs::path(dir) / kPartFile;
-    const nlohmann::ordered_json part = eval::ReadJsonFile(file);
-    const eval::OrderedJsonIn in{part, file, ""};
+    const eval::JsonDocument part = eval::ReadJsonDocument(file);
+    const eval::OrderedJsonIn in = part.In();
     // every part of one search
     if (first_file.empty()) {
       parts.search = SearchOf(in.At("search"));

@@ -234,8 +234,9 @@ FramesDir ReadFramesDir(const fs::path& dir) {
   if (!fs::is_regular_file(file))
     throw InputError(scenes::Printable(file.string(), 256) +
                      ": no such file (not a folder written by vwc render)");
-  const nlohmann::json document(eval::ReadJsonFile(file));
-  const JsonIn j{document, file, ""};
+  const eval::JsonDocument read = eval::ReadJsonDocument(file);
+  const nlohmann::json document(read.value);
+  const JsonIn j{document, file, read.text};
   FramesDir out;
   out.header.scene = j.At("scene").String();
   out.header.seed = j.At("seed").Unsigned();

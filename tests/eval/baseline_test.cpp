@@ -132,12 +132,16 @@ TEST(Baseline, ScenesMissingOnEitherSideAreNotes) {
 // The sensitivity report (--ablate-sensor) rides along in the baseline; an effect whose floor
 // IoU change moved by more than kAblationNoteIoU (0.02) is a note, never a regression.
 TEST(Baseline, SensitivityReportChangesAreNotes) {
+  // the shape eval/sensor_ablation.h writes (CheckAblationJson reads it so)
   auto ablation = [](double delta) {
-    return nlohmann::json{{"full", nlohmann::json::object()},
-                          {"effects",
-                           {{{"effect", "dropout"},
-                             {"active", true},
-                             {"methods", {{"combined", {{"delta_floor_iou", delta}}}}}}}}};
+    const nlohmann::json figures = {{"delta_floor_iou", delta},
+                                    {"delta_missed_warnings", 0},
+                                    {"delta_false_warnings", 0},
+                                    {"delta_timed_missed_warnings", 0}};
+    return nlohmann::json{
+        {"full", nlohmann::json::object()},
+        {"effects",
+         {{{"effect", "dropout"}, {"active", true}, {"methods", {{"combined", figures}}}}}}};
   };
   Report r = TwoScenes(90);
   r.sensor_ablation = ablation(0.06);

@@ -4,12 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include "eval/html_report.h"
+#include "eval/json_file.h"
 #include "eval/thesis.h"
 #include "tests/eval/json_schema.h"
 #include "tests/eval/report_fixture.h"
+#include "tests/input_error_message.h"
 
 namespace vwc::eval {
 namespace {
@@ -99,6 +103,144 @@ TEST(ReportJson, RoundTripIsExact) {
   EXPECT_EQ(ToJson(ReportFromJson(j)).dump(), j.dump());
 }
 
+// A report.json broken by hand: the one line ReadReport gives for its text, and where `marker`
+// (a text standing once in the file) starts, found by searching the text, as FILE:LINE:COL.
+struct BrokenReport {
+  std::string message;
+  std::string at;
+};
+
+const std::filesystem::path kBrokenFile = "a/report.json";
+
+std::string ReadError(const std::string& text) {
+  const nlohmann::ordered_json parsed = ParseJsonText(text, kBrokenFile);
+  return MessageOf([&] { ReportFromJson(OrderedJsonIn(parsed, kBrokenFile, text)); });
+}
+
+BrokenReport ReadBroken(const nlohmann::ordered_json& j, const std::string& marker) {
+  const std::string text = j.dump(2);
+  const std::size_t offset = text.find(marker);
+  EXPECT_NE(offset, std::string::npos) << marker;
+  EXPECT_EQ(text.rfind(marker), offset) << marker << " is not unique";
+  const std::size_t line_start = text.rfind('\n', offset) + 1;  // npos + 1 = 0 on line 1
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+  return {ReadError(text), kBrokenFile.string() + ":" + std::to_string(line) + ":" +
+                               std::to_string(offset - line_start + 1)};
+}
+
+// A sensor validation entry with the fields ReportFromJson checks, and no cases.
+nlohmann::json Validation(const std::string& sensor, int seed) {
+  return {{"sensor", sensor},
+          {"seed", seed},
+          {"frames", 2},
+          {"kinect_height_m", 0.9},
+          {"kinect_tilt_deg", 30.0},
+          {"cases", nlohmann::json::array()}};
+}
+
+// "expected a whole number between 0 and 2^53" (eval::kMaxJsonCount, a count)
+const std::string kCount = "expected a whole number between 0 and 9007199254740992";
+
+TEST(ReportFromJson, ACountOfTheWrongTypeNamesTheFieldAndPosition) {
+  // nlohmann's type_error.302 reached the user with neither file nor field
+  nlohmann::ordered_json j = ToJson(Sample());
+  j["scenes"][1]["methods"]["combined"]["counts"]["floor_tp"] = "floor_tp as a text";
+  const BrokenReport r = ReadBroken(j, "\"floor_tp as a text\"");
+  EXPECT_EQ(r.message,
+            r.at + ": scenes[1].methods.combined.counts.floor_tp: " + kCount + ", got a text");
+}
+
+TEST(ReportFromJson, SeedsThatAreANumberAreNamed) {
+  // a scene's seeds are a list of seeds
+  nlohmann::ordered_json j = ToJson(Sample());
+  j["scenes"][0]["seeds"] = 987654321;
+  const BrokenReport r = ReadBroken(j, "987654321");
+  EXPECT_EQ(r.message, r.at + ": scenes[0].seeds: expected a list, got a number");
+}
+
+TEST(ReportFromJson, NegativeAndHugeCountsAreRefused) {
+  nlohmann::ordered_json j = ToJson(Sample());
+  j["scenes"][1]["methods"]["ransac"]["counts"]["floor_fn"] = -123457;
+  const BrokenReport negative = ReadBroken(j, "-123457");
+  EXPECT_EQ(negative.message, negative.at + ": scenes[1].methods.ransac.counts.floor_fn: " +
+                                  kCount + ", got -123457");
+  // 2^53 + 2: beyond what a double counts exactly
+  j = ToJson(Sample());
+  j["scenes"][0]["methods"]["combined"]["timing"]["episodes"] = std::uint64_t{9007199254740994};
+  const BrokenReport huge = ReadBroken(j, "9007199254740994");
+  EXPECT_EQ(huge.message, huge.at + ": scenes[0].methods.combined.timing.episodes: " + kCount +
+                              ", got 9007199254740994");
+}
+
+TEST(ReportFromJson, AMissingProtocolIsReportedAtTheTopBrace) {
+  nlohmann::ordered_json j = ToJson(Sample());
+  j.erase("protocol");
+  // the document's '{' is line 1, column 1
+  EXPECT_EQ(ReadError(j.dump(2)), "a/report.json:1:1: protocol: missing");
+}
+
+TEST(ReportFromJson, AnUnknownMethodIsNamed) {
+  nlohmann::ordered_json j = ToJson(Sample());
+  j["methods"][1] = "telepathy";
+  const BrokenReport r = ReadBroken(j, "\"telepathy\"");
+  EXPECT_EQ(r.message, r.at +
+                           ": methods[1]: unknown method \"telepathy\" (combined, vdisparity, "
+                           "ransac, adaptive)");
+}
+
+TEST(ReportFromJson, ARealRecordingsFieldOfTheWrongTypeIsNamed) {
+  Report report = Sample();
+  RealResult tum;
+  tum.recording = "tum";
+  tum.methods.resize(AllMethods().size());
+  report.real.push_back(tum);
+  nlohmann::ordered_json j = ToJson(report);
+  j["real"][0]["methods"]["combined"]["floor_tn"] = "seven";
+  const BrokenReport r = ReadBroken(j, "\"seven\"");
+  EXPECT_EQ(r.message, r.at + ": real[0].methods.combined.floor_tn: " + kCount + ", got a text");
+  j["real"][0]["methods"]["combined"]["floor_tn"] = 7;
+  j["real"][0]["peer"]["overlay_png"] = 12345678;
+  const BrokenReport peer = ReadBroken(j, "12345678");
+  EXPECT_EQ(peer.message, peer.at + ": real[0].peer.overlay_png: expected a text, got a number");
+}
+
+TEST(ReportFromJson, TheSensorValidationAndAblationFieldsThatAreReadAreChecked) {
+  // merging and report.html read them; a wrong type reached the user as nlohmann's type_error
+  Report report = Sample();
+  report.sensor_validation = nlohmann::json::array({Validation("phab2pro", 1)});
+  report.sensor_ablation = {{"full", nlohmann::json::object()},
+                            {"effects",
+                             {{{"effect", "multipath"},
+                               {"active", true},
+                               {"methods",
+                                {{"combined",
+                                  {{"delta_floor_iou", nullptr},
+                                   {"delta_missed_warnings", 0},
+                                   {"delta_false_warnings", -1},
+                                   {"delta_timed_missed_warnings", 2}}}}}}}}};
+  nlohmann::ordered_json j = ToJson(report);
+  EXPECT_EQ(ReadError(j.dump(2)), "");  // as written
+  j["sensor_validation"][0]["sensor"] = 424242;
+  const BrokenReport sensor = ReadBroken(j, "424242");
+  EXPECT_EQ(sensor.message,
+            sensor.at + ": sensor_validation[0].sensor: expected a text, got a number");
+  j = ToJson(report);
+  j["sensor_ablation"]["effects"][0]["methods"]["combined"]["delta_false_warnings"] = "some";
+  const BrokenReport delta = ReadBroken(j, "\"some\"");
+  EXPECT_EQ(delta.message,
+            delta.at +
+                ": sensor_ablation.effects[0].methods.combined.delta_false_warnings: "
+                "expected a whole number between -9007199254740992 and "
+                "9007199254740992, got a text");
+}
+
+TEST(ReportFromJson, InMemoryReportsNameTheFieldWithoutAPosition) {
+  nlohmann::ordered_json j = ToJson(Sample());
+  j["seed"] = "one";
+  EXPECT_EQ(MessageOf([&] { ReportFromJson(j); }),
+            "report.json: seed: expected a whole number >= 0, got a text");
+}
+
 TEST(ReportJson, WithoutTimingDropsOnlyTiming) {
   const nlohmann::ordered_json j = WithoutTiming(ToJson(Sample()));
   EXPECT_FALSE(j.contains("run"));
@@ -173,9 +315,8 @@ TEST(MergeReports, RejectsMissingRepeatedAndForeignShards) {
 TEST(MergeReports, KeepsEachSensorValidationOnceAndRejectsDisagreeingOnes) {
   // two shards of one sweep, each with the validation of its scenes' profiles
   Report a = Shard(0), b = Shard(1);
-  a.sensor_validation = nlohmann::json::array({{{"sensor", "phab2pro"}, {"cases", {1}}}});
-  b.sensor_validation = nlohmann::json::array(
-      {{{"sensor", "other"}, {"cases", {2}}}, {{"sensor", "phab2pro"}, {"cases", {1}}}});
+  a.sensor_validation = nlohmann::json::array({Validation("phab2pro", 1)});
+  b.sensor_validation = nlohmann::json::array({Validation("other", 2), Validation("phab2pro", 1)});
   const Report merged = MergeReports({a, b});
   // one entry per profile, by name: "other" before "phab2pro"
   ASSERT_EQ(merged.sensor_validation.size(), 2u);
@@ -184,7 +325,7 @@ TEST(MergeReports, KeepsEachSensorValidationOnceAndRejectsDisagreeingOnes) {
   // it survives the JSON round trip
   EXPECT_EQ(ReportFromJson(ToJson(merged)).sensor_validation, merged.sensor_validation);
   // the same profile measured differently: not shards of one sweep
-  b.sensor_validation[1]["cases"] = {3};
+  b.sensor_validation[1]["seed"] = 3;
   EXPECT_THROW(MergeReports({a, b}), std::runtime_error);
 }
 

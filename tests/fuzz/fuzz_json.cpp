@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const nlohmann::json j(vwc::eval::ParseJsonText(text, "fuzz.json"));
-    vwc::eval::BaselineFromJson(j, "fuzz.json");
+    vwc::eval::BaselineFromJson(j, "fuzz.json", text);  // with the text: the field locator too
   } catch (const vwc::scenes::InputError&) {
   }
   return 0;

@@ -3,6 +3,7 @@
 // and leave no output behind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -35,6 +36,17 @@ std::string PcdHeader(const std::string& fields, const std::string& size, const 
   return "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " + type + "\nCOUNT " +
          count + "\nWIDTH " + width + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + points +
          "\nDATA " + data + "\n";
+}
+
+// "LINE:COL" where `marker` starts in `text` (`skip` bytes into it, on its line), counted here;
+// it must stand there once.
+std::string PositionOf(const std::string& text, const std::string& marker, std::size_t skip = 0) {
+  const std::size_t offset = text.find(marker) + skip;
+  EXPECT_NE(text.find(marker), std::string::npos) << marker;
+  EXPECT_EQ(text.rfind(marker) + skip, offset) << marker << " is not unique";
+  const std::size_t line_start = text.rfind('\n', offset) + 1;  // npos + 1 = 0 on line 1
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+  return std::to_string(line) + ":" + std::to_string(offset - line_start + 1);
 }
 
 // The checks every bad input must pass: exit 1, one line, the expected text, no output folder.
@@ -173,7 +185,11 @@ TEST_F(HostileInput, DeepJsonBaselinesFailBeforeTheRun) {
   const fs::path typed = WriteFile(dir_ / "typed.json", R"({"frames_limit": "8", "seed": 1})");
   ExpectRefused(RunVwc("eval empty_room --frames 1 --baseline " + typed.string() + " --report " +
                        Out().string()),
-                typed.string() + ": frames_limit: expected a number", Out());
+                // line 1, the "8" at column 18
+                typed.string() +
+                    ":1:18: frames_limit: expected a whole number between 0 and 1000000000, got "
+                    "a text",
+                Out());
 }
 
 TEST_F(HostileInput, ABaselineOfAnotherSweepFailsBeforeTheRun) {
@@ -245,8 +261,11 @@ TEST_F(HostileInput, FramesFoldersAreChecked) {
   // negative timestamps: a bad_alloc on the audio thread that nothing caught
   const fs::path frames =
       EditedFrames(dir_, [](nlohmann::json& j) { j["frames"][0]["timestamp"] = -1.0; });
+  // frames.json is one line here: the position of the -1.0
   ExpectRefused(RunVwc("audio " + frames.string() + " -o " + (dir_ / "a.wav").string()),
-                (frames / "frames.json").string() + ": frames[0].timestamp: must be >= 0");
+                (frames / "frames.json").string() + ":" +
+                    PositionOf(ReadAll(frames / "frames.json"), "-1.0") +
+                    ": frames[0].timestamp: must be >= 0");
   EXPECT_FALSE(fs::exists(dir_ / "a.wav"));
   // a gravity of [0, 0, 0] (rejected as --gravity) and one whose length overflows
   for (const nlohmann::json& g : {nlohmann::json{0, 0, 0}, nlohmann::json{1e200, 1e200, 0}}) {
@@ -254,12 +273,44 @@ TEST_F(HostileInput, FramesFoldersAreChecked) {
     nlohmann::json j = nlohmann::json::parse(ReadAll(frames / "frames.json"));
     j["frames"][0]["timestamp"] = 0;
     j["frames"][1]["gravity"] = g;
-    std::ofstream(frames / "frames.json") << j.dump();
+    const std::string text = j.dump();
+    std::ofstream(frames / "frames.json") << text;
+    // the position of the list after "gravity": (10 bytes)
     ExpectRefused(RunVwc("run " + frames.string() + " --out " + Out().string()),
-                  (frames / "frames.json").string() +
+                  (frames / "frames.json").string() + ":" +
+                      PositionOf(text, "\"gravity\":" + g.dump(), 10) +
                       ": frames[1].gravity: must be a non-zero vector of finite length",
                   Out());
   }
+}
+
+TEST_F(HostileInput, ReportMergeNamesABrokenFieldAtItsPosition) {
+  // a hand-broken report.json: nlohmann's type_error became "not a report written by vwc eval"
+  // with no field
+  const fs::path shard = dir_ / "shard";
+  ASSERT_EQ(
+      RunVwc("eval empty_room --frames 1 --methods combined --report " + shard.string()).status, 0);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(ReadAll(shard / "report.json"));
+  j["scenes"][0]["methods"]["combined"]["counts"]["floor_tp"] = "many";
+  const std::string text = j.dump(2);
+  WriteFile(shard / "report.json", text);
+  ExpectRefused(
+      RunVwc("report merge " + (shard / "report.json").string() + " --report " + Out().string()),
+      (shard / "report.json").string() + ":" + PositionOf(text, "\"many\"") +
+          ": scenes[0].methods.combined.counts.floor_tp: expected a whole number between 0 and "
+          "9007199254740992, got a text",  // 2^53, eval::kMaxJsonCount
+      Out());
+  // a missing field at its object's brace: the counts' '{' (the scene's, 10 spaces in; the
+  // summary's are 6 in)
+  j["scenes"][0]["methods"]["combined"]["counts"].erase("floor_tp");
+  const std::string missing = j.dump(2);
+  WriteFile(shard / "report.json", missing);
+  ExpectRefused(
+      RunVwc("report merge " + (shard / "report.json").string() + " --report " + Out().string()),
+      (shard / "report.json").string() + ":" +
+          PositionOf(missing, "\n          \"counts\": {", 21) +
+          ": scenes[0].methods.combined.counts.floor_tp: missing",
+      Out());
 }
 
 TEST_F(HostileInput, CorruptFramesPcdIsAnErrorForRunAndAudio) {
