@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -119,13 +118,7 @@ std::string ReadError(const std::string& text) {
 
 BrokenReport ReadBroken(const nlohmann::ordered_json& j, const std::string& marker) {
   const std::string text = j.dump(2);
-  const std::size_t offset = text.find(marker);
-  EXPECT_NE(offset, std::string::npos) << marker;
-  EXPECT_EQ(text.rfind(marker), offset) << marker << " is not unique";
-  const std::size_t line_start = text.rfind('\n', offset) + 1;  // npos + 1 = 0 on line 1
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
-  return {ReadError(text), kBrokenFile.string() + ":" + std::to_string(line) + ":" +
-                               std::to_string(offset - line_start + 1)};
+  return {ReadError(text), kBrokenFile.string() + ":" + PositionOf(text, marker)};
 }
 
 // A sensor validation entry with the fields ReportFromJson checks, and no cases.

@@ -3,7 +3,6 @@
 // and leave no output behind.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +14,7 @@
 
 #include "sim/pcd_reader.h"
 #include "sim/pcd_writer.h"
+#include "tests/input_error_message.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
@@ -36,17 +36,6 @@ std::string PcdHeader(const std::string& fields, const std::string& size, const 
   return "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " + type + "\nCOUNT " +
          count + "\nWIDTH " + width + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + points +
          "\nDATA " + data + "\n";
-}
-
-// "LINE:COL" where `marker` starts in `text` (`skip` bytes into it, on its line), counted here;
-// it must stand there once.
-std::string PositionOf(const std::string& text, const std::string& marker, std::size_t skip = 0) {
-  const std::size_t offset = text.find(marker) + skip;
-  EXPECT_NE(text.find(marker), std::string::npos) << marker;
-  EXPECT_EQ(text.rfind(marker) + skip, offset) << marker << " is not unique";
-  const std::size_t line_start = text.rfind('\n', offset) + 1;  // npos + 1 = 0 on line 1
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
-  return std::to_string(line) + ":" + std::to_string(offset - line_start + 1);
 }
 
 // The checks every bad input must pass: exit 1, one line, the expected text, no output folder.
