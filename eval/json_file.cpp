@@ -153,7 +153,9 @@ std::optional<std::size_t> ItemAt(std::string_view text, std::size_t at, std::si
   at = SkipSpace(text, at + 1);
   for (std::size_t i = 0; at < text.size() && text[at] != ']'; ++i) {
     if (i == index) return at;
-    at = SkipSpace(text, SkipValue(text, at));
+    const std::size_t end = SkipValue(text, at);
+    if (end == at) return std::nullopt;  // not JSON: no value here
+    at = SkipSpace(text, end);
     if (at < text.size() && text[at] == ',') at = SkipSpace(text, at + 1);
   }
   return std::nullopt;

@@ -39,7 +39,7 @@ struct JsonDocument {
   std::string text;
   nlohmann::ordered_json value;
 
-  JsonAt<nlohmann::ordered_json> In() const;
+  JsonAt<nlohmann::ordered_json> In() const;  // refers to this document: keep it alive
 };
 // Reads and parses a JSON file, keeping its text. Throws scenes::InputError.
 JsonDocument ReadJsonDocument(const std::filesystem::path& file);

@@ -128,6 +128,7 @@ TEST(LocateJson, AbsentValuesAreNotFound) {
   EXPECT_EQ(Located(R"({"a": 1})", {"b"}), -1);
   EXPECT_EQ(Located(R"([1, 2])", {std::size_t{2}}), -1);
   EXPECT_EQ(Located(R"({"a": 1})", {std::size_t{0}}), -1);  // not an array
+  EXPECT_EQ(Located("[}", {std::size_t{1}}), -1);           // text that is not JSON ends the walk
 }
 
 TEST(JsonAt, FieldErrorsCarryTheValuesPosition) {

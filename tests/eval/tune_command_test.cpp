@@ -100,6 +100,13 @@ TEST(TuneCommand, MergeRefusesMissingRepeatedForeignAndRedrawnTrials) {
     EXPECT_EQ(r.status, 1) << x.parts << ": " << r.output;
     EXPECT_NE(r.output.find(x.says), std::string::npos) << r.output;
   }
+  // the file, the field and where its value starts: the part is one line, {"search": then the
+  // '{' at column 11
+  const sim::Result foreign = RunVwc("tune merge " + a + " " + b + out);
+  EXPECT_NE(foreign.output.find((tmp / "b" / "trials.json").string() +
+                                ":1:11: search: another search than "),
+            std::string::npos)
+      << foreign.output;
   EXPECT_FALSE(fs::exists(tmp / "m"));  // nothing written
 }
 
