@@ -237,16 +237,19 @@ void JsonAt<Json>::Fail(std::string_view what) const {
 }
 
 template <typename Json>
+void JsonAt<Json>::FailMember(const char* key, std::string_view what) const {
+  // at this object's opening brace
+  std::vector<JsonStep> member = path;
+  member.emplace_back(std::string(key));
+  ThrowAt(file, text, path, FieldText(member), what);
+}
+
+template <typename Json>
 JsonAt<Json> JsonAt<Json>::At(const char* key) const {
   if (!value.is_object())
     Fail("expected an object with \"" + std::string(key) + "\", got " + KindOf(value));
   const auto it = value.find(key);
-  if (it == value.end()) {
-    // a missing member at its object's opening brace
-    std::vector<JsonStep> child = path;
-    child.emplace_back(std::string(key));
-    ThrowAt(file, text, path, FieldText(child), "missing");
-  }
+  if (it == value.end()) FailMember(key, "missing");
   return {*this, *it, std::string(key)};
 }
 

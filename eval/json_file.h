@@ -59,6 +59,8 @@ struct JsonAt {
 
   std::string Field() const;  // "frames[3].gravity"; "" for the document
   [[noreturn]] void Fail(std::string_view what) const;
+  // A problem of member `key` (one that is missing) reported at this object.
+  [[noreturn]] void FailMember(const char* key, std::string_view what) const;
   // A required member of an object ("missing" is reported at the object).
   JsonAt At(const char* key) const;
   JsonAt At(std::size_t index) const;  // an item of an array (checked)

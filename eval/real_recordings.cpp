@@ -28,85 +28,68 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 // a plane normal is unit when its length is within this of 1 (manifests print 6 decimals)
 constexpr double kUnitNormalTolerance = 0.01;
 
-// Where a message points: "FILE: recordings[i] (name): field: ".
-struct Where {
-  std::string manifest;
-  int index = -1;
-  std::string name;
-  [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
-    std::string at = manifest + ": ";
-    if (index >= 0)
-      at += "recordings[" + std::to_string(index) + "]" + (name.empty() ? "" : " (" + name + ")") +
-            ": ";
-    throw std::runtime_error(at + field + ": " + what);
-  }
-};
-
-const json& Required(const json& j, const char* field, const Where& where) {
-  if (!j.contains(field)) where.Fail(field, "missing");
-  return j.at(field);
-}
-
 // An array of exactly n finite numbers.
-std::vector<double> Numbers(const json& j, const char* field, std::size_t n, const Where& where) {
-  const json& v = Required(j, field, where);
+std::vector<double> Numbers(const JsonIn& v, std::size_t n) {
   const std::string expected = "expected " + std::to_string(n) + " finite numbers";
-  if (!v.is_array() || v.size() != n) where.Fail(field, expected);
+  if (!v.value.is_array() || v.value.size() != n) v.Fail(expected);
   std::vector<double> out;
-  for (const json& x : v) {
-    if (!x.is_number() || !std::isfinite(x.get<double>())) where.Fail(field, expected);
+  for (const json& x : v.value) {
+    if (!x.is_number() || !std::isfinite(x.get<double>())) v.Fail(expected);
     out.push_back(x.get<double>());
   }
   return out;
 }
 
-int PositiveInt(const json& j, const char* field, const Where& where) {
-  const json& v = Required(j, field, where);
-  if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 100000)
-    where.Fail(field, "expected a positive whole number of pixels");
-  return v.get<int>();
+int PositiveInt(const JsonIn& v) {
+  if (!v.value.is_number_integer() || v.value.get<std::int64_t>() < 1 ||
+      v.value.get<std::int64_t>() > 100000)
+    v.Fail("expected a positive whole number of pixels");
+  return v.value.get<int>();
 }
 
-RealRecording RecordingOf(const json& j, const fs::path& folder, const Where& where) {
+RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::string& name) {
   RealRecording r;
-  r.name = where.name;
+  r.name = name;
   // the file, relative to the manifest
-  const json& file = Required(j, "file", where);
-  if (!file.is_string() || file.get<std::string>().empty()) where.Fail("file", "expected a path");
-  r.file = folder / file.get<std::string>();
-  if (!fs::is_regular_file(r.file)) where.Fail("file", r.file.string() + " does not exist");
-  if (j.contains("description") && j["description"].is_string())
-    r.description = j["description"].get<std::string>();
+  const JsonIn file = j.At("file");
+  if (!file.value.is_string() || file.value.get<std::string>().empty())
+    file.Fail("expected a path");
+  r.file = folder / file.value.get<std::string>();
+  if (!fs::is_regular_file(r.file)) file.Fail(r.file.string() + " does not exist");
+  if (j.Has("description") && j.At("description").value.is_string())
+    r.description = j.At("description").value.get<std::string>();
   // the camera: size and pinhole
-  r.intrinsics.width_px = PositiveInt(j, "width", where);
-  r.intrinsics.height_px = PositiveInt(j, "height", where);
-  const std::vector<double> k = Numbers(j, "intrinsics", 4, where);
-  if (!(k[0] > 0) || !(k[1] > 0)) where.Fail("intrinsics", "focal lengths fx, fy must be positive");
+  r.intrinsics.width_px = PositiveInt(j.At("width"));
+  r.intrinsics.height_px = PositiveInt(j.At("height"));
+  const JsonIn intrinsics = j.At("intrinsics");
+  const std::vector<double> k = Numbers(intrinsics, 4);
+  if (!(k[0] > 0) || !(k[1] > 0)) intrinsics.Fail("focal lengths fx, fy must be positive");
   r.intrinsics.fx_px = k[0], r.intrinsics.fy_px = k[1];
   r.intrinsics.cx_px = k[2], r.intrinsics.cy_px = k[3];
   r.intrinsics.k1 = r.intrinsics.k2 = r.intrinsics.p1 = r.intrinsics.p2 = r.intrinsics.k3 = 0;
   // the floor plane, with a unit normal
-  const std::vector<double> p = Numbers(j, "floor_plane", 4, where);
+  const JsonIn plane = j.At("floor_plane");
+  const std::vector<double> p = Numbers(plane, 4);
   r.floor_plane = Eigen::Vector4d(p[0], p[1], p[2], p[3]);
   const double norm = r.floor_plane.head<3>().norm();
   if (std::abs(norm - 1) > kUnitNormalTolerance)
-    where.Fail("floor_plane",
-               "the normal (a, b, c) has length " + std::to_string(norm) + ", expected 1");
+    plane.Fail("the normal (a, b, c) has length " + std::to_string(norm) + ", expected 1");
   // gravity, any non-zero length
-  const std::vector<double> g = Numbers(j, "gravity_down", 3, where);
+  const JsonIn gravity = j.At("gravity_down");
+  const std::vector<double> g = Numbers(gravity, 3);
   r.gravity_down = Eigen::Vector3d(g[0], g[1], g[2]);
-  if (const std::string why = core::GravityProblem(r.gravity_down); !why.empty())
-    where.Fail("gravity_down", why);
+  if (const std::string why = core::GravityProblem(r.gravity_down); !why.empty()) gravity.Fail(why);
   // a PNG's scale, and only a PNG's
   const bool png = r.IsPng();
-  if (j.contains("depth_scale")) {
-    if (!png) where.Fail("depth_scale", "only for a 16-bit PNG file, not " + r.file.string());
-    const json& s = j.at("depth_scale");
-    if (!s.is_number() || !std::isfinite(s.get<double>()) || !(s.get<double>() > 0))
-      where.Fail("depth_scale", "expected a positive number of stored units per metre");
-    r.depth_scale = s.get<double>();
+  if (j.Has("depth_scale")) {
+    const JsonIn s = j.At("depth_scale");
+    if (!png) s.Fail("only for a 16-bit PNG file, not " + r.file.string());
+    if (!s.value.is_number() || !std::isfinite(s.value.get<double>()) ||
+        !(s.value.get<double>() > 0))
+      s.Fail("expected a positive number of stored units per metre");
+    r.depth_scale = s.value.get<double>();
   } else if (png) {
-    where.Fail("depth_scale", "missing (a PNG needs its units per metre, e.g. 5000 for TUM)");
+    j.FailMember("depth_scale", "missing (a PNG needs its units per metre, e.g. 5000 for TUM)");
   }
   return r;
 }
@@ -158,35 +141,32 @@ RealScore ScoreFrom(const OrderedJsonIn& j, std::int64_t valid_points, bool devi
 
 bool RealRecording::IsPng() const { return Lower(file.extension().string()) == ".png"; }
 
-RealManifest RealManifestFromJson(const json& j, const fs::path& path) {
-  const Where top{path.string(), -1, ""};
+RealManifest RealManifestFromJson(const json& j, const fs::path& path, std::string_view text) {
+  const JsonIn top{j, path, text};
   RealManifest m;
   m.path = path;
-  if (!j.is_object()) top.Fail("(top level)", "expected an object with \"recordings\"");
-  if (j.contains("about") && j["about"].is_string()) m.about = j["about"].get<std::string>();
-  const json& list = Required(j, "recordings", top);
-  if (!list.is_array() || list.empty()) top.Fail("recordings", "expected a non-empty array");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Where where{path.string(), static_cast<int>(i), ""};
-    const json& r = list[i];
-    if (!r.is_object()) where.Fail("(entry)", "expected an object");
-    const json& name = Required(r, "name", where);
-    if (!name.is_string() || name.get<std::string>().empty()) where.Fail("name", "expected a name");
-    where.name = name.get<std::string>();
+  if (!j.is_object()) top.Fail("expected an object with \"recordings\"");
+  if (top.Has("about") && j["about"].is_string()) m.about = j["about"].get<std::string>();
+  const JsonIn list = top.At("recordings");
+  if (!list.value.is_array() || list.value.empty()) list.Fail("expected a non-empty array");
+  for (std::size_t i = 0; i < list.Size(); ++i) {
+    // a recording, named once
+    const JsonIn r = list.At(i);
+    if (!r.value.is_object()) r.Fail("expected an object");
+    const JsonIn name = r.At("name");
+    if (!name.value.is_string() || name.value.get<std::string>().empty())
+      name.Fail("expected a name");
     for (const RealRecording& before : m.recordings)
-      if (before.name == where.name) where.Fail("name", "repeated (names must be unique)");
-    m.recordings.push_back(RecordingOf(r, path.parent_path(), where));
+      if (before.name == name.value.get<std::string>())
+        name.Fail("repeated (names must be unique)");
+    m.recordings.push_back(RecordingOf(r, path.parent_path(), name.value.get<std::string>()));
   }
   return m;
 }
 
 RealManifest ReadRealManifest(const fs::path& path) {
-  try {
-    return RealManifestFromJson(json(ReadJsonFile(path)), path);
-  } catch (const json::exception&) {
-    throw scenes::InputError(scenes::Printable(path.string(), 256) +
-                             ": not a recordings manifest (a field has the wrong type)");
-  }
+  const JsonDocument document = ReadJsonDocument(path);
+  return RealManifestFromJson(json(document.value), path, document.text);
 }
 
 fs::path DefaultRealManifest() {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/ground_detection.h"
@@ -40,13 +41,15 @@ struct RealManifest {
   std::vector<RealRecording> recordings;
 };
 
-// Reads and checks a manifest. Throws std::runtime_error "FILE: recordings[i] (name): field:
+// Reads and checks a manifest. Throws scenes::InputError "FILE:LINE:COL: recordings[i].field:
 // what is wrong" for the first bad field (a missing or non-finite number, a plane normal that is
 // not unit within 0.01, a size or focal length that is not positive, a file that does not exist,
 // a PNG without depth_scale or a PCD with one), or when the file is missing or not JSON.
 RealManifest ReadRealManifest(const std::filesystem::path& path);
-// The same from parsed JSON; `path` names the manifest in messages and anchors the files.
-RealManifest RealManifestFromJson(const nlohmann::json& json, const std::filesystem::path& path);
+// The same from parsed JSON; `path` names the manifest in messages and anchors the files; without
+// `text` (a manifest made in memory) the messages are "FILE: recordings[i].field: what".
+RealManifest RealManifestFromJson(const nlohmann::json& json, const std::filesystem::path& path,
+                                  std::string_view text = {});
 
 // eval/real/recordings.json of the source tree (set at build time, overridable with
 // $VWC_REAL_MANIFEST).

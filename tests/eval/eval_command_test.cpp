@@ -73,7 +73,9 @@ TEST(EvalCommand, ABadManifestFieldFailsBeforeTheSweep) {
   const sim::Result r = RunVwc("eval thin_poles --frames 1 --real=" + (tmp / "bad.json").string() +
                                " --report " + (tmp / "r").string());
   EXPECT_EQ(r.status, 1) << r.output;  // DESIGN.md: bad input
-  EXPECT_NE(r.output.find((tmp / "bad.json").string() + ": recordings[0] (x): file: "),
+  // the file's value "missing.pcd" starts at line 1, column 39
+  EXPECT_NE(r.output.find((tmp / "bad.json").string() + ":1:39: recordings[0].file: " +
+                          (tmp / "missing.pcd").string() + " does not exist"),
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(tmp / "r"));  // no report written

@@ -89,7 +89,8 @@ TEST(RealManifest, ReadsEveryFieldOfARecording) {
 TEST(RealManifest, NamesTheFileRecordingAndFieldOfEachBadValue) {
   const fs::path dir = ManifestDir();
   const fs::path manifest = dir / "recordings.json";
-  const std::string at = manifest.string() + ": recordings[0] (tum): ";
+  // made in memory: no LINE:COL (a file's are tested by EvalCommand.ABadManifestField...)
+  const std::string at = manifest.string() + ": recordings[0].";
   struct Case {
     const char* field;
     json value;  // null: the field removed
@@ -128,13 +129,13 @@ TEST(RealManifest, NamesTheFileRecordingAndFieldOfEachBadValue) {
   EXPECT_EQ(ErrorOf(pcd, manifest).rfind(at + "depth_scale: only for a 16-bit PNG file", 0), 0u);
   json nameless = GoodRecording();
   nameless.erase("name");
-  EXPECT_EQ(ErrorOf(nameless, manifest), manifest.string() + ": recordings[0]: name: missing");
+  EXPECT_EQ(ErrorOf(nameless, manifest), manifest.string() + ": recordings[0].name: missing");
   try {
     RealManifestFromJson({{"recordings", {GoodRecording(), GoodRecording()}}}, manifest);
     ADD_FAILURE() << "a repeated name was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              manifest.string() + ": recordings[1] (tum): name: repeated (names must be unique)");
+              manifest.string() + ": recordings[1].name: repeated (names must be unique)");
   }
   // the file itself: missing, not JSON, no recordings
   EXPECT_THROW(ReadRealManifest(dir / "none.json"), std::runtime_error);
