@@ -12,11 +12,13 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/ground_detection.h"
 #include "core/intrinsics.h"
 #include "core/sensor_frame.h"
+#include "eval/json_file.h"
 #include "eval/metrics.h"
 
 namespace vwc::eval {
@@ -39,13 +41,15 @@ struct RealManifest {
   std::vector<RealRecording> recordings;
 };
 
-// Reads and checks a manifest. Throws std::runtime_error "FILE: recordings[i] (name): field:
+// Reads and checks a manifest. Throws scenes::InputError "FILE:LINE:COL: recordings[i].field:
 // what is wrong" for the first bad field (a missing or non-finite number, a plane normal that is
 // not unit within 0.01, a size or focal length that is not positive, a file that does not exist,
 // a PNG without depth_scale or a PCD with one), or when the file is missing or not JSON.
 RealManifest ReadRealManifest(const std::filesystem::path& path);
-// The same from parsed JSON; `path` names the manifest in messages and anchors the files.
-RealManifest RealManifestFromJson(const nlohmann::json& json, const std::filesystem::path& path);
+// The same from parsed JSON; `path` names the manifest in messages and anchors the files; without
+// `text` (a manifest made in memory) the messages are "FILE: recordings[i].field: what".
+RealManifest RealManifestFromJson(const nlohmann::json& json, const std::filesystem::path& path,
+                                  std::string_view text = {});
 
 // eval/real/recordings.json of the source tree (set at build time, overridable with
 // $VWC_REAL_MANIFEST).
@@ -113,10 +117,10 @@ RealScored ScoreRecording(const RealRecording& recording, const core::SensorFram
                           const std::vector<core::Method>& methods,
                           const ErrorPictureHook& picture = {}, const RealScoreParams& params = {});
 
-// report.json's "real" entry of one recording, and back (throws std::runtime_error naming the
-// missing field).
+// report.json's "real" entry of one recording, and back (every field typed and checked; throws
+// scenes::InputError naming the field and, with the file's text, its position).
 nlohmann::ordered_json ToJson(const RealResult& result, const std::vector<core::Method>& methods);
-RealResult RealResultFromJson(const nlohmann::ordered_json& json,
+RealResult RealResultFromJson(const JsonAt<nlohmann::ordered_json>& json,
                               const std::vector<core::Method>& methods);
 
 // real.csv: one row per recording and method (the peer last, as peer_gravity_ransac).
