@@ -213,7 +213,12 @@ target_include_directories(vwc_window SYSTEM PRIVATE /usr/include/imgui/backends
 target_link_libraries(vwc_window PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(vwc_window PRIVATE Eigen3::Eigen PkgConfig::IMGUI PkgConfig::GLFW
   Threads::Threads ${CMAKE_DL_LIBS})
-target_link_options(vwc_window PRIVATE -Wl,-z,defs)
+# every symbol resolved at link time (the module reaches the device only through host.h); not
+# under clang's sanitizers, whose run time only the executable links (the module's calls into
+# it resolve when vwc loads it)
+if(NOT (VWC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  target_link_options(vwc_window PRIVATE -Wl,-z,defs)
+endif()
 vwc_target_policy(vwc_window)
 vwc_target_policy(vwc_sim)
 
@@ -237,6 +242,11 @@ function(vwc_test_suite name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE VWC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   vwc_target_policy(${name})
+  if(VWC_SANITIZE)
+    # the tests' own code unoptimised (the code they test stays at -O1): it compiles in about
+    # half the time, and its checks are as strict
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
 endfunction()
 

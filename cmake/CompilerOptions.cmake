@@ -9,9 +9,13 @@ option(VWC_BENCHMARKS "Build the Google Benchmark executable (not needed in a sa
 function(vwc_target_policy target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   # GCC 12 false positives at -O2 in library headers: -Wrestrict on std::string concatenation
-  # (GCC bug 105329) and -Wmaybe-uninitialized inside nlohmann::json iterators
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-restrict -Wno-maybe-uninitialized
-                                           $<$<BOOL:${VWC_WERROR}>:-Werror>)
+  # (GCC bug 105329) and -Wmaybe-uninitialized inside nlohmann::json iterators. Clang (the
+  # sanitizer build): the hot per-pixel loops combine their conditions with '&' on purpose, so
+  # that they have no branches (core/ivdep.h)
+  target_compile_options(${target} PRIVATE -Wall -Wextra
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>
+                         $<$<CXX_COMPILER_ID:Clang>:-Wno-bitwise-instead-of-logical>
+                         $<$<BOOL:${VWC_WERROR}>:-Werror>)
   if(VWC_SANITIZE)
     # an error of UBSan stops the test as ASan's do; frame pointers for the stacks
     target_compile_options(${target} PRIVATE -fsanitize=${VWC_SANITIZE} -fno-omit-frame-pointer

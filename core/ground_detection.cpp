@@ -11,6 +11,7 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "core/ivdep.h"
 #include "core/plane_model.h"
 
 namespace vwc::core {
@@ -53,7 +54,7 @@ std::vector<std::int32_t> NativePixels(const std::vector<PointXYZC>& points, con
   const int w = K.width_px, h = K.height_px;
   std::vector<std::int32_t> pixel(points.size());
   const PointXYZC* p = points.data();
-#pragma GCC ivdep
+  VWC_IVDEP
   for (std::size_t i = 0; i < points.size(); ++i) {
     // the distorted projection, in float quotients as the device's float cloud gives them
     const double x = p[i].x_m / p[i].z_m, y = p[i].y_m / p[i].z_m;

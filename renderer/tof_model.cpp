@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/intrinsics.h"
+#include "core/ivdep.h"
 #include "renderer/multipath.h"
 
 namespace vwc::renderer {
@@ -312,7 +313,7 @@ inline bool ToFModel::SendsLightBack(const DepthImage& clean, std::size_t i) con
 template <bool kNoise>
 inline void ToFModel::RowAmplitudes(const DepthImage& clean, int v, RowScratch& row) const {
   const std::size_t first = clean.Index(0, v), width = row.amplitude.size();
-#pragma GCC ivdep
+  VWC_IVDEP
   for (std::size_t u = 0; u < width; ++u) {
     const std::size_t i = first + u;
     const float z_m = clean.z_m[i];
@@ -346,7 +347,7 @@ inline void ToFModel::RowEdges(const DepthImage& clean, int v, RowScratch& row) 
   if (v == 0 || v + 1 >= clean.height_px) return;
   // inside it, a pixel with a jump above the threshold to a 4-neighbour (a NaN is no "<=")
   const float threshold_m = static_cast<float>(profile_.noise.flying_threshold_m);
-#pragma GCC ivdep
+  VWC_IVDEP
   for (std::size_t u = 1; u + 1 < width; ++u) {
     const std::size_t i = first + u;
     const float z_m = clean.z_m[i];
@@ -382,7 +383,7 @@ template <bool kAxial>
 inline void ToFModel::SurvivorResponses(const float* base_z_m, const std::int32_t* mixed,
                                         RowScratch& row) const {
   const std::size_t survivors = row.survivors;
-#pragma GCC ivdep
+  VWC_IVDEP
   for (std::size_t k = 0; k < survivors; ++k) {
     // sigma(a) and C(a) between the table nodes around a
     const float a = row.survivor_amplitude[k];
@@ -558,7 +559,7 @@ void ToFModel::MotionDepths(const DepthImage& early, const DepthImage& late,
   const float* inverse_length = inverse_ray_length_.data();
   const float* scale = amplitude_scale_.data();
   const float k = round_trip_turns_per_m_;
-#pragma GCC ivdep
+  VWC_IVDEP
   for (std::size_t i = 0; i < n; ++i) {
     // the start and end of the exposure: range and amplitude (RawAmplitude), the end's those
     // of the start where it sees nothing (selects: unlit pixels compute and are discarded)

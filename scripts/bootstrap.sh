@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing from Debian 12's packages (idempotent), configures and builds.
 # Usage: scripts/bootstrap.sh [build-dir]   (default: build)
+#        scripts/bootstrap.sh --no-build    (the packages only)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${1:-build}
@@ -26,5 +27,6 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
+[[ $build_dir == --no-build ]] && exit 0
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"

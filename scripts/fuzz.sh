@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the readers of untrusted input with clang under AddressSanitizer + UndefinedBehavior-
-# Sanitizer (tests/fuzz, its own build folder), runs their tests, then each libFuzzer target for
+# Sanitizer and libFuzzer's coverage (tests/fuzz, its own build folder; their tests run with the
+# whole suite under the same sanitizers, scripts/sanitize.sh address), then each libFuzzer target for
 # SECONDS (default 60) from its committed seed corpus (tests/fuzz/corpus/<target>, copied: the
-# committed one stays as it is). Exit 1 on a failing test or on any finding; the input that found
+# committed one stays as it is). Exit 1 on any finding; the input that found
 # it is left in the build folder (<target>-crash-...). Usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +21,6 @@ cmake -S tests/fuzz -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=cl
 cmake --build "$build" -j"$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-"$build/vwc_parser_san_tests" --gtest_brief=1
 for target in "${targets[@]}"; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/"$target"/* "$work"/

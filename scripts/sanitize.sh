@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Builds the project's own code under sanitizers in a build folder of its own (VWC_SANITIZE in
 # cmake/CompilerOptions.cmake: -O1 -g1, no benchmarks) and runs tests there:
-#   address: AddressSanitizer + UndefinedBehaviorSanitizer (with LeakSanitizer), in build-asan;
-#            every test binary (all of CTest) unless TARGETs are given;
-#   thread:  ThreadSanitizer, in build-tsan: the tests of the threaded code (core's runtime and
-#            virtual clock, sim's audio sink and `vwc audio`/`vwc run`, eval's runner jobs) of
-#            TARGETs (default vwc_core_tests vwc_sim_tests vwc_eval_gl_tests).
-# A finding fails its test (halt_on_error). tests/lsan.supp and tests/tsan.supp name only libraries
-# that are not built with the sanitizer, never our code.
-# Usage: scripts/sanitize.sh address|thread [TARGET...]
+#   address: AddressSanitizer + UndefinedBehaviorSanitizer (with LeakSanitizer), built with clang
+#            (its ASan + UBSan compile costs about what GCC's -O3 release build does; GCC's about
+#            1.8 times that), in build-asan; every test binary (all of CTest) unless TARGETs are
+#            given;
+#   thread:  ThreadSanitizer, built with GCC, in build-tsan: the tests of the threaded code
+#            (core's runtime and virtual clock, sim's audio sink and `vwc audio`/`vwc run`,
+#            eval's runner jobs) of TARGETs (default vwc_core_tests vwc_sim_tests
+#            vwc_eval_gl_tests).
+# A finding fails its test (scripts/sanitizer_env.sh). Usage: scripts/sanitize.sh address|thread [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:?usage: scripts/sanitize.sh address|thread [TARGET...]}
@@ -19,10 +20,12 @@ case $kind in
   address)
     sanitize=address,undefined
     build=${VWC_ASAN_BUILD:-build-asan}
+    compilers=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)
     ;;
   thread)
     sanitize=thread
     build=${VWC_TSAN_BUILD:-build-tsan}
+    compilers=()
     ((${#targets[@]})) || targets=(vwc_core_tests vwc_sim_tests vwc_eval_gl_tests)
     filter='PointCloudProvider.*:Runtime.*:LockstepDriver.*:VirtualClockRuntime.*:LoopbackSink.*'
     filter+=':LiveSink.*:AudioCommand.*:RunCommand.*:Runner.*'
@@ -35,12 +38,14 @@ esac
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 # the tests are listed at build time (gtest_discover_tests), so the options hold for the build too
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$PWD/tests/tsan.supp:halt_on_error=1}
+source scripts/sanitizer_env.sh
+# a folder configured with another compiler (before the address build moved to clang) starts anew
+if [[ -f $build/CMakeCache.txt ]] && ((${#compilers[@]})) &&
+  ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++' "$build/CMakeCache.txt"; then
+  rm -rf "$build"
+fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DVWC_SANITIZE="$sanitize" -DVWC_BENCHMARKS=OFF \
-  "${launcher[@]}" >/dev/null
+  "${compilers[@]}" "${launcher[@]}" >/dev/null
 # The one exception: Debian's PCL is built as C++14, where Eigen gives its classes an aligned
 # operator new (malloc); our C++20 code deletes them with the standard one. Only the test that
 # compares with pcl::SACSegmentation (whose model PCL's library allocates) meets it: it runs with

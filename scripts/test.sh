@@ -1,24 +1,28 @@
 #!/usr/bin/env bash
-# Builds and runs every test: the evaluation's baseline check on a shortened run (the first 8
-# frames of every scene, and the real recordings of eval/real/; exit 3 on a regression), then
-# GoogleTest through CTest (the GL and audio tests run on OSMesa and OpenAL's loopback device, no
-# GPU or sound card needed), then the core and scenes tests under ASan + UBSan and core's runtime
-# tests under TSan (scripts/sanitize.sh: build-asan, build-tsan, -O1 -g1), then the readers of untrusted input
-# under ASan + UBSan and each of their libFuzzer targets for 10 s (scripts/fuzz.sh; clang and the
-# sanitizer runtimes are required, not optional).
-# Time on a fresh clone without ccache, 2 cores: the last CI took 18.5 min with 20 s a fuzz
-# target; the sanitizer steps add about 7 min (estimated, not measured on a fresh clone: 39
-# translation units under ASan + UBSan at 1.8x and 19 under TSan at 0.9x the compile CPU time of
-# the release build's), the shorter fuzz runs take 50 s off: about 25 min in all. With a warm
-# ccache the whole command took 4 min 4 s here.
+# Builds and runs every test, all of them under sanitizers:
+#  1. the project under AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer), built
+#     with clang in build-asan, and all of CTest there (scripts/sanitize.sh address): GoogleTest
+#     (the GL and audio tests run on OSMesa and OpenAL's loopback device, no GPU or sound card
+#     needed), the window under Xvfb, the Slurm sweep;
+#  2. with its vwc, the evaluation's baseline check on a shortened run (the first 8 frames of
+#     every scene, and the real recordings of eval/real/; exit 3 on a regression, reported last);
+#  4. core's runtime tests under ThreadSanitizer (GCC, build-tsan);
+#  5. the readers of untrusted input under ASan + UBSan and each of their libFuzzer targets for
+#     10 s (scripts/fuzz.sh; clang and the sanitizer runtimes are required, not optional).
+# The release build (build/, GCC -O3) is the main job's (scripts/main.sh); the tests run against
+# the same code compiled by clang at -O1 with every access checked, which costs about as much
+# to compile as the release build and about three times as much to run.
+# Time on a fresh clone without ccache, 2 cores: see README, "Threads and sanitizers".
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/bootstrap.sh build
+scripts/bootstrap.sh --no-build
+source scripts/sanitizer_env.sh
+asan=${VWC_ASAN_BUILD:-build-asan}
+scripts/sanitize.sh address
 baseline=0
-rm -rf build/ci_report  # a report of a vwc before issue 13 lacks the .vwc-output marker
-build/vwc eval --real --frames 8 --baseline eval/baseline_ci.json --report build/ci_report || baseline=$?
-ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
-scripts/sanitize.sh address vwc_core_tests vwc_scenes_tests
+rm -rf "$asan/ci_report"
+"$asan/vwc" eval --real --frames 8 --baseline eval/baseline_ci.json --report "$asan/ci_report" ||
+  baseline=$?
 scripts/sanitize.sh thread vwc_core_tests
 scripts/fuzz.sh 10
 if ((baseline)); then

@@ -285,10 +285,10 @@ std::string KeptParamsText(const Snapshot& s,
   };
   for (const ParamValue& p : s.params)
     if (p.value != p.default_value) add(p.name, p.value);
-  for (const auto& [name, v] : read)
+  for (const auto& kept : read)
     if (std::none_of(s.params.begin(), s.params.end(),
-                     [&name](const ParamValue& p) { return p.name == name; }))
-      add(name, v);
+                     [&kept](const ParamValue& p) { return p.name == kept.first; }))
+      add(kept.first, kept.second);
   return text;
 }
 

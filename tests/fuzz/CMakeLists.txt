@@ -20,7 +20,6 @@ find_package(PCL REQUIRED COMPONENTS common io)
 find_package(OpenCV REQUIRED COMPONENTS core)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(GTest REQUIRED)
 find_package(PNG REQUIRED)
 
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -67,13 +66,3 @@ foreach(target fuzz_scene_yaml fuzz_mesh fuzz_pcd fuzz_json fuzz_cli_numbers)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(${target} PRIVATE vwc_parsers)
 endforeach()
-
-# the parsers' own tests, under the same sanitizers
-add_executable(vwc_parser_san_tests
-  ${VWC_ROOT}/tests/scenes/hostile_input_test.cpp
-  ${VWC_ROOT}/tests/scenes/trajectory_test.cpp
-  ${VWC_ROOT}/tests/scenes/builders_test.cpp
-  ${VWC_ROOT}/tests/eval/json_input_test.cpp
-)
-target_compile_definitions(vwc_parser_san_tests PRIVATE VWC_SOURCE_DIR="${VWC_ROOT}")
-target_link_libraries(vwc_parser_san_tests PRIVATE vwc_parsers GTest::gtest_main)
