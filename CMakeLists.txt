@@ -322,11 +322,19 @@ add_dependencies(vwc_window_tests vwc vwc_window)
 vwc_target_policy(vwc_window_tests)
 add_test(NAME vwc_window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24"
   $<TARGET_FILE:vwc_window_tests>)
-set_tests_properties(vwc_window_tests PROPERTIES LABELS "gl;window" TIMEOUT 300)
+# COST: the two longest tests start first (a fresh clone has no timings for ctest to order by)
+set_tests_properties(vwc_window_tests PROPERTIES LABELS "gl;window" TIMEOUT 300 COST 1000)
+if(VWC_SANITIZE MATCHES "address")
+  # the window draws through Mesa's GLX driver, which leaves blocks that only the code of a library
+  # it unloaded points at; LeakSanitizer cannot name that library (an "unknown module"), so the
+  # window's test runs with the leak check off, ASan and UBSan on (scripts/sanitizer_env.sh)
+  set_property(TEST vwc_window_tests APPEND PROPERTY ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0")
+endif()
 
 # the sharded evaluation on a real Slurm the test starts itself (issue 15): munged, slurmctld and
 # slurmd on loopback, a 4-shard eval, the merge against the unsharded report; it uses both CPUs
 add_test(NAME vwc_slurm_integration
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_integration.sh $<TARGET_FILE:vwc>)
-set_tests_properties(vwc_slurm_integration PROPERTIES LABELS "gl;slurm" TIMEOUT 120
+set_tests_properties(vwc_slurm_integration PROPERTIES LABELS "gl;slurm" TIMEOUT 120 COST 900
   RUN_SERIAL TRUE)
