@@ -12,7 +12,7 @@
 # The release build (build/, GCC -O3) is the main job's (scripts/main.sh); the tests run against
 # the same code compiled by clang at -O1 with every access checked, which costs about as much
 # to compile as the release build and about three times as much to run.
-# Time on a fresh clone without ccache, 2 cores: see README, "Threads and sanitizers".
+# Time on a fresh clone without ccache, 2 cores: 26 min 27 s here (README, "Threads and sanitizers").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh --no-build
