@@ -117,9 +117,10 @@ std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
   std::vector<Eigen::Vector3d> inliers;
   for (int round = 0; round < 3 && plane; ++round) {
     inliers.clear();
+    const Eigen::Vector3d n = plane->head<3>().cast<double>();
+    const double d = (*plane)[3];
     for (const Eigen::Vector3d& g : floor)
-      if (std::abs(plane->head<3>().cast<double>().dot(g) + (*plane)[3]) <= p.floor_band_m)
-        inliers.push_back(g);
+      if (std::abs(n.dot(g) + d) <= p.floor_band_m) inliers.push_back(g);
     plane = LeastSquaresPlane(inliers);
   }
   return plane;
