@@ -284,6 +284,7 @@ Hazard FloorEnd(const Profile& profile, const HazardParams& p) {
     return floor_beyond >= p.resume_min_px;
   };
   FloorReturnModel model;
+  bool resumed = false;  // in a silent stretch whose floor comes back farther out
   for (int b = 0; b < bins; ++b) {
     if (!judged(b)) continue;
     const double seen = unhidden(b);
@@ -302,11 +303,15 @@ Hazard FloorEnd(const Profile& profile, const HazardParams& p) {
     // 2. still floor: as often as predicted (to within a half), and mostly at the floor's height
     if (floor > 0 && floor >= 0.5 * predicted && floor >= p.floor_fraction * (floor + below)) {
       model.Add(centre_m(b), floor, seen);
+      resumed = false;
       continue;
     }
     // 3. a gap: the returns stop where enough should come back, and the floor does not resume
-    if (model.Empty() || predicted * seen < p.min_predicted_returns) continue;
-    if (floor + below > p.gap_return_ratio * predicted || resumes(b + 1)) continue;
+    //    (one silent stretch is judged once, where it starts: a dark rug's few returns and the
+    //    far floor beyond it are not a new gap at the end of the range)
+    if (model.Empty() || resumed || predicted * seen < p.min_predicted_returns) continue;
+    if (floor + below > p.gap_return_ratio * predicted) continue;
+    if ((resumed = resumes(b + 1))) continue;
     Hazard h;
     h.kind = HazardKind::kUnknownGap, h.distance_m = b * p.bin_m;
     h.confidence = 1.0 - (floor + below) / predicted;
@@ -353,7 +358,11 @@ Hazard StepsUp(const Levels& in, const HazardParams& p) {
     const double rise = found[i].height_m - found[steps - 1].height_m;
     if (rise < p.min_step_m) continue;
     if (rise > p.max_step_m) break;
-    if (found[i].nearest_m <= found[steps - 1].nearest_m) continue;
+    // the next tread begins one going farther out (its riser), not level with this one (a box
+    // on a box) nor metres beyond it (clutter behind clutter)
+    const double going = found[i].nearest_m - found[steps - 1].nearest_m;
+    if (going < p.min_going_m) continue;
+    if (going > p.max_going_m) break;
     if (steps >= 2 && std::abs(rise - (found[1].height_m - found[0].height_m)) > p.rise_tolerance_m)
       continue;
     found[steps++] = found[i];

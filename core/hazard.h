@@ -47,6 +47,9 @@ struct HazardParams {
   double min_step_m = 0.1;            // a level surface at least 0.1 m above the plane, and steps
   double max_step_m = 0.25;           //   of at most 0.25 m between levels (a stair's rise)
   double rise_tolerance_m = 0.04;     // the steps of a flight rise alike, to within 4 cm
+  double min_going_m = 0.15;  // and each tread begins 0.15-0.5 m beyond the last (a stair's going,
+  double max_going_m = 0.5;   //   0.22-0.35 m by building codes, with room for the noise of the
+                              //   nearest return)
   double level_bin_m = 0.02;          // height bins of the level search
   double min_level_depth_m = 0.12;    // a level surface runs at least 12 cm away from the user
   int min_level_points = 12;          // and holds this many returns

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <numbers>
 
@@ -31,11 +32,17 @@ Eigen::Matrix3d Tilted(double tilt_deg) {
 }
 
 // A world that varies only ahead of the device: the ground's height (relative to the floor, NaN
-// where nothing is) at a forward distance, and whether a return there comes back.
+// where nothing is) at a forward distance, and whether a pixel's return there comes back.
 struct Corridor {
   std::function<double(double)> ground_m;  // height of the surface at forward distance f
-  std::function<bool(double)> returns = [](double) { return true; };
+  std::function<bool(double, int)> returns = [](double, int) { return true; };  // f, pixel index
 };
+
+// Whether a pixel returns when a surface returns only at `rate`: a fixed pseudo-random choice of
+// pixels (Knuth's multiplicative hash of the pixel index, in thousandths).
+bool Sparse(int pixel, double rate) {
+  return (static_cast<std::uint32_t>(pixel) * 2654435761u) % 1000u < rate * 1000;
+}
 
 // Every pixel's return, marched along its ray in 1 cm steps until it passes under the ground.
 SensorFrame Render(const Corridor& world, double tilt_deg = kTiltDeg) {
@@ -51,7 +58,7 @@ SensorFrame Render(const Corridor& world, double tilt_deg = kTiltDeg) {
         const double f = -t * dir.z(), y = kHeightM + t * dir.y();  // above the floor
         const double g = world.ground_m(f);
         if (std::isnan(g) ? y < -10 : y > g) continue;
-        if (!std::isnan(g) && world.returns(f)) {
+        if (!std::isnan(g) && world.returns(f, v * frame.intrinsics.width_px + u)) {
           const Eigen::Vector3d p = t * ray;
           frame.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1.0f});
         }
@@ -99,7 +106,7 @@ TEST(HazardDetection, ReportsAGapWhenNothingReturnsBeyondTheEdge) {
 
 TEST(HazardDetection, DarkPatchTheFloorResumesAfterIsNoHazard) {
   // no returns from 1.5 to 2.0 m (a black rug), the floor again beyond
-  Corridor rug{[](double) { return 0.0; }, [](double f) { return f < 1.5 || f > 2.0; }};
+  Corridor rug{[](double) { return 0.0; }, [](double f, int) { return f < 1.5 || f > 2.0; }};
   EXPECT_FALSE(DetectHazard(Render(rug), FloorFound()).Present());
 }
 
@@ -112,6 +119,30 @@ TEST(HazardDetection, StairsUpAreAStepUp) {
   const Hazard h = DetectHazard(frame, FloorFound());
   EXPECT_EQ(h.kind, HazardKind::kStepUp);
   EXPECT_NEAR(h.distance_m, 2.0, 0.05);  // the first riser: the nearest return of the first tread
+}
+
+TEST(HazardDetection, ClutterBehindClutterIsNoStairs) {
+  // a flat box 0.11 m high at 1.4-1.9 m, floor, and a crate 0.25 m high from 2.15 m: two raised
+  // levels a stair's rise apart, but the second begins 0.75 m beyond the first, farther than
+  // any stair's going (HazardParams::max_going_m; cluttered_floor's flat_box_1 and crate_2)
+  const SensorFrame frame = Render({[](double f) {
+    if (f >= 1.4 && f < 1.9) return 0.11;
+    if (f >= 2.15 && f < 2.6) return 0.25;
+    return 0.0;
+  }});
+  const Hazard h = DetectHazard(frame, FloorFound());
+  EXPECT_NE(h.kind, HazardKind::kStepUp) << "at " << h.distance_m;
+}
+
+TEST(HazardDetection, DarkRugWithAFaintFloorBeyondIsNoHazard) {
+  // a dark rug from 1.4 m that returns one pixel in 30, and the light floor beyond it from
+  // 2.4 m, too far to return more than one in 12: the floor comes back beyond the silent
+  // stretch, and the stretch is judged once, where it starts, not again at the end of the range
+  Corridor rug{[](double) { return 0.0; }, [](double f, int pixel) {
+                 return f < 1.4 || Sparse(pixel, f < 2.4 ? 1.0 / 30 : 1.0 / 12);
+               }};
+  const Hazard h = DetectHazard(Render(rug), FloorFound());
+  EXPECT_FALSE(h.Present()) << HazardKindName(h.kind) << " at " << h.distance_m;
 }
 
 TEST(HazardDetection, RampIsNoHazard) {
