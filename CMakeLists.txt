@@ -41,6 +41,7 @@ add_library(vwc_core
   core/adaptive_ground.cpp
   core/ground_detection.cpp
   core/plane_model.cpp
+  core/least_squares_plane.cpp
   core/pipeline.cpp
   core/polar_histogram.cpp
   core/warnings.cpp
@@ -51,6 +52,9 @@ add_library(vwc_core
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
 set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# the hazard detector's loops over every ray and return compare both sides of a select: the
+# vectoriser may do that only when no FP operation traps
+set_source_files_properties(core/hazard.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 # multipath's sums over the senders vectorise only when their order may change (deterministic for
 # a build: the same binary gives the same bytes)
 set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS
@@ -262,6 +266,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/runtime_test.cpp
   tests/core/virtual_clock_runtime_test.cpp
   tests/core/plane_fit_test.cpp
+  tests/core/least_squares_plane_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp

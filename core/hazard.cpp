@@ -1,11 +1,11 @@
 #include "core/hazard.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
 
+#include "core/least_squares_plane.h"
 #include "core/warnings.h"
 
 namespace vwc::core {
@@ -15,12 +15,16 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// The unit-z rays of a stride grid over a camera's native image, made once per camera.
-const std::vector<Eigen::Vector3f>& RayGrid(const Intrinsics& K, int stride_px) {
+// The unit-z rays of a stride grid over a camera's native image, made once per camera, by
+// coordinate (x, y, z arrays: the loop over them vectorises).
+struct Rays {
+  std::vector<float> x, y, z;
+};
+const Rays& RayGrid(const Intrinsics& K, int stride_px) {
   struct Cache {
     Intrinsics K;
     int stride_px = 0;
-    std::vector<Eigen::Vector3f> rays;
+    Rays rays;
   };
   thread_local Cache cache;
   const auto same = [&](const Intrinsics& a) {
@@ -29,10 +33,13 @@ const std::vector<Eigen::Vector3f>& RayGrid(const Intrinsics& K, int stride_px) 
            a.k2 == K.k2 && a.k3 == K.k3 && a.p1 == K.p1 && a.p2 == K.p2;
   };
   if (cache.stride_px == stride_px && same(cache.K)) return cache.rays;
-  cache.K = K, cache.stride_px = stride_px, cache.rays.clear();
+  cache.K = K, cache.stride_px = stride_px, cache.rays = {};
   for (int v = stride_px / 2; v < K.height_px; v += stride_px)
-    for (int u = stride_px / 2; u < K.width_px; u += stride_px)
-      cache.rays.push_back(PixelRay(K, Eigen::Vector2d(u, v)).cast<float>());
+    for (int u = stride_px / 2; u < K.width_px; u += stride_px) {
+      const Eigen::Vector3f ray = PixelRay(K, Eigen::Vector2d(u, v)).cast<float>();
+      cache.rays.x.push_back(ray.x()), cache.rays.y.push_back(ray.y());
+      cache.rays.z.push_back(ray.z());
+    }
   return cache.rays;
 }
 
@@ -42,25 +49,36 @@ struct Sector {
   Eigen::Vector3f n;         // plane normal, up
   float d = 0;               // n.p + d = 0: d is the device's height above the plane
   Eigen::Vector2f ahead_xz;  // the heading on the ground, unit (x, z)
-  float cos_half = 1;        // cos of the sector's half width
+  float cos_half_sq = 1;     // cos^2 of the sector's half width
   float range_m = 0, max_slant_m = 0, bin_m = 0.1f;
   int bins = 0;
 
-  // Whether a point at a ground distance lies in the sector ahead.
-  bool Ahead(const Eigen::Vector3f& g, float ground_m) const {
-    return g.x() * ahead_xz.x() + g.z() * ahead_xz.y() >= cos_half * ground_m;
+  // What a ray from the device through a camera point (x, y, z) does, by squares alone (no
+  // division, no root): kOutside when it leaves the sector ahead, kNowhere when it meets the
+  // plane nowhere within the range and the sensor's reach (level or rising, or beyond), else
+  // kMeets. Without branches, so that the loops over every ray and every return vectorise; only
+  // the few in the sector are then binned (BinOf).
+  static constexpr int kOutside = -2, kNowhere = -1, kMeets = 0;
+  int Classify(float x, float y, float z) const {
+    const float gx = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z;  // the gravity frame
+    const float gy = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z;
+    const float gz = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z;
+    // in the sector: within the half width of the heading on the ground
+    const float along = gx * ahead_xz.x() + gz * ahead_xz.y(), ground_sq = gx * gx + gz * gz;
+    const bool ahead = (along >= 0) & (along * along >= cos_half_sq * ground_sq);
+    // it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
+    // nearer than the range on the ground and the sensor's reach in slant
+    const float down = n.x() * gx + n.y() * gy + n.z() * gz, d_sq = d * d;
+    const bool meets = (down < 0) & (ground_sq * d_sq < range_m * range_m * down * down) &
+                       ((ground_sq + gy * gy) * d_sq <= max_slant_m * max_slant_m * down * down);
+    return ahead ? (meets ? kMeets : kNowhere) : kOutside;
   }
-  // The bin where a ray along `dir_g` meets the plane inside the sector, or -1.
-  int BinOf(const Eigen::Vector3f& dir_g, Eigen::Vector3f* meet = nullptr) const {
-    const float down = n.dot(dir_g);
-    if (!(down < 0)) return -1;  // level or rising: it never meets the floor
-    const Eigen::Vector3f e = dir_g * (-d / down);
-    const float ground_m = std::sqrt(e.x() * e.x() + e.z() * e.z());
-    if (!(ground_m < range_m) || e.squaredNorm() > max_slant_m * max_slant_m) return -1;
-    if (!Ahead(e, ground_m)) return -1;
-    if (meet) *meet = e;
-    return static_cast<int>(ground_m / bin_m);
+  // The bin of ground distance where the ray along a point `g` of the gravity frame, `ground_m`
+  // from the device on the ground, meets the plane (one that Classify finds kMeets).
+  int BinOf(const Eigen::Vector3f& g, float ground_m) const {
+    return static_cast<int>(ground_m * (-d / n.dot(g)) / bin_m);
   }
+  static float GroundM(const Eigen::Vector3f& g) { return std::sqrt(g.x() * g.x() + g.z() * g.z()); }
   // The point on the plane at a ground distance and bearing (relative to the heading).
   Eigen::Vector3f OnPlane(double ground_m, double bearing_deg) const {
     const double beta = std::atan2(ahead_xz.y(), ahead_xz.x()) + bearing_deg * kDegToRad;
@@ -75,21 +93,6 @@ struct Sector {
   }
 };
 
-// The least-squares plane of points (the covariance's smallest eigenvector), the normal up.
-std::optional<Eigen::Vector4f> LeastSquaresPlane(const std::vector<Eigen::Vector3d>& points) {
-  if (points.size() < 3) return std::nullopt;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& g : points) sum += g, outer += g * g.transpose();
-  const double n = static_cast<double>(points.size());
-  const Eigen::Vector3d mean = sum / n;
-  const Eigen::Matrix3d cov = outer / n - mean * mean.transpose();
-  Eigen::Vector3d normal =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
-  if (normal.y() < 0) normal = -normal;
-  return Eigen::Vector4f(normal.x(), normal.y(), normal.z(), -normal.dot(mean));
-}
-
 // The floor plane of a method that labels floor without fitting one (v-disparity alone, §5.1),
 // in the gravity frame, the normal up. Its floor holds the feet of obstacles and low clutter
 // (§5.1, Fig. 5.2), which tilt a plain least-squares fit, so the fit is trimmed: it starts level at
@@ -98,32 +101,42 @@ std::optional<Eigen::Vector4f> LeastSquaresPlane(const std::vector<Eigen::Vector
 std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
                                                   const GroundDetectionResult& ground,
                                                   const HazardParams& p) {
-  // 1. the floor points in the gravity frame
+  // 1. the floor points in the gravity frame, every k-th up to max_plane_points of them (a
+  //    plane of thousands of points is as sure as one of all of them)
+  const std::size_t n = std::min(ground.labels.size(), frame.points.size());
+  const auto labelled = static_cast<std::size_t>(
+      std::count(ground.labels.begin(), ground.labels.begin() + n, PointLabel::kFloor));
+  const std::size_t every = std::max<std::size_t>(1, labelled / p.max_plane_points + 1);
   const Eigen::Matrix3f R = ground.R_gl_camera.cast<float>();
-  std::vector<Eigen::Vector3d> floor;
-  for (std::size_t i = 0; i < ground.labels.size() && i < frame.points.size(); ++i) {
+  std::vector<Eigen::Vector3f> floor;
+  std::vector<float> heights;
+  floor.reserve(labelled / every + 1), heights.reserve(labelled / every + 1);
+  for (std::size_t i = 0, skip = 0; i < n; ++i) {
     if (ground.labels[i] != PointLabel::kFloor) continue;
+    if (skip-- > 0) continue;
+    skip = every - 1;
     const PointXYZC& q = frame.points[i];
-    floor.push_back((R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m)).cast<double>());
+    floor.push_back(R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m));
+    heights.push_back(floor.back().y());
   }
   if (floor.size() < 3) return std::nullopt;
   // 2. level, at the median height
-  std::vector<double> heights;
-  for (const Eigen::Vector3d& g : floor) heights.push_back(g.y());
   std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-  std::optional<Eigen::Vector4f> plane =
-      Eigen::Vector4f(0, 1, 0, static_cast<float>(-heights[heights.size() / 2]));
+  Eigen::Vector3d normal(0, 1, 0);
+  double offset = -heights[heights.size() / 2];  // normal . g + offset = 0
   // 3. refitted to the points within the floor band of the last plane
-  std::vector<Eigen::Vector3d> inliers;
-  for (int round = 0; round < 3 && plane; ++round) {
-    inliers.clear();
-    const Eigen::Vector3d n = plane->head<3>().cast<double>();
-    const double d = (*plane)[3];
-    for (const Eigen::Vector3d& g : floor)
-      if (std::abs(n.dot(g) + d) <= p.floor_band_m) inliers.push_back(g);
-    plane = LeastSquaresPlane(inliers);
+  for (int round = 0; round < 3; ++round) {
+    PlaneMoments inliers;
+    for (const Eigen::Vector3f& g : floor) {
+      const Eigen::Vector3d gd = g.cast<double>();
+      if (std::abs(normal.dot(gd) + offset) <= p.floor_band_m) inliers.Add(gd);
+    }
+    if (inliers.Count() < 3) return std::nullopt;
+    const PlaneFit fit = inliers.Fit();
+    normal = fit.normal.y() < 0 ? Eigen::Vector3d(-fit.normal) : fit.normal;
+    offset = -normal.dot(fit.centroid);
   }
-  return plane;
+  return Eigen::Vector4f(normal.x(), normal.y(), normal.z(), offset);
 }
 
 std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionResult& ground,
@@ -139,12 +152,14 @@ std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionRe
   // the heading of the optical axis, as the CPH and the tactile module take it (§3.3.2)
   const Eigen::Vector3d forward = ground.R_gl_camera.col(2);
   if (!std::isfinite(HeadingDeg(forward))) return std::nullopt;
+  // the device above its floor
+  if (!(plane[3] > 0)) return std::nullopt;
   Sector s;
   s.R = ground.R_gl_camera.cast<float>();
   s.n = plane.head<3>();
   s.d = plane[3];
   s.ahead_xz = Eigen::Vector2f(forward.x(), forward.z()).normalized();
-  s.cos_half = static_cast<float>(std::cos(p.sector_half_width_deg * kDegToRad));
+  s.cos_half_sq = static_cast<float>(std::pow(std::cos(p.sector_half_width_deg * kDegToRad), 2));
   s.range_m = static_cast<float>(p.range_m),
   s.max_slant_m = static_cast<float>(p.max_slant_range_m);
   s.bin_m = static_cast<float>(p.bin_m);
@@ -194,31 +209,42 @@ Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardPa
   out.below_bearing_sum.assign(s.bins, 0.0), out.below_depth_sum.assign(s.bins, 0.0);
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
-  for (const Eigen::Vector3f& ray : RayGrid(frame.intrinsics, p.ray_stride_px)) {
-    const int b = s.BinOf(s.R * ray);
-    if (b >= 0) c.expected[b] += weight;
+  const Rays& rays = RayGrid(frame.intrinsics, p.ray_stride_px);
+  std::vector<int> what(rays.x.size());
+  for (std::size_t i = 0; i < what.size(); ++i)
+    what[i] = s.Classify(rays.x[i], rays.y[i], rays.z[i]);
+  for (std::size_t i = 0; i < what.size(); ++i) {
+    if (what[i] != Sector::kMeets) continue;
+    const Eigen::Vector3f g = s.R * Eigen::Vector3f(rays.x[i], rays.y[i], rays.z[i]);
+    c.expected[s.BinOf(g, Sector::GroundM(g))] += weight;
   }
-  // 2. every return, once: by where its own ray meets the plane and how far it lies from the
-  //    plane, and, when raised, by its height for the step search
+  // 2. every return, once: whether its own ray meets the plane in the sector (first for all of
+  //    them; an organized grid's holes are NaN and outside), then, for those in the sector,
+  //    where, and how far it lies from the plane, and, when raised, its height for the step search
+  const std::vector<PointXYZC>& q = frame.points;
+  what.resize(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const bool valid = q[i].z_m > 0;
+    const int w = s.Classify(q[i].x_m, q[i].y_m, q[i].z_m);
+    what[i] = valid ? w : Sector::kOutside;
+  }
   const float band = static_cast<float>(p.floor_band_m);
-  Eigen::Vector3f meet;
-  for (const PointXYZC& q : frame.points) {
-    if (!(q.z_m > 0)) continue;  // an organized grid's holes are NaN
-    const Eigen::Vector3f g = s.R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m);
+  for (std::size_t i = 0; i < q.size(); ++i) {
     // outside the sector (most returns): neither in the profile nor in the step search
-    const float ground_m = std::sqrt(g.x() * g.x() + g.z() * g.z());
-    if (!s.Ahead(g, ground_m)) continue;
+    if (what[i] == Sector::kOutside) continue;
+    const Eigen::Vector3f g = s.R * Eigen::Vector3f(q[i].x_m, q[i].y_m, q[i].z_m);
+    const float ground_m = Sector::GroundM(g);
     const float h = s.n.dot(g) + s.d;  // height above the plane
     AddRaised(h, ground_m, s, p, out.levels);
-    const int b = s.BinOf(g, &meet);
-    if (b < 0) continue;
+    if (what[i] != Sector::kMeets) continue;
+    const int b = s.BinOf(g, ground_m);
     if (h > band) {
       c.above[b] += 1;
     } else if (h >= -band) {
       c.floor[b] += 1;
     } else {
       c.below[b] += 1;
-      out.below_bearing_sum[b] += s.RelativeDeg(meet);
+      out.below_bearing_sum[b] += s.RelativeDeg(g);  // its ray's bearing, where it meets the plane
       out.below_depth_sum[b] += -h;
     }
   }

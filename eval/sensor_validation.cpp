@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/least_squares_plane.h"
 #include "eval/metrics.h"
 #include "renderer/simulator.h"
 #include "scenes/scene_file.h"
@@ -46,18 +47,12 @@ std::vector<Eigen::Vector3d> PixelRays(const core::Intrinsics& K) {
   return rays;
 }
 
-// Least-squares plane through points: the centroid and the covariance's smallest eigenvector.
+// Least-squares plane through points (core::FitPlane), the normal from the camera towards it.
 Plane FitPlane(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : points) centroid += p;
-  centroid /= static_cast<double>(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) covariance += (p - centroid) * (p - centroid).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  const core::PlaneFit fit = core::FitPlane(points);
   Plane plane;
-  plane.normal = solver.eigenvectors().col(0);
-  plane.offset_m = plane.normal.dot(centroid);
-  // the normal points from the camera towards the plane
+  plane.normal = fit.normal;
+  plane.offset_m = plane.normal.dot(fit.centroid);
   if (plane.offset_m < 0) {
     plane.normal = -plane.normal;
     plane.offset_m = -plane.offset_m;

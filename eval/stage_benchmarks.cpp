@@ -126,6 +126,28 @@ void BM_PolarHistogram(benchmark::State& state) {
 }
 BENCHMARK(BM_PolarHistogram)->Unit(benchmark::kMicrosecond);
 
+// The drop-off and stairs detector alone (beyond the thesis, core/hazard.h), on each frame's
+// ground result from the method (the v-disparity method's trimmed plane fit is its own cost).
+void BM_DetectHazard(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  const core::PipelineParams p = Params(static_cast<core::Method>(state.range(0)));
+  state.SetLabel(std::string(core::MethodName(p.ground.method)));
+  std::vector<core::GroundDetectionResult> grounds;
+  for (const renderer::SimFrame& frame : f.frames)
+    grounds.push_back(core::DetectGround(frame.frame, p.ground));
+  int i = 0;
+  for (auto _ : state) {
+    const int k = i++ % kFrames;
+    benchmark::DoNotOptimize(core::DetectHazard(f.frames[k].frame, grounds[k], p.hazard));
+  }
+}
+BENCHMARK(BM_DetectHazard)
+    ->Arg(static_cast<int>(core::Method::kCombined))
+    ->Arg(static_cast<int>(core::Method::kVDisparity))
+    ->Arg(static_cast<int>(core::Method::kRansac))
+    ->Arg(static_cast<int>(core::Method::kAdaptive))
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace vwc::eval
 
