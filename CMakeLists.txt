@@ -52,9 +52,10 @@ add_library(vwc_core
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
 set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# the hazard detector's loops over every ray and return compare both sides of a select: the
-# vectoriser may do that only when no FP operation traps
-set_source_files_properties(core/hazard.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+# the hazard detector's loops over every ray and return compute both sides of a select (a ray's
+# division and root where it meets no floor included): vectorised only when no FP operation traps
+set_source_files_properties(core/hazard.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math")
 # multipath's sums over the senders vectorise only when their order may change (deterministic for
 # a build: the same binary gives the same bytes)
 set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS

@@ -53,13 +53,14 @@ struct Sector {
   float range_m = 0, max_slant_m = 0, bin_m = 0.1f;
   int bins = 0;
 
-  // What a ray from the device through a camera point (x, y, z) does, by squares alone (no
-  // division, no root): kOutside when it leaves the sector ahead, kNowhere when it meets the
-  // plane nowhere within the range and the sensor's reach (level or rising, or beyond), else
-  // kMeets. Without branches, so that the loops over every ray and every return vectorise; only
-  // the few in the sector are then binned (BinOf).
-  static constexpr int kOutside = -2, kNowhere = -1, kMeets = 0;
-  int Classify(float x, float y, float z) const {
+  // Where a ray from the device through a camera point (x, y, z) meets the plane: the bin of
+  // ground distance, or kOutside when the ray leaves the sector ahead, or kNowhere when it meets
+  // the plane nowhere within the range and the sensor's reach (level or rising, or beyond).
+  // Without branches (both sides of each select computed), so that the loops over every ray and
+  // every return vectorise; `ground_m` and `height_m` receive the point's own ground distance
+  // and height above the plane.
+  static constexpr int kOutside = -2, kNowhere = -1;
+  int BinOf(float x, float y, float z, float& ground_m, float& height_m) const {
     const float gx = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z;  // the gravity frame
     const float gy = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z;
     const float gz = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z;
@@ -68,17 +69,16 @@ struct Sector {
     const bool ahead = (along >= 0) & (along * along >= cos_half_sq * ground_sq);
     // it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
     // nearer than the range on the ground and the sensor's reach in slant
-    const float down = n.x() * gx + n.y() * gy + n.z() * gz, d_sq = d * d;
-    const bool meets = (down < 0) & (ground_sq * d_sq < range_m * range_m * down * down) &
-                       ((ground_sq + gy * gy) * d_sq <= max_slant_m * max_slant_m * down * down);
-    return ahead ? (meets ? kMeets : kNowhere) : kOutside;
+    const float down = n.x() * gx + n.y() * gy + n.z() * gz, t = -d / down;
+    ground_m = std::sqrt(ground_sq), height_m = down + d;
+    const float meet_ground_m = ground_m * t;
+    const bool meets = (down < 0) & (meet_ground_m < range_m) &
+                       ((ground_sq + gy * gy) * t * t <= max_slant_m * max_slant_m);
+    float bin = meet_ground_m / bin_m;
+    bin = meets ? bin : static_cast<float>(kNowhere);
+    bin = ahead ? bin : static_cast<float>(kOutside);
+    return static_cast<int>(bin);
   }
-  // The bin of ground distance where the ray along a point `g` of the gravity frame, `ground_m`
-  // from the device on the ground, meets the plane (one that Classify finds kMeets).
-  int BinOf(const Eigen::Vector3f& g, float ground_m) const {
-    return static_cast<int>(ground_m * (-d / n.dot(g)) / bin_m);
-  }
-  static float GroundM(const Eigen::Vector3f& g) { return std::sqrt(g.x() * g.x() + g.z() * g.z()); }
   // The point on the plane at a ground distance and bearing (relative to the heading).
   Eigen::Vector3f OnPlane(double ground_m, double bearing_deg) const {
     const double beta = std::atan2(ahead_xz.y(), ahead_xz.x()) + bearing_deg * kDegToRad;
@@ -101,25 +101,23 @@ struct Sector {
 std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
                                                   const GroundDetectionResult& ground,
                                                   const HazardParams& p) {
-  // 1. the floor points in the gravity frame, every k-th up to max_plane_points of them (a
-  //    plane of thousands of points is as sure as one of all of them)
-  const std::size_t n = std::min(ground.labels.size(), frame.points.size());
-  const auto labelled = static_cast<std::size_t>(
-      std::count(ground.labels.begin(), ground.labels.begin() + n, PointLabel::kFloor));
-  const std::size_t every = std::max<std::size_t>(1, labelled / p.max_plane_points + 1);
+  // 1. the floor points in the gravity frame; every k-th of them when there are more than
+  //    max_plane_points (a plane of thousands of points is as sure as one of all of them)
   const Eigen::Matrix3f R = ground.R_gl_camera.cast<float>();
+  const std::size_t n = std::min(ground.labels.size(), frame.points.size());
   std::vector<Eigen::Vector3f> floor;
-  std::vector<float> heights;
-  floor.reserve(labelled / every + 1), heights.reserve(labelled / every + 1);
-  for (std::size_t i = 0, skip = 0; i < n; ++i) {
-    if (ground.labels[i] != PointLabel::kFloor) continue;
-    if (skip-- > 0) continue;
-    skip = every - 1;
-    const PointXYZC& q = frame.points[i];
-    floor.push_back(R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m));
-    heights.push_back(floor.back().y());
-  }
+  floor.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (ground.labels[i] == PointLabel::kFloor) {
+      const PointXYZC& q = frame.points[i];
+      floor.push_back(R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m));
+    }
+  const std::size_t every = floor.size() / p.max_plane_points + 1;
+  for (std::size_t i = 0; i * every < floor.size(); ++i) floor[i] = floor[i * every];
+  floor.resize((floor.size() + every - 1) / every);
   if (floor.size() < 3) return std::nullopt;
+  std::vector<float> heights(floor.size());
+  for (std::size_t i = 0; i < floor.size(); ++i) heights[i] = floor[i].y();
   // 2. level, at the median height
   std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
   Eigen::Vector3d normal(0, 1, 0);
@@ -127,10 +125,10 @@ std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
   // 3. refitted to the points within the floor band of the last plane
   for (int round = 0; round < 3; ++round) {
     PlaneMoments inliers;
-    for (const Eigen::Vector3f& g : floor) {
-      const Eigen::Vector3d gd = g.cast<double>();
-      if (std::abs(normal.dot(gd) + offset) <= p.floor_band_m) inliers.Add(gd);
-    }
+    const Eigen::Vector3f nf = normal.cast<float>();
+    const float df = static_cast<float>(offset), band = static_cast<float>(p.floor_band_m);
+    for (const Eigen::Vector3f& g : floor)
+      if (std::abs(nf.dot(g) + df) <= band) inliers.Add(g.cast<double>());
     if (inliers.Count() < 3) return std::nullopt;
     const PlaneFit fit = inliers.Fit();
     normal = fit.normal.y() < 0 ? Eigen::Vector3d(-fit.normal) : fit.normal;
@@ -210,40 +208,37 @@ Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardPa
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
   const Rays& rays = RayGrid(frame.intrinsics, p.ray_stride_px);
-  std::vector<int> what(rays.x.size());
-  for (std::size_t i = 0; i < what.size(); ++i)
-    what[i] = s.Classify(rays.x[i], rays.y[i], rays.z[i]);
-  for (std::size_t i = 0; i < what.size(); ++i) {
-    if (what[i] != Sector::kMeets) continue;
-    const Eigen::Vector3f g = s.R * Eigen::Vector3f(rays.x[i], rays.y[i], rays.z[i]);
-    c.expected[s.BinOf(g, Sector::GroundM(g))] += weight;
-  }
-  // 2. every return, once: whether its own ray meets the plane in the sector (first for all of
-  //    them; an organized grid's holes are NaN and outside), then, for those in the sector,
-  //    where, and how far it lies from the plane, and, when raised, its height for the step search
+  std::vector<int> bin(rays.x.size());
+  std::vector<float> ground_m(rays.x.size()), height_m(rays.x.size());
+  for (std::size_t i = 0; i < bin.size(); ++i)
+    bin[i] = s.BinOf(rays.x[i], rays.y[i], rays.z[i], ground_m[i], height_m[i]);
+  for (const int b : bin)
+    if (b >= 0) c.expected[b] += weight;
+  // 2. every return, once: where its own ray meets the plane in the sector (first for all of
+  //    them; an organized grid's holes are NaN and outside), then, for those in the sector, how
+  //    far it lies from the plane, and, when raised, its height for the step search
   const std::vector<PointXYZC>& q = frame.points;
-  what.resize(q.size());
+  bin.resize(q.size()), ground_m.resize(q.size()), height_m.resize(q.size());
   for (std::size_t i = 0; i < q.size(); ++i) {
     const bool valid = q[i].z_m > 0;
-    const int w = s.Classify(q[i].x_m, q[i].y_m, q[i].z_m);
-    what[i] = valid ? w : Sector::kOutside;
+    const int b = s.BinOf(q[i].x_m, q[i].y_m, q[i].z_m, ground_m[i], height_m[i]);
+    bin[i] = valid ? b : Sector::kOutside;
   }
   const float band = static_cast<float>(p.floor_band_m);
   for (std::size_t i = 0; i < q.size(); ++i) {
     // outside the sector (most returns): neither in the profile nor in the step search
-    if (what[i] == Sector::kOutside) continue;
-    const Eigen::Vector3f g = s.R * Eigen::Vector3f(q[i].x_m, q[i].y_m, q[i].z_m);
-    const float ground_m = Sector::GroundM(g);
-    const float h = s.n.dot(g) + s.d;  // height above the plane
-    AddRaised(h, ground_m, s, p, out.levels);
-    if (what[i] != Sector::kMeets) continue;
-    const int b = s.BinOf(g, ground_m);
+    if (bin[i] == Sector::kOutside) continue;
+    const float h = height_m[i];
+    AddRaised(h, ground_m[i], s, p, out.levels);
+    const int b = bin[i];
+    if (b < 0) continue;
     if (h > band) {
       c.above[b] += 1;
     } else if (h >= -band) {
       c.floor[b] += 1;
     } else {
       c.below[b] += 1;
+      const Eigen::Vector3f g = s.R * Eigen::Vector3f(q[i].x_m, q[i].y_m, q[i].z_m);
       out.below_bearing_sum[b] += s.RelativeDeg(g);  // its ray's bearing, where it meets the plane
       out.below_depth_sum[b] += -h;
     }
