@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <optional>
 
 #include "core/least_squares_plane.h"
@@ -165,22 +166,29 @@ std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionRe
   return s;
 }
 
-// The returns above the plane in the sector by height, for the level search of StepsUp.
+// The returns above the plane in the sector by height, for the level search of StepsUp, and by
+// ground distance and height, for the riser search of RisersUp.
 struct Levels {
   double top_m = 0;  // up to the fourth step
   std::vector<int> count;
   std::vector<float> nearest_m, farthest_m;  // ground distances of each height bin's returns
+  int columns = 0;                           // riser_bin_m columns of ground distance
+  std::vector<int> cells;                    // columns x height bins
 
-  explicit Levels(const HazardParams& p)
+  Levels(const HazardParams& p, double range_m)
       : top_m(p.min_step_m + 4 * p.max_step_m),
         count(static_cast<int>(std::ceil(top_m / p.level_bin_m)), 0),
         nearest_m(count.size(), 1e9f),
-        farthest_m(count.size(), -1e9f) {}
+        farthest_m(count.size(), -1e9f),
+        columns(static_cast<int>(std::ceil(range_m / p.riser_bin_m))),
+        cells(static_cast<std::size_t>(columns) * count.size(), 0) {}
   void Add(float height_m, float ground_m, const HazardParams& p) {
     const int k = static_cast<int>(height_m / p.level_bin_m);
     ++count[k];
     nearest_m[k] = std::min(nearest_m[k], ground_m);
     farthest_m[k] = std::max(farthest_m[k], ground_m);
+    const int column = std::min(columns - 1, static_cast<int>(ground_m / p.riser_bin_m));
+    ++cells[static_cast<std::size_t>(column) * count.size() + k];
   }
 };
 
@@ -201,7 +209,7 @@ void AddRaised(float height_m, float ground_m, const Sector& s, const HazardPara
 }
 
 Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardParams& p) {
-  Profile out{{}, {}, {}, Levels(p)};
+  Profile out{{}, {}, {}, Levels(p, s.range_m)};
   FloorProfile& c = out.counts;
   for (auto* v : {&c.expected, &c.floor, &c.below, &c.above}) v->assign(s.bins, 0.0);
   out.below_bearing_sum.assign(s.bins, 0.0), out.below_depth_sum.assign(s.bins, 0.0);
@@ -397,6 +405,80 @@ Hazard StepsUp(const Levels& in, const HazardParams& p) {
   return h;
 }
 
+// A riser: a face of raised returns at one ground distance, from `low_m` to `top_m` high.
+struct Riser {
+  double ground_m, low_m, top_m;
+};
+
+// The risers in the sector: runs of ground-distance columns whose returns spread over a step's
+// height (a tread's returns lie at one height), from the 10th to the 90th percentile.
+std::vector<Riser> FindRisers(const Levels& in, const HazardParams& p) {
+  const std::size_t heights = in.count.size();
+  std::vector<Riser> risers;
+  bool open = false;  // the last column was part of the last riser
+  for (int c = 0; c < in.columns; ++c) {
+    const int* cell = in.cells.data() + static_cast<std::size_t>(c) * heights;
+    const int n = std::accumulate(cell, cell + heights, 0);
+    // 1. the column's 10th and 90th percentile heights
+    double low_m = 0, top_m = 0;
+    for (int k = 0, seen = 0; k < static_cast<int>(heights); ++k) {
+      if (seen <= n / 10 && seen + cell[k] > n / 10) low_m = (k + 0.5) * p.level_bin_m;
+      if (seen <= 9 * n / 10 && seen + cell[k] > 9 * n / 10) top_m = (k + 0.5) * p.level_bin_m;
+      seen += cell[k];
+    }
+    // 2. a face: enough returns spread over most of a step's height
+    const bool face = n >= p.min_level_points && top_m - low_m >= 0.6 * p.min_step_m;
+    if (!face) {
+      open = false;
+      continue;
+    }
+    // 3. one riser over adjacent columns (the sensor's noise spreads a face over a few)
+    const double ground_m = (c + 0.5) * p.riser_bin_m;
+    if (open) {
+      risers.back().low_m = std::min(risers.back().low_m, low_m);
+      risers.back().top_m = std::max(risers.back().top_m, top_m);
+    } else {
+      risers.push_back({ground_m, low_m, top_m});
+    }
+    open = true;
+  }
+  return risers;
+}
+
+// Stairs up by their risers, the jumps of the v-disparity map's step pattern (Figs. 5.8, 5.10):
+// seen from afar a riser returns more than the tread above it, and the faces hide the valleys the
+// level search needs. The first riser rises from the floor, each next one from the top of the
+// last, a stair's going farther out and by the same rise.
+Hazard RisersUp(const Levels& in, const HazardParams& p) {
+  const std::vector<Riser> risers = FindRisers(in, p);
+  for (std::size_t first = 0; first < risers.size(); ++first) {
+    // 1. the first riser: from the floor band, one step high
+    const Riser& r0 = risers[first];
+    if (r0.low_m > p.floor_band_m + p.rise_tolerance_m || r0.top_m < p.min_step_m ||
+        r0.top_m > p.max_step_m + p.floor_band_m)
+      continue;
+    // 2. the next ones: from the last top, a step higher, a going farther, rising alike
+    int steps = 1;
+    const Riser* last = &r0;
+    for (std::size_t i = first + 1; i < risers.size(); ++i) {
+      const Riser& r = risers[i];
+      const double going = r.ground_m - last->ground_m, rise = r.top_m - last->top_m;
+      if (going > p.max_going_m) break;
+      if (going < p.min_going_m || std::abs(r.low_m - last->top_m) > p.rise_tolerance_m) continue;
+      if (rise < p.min_step_m || rise > p.max_step_m) continue;
+      if (std::abs(rise - r0.top_m) > p.rise_tolerance_m) continue;  // the floor's rise too
+      ++steps, last = &r;
+    }
+    if (steps < 2) continue;
+    Hazard h;
+    h.kind = HazardKind::kStepUp;
+    h.distance_m = r0.ground_m - 0.5 * p.riser_bin_m;  // the column's near side
+    h.confidence = std::min(1.0, (steps + 1) / 3.0);
+    return h;
+  }
+  return {};
+}
+
 }  // namespace
 
 Hazard DetectHazard(const SensorFrame& frame, const GroundDetectionResult& ground,
@@ -408,8 +490,11 @@ Hazard DetectHazard(const SensorFrame& frame, const GroundDetectionResult& groun
   const Profile measured = MeasureProfile(frame, *sector, params);
   if (profile) *profile = measured.counts;
   const Hazard end = FloorEnd(measured, params);
-  // 2. stairs up
-  const Hazard steps = StepsUp(measured.levels, params);
+  // 2. stairs up: by their treads' levels, or by their risers
+  Hazard steps = StepsUp(measured.levels, params);
+  const Hazard risers = RisersUp(measured.levels, params);
+  if (risers.Present() && (!steps.Present() || risers.distance_m < steps.distance_m))
+    steps = risers;
   // the nearer of the two, if it is confident enough
   Hazard nearest = end;
   if (steps.Present() && (!end.Present() || steps.distance_m < end.distance_m)) nearest = steps;

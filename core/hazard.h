@@ -51,6 +51,7 @@ struct HazardParams {
   double max_going_m = 0.5;   //   0.22-0.35 m by building codes, with room for the noise of the
                               //   nearest return)
   double level_bin_m = 0.02;          // height bins of the level search
+  double riser_bin_m = 0.05;          // ground-distance columns of the riser search
   double min_level_depth_m = 0.12;    // a level surface runs at least 12 cm away from the user
   int min_level_points = 12;          // and holds this many returns
   double min_confidence = 0.5;        // a hazard is reported from this confidence on

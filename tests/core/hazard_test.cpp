@@ -121,6 +121,21 @@ TEST(HazardDetection, StairsUpAreAStepUp) {
   EXPECT_NEAR(h.distance_m, 2.0, 0.05);  // the first riser: the nearest return of the first tread
 }
 
+TEST(HazardDetection, StairsUpFarAheadAreAStepUpByTheirRisers) {
+  // the library's steps (0.17 x 0.28 m) from 2.3 m ahead, seen as from afar: the risers face the
+  // sensor and return, the treads' grazing light one pixel in 50, too few for their levels
+  const auto height = [](double f) {
+    return f < 2.3 ? 0.0 : 0.17 * std::min(6.0, 1 + std::floor((f - 2.3) / 0.28));
+  };
+  const auto riser = [](double f) {  // within 2 cm beyond a step's edge: its riser
+    return f >= 2.3 && std::fmod(f - 2.3, 0.28) < 0.02;
+  };
+  Corridor stairs{height, [&](double f, int pixel) { return riser(f) || Sparse(pixel, 0.02); }};
+  const Hazard h = DetectHazard(Render(stairs), FloorFound());
+  EXPECT_EQ(h.kind, HazardKind::kStepUp);
+  EXPECT_NEAR(h.distance_m, 2.3, 0.05);  // the first riser, to one riser column (riser_bin_m)
+}
+
 TEST(HazardDetection, ClutterBehindClutterIsNoStairs) {
   // a flat box 0.11 m high at 1.4-1.9 m, floor, and a crate 0.25 m high from 2.15 m: two raised
   // levels a stair's rise apart, but the second begins 0.75 m beyond the first, farther than
