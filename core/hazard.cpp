@@ -174,6 +174,7 @@ struct Levels {
   std::vector<float> nearest_m, farthest_m;  // ground distances of each height bin's returns
   int columns = 0;                           // riser_bin_m columns of ground distance
   std::vector<int> cells;                    // columns x height bins
+  float per_level_bin = 0, per_riser_bin = 0;  // 1 / the bin sizes (a product per return)
 
   Levels(const HazardParams& p, double range_m)
       : top_m(p.min_step_m + 4 * p.max_step_m),
@@ -181,13 +182,16 @@ struct Levels {
         nearest_m(count.size(), 1e9f),
         farthest_m(count.size(), -1e9f),
         columns(static_cast<int>(std::ceil(range_m / p.riser_bin_m))),
-        cells(static_cast<std::size_t>(columns) * count.size(), 0) {}
-  void Add(float height_m, float ground_m, const HazardParams& p) {
-    const int k = static_cast<int>(height_m / p.level_bin_m);
+        cells(static_cast<std::size_t>(columns) * count.size(), 0),
+        per_level_bin(static_cast<float>(1 / p.level_bin_m)),
+        per_riser_bin(static_cast<float>(1 / p.riser_bin_m)) {}
+  void Add(float height_m, float ground_m) {
+    const int k = std::min(static_cast<int>(count.size()) - 1,
+                           static_cast<int>(height_m * per_level_bin));
     ++count[k];
     nearest_m[k] = std::min(nearest_m[k], ground_m);
     farthest_m[k] = std::max(farthest_m[k], ground_m);
-    const int column = std::min(columns - 1, static_cast<int>(ground_m / p.riser_bin_m));
+    const int column = std::min(columns - 1, static_cast<int>(ground_m * per_riser_bin));
     ++cells[static_cast<std::size_t>(column) * count.size() + k];
   }
 };
@@ -205,7 +209,7 @@ struct Profile {
 void AddRaised(float height_m, float ground_m, const Sector& s, const HazardParams& p,
                Levels& levels) {
   if (!(height_m > p.floor_band_m) || height_m >= levels.top_m || ground_m > s.range_m) return;
-  levels.Add(height_m, ground_m, p);
+  levels.Add(height_m, ground_m);
 }
 
 Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardParams& p) {
@@ -419,6 +423,10 @@ std::vector<Riser> FindRisers(const Levels& in, const HazardParams& p) {
   for (int c = 0; c < in.columns; ++c) {
     const int* cell = in.cells.data() + static_cast<std::size_t>(c) * heights;
     const int n = std::accumulate(cell, cell + heights, 0);
+    if (n < p.min_level_points) {  // too few returns for a face (most columns: none)
+      open = false;
+      continue;
+    }
     // 1. the column's 10th and 90th percentile heights
     double low_m = 0, top_m = 0;
     for (int k = 0, seen = 0; k < static_cast<int>(heights); ++k) {
@@ -427,7 +435,7 @@ std::vector<Riser> FindRisers(const Levels& in, const HazardParams& p) {
       seen += cell[k];
     }
     // 2. a face: enough returns spread over most of a step's height
-    const bool face = n >= p.min_level_points && top_m - low_m >= 0.6 * p.min_step_m;
+    const bool face = top_m - low_m >= 0.6 * p.min_step_m;
     if (!face) {
       open = false;
       continue;
