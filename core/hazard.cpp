@@ -65,9 +65,10 @@ struct Sector {
     const float gx = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z;  // the gravity frame
     const float gy = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z;
     const float gz = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z;
-    // in the sector: within the half width of the heading on the ground
+    // in the sector: in front of the camera (an organized grid's holes are NaN), within the half
+    // width of the heading on the ground
     const float along = gx * ahead_xz.x() + gz * ahead_xz.y(), ground_sq = gx * gx + gz * gz;
-    const bool ahead = (along >= 0) & (along * along >= cos_half_sq * ground_sq);
+    const bool ahead = (z > 0) & (along >= 0) & (along * along >= cos_half_sq * ground_sq);
     // it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
     // nearer than the range on the ground and the sensor's reach in slant
     const float down = n.x() * gx + n.y() * gy + n.z() * gz, t = -d / down;
@@ -75,7 +76,7 @@ struct Sector {
     const float meet_ground_m = ground_m * t;
     const bool meets = (down < 0) & (meet_ground_m < range_m) &
                        ((ground_sq + gy * gy) * t * t <= max_slant_m * max_slant_m);
-    float bin = meet_ground_m / bin_m;
+    float bin = std::min(meet_ground_m / bin_m, static_cast<float>(bins - 1));  // float rounding
     bin = meets ? bin : static_cast<float>(kNowhere);
     bin = ahead ? bin : static_cast<float>(kOutside);
     return static_cast<int>(bin);
@@ -93,6 +94,36 @@ struct Sector {
     return std::remainder((beta - ahead) * kRadToDeg, 360.0);
   }
 };
+
+// GCC's clones of a function for AVX2 (eight lanes), chosen at load time where the CPU has it;
+// not under a sanitizer, whose run time is not ready when the loader picks a clone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define VWC_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VWC_AVX2_CLONES
+#endif
+
+// Per ray or return: its bin where it meets the plane, its ground distance and its height
+// (Sector::BinOf).
+struct Bins {
+  std::vector<int> bin;
+  std::vector<float> ground_m, height_m;
+  explicit Bins(std::size_t n) : bin(n), ground_m(n), height_m(n) {}
+};
+
+// The bins of every ray of the grid, and of every return: the two loops that take most of the
+// detector's time. The sector is copied, so that the stores cannot alias it.
+VWC_AVX2_CLONES void BinRays(const Sector& sector, const Rays& rays, Bins& out) {
+  const Sector s = sector;
+  for (std::size_t i = 0; i < out.bin.size(); ++i)
+    out.bin[i] = s.BinOf(rays.x[i], rays.y[i], rays.z[i], out.ground_m[i], out.height_m[i]);
+}
+VWC_AVX2_CLONES void BinReturns(const Sector& sector, const std::vector<PointXYZC>& q, Bins& out) {
+  const Sector s = sector;
+  for (std::size_t i = 0; i < out.bin.size(); ++i)
+    out.bin[i] = s.BinOf(q[i].x_m, q[i].y_m, q[i].z_m, out.ground_m[i], out.height_m[i]);
+}
 
 // The floor plane of a method that labels floor without fitting one (v-disparity alone, §5.1),
 // in the gravity frame, the normal up. Its floor holds the feet of obstacles and low clutter
@@ -220,29 +251,23 @@ Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardPa
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
   const Rays& rays = RayGrid(frame.intrinsics, p.ray_stride_px);
-  std::vector<int> bin(rays.x.size());
-  std::vector<float> ground_m(rays.x.size()), height_m(rays.x.size());
-  for (std::size_t i = 0; i < bin.size(); ++i)
-    bin[i] = s.BinOf(rays.x[i], rays.y[i], rays.z[i], ground_m[i], height_m[i]);
-  for (const int b : bin)
+  Bins grid(rays.x.size());
+  BinRays(s, rays, grid);
+  for (const int b : grid.bin)
     if (b >= 0) c.expected[b] += weight;
   // 2. every return, once: where its own ray meets the plane in the sector (first for all of
-  //    them; an organized grid's holes are NaN and outside), then, for those in the sector, how
-  //    far it lies from the plane, and, when raised, its height for the step search
+  //    them), then, for those in the sector, how far it lies from the plane, and, when raised,
+  //    its height for the step search
   const std::vector<PointXYZC>& q = frame.points;
-  bin.resize(q.size()), ground_m.resize(q.size()), height_m.resize(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const bool valid = q[i].z_m > 0;
-    const int b = s.BinOf(q[i].x_m, q[i].y_m, q[i].z_m, ground_m[i], height_m[i]);
-    bin[i] = valid ? b : Sector::kOutside;
-  }
+  Bins returns(q.size());
+  BinReturns(s, q, returns);
   const float band = static_cast<float>(p.floor_band_m);
   for (std::size_t i = 0; i < q.size(); ++i) {
     // outside the sector (most returns): neither in the profile nor in the step search
-    if (bin[i] == Sector::kOutside) continue;
-    const float h = height_m[i];
-    AddRaised(h, ground_m[i], s, p, out.levels);
-    const int b = bin[i];
+    if (returns.bin[i] == Sector::kOutside) continue;
+    const float h = returns.height_m[i];
+    AddRaised(h, returns.ground_m[i], s, p, out.levels);
+    const int b = returns.bin[i];
     if (b < 0) continue;
     if (h > band) {
       c.above[b] += 1;
