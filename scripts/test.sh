@@ -6,8 +6,8 @@
 #     needed), the window under Xvfb, the Slurm sweep;
 #  2. with its vwc, the evaluation's baseline check on a shortened run (the first 8 frames of
 #     every scene, and the real recordings of eval/real/; exit 3 on a regression, reported last);
-#  4. core's runtime tests under ThreadSanitizer (GCC, build-tsan);
-#  5. the readers of untrusted input under ASan + UBSan and each of their libFuzzer targets for
+#  3. core's runtime tests under ThreadSanitizer (GCC, build-tsan);
+#  4. the readers of untrusted input under ASan + UBSan and each of their libFuzzer targets for
 #     10 s (scripts/fuzz.sh; clang and the sanitizer runtimes are required, not optional).
 # The release build (build/, GCC -O3) is the main job's (scripts/main.sh); the tests run against
 # the same code compiled by clang at -O1 with every access checked, which costs about as much

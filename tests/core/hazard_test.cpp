@@ -36,13 +36,15 @@ Eigen::Matrix3d Tilted(double tilt_deg) {
 struct Corridor {
   std::function<double(double)> ground_m;  // height of the surface at forward distance f
   std::function<bool(double, int)> returns = [](double, int) { return true; };  // f, pixel index
+  bool dithered = false;  // each pixel's march starts up to one step later (no 1 cm aliasing)
 };
 
-// Whether a pixel returns when a surface returns only at `rate`: a fixed pseudo-random choice of
-// pixels (Knuth's multiplicative hash of the pixel index, in thousandths).
-bool Sparse(int pixel, double rate) {
-  return (static_cast<std::uint32_t>(pixel) * 2654435761u) % 1000u < rate * 1000;
-}
+// A fixed pseudo-random fraction in [0, 1) per pixel: Knuth's multiplicative hash of the pixel
+// index, in thousandths.
+double Dither(int pixel) { return (static_cast<std::uint32_t>(pixel) * 2654435761u) % 1000u / 1e3; }
+
+// Whether a pixel returns when a surface returns only at `rate`: a fixed pseudo-random choice.
+bool Sparse(int pixel, double rate) { return Dither(pixel) < rate; }
 
 // Every pixel's return, marched along its ray in 1 cm steps until it passes under the ground.
 SensorFrame Render(const Corridor& world, double tilt_deg = kTiltDeg) {
@@ -54,11 +56,13 @@ SensorFrame Render(const Corridor& world, double tilt_deg = kTiltDeg) {
       const Eigen::Vector3d ray = PixelRay(frame.intrinsics, Eigen::Vector2d(u, v));
       const Eigen::Vector3d dir = R * ray;  // p_G = t dir, p_C = t ray
       if (dir.y() >= 0) continue;
-      for (double t = 0.05; t < 6; t += 0.01) {
+      const int pixel = v * frame.intrinsics.width_px + u;
+      const double start = world.dithered ? 0.01 * Dither(pixel) : 0.0;
+      for (double t = 0.05 + start; t < 6; t += 0.01) {
         const double f = -t * dir.z(), y = kHeightM + t * dir.y();  // above the floor
         const double g = world.ground_m(f);
         if (std::isnan(g) ? y < -10 : y > g) continue;
-        if (!std::isnan(g) && world.returns(f, v * frame.intrinsics.width_px + u)) {
+        if (!std::isnan(g) && world.returns(f, pixel)) {
           const Eigen::Vector3d p = t * ray;
           frame.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1.0f});
         }
@@ -123,14 +127,15 @@ TEST(HazardDetection, StairsUpAreAStepUp) {
 
 TEST(HazardDetection, StairsUpFarAheadAreAStepUpByTheirRisers) {
   // the library's steps (0.17 x 0.28 m) from 2.3 m ahead, seen as from afar: the risers face the
-  // sensor and return, the treads' grazing light one pixel in 50, too few for their levels
+  // sensor and return, the treads' grazing light not at all. The returns then spread evenly over
+  // the heights of the flight, without the valleys between levels that the level search needs
   const auto height = [](double f) {
     return f < 2.3 ? 0.0 : 0.17 * std::min(6.0, 1 + std::floor((f - 2.3) / 0.28));
   };
-  const auto riser = [](double f) {  // within 2 cm beyond a step's edge: its riser
-    return f >= 2.3 && std::fmod(f - 2.3, 0.28) < 0.02;
+  const auto riser = [](double f) {  // within one march step (< 1 cm) beyond a step's edge
+    return f >= 2.3 && std::fmod(f - 2.3, 0.28) < 0.01;
   };
-  Corridor stairs{height, [&](double f, int pixel) { return riser(f) || Sparse(pixel, 0.02); }};
+  Corridor stairs{height, [&](double f, int) { return f < 2.3 || riser(f); }, true};
   const Hazard h = DetectHazard(Render(stairs), FloorFound());
   EXPECT_EQ(h.kind, HazardKind::kStepUp);
   EXPECT_NEAR(h.distance_m, 2.3, 0.05);  // the first riser, to one riser column (riser_bin_m)
