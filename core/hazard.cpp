@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <optional>
@@ -16,16 +17,20 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// The unit-z rays of a stride grid over a camera's native image, made once per camera, by
-// coordinate (x, y, z arrays: the loop over them vectorises).
-struct Rays {
+// Points or rays by coordinate (x, y, z arrays: the loops over them vectorise).
+struct Coordinates {
   std::vector<float> x, y, z;
+  Coordinates() = default;
+  explicit Coordinates(std::size_t n) : x(n), y(n), z(n) {}
+  std::size_t size() const { return x.size(); }
 };
-const Rays& RayGrid(const Intrinsics& K, int stride_px) {
+
+// The unit-z rays of a stride grid over a camera's native image, made once per camera.
+const Coordinates& RayGrid(const Intrinsics& K, int stride_px) {
   struct Cache {
     Intrinsics K;
     int stride_px = 0;
-    Rays rays;
+    Coordinates rays;
   };
   thread_local Cache cache;
   const auto same = [&](const Intrinsics& a) {
@@ -54,21 +59,17 @@ struct Sector {
   float range_m = 0, max_slant_m = 0, bin_m = 0.1f;
   int bins = 0;
 
-  // Where a ray from the device through a camera point (x, y, z) meets the plane: the bin of
-  // ground distance, or kOutside when the ray leaves the sector ahead, or kNowhere when it meets
-  // the plane nowhere within the range and the sensor's reach (level or rising, or beyond).
-  // Without branches (both sides of each select computed), so that the loops over every ray and
-  // every return vectorise; `ground_m` and `height_m` receive the point's own ground distance
-  // and height above the plane.
+  // Where a ray from the device through a point (gx, gy, gz) of the gravity frame meets the
+  // plane: the bin of ground distance, or kOutside when the ray leaves the sector ahead (or the
+  // point is NaN: not in front of the camera), or kNowhere when it meets the plane nowhere within
+  // the range and the sensor's reach (level or rising, or beyond). Without branches (both sides
+  // of each select computed), so that the loops over every ray and every return vectorise;
+  // `ground_m` and `height_m` receive the point's own ground distance and height above the plane.
   static constexpr int kOutside = -2, kNowhere = -1;
-  int BinOf(float x, float y, float z, float& ground_m, float& height_m) const {
-    const float gx = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z;  // the gravity frame
-    const float gy = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z;
-    const float gz = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z;
-    // in the sector: in front of the camera (an organized grid's holes are NaN), within the half
-    // width of the heading on the ground
+  int BinOf(float gx, float gy, float gz, float& ground_m, float& height_m) const {
+    // in the sector: within the half width of the heading on the ground (NaN fails)
     const float along = gx * ahead_xz.x() + gz * ahead_xz.y(), ground_sq = gx * gx + gz * gz;
-    const bool ahead = (z > 0) & (along >= 0) & (along * along >= cos_half_sq * ground_sq);
+    const bool ahead = (along >= 0) & (along * along >= cos_half_sq * ground_sq);
     // it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
     // nearer than the range on the ground and the sensor's reach in slant
     const float down = n.x() * gx + n.y() * gy + n.z() * gz, t = -d / down;
@@ -104,7 +105,21 @@ struct Sector {
 #define VWC_AVX2_CLONES
 #endif
 
-// Per ray or return: its bin where it meets the plane, its ground distance and its height
+// The returns in the gravity frame; NaN where a point is not in front of the camera (an
+// organized grid's holes are NaN already), so that BinOf puts it outside the sector.
+VWC_AVX2_CLONES void ToGravity(const Eigen::Matrix3f& rotation, const std::vector<PointXYZC>& q,
+                               Coordinates& g) {
+  const Eigen::Matrix3f R = rotation;  // copied, so that the stores cannot alias it
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const float x = q[i].x_m, y = q[i].y_m, z = q[i].z_m;
+    const float in_front = z > 0 ? 1.0f : std::numeric_limits<float>::quiet_NaN();
+    g.x[i] = (R(0, 0) * x + R(0, 1) * y + R(0, 2) * z) * in_front;
+    g.y[i] = (R(1, 0) * x + R(1, 1) * y + R(1, 2) * z) * in_front;
+    g.z[i] = (R(2, 0) * x + R(2, 1) * y + R(2, 2) * z) * in_front;
+  }
+}
+
+// Per return: its bin where its ray meets the plane, its ground distance and its height
 // (Sector::BinOf).
 struct Bins {
   std::vector<int> bin;
@@ -112,17 +127,49 @@ struct Bins {
   explicit Bins(std::size_t n) : bin(n), ground_m(n), height_m(n) {}
 };
 
-// The bins of every ray of the grid, and of every return: the two loops that take most of the
-// detector's time. The sector is copied, so that the stores cannot alias it.
-VWC_AVX2_CLONES void BinRays(const Sector& sector, const Rays& rays, Bins& out) {
+// The bins of every ray of the grid (in the camera frame), and of every return (in the gravity
+// frame): the two loops that take most of the detector's time. The sector is copied, so that the
+// stores cannot alias it.
+VWC_AVX2_CLONES void BinRays(const Sector& sector, const Coordinates& rays, std::vector<int>& bin) {
   const Sector s = sector;
-  for (std::size_t i = 0; i < out.bin.size(); ++i)
-    out.bin[i] = s.BinOf(rays.x[i], rays.y[i], rays.z[i], out.ground_m[i], out.height_m[i]);
+  const Eigen::Matrix3f& R = s.R;
+  for (std::size_t i = 0; i < bin.size(); ++i) {
+    const float x = rays.x[i], y = rays.y[i], z = rays.z[i];
+    float ground_m, height_m;  // not needed for a ray
+    bin[i] =
+        s.BinOf(R(0, 0) * x + R(0, 1) * y + R(0, 2) * z, R(1, 0) * x + R(1, 1) * y + R(1, 2) * z,
+                R(2, 0) * x + R(2, 1) * y + R(2, 2) * z, ground_m, height_m);
+  }
 }
-VWC_AVX2_CLONES void BinReturns(const Sector& sector, const std::vector<PointXYZC>& q, Bins& out) {
+VWC_AVX2_CLONES void BinReturns(const Sector& sector, const Coordinates& g, Bins& out) {
   const Sector s = sector;
   for (std::size_t i = 0; i < out.bin.size(); ++i)
-    out.bin[i] = s.BinOf(q[i].x_m, q[i].y_m, q[i].z_m, out.ground_m[i], out.height_m[i]);
+    out.bin[i] = s.BinOf(g.x[i], g.y[i], g.z[i], out.ground_m[i], out.height_m[i]);
+}
+
+// The moments of the points within `band_m` of a plane (n . g + d = 0), about the plane's point
+// under the device: one pass without branches, the sums in float (the loop vectorises, the sums
+// reordered across lanes; float's rounding over offsets of a few metres is far below a floor's
+// noise).
+VWC_AVX2_CLONES PlaneMoments MomentsWithinBand(const Coordinates& g, const Eigen::Vector3f& n,
+                                               float d, float band_m) {
+  const float nx = n.x(), ny = n.y(), nz = n.z(), ox = -d * nx, oy = -d * ny, oz = -d * nz;
+  float count = 0, sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  const float *gx = g.x.data(), *gy = g.y.data(), *gz = g.z.data();
+  const std::size_t points = g.size();
+#pragma omp simd reduction(+ : count, sx, sy, sz, xx, xy, xz, yy, yz, zz)
+  for (std::size_t i = 0; i < points; ++i) {
+    const float x = gx[i], y = gy[i], z = gz[i];
+    const float w = std::abs(nx * x + ny * y + nz * z + d) <= band_m ? 1.0f : 0.0f;
+    const float rx = x - ox, ry = y - oy, rz = z - oz;
+    count += w, sx += w * rx, sy += w * ry, sz += w * rz;
+    xx += w * rx * rx, xy += w * rx * ry, xz += w * rx * rz;
+    yy += w * ry * ry, yz += w * ry * rz, zz += w * rz * rz;
+  }
+  Eigen::Matrix3d outer;
+  outer << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  return PlaneMoments::FromSums(Eigen::Vector3d(ox, oy, oz), static_cast<std::size_t>(count),
+                                Eigen::Vector3d(sx, sy, sz), outer);
 }
 
 // The floor plane of a method that labels floor without fitting one (v-disparity alone, §5.1),
@@ -130,37 +177,32 @@ VWC_AVX2_CLONES void BinReturns(const Sector& sector, const std::vector<PointXYZ
 // (§5.1, Fig. 5.2), which tilt a plain least-squares fit, so the fit is trimmed: it starts level at
 // the median height of the floor points and is refitted to the points within the floor band of
 // the last plane (a ramp's tilt is found in the refits).
-std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
-                                                  const GroundDetectionResult& ground,
+std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const Coordinates& g,
+                                                  const std::vector<PointLabel>& labels,
                                                   const HazardParams& p) {
-  // 1. the floor points in the gravity frame; every k-th of them when there are more than
-  //    max_plane_points (a plane of thousands of points is as sure as one of all of them)
-  const Eigen::Matrix3f R = ground.R_gl_camera.cast<float>();
-  const std::size_t n = std::min(ground.labels.size(), frame.points.size());
-  std::vector<Eigen::Vector3f> floor;
-  floor.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (ground.labels[i] == PointLabel::kFloor) {
-      const PointXYZC& q = frame.points[i];
-      floor.push_back(R * Eigen::Vector3f(q.x_m, q.y_m, q.z_m));
-    }
-  const std::size_t every = floor.size() / p.max_plane_points + 1;
-  for (std::size_t i = 0; i * every < floor.size(); ++i) floor[i] = floor[i * every];
-  floor.resize((floor.size() + every - 1) / every);
+  // 1. the floor points: every k-th return, k chosen so that at most about max_plane_points of
+  //    them are floor (a plane of a thousand points is as sure as one of all of them: with 2 cm
+  //    of noise over a metre of floor, its normal is within a milliradian)
+  const std::size_t n = std::min(labels.size(), g.size());
+  const auto floor_count =
+      static_cast<std::size_t>(std::count(labels.begin(), labels.begin() + n, PointLabel::kFloor));
+  const std::size_t every = std::max<std::size_t>(
+      1, (floor_count + p.max_plane_points - 1) / std::max<std::size_t>(1, p.max_plane_points));
+  Coordinates floor;
+  for (std::size_t i = 0; i < n; i += every)
+    if (labels[i] == PointLabel::kFloor)
+      floor.x.push_back(g.x[i]), floor.y.push_back(g.y[i]), floor.z.push_back(g.z[i]);
   if (floor.size() < 3) return std::nullopt;
-  std::vector<float> heights(floor.size());
-  for (std::size_t i = 0; i < floor.size(); ++i) heights[i] = floor[i].y();
   // 2. level, at the median height
+  std::vector<float> heights = floor.y;
   std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
   Eigen::Vector3d normal(0, 1, 0);
   double offset = -heights[heights.size() / 2];  // normal . g + offset = 0
   // 3. refitted to the points within the floor band of the last plane
   for (int round = 0; round < 3; ++round) {
-    PlaneMoments inliers;
-    const Eigen::Vector3f nf = normal.cast<float>();
-    const float df = static_cast<float>(offset), band = static_cast<float>(p.floor_band_m);
-    for (const Eigen::Vector3f& g : floor)
-      if (std::abs(nf.dot(g) + df) <= band) inliers.Add(g.cast<double>());
+    const PlaneMoments inliers =
+        MomentsWithinBand(floor, normal.cast<float>(), static_cast<float>(offset),
+                          static_cast<float>(p.floor_band_m));
     if (inliers.Count() < 3) return std::nullopt;
     const PlaneFit fit = inliers.Fit();
     normal = fit.normal.y() < 0 ? Eigen::Vector3d(-fit.normal) : fit.normal;
@@ -169,13 +211,13 @@ std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const SensorFrame& frame,
   return Eigen::Vector4f(normal.x(), normal.y(), normal.z(), offset);
 }
 
-std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionResult& ground,
+// The sector and the floor plane of a frame whose returns are `g` in the gravity frame.
+std::optional<Sector> SectorOf(const Coordinates& g, const GroundDetectionResult& ground,
                                const HazardParams& p) {
-  if (ground.plane.verdict != PlaneVerdict::kAccepted) return std::nullopt;
   // the method's plane, or the plane of the floor it labelled
   Eigen::Vector4f plane = ground.plane.coefficients;
   if (plane.head<3>().squaredNorm() < 0.5f) {
-    const std::optional<Eigen::Vector4f> fitted = PlaneOfFloorPoints(frame, ground, p);
+    const std::optional<Eigen::Vector4f> fitted = PlaneOfFloorPoints(g, ground.labels, p);
     if (!fitted) return std::nullopt;
     plane = *fitted;
   }
@@ -202,9 +244,9 @@ std::optional<Sector> SectorOf(const SensorFrame& frame, const GroundDetectionRe
 struct Levels {
   double top_m = 0;  // up to the fourth step
   std::vector<int> count;
-  std::vector<float> nearest_m, farthest_m;  // ground distances of each height bin's returns
-  int columns = 0;                           // riser_bin_m columns of ground distance
-  std::vector<int> cells;                    // columns x height bins
+  std::vector<float> nearest_m, farthest_m;    // ground distances of each height bin's returns
+  int columns = 0;                             // riser_bin_m columns of ground distance
+  std::vector<int> cells;                      // columns x height bins
   float per_level_bin = 0, per_riser_bin = 0;  // 1 / the bin sizes (a product per return)
 
   Levels(const HazardParams& p, double range_m)
@@ -217,8 +259,8 @@ struct Levels {
         per_level_bin(static_cast<float>(1 / p.level_bin_m)),
         per_riser_bin(static_cast<float>(1 / p.riser_bin_m)) {}
   void Add(float height_m, float ground_m) {
-    const int k = std::min(static_cast<int>(count.size()) - 1,
-                           static_cast<int>(height_m * per_level_bin));
+    const int k =
+        std::min(static_cast<int>(count.size()) - 1, static_cast<int>(height_m * per_level_bin));
     ++count[k];
     nearest_m[k] = std::min(nearest_m[k], ground_m);
     farthest_m[k] = std::max(farthest_m[k], ground_m);
@@ -243,26 +285,28 @@ void AddRaised(float height_m, float ground_m, const Sector& s, const HazardPara
   levels.Add(height_m, ground_m);
 }
 
-Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardParams& p) {
+Profile MeasureProfile(const Intrinsics& K, const Coordinates& g, const Sector& s,
+                       const HazardParams& p) {
   Profile out{{}, {}, {}, Levels(p, s.range_m)};
   FloorProfile& c = out.counts;
   for (auto* v : {&c.expected, &c.floor, &c.below, &c.above}) v->assign(s.bins, 0.0);
   out.below_bearing_sum.assign(s.bins, 0.0), out.below_depth_sum.assign(s.bins, 0.0);
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
-  const Rays& rays = RayGrid(frame.intrinsics, p.ray_stride_px);
-  Bins grid(rays.x.size());
+  const Coordinates& rays = RayGrid(K, p.ray_stride_px);
+  std::vector<int> grid(rays.size());
   BinRays(s, rays, grid);
-  for (const int b : grid.bin)
-    if (b >= 0) c.expected[b] += weight;
+  std::vector<int> rays_in(s.bins, 0);
+  for (const int b : grid)
+    if (b >= 0) ++rays_in[b];
+  for (int b = 0; b < s.bins; ++b) c.expected[b] = weight * rays_in[b];
   // 2. every return, once: where its own ray meets the plane in the sector (first for all of
   //    them), then, for those in the sector, how far it lies from the plane, and, when raised,
   //    its height for the step search
-  const std::vector<PointXYZC>& q = frame.points;
-  Bins returns(q.size());
-  BinReturns(s, q, returns);
+  Bins returns(g.size());
+  BinReturns(s, g, returns);
   const float band = static_cast<float>(p.floor_band_m);
-  for (std::size_t i = 0; i < q.size(); ++i) {
+  for (std::size_t i = 0; i < g.size(); ++i) {
     // outside the sector (most returns): neither in the profile nor in the step search
     if (returns.bin[i] == Sector::kOutside) continue;
     const float h = returns.height_m[i];
@@ -275,8 +319,8 @@ Profile MeasureProfile(const SensorFrame& frame, const Sector& s, const HazardPa
       c.floor[b] += 1;
     } else {
       c.below[b] += 1;
-      const Eigen::Vector3f g = s.R * Eigen::Vector3f(q[i].x_m, q[i].y_m, q[i].z_m);
-      out.below_bearing_sum[b] += s.RelativeDeg(g);  // its ray's bearing, where it meets the plane
+      // its ray's bearing, where it meets the plane
+      out.below_bearing_sum[b] += s.RelativeDeg(Eigen::Vector3f(g.x[i], g.y[i], g.z[i]));
       out.below_depth_sum[b] += -h;
     }
   }
@@ -516,11 +560,15 @@ Hazard RisersUp(const Levels& in, const HazardParams& p) {
 
 Hazard DetectHazard(const SensorFrame& frame, const GroundDetectionResult& ground,
                     const HazardParams& params, FloorProfile* profile) {
-  // the floor plane and the sector ahead; no plane, no floor to follow
-  const std::optional<Sector> sector = SectorOf(frame, ground, params);
+  // the returns in the gravity frame, the floor plane and the sector ahead; no plane, no floor to
+  // follow
+  if (ground.plane.verdict != PlaneVerdict::kAccepted) return {};
+  Coordinates g(frame.points.size());
+  ToGravity(ground.R_gl_camera.cast<float>(), frame.points, g);
+  const std::optional<Sector> sector = SectorOf(g, ground, params);
   if (!sector) return {};
   // 1. the floor profile along the heading (one pass over the returns), and where the floor ends
-  const Profile measured = MeasureProfile(frame, *sector, params);
+  const Profile measured = MeasureProfile(frame.intrinsics, g, *sector, params);
   if (profile) *profile = measured.counts;
   const Hazard end = FloorEnd(measured, params);
   // 2. stairs up: by their treads' levels, or by their risers

@@ -50,12 +50,12 @@ struct HazardParams {
   double min_going_m = 0.15;  // and each tread begins 0.15-0.5 m beyond the last (a stair's going,
   double max_going_m = 0.5;   //   0.22-0.35 m by building codes, with room for the noise of the
                               //   nearest return)
-  double level_bin_m = 0.02;          // height bins of the level search
-  double riser_bin_m = 0.05;          // ground-distance columns of the riser search
-  double min_level_depth_m = 0.12;    // a level surface runs at least 12 cm away from the user
-  int min_level_points = 12;          // and holds this many returns
-  double min_confidence = 0.5;        // a hazard is reported from this confidence on
-  std::size_t max_plane_points = 4096;  // the floor plane of a method without one (v-disparity
+  double level_bin_m = 0.02;  // height bins of the level search
+  double riser_bin_m = 0.05;  // ground-distance columns of the riser search
+  double min_level_depth_m = 0.12;      // a level surface runs at least 12 cm away from the user
+  int min_level_points = 12;            // and holds this many returns
+  double min_confidence = 0.5;          // a hazard is reported from this confidence on
+  std::size_t max_plane_points = 1024;  // the floor plane of a method without one (v-disparity
                                         //   alone) is fitted to at most this many floor points
 };
 

@@ -26,6 +26,16 @@ class PlaneMoments {
     xx_ += r.x() * r.x(), xy_ += r.x() * r.y(), xz_ += r.x() * r.z();
     yy_ += r.y() * r.y(), yz_ += r.y() * r.z(), zz_ += r.z() * r.z();
   }
+  // The moments of `count` points whose offsets r from `origin` sum to `sum` and whose outer
+  // products r r^T sum to `outer` (sums taken elsewhere, in one vectorised pass).
+  static PlaneMoments FromSums(const Eigen::Vector3d& origin, std::size_t count,
+                               const Eigen::Vector3d& sum, const Eigen::Matrix3d& outer) {
+    PlaneMoments m;
+    m.n_ = count, m.origin_ = origin, m.sum_ = sum;
+    m.xx_ = outer(0, 0), m.xy_ = outer(0, 1), m.xz_ = outer(0, 2);
+    m.yy_ = outer(1, 1), m.yz_ = outer(1, 2), m.zz_ = outer(2, 2);
+    return m;
+  }
   std::size_t Count() const { return n_; }
   PlaneFit Fit() const;  // of at least three points (fewer give no plane: the caller checks)
 

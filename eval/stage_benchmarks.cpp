@@ -148,6 +148,23 @@ BENCHMARK(BM_DetectHazard)
     ->Arg(static_cast<int>(core::Method::kAdaptive))
     ->Unit(benchmark::kMicrosecond);
 
+// The detector on one frame again and again: its arithmetic alone, the caches warm (against
+// BM_DetectHazard's cold caches; `vwc bench` times it in the pipeline, in between).
+void BM_DetectHazardWarm(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  const core::PipelineParams p = Params(static_cast<core::Method>(state.range(0)));
+  state.SetLabel(std::string(core::MethodName(p.ground.method)));
+  const core::SensorFrame& frame = f.frames[kFrames / 2].frame;
+  const core::GroundDetectionResult ground = core::DetectGround(frame, p.ground);
+  for (auto _ : state) benchmark::DoNotOptimize(core::DetectHazard(frame, ground, p.hazard));
+}
+BENCHMARK(BM_DetectHazardWarm)
+    ->Arg(static_cast<int>(core::Method::kCombined))
+    ->Arg(static_cast<int>(core::Method::kVDisparity))
+    ->Arg(static_cast<int>(core::Method::kRansac))
+    ->Arg(static_cast<int>(core::Method::kAdaptive))
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace vwc::eval
 

@@ -40,5 +40,21 @@ TEST(LeastSquaresPlane, MomentsFarFromTheOriginLoseNoPrecision) {
   EXPECT_NEAR((far_fit.centroid - far - near_fit.centroid).norm(), 0, 1e-6);
 }
 
+TEST(LeastSquaresPlane, MomentsFromSumsFitAsThePointsDo) {
+  // the sums of the lifted grid about a point of its own, taken by hand, give the plane that
+  // adding the points one by one gives
+  const std::vector<Eigen::Vector3d> points = TiltedGrid(0.01, Eigen::Vector3d(3, -1, 0.5));
+  const Eigen::Vector3d origin = points[7];
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points)
+    sum += p - origin, outer += (p - origin) * (p - origin).transpose();
+  const PlaneMoments from_sums = PlaneMoments::FromSums(origin, points.size(), sum, outer);
+  ASSERT_EQ(from_sums.Count(), 25u);  // the 5 x 5 grid
+  const PlaneFit expected = FitPlane(points), fit = from_sums.Fit();
+  EXPECT_NEAR(std::abs(fit.normal.dot(expected.normal)), 1.0, 1e-12);
+  EXPECT_NEAR((fit.centroid - expected.centroid).norm(), 0, 1e-12);
+}
+
 }  // namespace
 }  // namespace vwc::core
