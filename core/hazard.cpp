@@ -1,6 +1,7 @@
 #include "core/hazard.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -25,12 +26,15 @@ struct Coordinates {
   std::size_t size() const { return x.size(); }
 };
 
-// The unit-z rays of a stride grid over a camera's native image, made once per camera.
-const Coordinates& RayGrid(const Intrinsics& K, int stride_px) {
+// The unit-z rays (x, y, 1) of a stride grid over a camera's native image, made once per camera.
+struct Rays {
+  std::vector<float> x, y;
+};
+const Rays& RayGrid(const Intrinsics& K, int stride_px) {
   struct Cache {
     Intrinsics K;
     int stride_px = 0;
-    Coordinates rays;
+    Rays rays;
   };
   thread_local Cache cache;
   const auto same = [&](const Intrinsics& a) {
@@ -44,7 +48,6 @@ const Coordinates& RayGrid(const Intrinsics& K, int stride_px) {
     for (int u = stride_px / 2; u < K.width_px; u += stride_px) {
       const Eigen::Vector3f ray = PixelRay(K, Eigen::Vector2d(u, v)).cast<float>();
       cache.rays.x.push_back(ray.x()), cache.rays.y.push_back(ray.y());
-      cache.rays.z.push_back(ray.z());
     }
   return cache.rays;
 }
@@ -56,7 +59,7 @@ struct Sector {
   float d = 0;               // n.p + d = 0: d is the device's height above the plane
   Eigen::Vector2f ahead_xz;  // the heading on the ground, unit (x, z)
   float cos_half_sq = 1;     // cos^2 of the sector's half width
-  float range_m = 0, max_slant_m = 0, bin_m = 0.1f;
+  float range_m = 0, max_slant_m = 0, per_bin = 10;  // per_bin: 1 / the bin size
   int bins = 0;
 
   // Where a ray from the device through a point (gx, gy, gz) of the gravity frame meets the
@@ -77,7 +80,7 @@ struct Sector {
     const float meet_ground_m = ground_m * t;
     const bool meets = (down < 0) & (meet_ground_m < range_m) &
                        ((ground_sq + gy * gy) * t * t <= max_slant_m * max_slant_m);
-    float bin = std::min(meet_ground_m / bin_m, static_cast<float>(bins - 1));  // float rounding
+    float bin = std::min(meet_ground_m * per_bin, static_cast<float>(bins - 1));  // float rounding
     bin = meets ? bin : static_cast<float>(kNowhere);
     bin = ahead ? bin : static_cast<float>(kOutside);
     return static_cast<int>(bin);
@@ -119,32 +122,35 @@ VWC_AVX2_CLONES void ToGravity(const Eigen::Matrix3f& rotation, const std::vecto
   }
 }
 
-// Per return: its bin where its ray meets the plane, its ground distance and its height
-// (Sector::BinOf).
+// Per ray or return of a chunk: its bin where its ray meets the plane, its ground distance and
+// its height (Sector::BinOf). A chunk at a time, so that they stay in the first-level cache
+// between the loop that computes them and the loop that counts them.
 struct Bins {
-  std::vector<int> bin;
-  std::vector<float> ground_m, height_m;
-  explicit Bins(std::size_t n) : bin(n), ground_m(n), height_m(n) {}
+  static constexpr std::size_t kChunk = 256;
+  std::array<int, kChunk> bin;
+  std::array<float, kChunk> ground_m, height_m;
 };
 
-// The bins of every ray of the grid (in the camera frame), and of every return (in the gravity
-// frame): the two loops that take most of the detector's time. The sector is copied, so that the
-// stores cannot alias it.
-VWC_AVX2_CLONES void BinRays(const Sector& sector, const Coordinates& rays, std::vector<int>& bin) {
+// The bins of the rays of the grid (in the camera frame) from `begin`, and of the returns (in the
+// gravity frame): the two loops that take most of the detector's time. The sector is copied, so
+// that the stores cannot alias it.
+VWC_AVX2_CLONES void BinRays(const Sector& sector, const Rays& rays, std::size_t begin,
+                             std::size_t count, Bins& out) {
   const Sector s = sector;
   const Eigen::Matrix3f& R = s.R;
-  for (std::size_t i = 0; i < bin.size(); ++i) {
-    const float x = rays.x[i], y = rays.y[i], z = rays.z[i];
-    float ground_m, height_m;  // not needed for a ray
-    bin[i] =
-        s.BinOf(R(0, 0) * x + R(0, 1) * y + R(0, 2) * z, R(1, 0) * x + R(1, 1) * y + R(1, 2) * z,
-                R(2, 0) * x + R(2, 1) * y + R(2, 2) * z, ground_m, height_m);
+  for (std::size_t k = 0; k < count; ++k) {
+    const float x = rays.x[begin + k], y = rays.y[begin + k];  // z = 1
+    out.bin[k] = s.BinOf(R(0, 0) * x + R(0, 1) * y + R(0, 2), R(1, 0) * x + R(1, 1) * y + R(1, 2),
+                         R(2, 0) * x + R(2, 1) * y + R(2, 2), out.ground_m[k], out.height_m[k]);
   }
 }
-VWC_AVX2_CLONES void BinReturns(const Sector& sector, const Coordinates& g, Bins& out) {
+VWC_AVX2_CLONES void BinReturns(const Sector& sector, const Coordinates& g, std::size_t begin,
+                                std::size_t count, Bins& out) {
   const Sector s = sector;
-  for (std::size_t i = 0; i < out.bin.size(); ++i)
-    out.bin[i] = s.BinOf(g.x[i], g.y[i], g.z[i], out.ground_m[i], out.height_m[i]);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = begin + k;
+    out.bin[k] = s.BinOf(g.x[i], g.y[i], g.z[i], out.ground_m[k], out.height_m[k]);
+  }
 }
 
 // The moments of the points within `band_m` of a plane (n . g + d = 0), about the plane's point
@@ -181,14 +187,16 @@ std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const Coordinates& g,
                                                   const std::vector<PointLabel>& labels,
                                                   const HazardParams& p) {
   // 1. the floor points: every k-th return, k chosen so that at most about max_plane_points of
-  //    them are floor (a plane of a thousand points is as sure as one of all of them: with 2 cm
-  //    of noise over a metre of floor, its normal is within a milliradian)
+  //    them are floor (a plane of hundreds of points is as sure as one of all of them: with
+  //    2 cm of noise on a floor a metre or more deep, 512 points tilt its normal by about
+  //    2 mrad, 6 mm at 3 m, a tenth of the floor band)
   const std::size_t n = std::min(labels.size(), g.size());
   const auto floor_count =
       static_cast<std::size_t>(std::count(labels.begin(), labels.begin() + n, PointLabel::kFloor));
   const std::size_t every = std::max<std::size_t>(
       1, (floor_count + p.max_plane_points - 1) / std::max<std::size_t>(1, p.max_plane_points));
   Coordinates floor;
+  for (auto* v : {&floor.x, &floor.y, &floor.z}) v->reserve(floor_count / every + 1);
   for (std::size_t i = 0; i < n; i += every)
     if (labels[i] == PointLabel::kFloor)
       floor.x.push_back(g.x[i]), floor.y.push_back(g.y[i]), floor.z.push_back(g.z[i]);
@@ -234,7 +242,7 @@ std::optional<Sector> SectorOf(const Coordinates& g, const GroundDetectionResult
   s.cos_half_sq = static_cast<float>(std::pow(std::cos(p.sector_half_width_deg * kDegToRad), 2));
   s.range_m = static_cast<float>(p.range_m),
   s.max_slant_m = static_cast<float>(p.max_slant_range_m);
-  s.bin_m = static_cast<float>(p.bin_m);
+  s.per_bin = static_cast<float>(1 / p.bin_m);
   s.bins = static_cast<int>(std::ceil(p.range_m / p.bin_m));
   return s;
 }
@@ -293,35 +301,39 @@ Profile MeasureProfile(const Intrinsics& K, const Coordinates& g, const Sector& 
   out.below_bearing_sum.assign(s.bins, 0.0), out.below_depth_sum.assign(s.bins, 0.0);
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
-  const Coordinates& rays = RayGrid(K, p.ray_stride_px);
-  std::vector<int> grid(rays.size());
-  BinRays(s, rays, grid);
-  std::vector<int> rays_in(s.bins, 0);
-  for (const int b : grid)
-    if (b >= 0) ++rays_in[b];
-  for (int b = 0; b < s.bins; ++b) c.expected[b] = weight * rays_in[b];
-  // 2. every return, once: where its own ray meets the plane in the sector (first for all of
+  const Rays& rays = RayGrid(K, p.ray_stride_px);
+  Bins bins;
+  for (std::size_t begin = 0; begin < rays.x.size(); begin += Bins::kChunk) {
+    const std::size_t count = std::min(Bins::kChunk, rays.x.size() - begin);
+    BinRays(s, rays, begin, count, bins);
+    for (std::size_t k = 0; k < count; ++k)
+      if (bins.bin[k] >= 0) c.expected[bins.bin[k]] += weight;
+  }
+  // 2. every return, once: where its own ray meets the plane in the sector (first for a chunk of
   //    them), then, for those in the sector, how far it lies from the plane, and, when raised,
   //    its height for the step search
-  Bins returns(g.size());
-  BinReturns(s, g, returns);
   const float band = static_cast<float>(p.floor_band_m);
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    // outside the sector (most returns): neither in the profile nor in the step search
-    if (returns.bin[i] == Sector::kOutside) continue;
-    const float h = returns.height_m[i];
-    AddRaised(h, returns.ground_m[i], s, p, out.levels);
-    const int b = returns.bin[i];
-    if (b < 0) continue;
-    if (h > band) {
-      c.above[b] += 1;
-    } else if (h >= -band) {
-      c.floor[b] += 1;
-    } else {
-      c.below[b] += 1;
-      // its ray's bearing, where it meets the plane
-      out.below_bearing_sum[b] += s.RelativeDeg(Eigen::Vector3f(g.x[i], g.y[i], g.z[i]));
-      out.below_depth_sum[b] += -h;
+  for (std::size_t begin = 0; begin < g.size(); begin += Bins::kChunk) {
+    const std::size_t count = std::min(Bins::kChunk, g.size() - begin);
+    BinReturns(s, g, begin, count, bins);
+    for (std::size_t k = 0; k < count; ++k) {
+      // outside the sector (most returns): neither in the profile nor in the step search
+      if (bins.bin[k] == Sector::kOutside) continue;
+      const float h = bins.height_m[k];
+      AddRaised(h, bins.ground_m[k], s, p, out.levels);
+      const int b = bins.bin[k];
+      if (b < 0) continue;
+      if (h > band) {
+        c.above[b] += 1;
+      } else if (h >= -band) {
+        c.floor[b] += 1;
+      } else {
+        c.below[b] += 1;
+        // its ray's bearing, where it meets the plane
+        const std::size_t i = begin + k;
+        out.below_bearing_sum[b] += s.RelativeDeg(Eigen::Vector3f(g.x[i], g.y[i], g.z[i]));
+        out.below_depth_sum[b] += -h;
+      }
     }
   }
   return out;
@@ -563,7 +575,8 @@ Hazard DetectHazard(const SensorFrame& frame, const GroundDetectionResult& groun
   // the returns in the gravity frame, the floor plane and the sector ahead; no plane, no floor to
   // follow
   if (ground.plane.verdict != PlaneVerdict::kAccepted) return {};
-  Coordinates g(frame.points.size());
+  thread_local Coordinates g;  // the frame's size again and again: kept, not filled anew
+  for (auto* v : {&g.x, &g.y, &g.z}) v->resize(frame.points.size());
   ToGravity(ground.R_gl_camera.cast<float>(), frame.points, g);
   const std::optional<Sector> sector = SectorOf(g, ground, params);
   if (!sector) return {};

@@ -52,11 +52,11 @@ struct HazardParams {
                               //   nearest return)
   double level_bin_m = 0.02;  // height bins of the level search
   double riser_bin_m = 0.05;  // ground-distance columns of the riser search
-  double min_level_depth_m = 0.12;      // a level surface runs at least 12 cm away from the user
-  int min_level_points = 12;            // and holds this many returns
-  double min_confidence = 0.5;          // a hazard is reported from this confidence on
-  std::size_t max_plane_points = 1024;  // the floor plane of a method without one (v-disparity
-                                        //   alone) is fitted to at most this many floor points
+  double min_level_depth_m = 0.12;     // a level surface runs at least 12 cm away from the user
+  int min_level_points = 12;           // and holds this many returns
+  double min_confidence = 0.5;         // a hazard is reported from this confidence on
+  std::size_t max_plane_points = 512;  // the floor plane of a method without one (v-disparity
+                                       //   alone) is fitted to at most this many floor points
 };
 
 // The floor profile of one frame along the heading (for tests, pictures and the window).
