@@ -158,9 +158,9 @@ TEST(HazardDetection, DarkRugWithAFaintFloorBeyondIsNoHazard) {
   // a dark rug from 1.4 m that returns one pixel in 30, and the light floor beyond it from
   // 2.4 m, too far to return more than one in 12: the floor comes back beyond the silent
   // stretch, and the stretch is judged once, where it starts, not again at the end of the range
-  Corridor rug{[](double) { return 0.0; }, [](double f, int pixel) {
-                 return f < 1.4 || Sparse(pixel, f < 2.4 ? 1.0 / 30 : 1.0 / 12);
-               }};
+  Corridor rug{
+      [](double) { return 0.0; },
+      [](double f, int pixel) { return f < 1.4 || Sparse(pixel, f < 2.4 ? 1.0 / 30 : 1.0 / 12); }};
   const Hazard h = DetectHazard(Render(rug), FloorFound());
   EXPECT_FALSE(h.Present()) << HazardKindName(h.kind) << " at " << h.distance_m;
 }
@@ -193,6 +193,47 @@ TEST(HazardDetection, ProfileCountsThePixelsThatShouldSeeTheFloor) {
         other += profile.below[b] + profile.above[b];
   EXPECT_NEAR(floor / expected, 1.0, 0.05);
   EXPECT_EQ(other, 0);
+}
+
+TEST(HazardDetection, ExpectedPixelsAreEveryGridRayThatMeetsTheFloorInTheSector) {
+  // a camera rolled and turned, a sector wide enough that its sides cut through the ray tiles the
+  // detector skips: its expected profile against every ray of the grid, counted here one by one
+  const double roll = 12 * std::numbers::pi / 180;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                            Tilted(40) *
+                            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  GroundDetectionResult ground = FloorFound();
+  ground.R_gl_camera = R;
+  HazardParams params;
+  params.sector_half_width_deg = 25;
+  SensorFrame frame;  // no returns: only the rays
+  frame.intrinsics = Pinhole();
+  FloorProfile profile;
+  DetectHazard(frame, ground, params, &profile);
+  // by hand: every 2nd pixel from (1, 1) (ray_stride_px 2) stands for 4; in the sector about the
+  // optical axis's heading, meeting the floor kHeightM below within 3 m ahead and 4 m of slant
+  const Eigen::Vector2d ahead = Eigen::Vector2d(R(0, 2), R(2, 2)).normalized();
+  std::vector<double> expected(30, 0.0);  // 3 m in 0.1 m bins
+  for (int v = 1; v < frame.intrinsics.height_px; v += 2)
+    for (int u = 1; u < frame.intrinsics.width_px; u += 2) {
+      const Eigen::Vector3d g = R * PixelRay(frame.intrinsics, Eigen::Vector2d(u, v));
+      const double ground_m = std::hypot(g.x(), g.z()),
+                   along = g.x() * ahead.x() + g.z() * ahead.y();
+      if (along < std::cos(params.sector_half_width_deg * std::numbers::pi / 180) * ground_m)
+        continue;
+      if (g.y() >= 0) continue;  // level or rising: it never meets the floor
+      const double scale = kHeightM / -g.y(), meet_m = ground_m * scale;
+      if (meet_m >= 3 || g.norm() * scale > 4) continue;
+      expected[static_cast<int>(meet_m / 0.1)] += 4;
+    }
+  ASSERT_EQ(profile.expected.size(), expected.size());
+  double total = 0;
+  for (std::size_t b = 0; b < expected.size(); ++b) {
+    // to within two rays of float rounding at a bin's edges (a skipped tile is up to 64 rays)
+    EXPECT_NEAR(profile.expected[b], expected[b], 8) << "bin " << b;
+    total += expected[b];
+  }
+  EXPECT_GT(total, 1000);  // the sector sees the floor: hundreds of rays
 }
 
 }  // namespace
