@@ -21,9 +21,10 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Points or rays by coordinate (x, y, z arrays: the loops over them vectorise).
 struct Coordinates {
   std::vector<float> x, y, z;
-  Coordinates() = default;
-  explicit Coordinates(std::size_t n) : x(n), y(n), z(n) {}
   std::size_t size() const { return x.size(); }
+  void Resize(std::size_t n) {
+    for (auto* v : {&x, &y, &z}) v->resize(n);
+  }
 };
 
 // The unit-z rays (x, y, 1) of a stride grid over a camera's native image, made once per camera,
@@ -643,7 +644,7 @@ Hazard DetectHazard(const SensorFrame& frame, const GroundDetectionResult& groun
   // follow
   if (ground.plane.verdict != PlaneVerdict::kAccepted) return {};
   thread_local Coordinates g;  // the frame's size again and again: kept, not filled anew
-  for (auto* v : {&g.x, &g.y, &g.z}) v->resize(frame.points.size());
+  g.Resize(frame.points.size());
   ToGravity(ground.R_gl_camera.cast<float>(), frame.points, g);
   const std::optional<Sector> sector = SectorOf(g, ground, params);
   if (!sector) return {};
