@@ -126,6 +126,13 @@ void BM_PolarHistogram(benchmark::State& state) {
 }
 BENCHMARK(BM_PolarHistogram)->Unit(benchmark::kMicrosecond);
 
+// One run per method (the benchmark's argument).
+void EveryMethod(benchmark::internal::Benchmark* b) {
+  for (const core::Method m : {core::Method::kCombined, core::Method::kVDisparity,
+                               core::Method::kRansac, core::Method::kAdaptive})
+    b->Arg(static_cast<int>(m));
+}
+
 // The drop-off and stairs detector alone (beyond the thesis, core/hazard.h), on each frame's
 // ground result from the method (the v-disparity method's trimmed plane fit is its own cost).
 void BM_DetectHazard(benchmark::State& state) {
@@ -141,12 +148,7 @@ void BM_DetectHazard(benchmark::State& state) {
     benchmark::DoNotOptimize(core::DetectHazard(f.frames[k].frame, grounds[k], p.hazard));
   }
 }
-BENCHMARK(BM_DetectHazard)
-    ->Arg(static_cast<int>(core::Method::kCombined))
-    ->Arg(static_cast<int>(core::Method::kVDisparity))
-    ->Arg(static_cast<int>(core::Method::kRansac))
-    ->Arg(static_cast<int>(core::Method::kAdaptive))
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DetectHazard)->Apply(EveryMethod)->Unit(benchmark::kMicrosecond);
 
 // The detector on one frame again and again: its arithmetic alone, the caches warm (against
 // BM_DetectHazard's cold caches; `vwc bench` times it in the pipeline, in between).
@@ -158,12 +160,7 @@ void BM_DetectHazardWarm(benchmark::State& state) {
   const core::GroundDetectionResult ground = core::DetectGround(frame, p.ground);
   for (auto _ : state) benchmark::DoNotOptimize(core::DetectHazard(frame, ground, p.hazard));
 }
-BENCHMARK(BM_DetectHazardWarm)
-    ->Arg(static_cast<int>(core::Method::kCombined))
-    ->Arg(static_cast<int>(core::Method::kVDisparity))
-    ->Arg(static_cast<int>(core::Method::kRansac))
-    ->Arg(static_cast<int>(core::Method::kAdaptive))
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DetectHazardWarm)->Apply(EveryMethod)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace vwc::eval
