@@ -29,7 +29,7 @@ struct Coordinates {
 
 // The unit-z rays (x, y, 1) of a stride grid over a camera's native image, made once per camera,
 // in tiles of 8 x 8 neighbours (each tile's rays contiguous) with the cone that holds each tile:
-// a tile wholly outside the sector, or wholly above the floor's horizon, is skipped (RaysToBin).
+// a tile wholly outside the sector, or wholly above the floor's horizon, is skipped (TileFilter).
 struct Rays {
   struct Tile {
     std::size_t begin = 0, end = 0;
