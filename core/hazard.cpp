@@ -232,8 +232,11 @@ std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const Coordinates& g,
       1, (floor_count + p.max_plane_points - 1) / std::max<std::size_t>(1, p.max_plane_points));
   Coordinates floor;
   for (auto* v : {&floor.x, &floor.y, &floor.z}) v->reserve(floor_count / every + 1);
+  const auto finite = [&](std::size_t i) {  // a return, not a hole (NaN) or a broken point
+    return std::isfinite(g.x[i]) && std::isfinite(g.y[i]) && std::isfinite(g.z[i]);
+  };
   for (std::size_t i = 0; i < n; i += every)
-    if (labels[i] == PointLabel::kFloor)
+    if (labels[i] == PointLabel::kFloor && finite(i))
       floor.x.push_back(g.x[i]), floor.y.push_back(g.y[i]), floor.z.push_back(g.z[i]);
   if (floor.size() < 3) return std::nullopt;
   // 2. level, at the median height

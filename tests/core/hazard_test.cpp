@@ -100,6 +100,34 @@ TEST(HazardDetection, ReportsTheDropWhereTheFloorEnds) {
   EXPECT_NEAR(h.position_gl.z(), -h.distance_m, 1e-3);
 }
 
+TEST(HazardDetection, FloorLabelledWithoutAPlaneGetsItsOwn) {
+  // a method that labels floor and fits no plane (v-disparity alone): the floor ending 2.0 m
+  // ahead, a level 0.5 m lower beyond. Its floor labels include low clutter (every 5th floor
+  // return lifted 0.3 m, which would lift a plain least-squares plane by 6 cm) and returns that are
+  // no points at all (NaN): the trimmed fit follows neither
+  SensorFrame frame = Render({[](double f) { return f < 2.0 ? 0.0 : -0.5; }});
+  GroundDetectionResult ground = FloorFound();
+  ground.plane.coefficients = Eigen::Vector4f::Zero();  // no plane of its own
+  const Eigen::Matrix3d R = ground.R_gl_camera;
+  for (std::size_t i = 0; i < frame.points.size(); ++i) {
+    PointXYZC& q = frame.points[i];
+    const double height_m = kHeightM + (R * Eigen::Vector3d(q.x_m, q.y_m, q.z_m)).y();
+    ground.labels.push_back(std::abs(height_m) < 0.05 ? PointLabel::kFloor : PointLabel::kObstacle);
+    if (ground.labels.back() != PointLabel::kFloor || i % 5 != 0) continue;
+    const Eigen::Vector3d lifted = R.transpose() * Eigen::Vector3d(0, 0.3, 0);
+    q.x_m += float(lifted.x()), q.y_m += float(lifted.y()), q.z_m += float(lifted.z());
+  }
+  for (int i = 0; i < 50; ++i) {
+    frame.points.push_back({NAN, NAN, NAN, 1.0f});
+    ground.labels.push_back(PointLabel::kFloor);
+  }
+  const Hazard h = DetectHazard(frame, ground);
+  EXPECT_EQ(h.kind, HazardKind::kDrop);
+  EXPECT_NEAR(h.distance_m, 2.0, 0.1);  // as with the floor plane given (the test above)
+  // the sound's place on the fitted plane: within a centimetre of the floor 1.1 m below
+  EXPECT_NEAR(h.position_gl.y(), -kHeightM, 0.01);
+}
+
 TEST(HazardDetection, ReportsAGapWhenNothingReturnsBeyondTheEdge) {
   // a platform's edge 2.0 m ahead over nothing in range
   const SensorFrame frame = Render({[](double f) { return f < 2.0 ? 0.0 : NAN; }});
