@@ -340,7 +340,7 @@ class TileFilter {
  public:
   TileFilter(const Sector& s, const HazardParams& p) {
     const double half_deg = p.sector_half_width_deg + 1;
-    active_ = half_deg < 89;  // a sector of 180 degrees or more has no such sides
+    sides_ = half_deg < 89;  // a sector of 180 degrees or more has no such sides
     const Eigen::Vector3f ahead(s.ahead_xz.x(), 0, s.ahead_xz.y()),
         across(-ahead.z(), 0, ahead.x());
     const float sin_half = static_cast<float>(std::sin(half_deg * kDegToRad));
@@ -351,14 +351,15 @@ class TileFilter {
     up_ = s.R.transpose() * s.n.normalized();
   }
   bool MayMeet(const Rays::Tile& t) const {
-    if (!active_) return true;
     const float margin = t.sin_half_angle;
-    return left_.dot(t.axis) >= -margin && right_.dot(t.axis) >= -margin &&
-           up_.dot(t.axis) <= margin;
+    const bool dips_below_horizon = up_.dot(t.axis) <= margin;
+    const bool within_sides =
+        !sides_ || (left_.dot(t.axis) >= -margin && right_.dot(t.axis) >= -margin);
+    return dips_below_horizon && within_sides;
   }
 
  private:
-  bool active_ = false;
+  bool sides_ = false;
   Eigen::Vector3f left_, right_, up_;
 };
 
