@@ -20,6 +20,8 @@ function(vwc_target_policy target)
     # an error of UBSan stops the test as ASan's do; frame pointers for the stacks
     target_compile_options(${target} PRIVATE -fsanitize=${VWC_SANITIZE} -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all -O1 -g1)
+    # a sanitized build's times say nothing about the release's (vwc bench's speed ratios)
+    target_compile_definitions(${target} PRIVATE VWC_SANITIZED)
     target_link_options(${target} PUBLIC -fsanitize=${VWC_SANITIZE})
   endif()
 endfunction()

@@ -161,28 +161,50 @@ PlaneResult FitFloorPlane(const std::vector<Eigen::Vector3f>& cloud, const Ransa
   return result;
 }
 
+// The disparity bins within +-half_width_bins of any of `lines`, per row: row r's flags are
+// in_band[r * (bins + 1) + 1 + b] for bin b (slot 0 of a row stands for "no disparity"). A bin b
+// is in a line's band when lo <= b <= hi, compared in float as the per-pixel test was.
+std::vector<std::uint8_t> BandUnion(const VDisparityMap& map, int rows,
+                                    const std::vector<HoughLine>& lines, const MaskParams& mask) {
+  const std::size_t stride = static_cast<std::size_t>(map.bins) + 1;
+  std::vector<std::uint8_t> in_band(static_cast<std::size_t>(rows) * stride, 0);
+  for (const HoughLine& line : lines)
+    for (int row = 0; row < rows; ++row) {
+      // the line's disparity band on this row
+      const double line_x = line.XAtRow(row);
+      const float lo = static_cast<float>(line_x - mask.half_width_bins);
+      const float hi = static_cast<float>(line_x + mask.half_width_bins);
+      // the whole bins inside [lo, hi], clipped to the map (NaN bounds hold none)
+      const float first = std::max(0.0f, std::ceil(lo));
+      const float last = std::min(static_cast<float>(map.bins - 1), std::floor(hi));
+      if (!(first <= last)) continue;
+      std::uint8_t* row_band = &in_band[static_cast<std::size_t>(row) * stride + 1];
+      std::fill(row_band + static_cast<int>(first), row_band + static_cast<int>(last) + 1, 1);
+    }
+  return in_band;
+}
+
 }  // namespace
 
 std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
                                          std::size_t point_count,
                                          const std::vector<HoughLine>& lines,
                                          const MaskParams& mask) {
+  // per row, the union of every line's disparity band: in_band[row * bins + b]
+  const std::vector<std::uint8_t> in_band = BandUnion(map, organized.height_px, lines, mask);
   // on_line[i + 1]: point i lies on a line; slot 0 takes the pixels without a point. A point
-  // has at most one pixel (Organize), so every pixel stores its flag without a branch.
+  // has at most one pixel (Organize), so every pixel stores its flag without a branch. One pass
+  // over the pixels, however many lines were accepted.
   std::vector<std::uint8_t> on_line(point_count + 1, 0);
-  for (const HoughLine& line : lines)
-    for (int row = 0; row < organized.height_px; ++row) {
-      // the line's disparity band on this row
-      const double line_x = line.XAtRow(row);
-      const float lo = static_cast<float>(line_x - mask.half_width_bins);
-      const float hi = static_cast<float>(line_x + mask.half_width_bins);
-      const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
-      for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
-        const int index = map.index[px];
-        const bool in_band = (index >= 0) & (index >= lo) & (index <= hi);
-        on_line[static_cast<std::size_t>(organized.point[px] + 1)] |= in_band;
-      }
+  for (int row = 0; row < organized.height_px; ++row) {
+    const std::uint8_t* row_band = &in_band[static_cast<std::size_t>(row) * (map.bins + 1)];
+    const std::size_t begin = static_cast<std::size_t>(row) * organized.width_px;
+    for (std::size_t px = begin; px < begin + organized.width_px; ++px) {
+      // index -1 (no disparity) reads the row's slot 0, which is never in a band
+      const int index = map.index[px];
+      on_line[static_cast<std::size_t>(organized.point[px] + 1)] |= row_band[index + 1];
     }
+  }
   // the points on the line, in the input's order
   std::vector<std::int32_t> candidates(point_count);
   std::size_t count = 0;

@@ -136,8 +136,9 @@ struct Sector {
 
 // GCC's clones of a function for AVX2 (eight lanes), chosen at load time where the CPU has it;
 // not under a sanitizer, whose run time is not ready when the loader picks a clone.
+// VWC_NO_AVX2_CLONES: the generic code alone (the test probe that checks the clones against it).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && !defined(VWC_NO_AVX2_CLONES)
 #define VWC_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define VWC_AVX2_CLONES
@@ -191,9 +192,10 @@ VWC_AVX2_CLONES void BinReturns(const Sector& sector, const Coordinates& g, std:
 // The moments of the points within `band_m` of a plane (n . g + d = 0), about the plane's point
 // under the device: one pass without branches, the sums in float (the loop vectorises, the sums
 // reordered across lanes; float's rounding over offsets of a few metres is far below a floor's
-// noise).
-VWC_AVX2_CLONES PlaneMoments MomentsWithinBand(const Coordinates& g, const Eigen::Vector3f& n,
-                                               float d, float band_m) {
+// noise). Not cloned for AVX2: eight lanes would sum in another order than the generic code's
+// four, and the plane, hence drop_m, would differ in its last bits (HazardClones, issue 24).
+PlaneMoments MomentsWithinBand(const Coordinates& g, const Eigen::Vector3f& n, float d,
+                               float band_m) {
   const float nx = n.x(), ny = n.y(), nz = n.z(), ox = -d * nx, oy = -d * ny, oz = -d * nz;
   float count = 0, sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   const float *gx = g.x.data(), *gy = g.y.data(), *gz = g.z.data();

@@ -23,6 +23,8 @@ std::optional<double> MetricByName(const Metrics& m, const std::string& name) {
   if (name == "false_warnings") return static_cast<double>(m.false_warnings);
   if (name == "timed_missed_warnings") return static_cast<double>(m.timed_missed_warnings);
   if (name == "min_distance_at_warning_m") return m.timing.distance_min_m;
+  if (name == "approach_latency_p95_s") return m.timing.approach_p95_s;
+  if (name == "missed_approaches") return static_cast<double>(m.missed_approaches);
   if (name == "hazard_recall") return m.hazard.recall;
   if (name == "false_hazard_frames") return static_cast<double>(m.false_hazard_frames);
   return std::nullopt;
@@ -75,14 +77,14 @@ void CompareReal(const Report& report, const Baseline& b, BaselineComparison& c)
   for (const RealResult& r : report.real) {
     const auto recording = b.real.find(r.recording);
     if (recording == b.real.end()) {
-      c.notes.push_back("real " + r.recording + ": not in the baseline");
+      c.uncovered.push_back("real " + r.recording + ": not in the baseline");
       continue;
     }
     for (std::size_t m = 0; m < report.methods.size() && m < r.methods.size(); ++m) {
       const std::string method(core::MethodName(report.methods[m]));
       const auto values = recording->second.find(method);
       if (values == recording->second.end()) {
-        c.notes.push_back("real " + r.recording + " " + method + ": not in the baseline");
+        c.uncovered.push_back("real " + r.recording + " " + method + ": not in the baseline");
         continue;
       }
       const Metrics metrics = MetricsOf(r.methods[m].counts);
@@ -135,13 +137,18 @@ std::string Regression::Message() const {
 
 std::string BaselineComparison::BriefReport() const {
   if (Passed()) return "baseline: ok (" + std::to_string(compared) + " values compared)";
-  return "baseline: " + std::to_string(regressions.size()) + " regression(s) in " +
-         std::to_string(compared) + " values compared";
+  std::string out = "baseline: " + std::to_string(regressions.size()) + " regression(s) in " +
+                    std::to_string(compared) + " values compared";
+  if (!uncovered.empty())
+    out += ", " + std::to_string(uncovered.size()) + " part(s) of the run not in the baseline";
+  return out;
 }
 
 std::string BaselineComparison::FullReport() const {
   std::string out = BriefReport() + "\n";
   for (const Regression& r : regressions) out += "  regression: " + r.Message() + "\n";
+  for (const std::string& u : uncovered)
+    out += "  unguarded: " + u + " (vwc eval --write-baseline writes one that has it)\n";
   for (const std::string& n : notes) out += "  note: " + n + "\n";
   return out;
 }
@@ -170,6 +177,53 @@ void AblationNotes(const Report& report, const Baseline& b, BaselineComparison& 
 
 }  // namespace
 
+std::vector<std::string> BaselineGaps(const Baseline& b, const std::vector<std::string>& scenes,
+                                      const std::vector<std::string>& methods) {
+  std::vector<std::string> gaps;
+  // every scene, every method, every metric of every family
+  for (const std::string& scene : scenes) {
+    const auto s = b.values.find(scene);
+    if (s == b.values.end()) {
+      gaps.push_back(scene + ": not in the baseline");
+      continue;
+    }
+    for (const std::string& method : methods) {
+      const auto m = s->second.find(method);
+      if (m == s->second.end()) {
+        gaps.push_back(scene + " " + method + ": not in the baseline");
+        continue;
+      }
+      for (const BaselineFamily& family : BaselineFamilies())
+        for (const std::string& metric : family.metrics)
+          if (!m->second.count(metric))
+            gaps.push_back(scene + " " + method + ": no " + metric + " (" + family.name + ")");
+    }
+  }
+  // a family that no scene measured guards nothing
+  for (const BaselineFamily& family : BaselineFamilies()) {
+    bool measured = false;
+    for (const auto& [scene, by_method] : b.values)
+      for (const auto& [method, values] : by_method)
+        for (const std::string& metric : family.metrics) {
+          const auto v = values.find(metric);
+          measured = measured || (v != values.end() && v->second.has_value());
+        }
+    if (!measured) gaps.push_back(std::string(family.name) + ": no measured value in any scene");
+  }
+  if (b.timing.empty()) gaps.push_back("timing: no timing profile (the timed metrics are skipped)");
+  // the real recordings, every method
+  if (b.real.empty()) gaps.push_back("real: no real recordings");
+  for (const auto& [recording, by_method] : b.real)
+    for (const std::string& method : methods)
+      if (!by_method.count(method))
+        gaps.push_back("real " + recording + " " + method + ": missing");
+  // the speed ratios, every method
+  if (!b.speed) gaps.push_back("speed: no speed ratios");
+  for (const std::string& method : methods)
+    if (b.speed && !b.speed->ratio.count(method)) gaps.push_back("speed " + method + ": no ratio");
+  return gaps;
+}
+
 void CheckSweep(const Baseline& b, int frames_limit, std::uint64_t seed, int seeds) {
   if (b.frames_limit != frames_limit || b.seed != seed || b.seeds != seeds)
     throw std::runtime_error("baseline: written for " + SweepText(b.frames_limit, b.seed, b.seeds) +
@@ -187,14 +241,14 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
   for (const SceneReport& s : report.scenes) {
     const auto scene = b.values.find(s.scene);
     if (scene == b.values.end()) {
-      c.notes.push_back(s.scene + ": not in the baseline");
+      c.uncovered.push_back(s.scene + ": not in the baseline");
       continue;
     }
     for (const MethodResult& mr : s.methods) {
       const std::string method(core::MethodName(mr.method));
       const auto values = scene->second.find(method);
       if (values == scene->second.end()) {
-        c.notes.push_back(s.scene + " " + method + ": not in the baseline");
+        c.uncovered.push_back(s.scene + " " + method + ": not in the baseline");
         continue;
       }
       const Metrics metrics = MetricsOf(mr.counts);

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "eval/bench.h"
 #include "eval/json_file.h"
 #include "eval/report.h"
 
@@ -24,6 +25,13 @@ struct BaselineMetric {
   bool timed = false;  // from the virtual clock: compared only under the same timing profile
 };
 const std::vector<BaselineMetric>& BaselineMetrics();
+// The families of scene metrics a baseline must cover (issue 24): floor, safety, timing, hazards;
+// the real recordings and the speed ratios are families of their own (BaselineGaps).
+struct BaselineFamily {
+  const char* name;
+  std::vector<std::string> metrics;
+};
+const std::vector<BaselineFamily>& BaselineFamilies();
 // The metrics of a real recording a baseline holds; each falls with floor_iou's tolerance.
 const std::vector<std::string>& RealBaselineMetrics();
 // The metric of that name, or nullptr; whether a name is one of RealBaselineMetrics.
@@ -44,7 +52,18 @@ struct Baseline {
   // the sensitivity report of the run (`--ablate-sensor`, eval/sensor_ablation.h); null when it
   // had none. Its changes are notes, not regressions: it says why a method moved.
   nlohmann::json sensor_ablation;
+  // every method's complete time as a ratio to the reference's (eval/bench.h), measured on the
+  // release build that wrote it; empty in a baseline without them
+  std::optional<SpeedRatios> speed;
 };
+
+// What a baseline lacks to guard a run of these scenes and methods with real recordings: one
+// line per gap (a scene or a method missing, a family's metric missing, a family without any
+// measured value, no real recordings, no speed ratio of a method, no timing profile). Empty: it
+// covers everything the report says.
+std::vector<std::string> BaselineGaps(const Baseline& baseline,
+                                      const std::vector<std::string>& scenes,
+                                      const std::vector<std::string>& methods);
 
 // How far an effect's floor IoU change may move from the baseline's before a note says so.
 constexpr double kAblationNoteIoU = 0.02;
@@ -76,17 +95,19 @@ struct Regression {
 
 struct BaselineComparison {
   std::vector<Regression> regressions;
-  std::vector<std::string> notes;  // scenes or methods one side lacks
-  int compared = 0;                // metric values compared
-  bool Passed() const { return regressions.empty(); }
+  std::vector<std::string> uncovered;  // scenes, methods or recordings of the run it lacks
+  std::vector<std::string> notes;      // what the run lacks, and the sensitivity report's moves
+  int compared = 0;                    // metric values compared
+  bool Passed() const { return regressions.empty() && uncovered.empty(); }
   int ExitStatus() const { return Passed() ? 0 : 3; }  // DESIGN.md: 3 regression below baseline
   std::string BriefReport() const;
   std::string FullReport() const;  // one line per regression and note
 };
 
-// Compares every scene and method both hold. Throws std::runtime_error when the baseline was
-// measured on another sweep (frames, seed or seeds differ): its figures would not apply; and
-// scenes::InputError when it shares no value with the run (a baseline of other scenes).
+// Compares every scene and method both hold; a scene, method or recording of the run that the
+// baseline lacks fails the comparison (it would go unguarded). Throws std::runtime_error when the
+// baseline was measured on another sweep (frames, seed or seeds differ): its figures would not
+// apply; and scenes::InputError when it shares no value with the run (a baseline of other scenes).
 BaselineComparison CompareToBaseline(const Report& report, const Baseline& baseline);
 // The first of those checks alone, for a run not yet made: throws std::runtime_error when the
 // baseline was measured with other frames, seed or seeds.

@@ -13,7 +13,8 @@ using nlohmann::json;
 
 const std::vector<BaselineMetric>& BaselineMetrics() {
   // ratios may drop by 0.01, the CPH error grow by 2 cm, the warnings by one frame; with the
-  // device's timing the missed warnings by one frame and the closest warning come 2 cm nearer;
+  // device's timing the missed warnings by one frame, the closest warning come 2 cm nearer, the
+  // approaches' p95 latency grow by half a frame (0.1 s) and one more approach go unwarned;
   // the hazards' recall by 0.02 and their false frames by one
   static const std::vector<BaselineMetric> metrics = {
       {"floor_iou", true, 0.01},
@@ -25,10 +26,26 @@ const std::vector<BaselineMetric>& BaselineMetrics() {
       {"false_warnings", false, 1},
       {"timed_missed_warnings", false, 1, true},
       {"min_distance_at_warning_m", true, 0.02, true},
+      {"approach_latency_p95_s", false, 0.1, true},
+      {"missed_approaches", false, 1, true},
       {"hazard_recall", true, 0.02},
       {"false_hazard_frames", false, 1},
   };
   return metrics;
+}
+
+const std::vector<BaselineFamily>& BaselineFamilies() {
+  static const std::vector<BaselineFamily> families = {
+      {"floor", {"floor_iou", "floor_f1"}},
+      {"safety",
+       {"obstacle_recall", "obstacle_recall_2m", "cph_error_m", "missed_warnings",
+        "false_warnings"}},
+      {"timing",
+       {"timed_missed_warnings", "min_distance_at_warning_m", "approach_latency_p95_s",
+        "missed_approaches"}},
+      {"hazards", {"hazard_recall", "false_hazard_frames"}},
+  };
+  return families;
 }
 
 const std::vector<std::string>& RealBaselineMetrics() {
@@ -73,6 +90,7 @@ json ToJson(const Baseline& b) {
     out["real"] = real;
   }
   if (!b.sensor_ablation.is_null()) out["sensor_ablation"] = b.sensor_ablation;
+  if (b.speed) out["speed"] = ToJson(*b.speed);
   return out;
 }
 
@@ -152,8 +170,9 @@ Baseline BaselineFromJson(const json& j, const std::filesystem::path& file, std:
   ReadValues(
       top.At("scenes"), [](const std::string& name) { return FindBaselineMetric(name) != nullptr; },
       b.values);
-  // older baselines have no real recordings
+  // older baselines have no real recordings, nor speed ratios
   if (top.Has("real")) ReadValues(top.At("real"), IsRealBaselineMetric, b.real);
+  if (top.Has("speed")) b.speed = SpeedRatiosFromJson(j.at("speed"), file, text);
   return b;
 }
 

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+
+#include "eval/json_file.h"
 
 namespace vwc::eval {
 
@@ -103,6 +106,88 @@ const std::vector<PhoneFigure>& PhoneFigures() {
       {"complete", "complete", "142-143"},
   };
   return figures;
+}
+
+// --- the speed regression (issue 24) --------------------------------------------------------
+
+namespace {
+
+const std::vector<core::Method> kSpeedMethods = {core::Method::kCombined, core::Method::kVDisparity,
+                                                 core::Method::kRansac, core::Method::kAdaptive};
+
+std::string Ratio(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2fx", x);
+  return text;
+}
+
+}  // namespace
+
+SpeedRatios MeasureSpeedRatios(const std::vector<core::SensorFrame>& frames,
+                               const core::PipelineParams& params, const SpeedOptions& o) {
+  std::map<std::string, std::vector<double>> samples;
+  for (int round = 0; round < o.repeat; ++round)
+    for (std::size_t k = 0; k < kSpeedMethods.size(); ++k) {
+      // the methods' order turns each round, so that none always runs first
+      const core::Method method = kSpeedMethods[(k + round) % kSpeedMethods.size()];
+      core::PipelineParams p = params;
+      p.ground.method = method;
+      core::FloorTracker tracker;  // each run walks the scene from its start
+      std::vector<double>& complete = samples[std::string(core::MethodName(method))];
+      for (const core::SensorFrame& f : frames) {
+        const core::FrameResult r = core::RunPipeline(f, p, &tracker);
+        complete.push_back(r.ground.times.total_ms + r.cph_ms);
+      }
+    }
+  // the medians, and each as a ratio to the reference's
+  SpeedRatios speed{o, {}, {}};
+  for (const auto& [method, ms] : samples) speed.complete_ms[method] = Median(ms);
+  const double reference_ms = speed.complete_ms[o.reference];
+  for (const auto& [method, ms] : speed.complete_ms)
+    speed.ratio[method] = reference_ms > 0 ? ms / reference_ms : 0.0;
+  return speed;
+}
+
+nlohmann::json ToJson(const SpeedRatios& s) {
+  return {{"scene", s.options.scene},   {"frames", s.options.frames},
+          {"repeat", s.options.repeat}, {"reference", s.options.reference},
+          {"ratio", s.ratio},           {"complete_ms", s.complete_ms}};
+}
+
+SpeedRatios SpeedRatiosFromJson(const nlohmann::json& j, const std::filesystem::path& file,
+                                std::string_view text) {
+  const JsonIn top{j, file, text};
+  SpeedRatios s;
+  s.options.scene = top.At("scene").String();
+  s.options.frames = static_cast<int>(top.At("frames").Integer(1, 100'000));
+  s.options.repeat = static_cast<int>(top.At("repeat").Integer(1, 1'000));
+  s.options.reference = top.At("reference").String();
+  if (!core::MethodFromName(s.options.reference)) top.At("reference").Fail("unknown method");
+  const JsonIn ratio = top.At("ratio");
+  if (!ratio.value.is_object()) ratio.Fail("expected an object of methods");
+  for (const auto& [method, x] : ratio.value.items()) {
+    if (!core::MethodFromName(method)) ratio.At(method.c_str()).Fail("unknown method");
+    s.ratio[method] = ratio.At(method.c_str()).Number(1e6);
+    if (!(s.ratio[method] > 0)) ratio.At(method.c_str()).Fail("expected a positive ratio");
+  }
+  return s;
+}
+
+std::vector<std::string> CompareSpeed(const SpeedRatios& now, const SpeedRatios& committed) {
+  std::vector<std::string> lines, regressions;
+  for (const auto& [method, was] : committed.ratio) {
+    const auto is = now.ratio.find(method);
+    if (is == now.ratio.end()) continue;
+    const std::string what = method + " " + Ratio(is->second) + " " + now.options.reference;
+    lines.push_back("speed: " + what + " (committed " + Ratio(was) + ")");
+    if (is->second > kSpeedRegressionFactor * was)
+      regressions.push_back("speed regression: " + what + ", more than " +
+                            Ratio(kSpeedRegressionFactor) + " the committed " + Ratio(was) +
+                            " (a note: timings are noisy; vwc bench --method " + method +
+                            " shows the stages)");
+  }
+  lines.insert(lines.end(), regressions.begin(), regressions.end());
+  return lines;
 }
 
 }  // namespace vwc::eval

@@ -3,6 +3,11 @@
 // bench` and the evaluation report measure with the same code.
 #pragma once
 
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/pipeline.h"
@@ -40,6 +45,37 @@ double Median(std::vector<double> values);
 // The peer: PCL's RANSAC plane segmentation of the whole cloud, no v-disparity, no checks (ms);
 // core::SegmentPlanePcl, with the pipeline's vectorised inlier count (core/plane_model.h).
 double PclRansacFullCloudMs(const core::SensorFrame& frame, const core::RansacParams& params);
+
+// The speed regression (issue 24): every method's complete time (Table 5.1's row) as a ratio to
+// a reference method's, measured side by side in one run, so that a slower or busier machine
+// moves both alike. A ratio more than kSpeedRegressionFactor times its committed one is a
+// "speed regression" note (timings are noisy: never an exit status).
+struct SpeedOptions {
+  std::string scene = "office_clutter";  // the scene of Table 5.1
+  int frames = 20;
+  int repeat = 3;                    // runs of every frame per method, interleaved
+  std::string reference = "ransac";  // the plain RANSAC method: the cheapest complete one
+};
+constexpr double kSpeedRegressionFactor = 1.5;
+
+struct SpeedRatios {
+  SpeedOptions options;
+  std::map<std::string, double> complete_ms;  // per method, the median over frames and runs
+  std::map<std::string, double> ratio;        // complete_ms / the reference's
+};
+
+// Times every method on the frames: `repeat` rounds, each running every method over every frame
+// in order with a fresh floor tracker, the methods' order turned by one each round.
+SpeedRatios MeasureSpeedRatios(const std::vector<core::SensorFrame>& frames,
+                               const core::PipelineParams& params, const SpeedOptions& options);
+nlohmann::json ToJson(const SpeedRatios& speed);
+// {"scene", "frames", "repeat", "reference", "ratio": {METHOD: x}} as ToJson writes it (the
+// measured times are not read). Throws scenes::InputError naming the field.
+SpeedRatios SpeedRatiosFromJson(const nlohmann::json& json, const std::filesystem::path& file,
+                                std::string_view text = {});
+// One line per method: "speed: combined 2.51x ransac (committed 2.48x)", then a
+// "speed regression: ..." line for each ratio beyond kSpeedRegressionFactor times its committed.
+std::vector<std::string> CompareSpeed(const SpeedRatios& now, const SpeedRatios& committed);
 
 // Peak resident memory of this process so far, megabytes (getrusage).
 double PeakRssMb();

@@ -117,8 +117,11 @@ std::string SceneTable(const Report& r) {
 std::string TimingCells(const Counts& c) {
   const TimingFigures f = FiguresOf(c.timing);
   std::string row;
-  for (const std::optional<double>& x :
-       {f.latency_p50_s, f.latency_p95_s, f.latency_max_s, f.distance_min_m, f.distance_p5_m})
+  for (const std::optional<double>& x : {f.approach_p50_s, f.approach_p95_s, f.approach_max_s})
+    row += "<td>" + Opt(x) + "</td>";
+  for (std::int64_t x : {c.timing.approaches, c.timing.early_warnings})
+    row += "<td>" + std::to_string(x) + "</td>";
+  for (const std::optional<double>& x : {f.latency_p50_s, f.distance_min_m, f.distance_p5_m})
     row += "<td>" + Opt(x) + "</td>";
   for (std::int64_t x : {c.timing.episodes, c.timing.missed_episodes, c.timing.missed_warnings,
                          c.timing.frames_dropped})
@@ -169,14 +172,17 @@ std::string HazardTable(const Report& r) {
 // The device's warning timing (issue 10 §2): summary rows, then per scene.
 std::string TimingTable(const Report& r) {
   const char* header =
-      "<th>latency p50 (s)</th><th>p95 (s)</th><th>max (s)</th><th>distance at warning min "
+      "<th>approach latency p50 (s)</th><th>p95 (s)</th><th>max (s)</th><th>approaches</th>"
+      "<th>early warnings</th><th>every episode's latency p50 (s)</th><th>distance at warning min "
       "(m)</th><th>p5 (m)</th><th>episodes</th><th>missed episodes</th><th>missed warnings "
       "(timed)</th><th>frames dropped</th>";
   std::string out =
       "<h2>Warning timing (virtual clock, profile " + Escape(r.timing_profile) +
       ")</h2>\n<p>From the moment the true nearest obstacle in the tactile sector comes within "
       "1 m to vibration on, with the device's stage times (params.timing); the distance is the "
-      "true one when the vibration starts. See the protocol's \"timing\".</p>\n<table><tr>"
+      "true one when the vibration starts. The approach latency counts only the episodes "
+      "entered from beyond 1.5 m after a second without vibration; a vibration before the true "
+      "crossing is an early warning. See the protocol's \"timing\".</p>\n<table><tr>"
       "<th class=l>scene</th><th class=l>method</th>" +
       std::string(header) + "</tr>\n";
   const std::vector<Counts> pooled = SummaryCounts(r);

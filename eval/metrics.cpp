@@ -25,12 +25,32 @@ ScoredTruth ScoreTruthOf(const renderer::PointTruth& t, const TruePolarHistogram
   ScoredTruth s;
   // flying pixels lie between two surfaces, on neither; returns without a surface are noise
   if (t.flying || t.semantic == scenes::SemanticClass::kNone) return s;
-  s.kind = t.walkable ? TruthKind::kFloor : TruthKind::kObstacle;
+  // a level surface at the user's floor height is floor (UserFloor), whatever its class
+  const bool floor_level = t.pixel < cph.floor_level.size() && cph.floor_level[t.pixel];
+  s.kind = t.walkable || floor_level ? TruthKind::kFloor : TruthKind::kObstacle;
   s.step = IsStep(t.semantic);
   // near: the clean hit's ground distance from the device
   const float r_m = t.pixel < cph.ground_range_m.size() ? cph.ground_range_m[t.pixel] : NAN;
   s.near = s.kind == TruthKind::kObstacle && r_m <= protocol.near_radius_m;
   return s;
+}
+
+// The cause of a frame's missed or false warning: where the device puts the nearest obstacle in
+// front (device_front_m, +inf: nothing) against the truth.
+WarningCauses CausesOf(const Counts& c, const FrameTruth& truth, double device_front_m,
+                       const ProtocolParams& protocol) {
+  WarningCauses w;
+  const double margin_m = protocol.tactile.distance_m + protocol.warning_margin_m;
+  if (c.missed_warnings) {
+    w.missed_unseen = !std::isfinite(device_front_m);
+    w.missed_boundary = std::isfinite(device_front_m) && device_front_m <= margin_m;
+    w.missed_farther = std::isfinite(device_front_m) && device_front_m > margin_m;
+  }
+  if (c.false_warnings) {
+    w.false_phantom = !std::isfinite(truth.front_m);
+    w.false_nearer = std::isfinite(truth.front_m);
+  }
+  return w;
 }
 
 }  // namespace
@@ -45,6 +65,7 @@ bool ProtocolParams::IsValid(std::string* error) const {
   if (!(tactile.sector_half_width_deg >= 0 && tactile.sector_half_width_deg <= 180))
     return fail("tactile.sector_half_width_deg must be in [0, 180]");
   if (!(warning_margin_m >= 0)) return fail("warning_margin_m must not be negative");
+  if (!(floor_band_m >= 0 && floor_band_m <= 1)) return fail("floor_band_m must be in [0, 1]");
   return true;
 }
 
@@ -81,6 +102,12 @@ std::optional<double> ErrorHistogram::Median() const {
   return std::nullopt;
 }
 
+void WarningCauses::Add(const WarningCauses& o) {
+  missed_unseen += o.missed_unseen, missed_boundary += o.missed_boundary;
+  missed_farther += o.missed_farther;
+  false_phantom += o.false_phantom, false_nearer += o.false_nearer;
+}
+
 void Counts::Add(const Counts& o) {
   frames += o.frames;
   valid_points += o.valid_points;
@@ -92,6 +119,7 @@ void Counts::Add(const Counts& o) {
   cph_error.Merge(o.cph_error);
   missed_warnings += o.missed_warnings, false_warnings += o.false_warnings;
   warning_frames_gt += o.warning_frames_gt, warning_frames_on += o.warning_frames_on;
+  warning_causes.Add(o.warning_causes);
   pipeline_ms += o.pipeline_ms;
   timing.Add(o.timing);
   hazard.Add(o.hazard);
@@ -121,6 +149,7 @@ Metrics MetricsOf(const Counts& c) {
   m.warning_frames_gt = c.warning_frames_gt;
   m.ms_per_frame = c.frames > 0 ? c.pipeline_ms / static_cast<double>(c.frames) : 0.0;
   m.timed_missed_warnings = c.timing.missed_warnings;
+  m.missed_approaches = c.timing.missed_approaches;
   m.timing = FiguresOf(c.timing);
   m.hazard = FiguresOf(c.hazard);
   m.false_hazard_frames = c.hazard.false_frames;
@@ -129,23 +158,30 @@ Metrics MetricsOf(const Counts& c) {
 
 FrameTruth MakeFrameTruth(const core::SensorFrame& frame, const renderer::GroundTruth& truth,
                           const RayTable& rays, double max_range_m,
-                          const core::PolarHistogramParams& cph, const ProtocolParams& protocol) {
+                          const core::PolarHistogramParams& cph, const ProtocolParams& protocol,
+                          double floor_z_m) {
   FrameTruth t;
-  // the true histogram, in the frame the pipeline's CPH uses (core::RotationGlCamera)
+  // the true histogram, in the frame the pipeline's CPH uses (core::RotationGlCamera), with the
+  // floor the user stands on below the device
   const Eigen::Matrix3d R_gl_camera = core::RotationGlCamera(frame);
-  t.cph =
-      ComputeTruePolarHistogram(truth.clean, truth.semantic, rays, R_gl_camera, max_range_m, cph);
+  const double height_m = frame.has_pose ? frame.T_world_device(2, 3) - floor_z_m : NAN;
+  const UserFloor floor{height_m, protocol.floor_band_m};
+  t.cph = ComputeTruePolarHistogram(truth.clean, truth.semantic, rays, R_gl_camera, max_range_m,
+                                    cph, floor);
   // every point's scored class
   t.points.reserve(truth.points.size());
   for (const renderer::PointTruth& p : truth.points)
     t.points.push_back(ScoreTruthOf(p, t.cph, protocol));
-  // the tactile rule on the truth: asks for a warning within 1 m, clear beyond 1 m + margin
+  // the tactile rule on the truth: asks for a warning within 1 m, clear beyond 1 m + margin, of
+  // obstacles and of drops (a vibration for a drop is no false warning, its absence no miss)
   t.heading_deg = core::DeviceStateOf(frame, R_gl_camera).heading_deg;
-  const std::vector<Eigen::Vector4f> centroids = TrueCentroids(t.cph, cph);
+  const std::vector<Eigen::Vector4f> centroids = TrueCentroids(t.cph.nearest_m, cph);
+  const std::vector<Eigen::Vector4f> drops = TrueCentroids(t.cph.drop_nearest_m, cph);
   t.asks_warning = core::TactileTriggered(centroids, t.heading_deg, protocol.tactile);
   core::TactileParams wide = protocol.tactile;
   wide.distance_m += protocol.warning_margin_m;
-  t.clear = !core::TactileTriggered(centroids, t.heading_deg, wide);
+  t.clear = !core::TactileTriggered(centroids, t.heading_deg, wide) &&
+            !core::TactileTriggered(drops, t.heading_deg, wide);
   t.front_m = FrontDistanceM(centroids, t.heading_deg, protocol.tactile);
   return t;
 }
@@ -192,6 +228,8 @@ FrameScore ScoreFrame(const core::FrameResult& r, const FrameTruth& truth,
   c.warning_frames_gt = truth.asks_warning;
   c.missed_warnings = truth.asks_warning && !s.tactile_on;
   c.false_warnings = s.tactile_on && truth.clear;
+  c.warning_causes = CausesOf(
+      c, truth, FrontDistanceM(r.cph.centroids, r.device.heading_deg, protocol.tactile), protocol);
   return s;
 }
 

@@ -22,6 +22,9 @@ struct ProtocolParams {
                                    // ground distance from the device
   core::TactileParams tactile;     // the front sector and the 1 m of the tactile module (§3.3.2)
   double warning_margin_m = 0.25;  // a false warning: the truth is clear beyond 1 m + this
+  double floor_band_m = 0.07;      // the truth's floor band (UserFloor, issue 24): what lies this
+                                   // close to the user's floor and rises no higher is floor, and
+                                   // only what rises more is a tactile obstacle (§3.2.2's band)
   HazardProtocol hazard;           // drop-offs and stairs (eval/hazard_metrics.h)
 
   bool IsValid(std::string* error) const;
@@ -40,6 +43,17 @@ struct ErrorHistogram {
   std::optional<double> Median() const;
 };
 
+// Why a frame's tactile verdict disagrees with the truth's (issue 24's truth audit), from the
+// device's nearest obstacle in the front sector (its CPH, its heading) against the true one.
+struct WarningCauses {
+  std::int64_t missed_unseen = 0;    // missed: the device has no obstacle in front at all
+  std::int64_t missed_boundary = 0;  // missed: it places the nearest within 1 m + margin
+  std::int64_t missed_farther = 0;   // missed: its nearest is beyond that (the near one lost)
+  std::int64_t false_phantom = 0;    // false: the truth has nothing in front at all
+  std::int64_t false_nearer = 0;     // false: a true obstacle beyond 1 m + margin placed within
+  void Add(const WarningCauses& o);
+};
+
 // Sums over frames (and seeds, scenes): everything a pooled metric is computed from.
 struct Counts {
   std::int64_t frames = 0;
@@ -52,6 +66,7 @@ struct Counts {
   ErrorHistogram cph_error;                    // |CPH - true| per sector occupied in both
   std::int64_t missed_warnings = 0, false_warnings = 0, warning_frames_gt = 0;
   std::int64_t warning_frames_on = 0;  // frames the tactile module was on
+  WarningCauses warning_causes;        // the missed and false warnings by cause
   double pipeline_ms = 0;  // timing: summed time of ground detection + CPH (not compared)
   TimingCounts timing;     // the virtual-clock runtime's warnings (eval/timing_metrics.h): results
   HazardCounts hazard;     // drop-offs and stairs (eval/hazard_metrics.h)
@@ -67,6 +82,7 @@ struct Metrics {
   std::int64_t missed_warnings = 0, false_warnings = 0, warning_frames_gt = 0;
   double ms_per_frame = 0;
   std::int64_t timed_missed_warnings = 0;  // missed_warnings with the device's timing
+  std::int64_t missed_approaches = 0;      // approaches without vibration (timing_metrics.h)
   TimingFigures timing;
   HazardFigures hazard;
   std::int64_t false_hazard_frames = 0;  // hazard reports while the truth has none
@@ -89,15 +105,19 @@ struct FrameTruth {
   TruePolarHistogram cph;
   double heading_deg = 0;     // the tactile heading (core::DeviceStateOf)
   bool asks_warning = false;  // a true obstacle within 1 m in the front sector
-  bool clear = true;          // nothing within 1 m + margin in the front sector
+  bool clear = true;          // no obstacle and no drop within 1 m + margin in the front sector
   double front_m = 0;         // the nearest true obstacle in the front sector, +inf: none
 };
 
 // The truth of one simulated frame: per point its scored class, the true polar histogram and
 // the tactile verdict of the truth (core::TactileTriggered on the true centroids).
+// floor_z_m: the world height of the floor the user stands on (a scene's floor is z = 0,
+// core/frames.h; HazardMap::SupportAt under the device after a step); NaN, or a frame without a
+// pose: unknown, where every true obstacle counts and no other class is floor.
 FrameTruth MakeFrameTruth(const core::SensorFrame& frame, const renderer::GroundTruth& truth,
                           const RayTable& rays, double max_range_m,
-                          const core::PolarHistogramParams& cph, const ProtocolParams& protocol);
+                          const core::PolarHistogramParams& cph, const ProtocolParams& protocol,
+                          double floor_z_m = 0.0);
 
 // One method's result on one frame against the truth: the frame's counts (frames = 1), and
 // per sector the CPH's nearest distance (+inf where empty) for pictures.

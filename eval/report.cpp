@@ -105,6 +105,12 @@ json ToJson(const Counts& c) {
           {"false_warnings", c.false_warnings},
           {"warning_frames_gt", c.warning_frames_gt},
           {"warning_frames_on", c.warning_frames_on},
+          {"warning_causes",
+           {{"missed_unseen", c.warning_causes.missed_unseen},
+            {"missed_boundary", c.warning_causes.missed_boundary},
+            {"missed_farther", c.warning_causes.missed_farther},
+            {"false_phantom", c.warning_causes.false_phantom},
+            {"false_nearer", c.warning_causes.false_nearer}}},
           {"pipeline_ms", c.pipeline_ms}};
 }
 
@@ -122,6 +128,13 @@ Counts CountsFrom(const In& j) {
   c.cph_error = HistogramFrom(j.At("cph_error_histogram"));
   c.missed_warnings = get("missed_warnings"), c.false_warnings = get("false_warnings");
   c.warning_frames_gt = get("warning_frames_gt"), c.warning_frames_on = get("warning_frames_on");
+  const In causes = j.At("warning_causes");
+  WarningCauses& w = c.warning_causes;
+  w.missed_unseen = causes.At("missed_unseen").Count();
+  w.missed_boundary = causes.At("missed_boundary").Count();
+  w.missed_farther = causes.At("missed_farther").Count();
+  w.false_phantom = causes.At("false_phantom").Count();
+  w.false_nearer = causes.At("false_nearer").Count();
   c.pipeline_ms = j.At("pipeline_ms").Number();
   return c;
 }
@@ -134,13 +147,22 @@ json TimingJson(const TimingCounts& c, const std::string& profile) {
            {{"p50", Opt(f.latency_p50_s)},
             {"p95", Opt(f.latency_p95_s)},
             {"max", Opt(f.latency_max_s)}}},
+          {"approach_latency_s",
+           {{"p50", Opt(f.approach_p50_s)},
+            {"p95", Opt(f.approach_p95_s)},
+            {"max", Opt(f.approach_max_s)}}},
           {"distance_at_warning_m", {{"min", Opt(f.distance_min_m)}, {"p5", Opt(f.distance_p5_m)}}},
           {"frames_dropped", c.frames_dropped},
           {"missed_warnings", c.missed_warnings},
           {"episodes", c.episodes},
           {"missed_episodes", c.missed_episodes},
+          {"approaches", c.approaches},
+          {"early_warnings", c.early_warnings},
+          {"missed_approaches", c.missed_approaches},
           {"samples",
-           {{"latency_s", c.latency_s}, {"distance_at_warning_m", c.distance_at_warning_m}}}};
+           {{"latency_s", c.latency_s},
+            {"approach_latency_s", c.approach_latency_s},
+            {"distance_at_warning_m", c.distance_at_warning_m}}}};
 }
 
 TimingCounts TimingFrom(const In& j) {
@@ -149,8 +171,12 @@ TimingCounts TimingFrom(const In& j) {
   c.missed_warnings = j.At("missed_warnings").Count();
   c.episodes = j.At("episodes").Count();
   c.missed_episodes = j.At("missed_episodes").Count();
+  c.approaches = j.At("approaches").Count();
+  c.early_warnings = j.At("early_warnings").Count();
+  c.missed_approaches = j.At("missed_approaches").Count();
   const In samples = j.At("samples");
   c.latency_s = NumbersFrom(samples.At("latency_s"));
+  c.approach_latency_s = NumbersFrom(samples.At("approach_latency_s"));
   c.distance_at_warning_m = NumbersFrom(samples.At("distance_at_warning_m"));
   return c;
 }
@@ -337,6 +363,7 @@ ProtocolParams ProtocolFrom(const In& j) {
   p.tactile.distance_m = j.At("warning_distance_m").Number();
   p.tactile.sector_half_width_deg = j.At("sector_half_width_deg").Number();
   p.warning_margin_m = j.At("warning_margin_m").Number();
+  p.floor_band_m = j.At("floor_band_m").Number();
   p.hazard.goal_drop_m = j.At("hazard_goal_drop_m").Number();
   p.hazard.goal_distance_m = j.At("hazard_goal_distance_m").Number();
   p.hazard.false_range_margin_m = j.At("hazard_false_range_margin_m").Number();
@@ -431,8 +458,10 @@ json ProtocolJson(const ProtocolParams& p) {
        "z > 0 (a pixel without a return is not a point and counts for nothing)."},
       {"floor",
        "The true floor is the walkable floor the user stands on: surfaces of class floor or ramp "
-       "(scenes::IsWalkable). Stair steps, up or down, and every other class are obstacles. Floor "
-       "is the positive class of IoU, precision, recall and F1."},
+       "(scenes::IsWalkable), and a hit of any class within floor_band_m of the height of the "
+       "floor under the device on an object none of whose hits in view rises higher (a flush "
+       "kerb or pit edge, not the foot of a wall). Stair steps, up or down, and every other class "
+       "are obstacles. Floor is the positive class of IoU, precision, recall and F1."},
       {"flying_pixels",
        "Flying (mixed) pixels, whose depth lies between two surfaces, and returns whose pixel hits "
        "no surface in the clean geometry are excluded from the floor and obstacle scores "
@@ -444,7 +473,9 @@ json ProtocolJson(const ProtocolParams& p) {
        "ground (|(x, z)| in the translated OpenGL frame)."},
       {"cph_truth",
        "The true polar histogram: every pixel whose clean ray hits a non-walkable surface at depth "
-       "<= the sensor's max range, at its clean depth, in the translated OpenGL frame of the "
+       "<= the sensor's max range and more than floor_band_m above the floor under the device "
+       "(the faces of a drop below it are a hazard, not a tactile obstacle), at its clean depth, "
+       "in the translated OpenGL frame of the "
        "frame's pose (core::RotationGlCamera), binned by beta = atan2(z, x) into the CPH's 5 deg "
        "sectors (§3.3.1); per sector the smallest ground distance (exact, not quantised)."},
       {"cph_error",
@@ -457,7 +488,12 @@ json ProtocolJson(const ProtocolParams& p) {
        "centroids and to the true histogram. warning_frames_gt: frames where the truth asks for a "
        "warning; missed_warnings: of those, frames where the tactile module is off; "
        "false_warnings: frames where it is on while the truth is clear within warning_distance_m "
-       "+ warning_margin_m in the front sector."},
+       "+ warning_margin_m in the front sector: no obstacle and no drop (a hit more than "
+       "floor_band_m below the floor under the device, any class) there. warning_causes: each missed warning by where the "
+       "device's own CPH puts the nearest obstacle in its front sector: nowhere (missed_unseen), "
+       "within 1 m + warning_margin_m (missed_boundary), beyond (missed_farther); each false one "
+       "by the truth's front: nothing in the sector (false_phantom) or an obstacle beyond 1 m + "
+       "warning_margin_m (false_nearer)."},
       {"timing",
        "timing: the tactile warning as the device gives it, on a virtual clock with the stage "
        "times of params.timing (core/virtual_clock_runtime.h): frames every 0.2 s, the ground "
@@ -466,7 +502,12 @@ json ProtocolJson(const ProtocolParams& p) {
        "pose (§4.3.5). An episode: a run of frames where the truth asks a warning; its onset is "
        "where the true front distance crosses warning_distance_m, linear between the first such "
        "frame and the one before (else the frame's time). warning_latency_s: onset to vibration "
-       "on (0 if already on), per episode, nearest-rank p50/p95/max; missed_episodes: no "
+       "on (0 if already on), per episode, nearest-rank p50/p95/max. approach_latency_s: the "
+       "same over the approaches only: episodes whose last frame before the onset with the true "
+       "front beyond 1.5 m (approaches) comes after 1 s of frames with the vibrator off; a "
+       "vibration between that frame and the onset is an early warning (early_warnings, not a "
+       "latency), none before the next onset a missed approach (missed_approaches). "
+       "missed_episodes: no "
        "vibration before the next episode's onset or the end. distance_at_warning_m: the true "
        "front distance at vibration on, linear between the frames around it, min and p5. "
        "missed_warnings: frames where the truth asks and the timed vibrator is off at the "
@@ -494,6 +535,7 @@ json ProtocolJson(const ProtocolParams& p) {
       {"warning_distance_m", p.tactile.distance_m},
       {"sector_half_width_deg", p.tactile.sector_half_width_deg},
       {"warning_margin_m", p.warning_margin_m},
+      {"floor_band_m", p.floor_band_m},
       {"cph_error_resolution_m", ErrorHistogram::kResolutionM},
       {"hazard_goal_drop_m", p.hazard.goal_drop_m},
       {"hazard_goal_distance_m", p.hazard.goal_distance_m},

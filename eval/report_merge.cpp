@@ -105,6 +105,11 @@ std::string Row(const std::string& scene, core::Method method, const Counts& c) 
                          c.hazard.false_frames, c.hazard.approaches, c.hazard.approaches_warned,
                          c.hazard.goal_approaches, c.hazard.goal_met})
     row += "," + std::to_string(x);
+  // the approaches' latency (eval/timing_metrics.h)
+  for (const std::optional<double>& x : {t.approach_p50_s, t.approach_p95_s, t.approach_max_s})
+    row += "," + Cell(x);
+  for (std::int64_t x : {c.timing.approaches, c.timing.early_warnings, c.timing.missed_approaches})
+    row += "," + std::to_string(x);
   return row + "\n";
 }
 
@@ -165,7 +170,9 @@ std::string ReportCsv(const Report& report) {
       "missed_episodes,hazard_recall,hazard_false_rate,hazard_goal_fraction,"
       "hazard_first_warning_median_m,hazard_first_warning_min_m,hazard_distance_error_m,"
       "hazard_frames_gt,hazard_frames_detected,hazard_frames_clear,hazard_false_frames,"
-      "hazard_approaches,hazard_approaches_warned,hazard_goal_approaches,hazard_goal_met\n";
+      "hazard_approaches,hazard_approaches_warned,hazard_goal_approaches,hazard_goal_met,"
+      "approach_latency_p50_s,approach_latency_p95_s,approach_latency_max_s,approaches,"
+      "early_warnings,missed_approaches\n";
   // one row per scene and method, then the pooled rows of the summary (scene "summary")
   for (const SceneReport& s : report.scenes)
     for (const MethodResult& m : s.methods) csv += Row(s.scene, m.method, m.counts);

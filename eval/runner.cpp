@@ -104,6 +104,13 @@ std::pair<TrueHazard, TrueHazard> TrueHazardsOf(const HazardMap& map, const rend
                     o.pipeline.hazard.sector_half_width_deg + p.false_sector_margin_deg)};
 }
 
+// The world height of the floor the user stands on: the walkable surface under the device, the
+// scene's floor (z = 0, core/frames.h) where there is none (over a drop's edge).
+double UserFloorZ(const HazardMap& map, const core::SensorFrame& true_pose) {
+  const Eigen::Vector2d at = true_pose.T_world_device.block<2, 1>(0, 3);
+  return map.SupportAt(at).value_or(0.0);
+}
+
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
@@ -144,8 +151,10 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
   for (int i = 0; i < frames; ++i) {
     // render once, then the truth the methods are scored against
     const renderer::SimFrame f = sim.Frame(i);
-    const FrameTruth truth = MakeFrameTruth(TruePoseOf(f), f.truth, rays, profile.max_range_m,
-                                            o.pipeline.cph, o.protocol);
+    const core::SensorFrame true_pose = TruePoseOf(f);
+    const FrameTruth truth = MakeFrameTruth(true_pose, f.truth, rays, profile.max_range_m,
+                                            o.pipeline.cph, o.protocol,
+                                            UserFloorZ(hazard_map, true_pose));
     truth_series.push_back({f.frame.timestamp_s, truth.asks_warning, truth.front_m});
     const auto [hazard_truth, hazard_lenient] = TrueHazardsOf(hazard_map, f, truth, o);
     end_s = f.frame.timestamp_s + kPeriodS;

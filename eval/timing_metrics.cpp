@@ -53,6 +53,61 @@ double FrontAtM(const std::vector<TruthSample>& truth, double t_s) {
   return a.front_m + f * (b.front_m - a.front_m);
 }
 
+// Whether the vibrator is on at any time in [from_s, to_s].
+bool OnDuring(const std::vector<core::VibrationChange>& changes, double from_s, double to_s) {
+  if (OnAt(changes, from_s)) return true;
+  for (const core::VibrationChange& c : changes)
+    if (c.on && c.time_s > from_s && c.time_s <= to_s) return true;
+  return false;
+}
+
+// The approach into the episode starting at frame `first`: the time of the last frame before it
+// with the true front beyond start_beyond_m, searched back to the last frame asking a warning;
+// empty when there is none or when the quiet time before it lies before the first frame or holds
+// a vibration.
+std::optional<double> ApproachStartS(const std::vector<TruthSample>& truth, std::size_t first,
+                                     const std::vector<core::VibrationChange>& changes,
+                                     const ApproachParams& p) {
+  for (std::size_t j = first; j-- > 0 && !truth[j].asks_warning;) {
+    if (!(truth[j].front_m > p.start_beyond_m)) continue;
+    const double start_s = truth[j].time_s;
+    // the vibrator off for quiet_s before the approach, with frames to show it
+    if (start_s - p.quiet_s < truth.front().time_s) return std::nullopt;
+    if (OnDuring(changes, start_s - p.quiet_s, start_s)) return std::nullopt;
+    return start_s;
+  }
+  return std::nullopt;
+}
+
+// The first switch-on at or after from_s and before to_s.
+std::optional<double> FirstOnS(const std::vector<core::VibrationChange>& changes, double from_s,
+                               double to_s) {
+  for (const core::VibrationChange& c : changes)
+    if (c.on && c.time_s >= from_s && c.time_s < to_s) return c.time_s;
+  return std::nullopt;
+}
+
+// The approach into episode frame `first` (onset_s, the next episode's onset next_s), if it is
+// one: an early warning, a latency or a missed approach.
+void CountApproach(const std::vector<TruthSample>& truth, std::size_t first, double onset_s,
+                   double next_s, const std::vector<core::VibrationChange>& changes,
+                   const ApproachParams& p, TimingCounts& out) {
+  const std::optional<double> start_s = ApproachStartS(truth, first, changes, p);
+  if (!start_s) return;
+  ++out.approaches;
+  // vibration before the true crossing: an early warning, not a delay
+  if (onset_s > *start_s && OnDuring(changes, *start_s, onset_s - 1e-9)) {
+    ++out.early_warnings;
+    return;
+  }
+  const std::optional<double> on_s = FirstOnS(changes, onset_s, next_s);
+  if (!on_s) {
+    ++out.missed_approaches;
+    return;
+  }
+  out.approach_latency_s.push_back(*on_s - onset_s);
+}
+
 }  // namespace
 
 void TimingCounts::Add(const TimingCounts& o) {
@@ -60,6 +115,9 @@ void TimingCounts::Add(const TimingCounts& o) {
   PoolSorted(distance_at_warning_m, o.distance_at_warning_m);
   episodes += o.episodes, missed_episodes += o.missed_episodes;
   frames_dropped += o.frames_dropped, missed_warnings += o.missed_warnings;
+  PoolSorted(approach_latency_s, o.approach_latency_s);
+  approaches += o.approaches, early_warnings += o.early_warnings;
+  missed_approaches += o.missed_approaches;
 }
 
 std::optional<double> NearestRank(const std::vector<double>& ascending, double p) {
@@ -75,6 +133,9 @@ TimingFigures FiguresOf(const TimingCounts& c) {
   f.latency_p50_s = NearestRank(c.latency_s, 0.50);
   f.latency_p95_s = NearestRank(c.latency_s, 0.95);
   f.latency_max_s = NearestRank(c.latency_s, 1.0);
+  f.approach_p50_s = NearestRank(c.approach_latency_s, 0.50);
+  f.approach_p95_s = NearestRank(c.approach_latency_s, 0.95);
+  f.approach_max_s = NearestRank(c.approach_latency_s, 1.0);
   f.distance_min_m =
       c.distance_at_warning_m.empty() ? std::nullopt : std::optional(c.distance_at_warning_m[0]);
   f.distance_p5_m = NearestRank(c.distance_at_warning_m, 0.05);
@@ -96,21 +157,26 @@ double FrontDistanceM(const std::vector<Eigen::Vector4f>& centroids, double head
 
 TimingCounts TimingCountsOf(const std::vector<TruthSample>& truth,
                             const std::vector<core::VibrationChange>& changes,
-                            std::int64_t frames_dropped, double warning_distance_m) {
+                            std::int64_t frames_dropped, double warning_distance_m,
+                            const ApproachParams& approach) {
   TimingCounts out;
   out.frames_dropped = frames_dropped;
   // the episodes: the first frame of each run asking a warning, and its onset
   std::vector<double> onsets_s;
+  std::vector<std::size_t> firsts;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     // missed warnings: the truth asks at capture time, the vibrator is off then
     if (truth[i].asks_warning && !OnAt(changes, truth[i].time_s)) ++out.missed_warnings;
-    if (truth[i].asks_warning && (i == 0 || !truth[i - 1].asks_warning))
+    if (truth[i].asks_warning && (i == 0 || !truth[i - 1].asks_warning)) {
       onsets_s.push_back(OnsetS(truth, i, warning_distance_m));
+      firsts.push_back(i);
+    }
   }
   out.episodes = static_cast<std::int64_t>(onsets_s.size());
   for (std::size_t k = 0; k < onsets_s.size(); ++k) {
     const double onset_s = onsets_s[k];
     const double next_s = k + 1 < onsets_s.size() ? onsets_s[k + 1] : kNone;
+    CountApproach(truth, firsts[k], onset_s, next_s, changes, approach, out);
     // vibration on at the onset already, or the first switch-on in the episode's window
     std::optional<double> on_s;
     if (OnAt(changes, onset_s)) on_s = onset_s;
@@ -126,6 +192,7 @@ TimingCounts TimingCountsOf(const std::vector<TruthSample>& truth,
     if (std::isfinite(d_m)) out.distance_at_warning_m.push_back(d_m);
   }
   std::sort(out.latency_s.begin(), out.latency_s.end());
+  std::sort(out.approach_latency_s.begin(), out.approach_latency_s.end());
   std::sort(out.distance_at_warning_m.begin(), out.distance_at_warning_m.end());
   return out;
 }

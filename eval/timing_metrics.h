@@ -20,6 +20,15 @@ struct TruthSample {
                               // sector, +inf when there is none
 };
 
+// Which episodes measure the device's reaction (issue 24): an approach starts at the last frame
+// whose true front distance is beyond start_beyond_m (nothing in front counts), and only when the
+// vibrator has been off for quiet_s before it; an episode entered any other way (the obstacle
+// appears within 1.5 m, or the vibrator was on) says nothing about the delay.
+struct ApproachParams {
+  double start_beyond_m = 1.5;  // the obstacle beyond this at the approach's start
+  double quiet_s = 1.0;         // the vibrator off for this long before it
+};
+
 // Per scene and method, summed over seeds and scenes.
 struct TimingCounts {
   std::vector<double> latency_s;              // per warned episode, ascending
@@ -29,6 +38,11 @@ struct TimingCounts {
   std::int64_t missed_episodes = 0;  // of those, without vibration before the next (or the end)
   std::int64_t frames_dropped = 0;   // frames the ground worker never took
   std::int64_t missed_warnings = 0;  // frames where the truth asks and the timed vibrator is off
+  // the approaches (ApproachParams): onset to the first switch-on at or after it, ascending
+  std::vector<double> approach_latency_s;
+  std::int64_t approaches = 0;         // episodes entered by an approach
+  std::int64_t early_warnings = 0;     // of those, vibration on between its start and the onset
+  std::int64_t missed_approaches = 0;  // of those, no vibration before the next onset (or the end)
 
   // Merging: counts add up, samples are pooled and sorted (any order gives the same result).
   void Add(const TimingCounts& other);
@@ -36,7 +50,8 @@ struct TimingCounts {
 
 // The report's figures: nearest-rank percentiles of the samples; empty without samples.
 struct TimingFigures {
-  std::optional<double> latency_p50_s, latency_p95_s, latency_max_s;
+  std::optional<double> latency_p50_s, latency_p95_s, latency_max_s;     // every episode
+  std::optional<double> approach_p50_s, approach_p95_s, approach_max_s;  // the approaches
   std::optional<double> distance_min_m, distance_p5_m;
 };
 TimingFigures FiguresOf(const TimingCounts& counts);
@@ -61,9 +76,15 @@ double FrontDistanceM(const std::vector<Eigen::Vector4f>& centroids, double head
 //  - the distance at warning: the true front distance at the switch-on, linear between the
 //    frames around it (the one finite side when the other has nothing in front);
 //  - missed warnings: frames asking a warning while the vibrator, as of their capture time, is
-//    off.
+//    off;
+//  - approaches (ApproachParams): of the episodes, those whose last frame beyond
+//    start_beyond_m before the onset comes quiet_s or more after the first frame, with the
+//    vibrator off for quiet_s before it. A switch-on between that frame and the onset is an
+//    early warning (the device warned of what the truth does not yet ask); otherwise its latency
+//    is the onset to the first switch-on before the next onset, none: a missed approach.
 TimingCounts TimingCountsOf(const std::vector<TruthSample>& truth,
                             const std::vector<core::VibrationChange>& changes,
-                            std::int64_t frames_dropped, double warning_distance_m);
+                            std::int64_t frames_dropped, double warning_distance_m,
+                            const ApproachParams& approach = {});
 
 }  // namespace vwc::eval

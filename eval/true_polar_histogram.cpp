@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "scenes/scene.h"
 
@@ -41,12 +42,19 @@ TruePolarHistogram ComputeTruePolarHistogram(const renderer::DepthImage& clean,
                                              const std::vector<std::uint8_t>& semantic,
                                              const RayTable& rays,
                                              const Eigen::Matrix3d& R_gl_camera, double max_range_m,
-                                             const core::PolarHistogramParams& params) {
+                                             const core::PolarHistogramParams& params,
+                                             const UserFloor& floor) {
   TruePolarHistogram truth;
   truth.nearest_m.assign(params.angle_bins, std::numeric_limits<double>::infinity());
   truth.ground_range_m.assign(clean.PixelCount(), std::numeric_limits<float>::quiet_NaN());
+  truth.drop_nearest_m.assign(params.angle_bins, std::numeric_limits<double>::infinity());
+  truth.floor_level.assign(clean.PixelCount(), 0);
   const Eigen::Matrix3f R = R_gl_camera.cast<float>();
   const std::size_t n = std::min({clean.PixelCount(), semantic.size(), rays.rays.size()});
+  const double floor_y_m = -floor.height_m;  // NaN when unknown: every comparison fails
+  // per pixel its hit's height above the floor, per object the highest of its hits in view
+  std::vector<float> above_floor_m(n, std::numeric_limits<float>::quiet_NaN());
+  std::unordered_map<std::uint16_t, float> top_m;
   for (std::size_t px = 0; px < n; ++px) {
     const float z_m = clean.z_m[px];
     if (!std::isfinite(z_m)) continue;
@@ -54,21 +62,34 @@ TruePolarHistogram ComputeTruePolarHistogram(const renderer::DepthImage& clean,
     const Eigen::Vector3f p_gl = R * (z_m * rays.rays[px]);
     const double r_m = std::hypot(static_cast<double>(p_gl.x()), static_cast<double>(p_gl.z()));
     truth.ground_range_m[px] = static_cast<float>(r_m);
-    // only obstacles the sensor could see: non-walkable, within its range
-    if (!IsTrueObstacle(semantic[px]) || z_m > max_range_m) continue;
+    above_floor_m[px] = static_cast<float>(p_gl.y() - floor_y_m);
+    auto [top, first] = top_m.try_emplace(clean.object_id[px], above_floor_m[px]);
+    if (!first) top->second = std::max(top->second, above_floor_m[px]);
+    if (z_m > max_range_m) continue;  // only what the sensor could see
+    // below the floor: a drop, whatever its class
+    const int sector = TrueSectorOf(p_gl.x(), p_gl.z(), params.angle_bins);
+    if (above_floor_m[px] < -floor.band_m)
+      truth.drop_nearest_m[sector] = std::min(truth.drop_nearest_m[sector], r_m);
+    // obstacles: non-walkable, above the floor
+    if (!IsTrueObstacle(semantic[px])) continue;
+    if (!std::isnan(floor.height_m) && !(above_floor_m[px] > floor.band_m)) continue;
     // the nearest per sector
-    double& nearest = truth.nearest_m[TrueSectorOf(p_gl.x(), p_gl.z(), params.angle_bins)];
-    nearest = std::min(nearest, r_m);
+    truth.nearest_m[sector] = std::min(truth.nearest_m[sector], r_m);
   }
+  // floor level: a hit within the band of the floor on an object that rises no higher (a flush
+  // kerb or pit edge, a rug), not the foot of a wall or a box
+  for (std::size_t px = 0; px < n; ++px)
+    truth.floor_level[px] =
+        std::abs(above_floor_m[px]) <= floor.band_m && top_m[clean.object_id[px]] <= floor.band_m;
   return truth;
 }
 
-std::vector<Eigen::Vector4f> TrueCentroids(const TruePolarHistogram& truth,
+std::vector<Eigen::Vector4f> TrueCentroids(const std::vector<double>& nearest_m,
                                            const core::PolarHistogramParams& params) {
   std::vector<Eigen::Vector4f> centroids;
   const double sector_deg = 360.0 / params.angle_bins;
-  for (int k = 0; k < static_cast<int>(truth.nearest_m.size()); ++k) {
-    const double r = truth.nearest_m[k];
+  for (int k = 0; k < static_cast<int>(nearest_m.size()); ++k) {
+    const double r = nearest_m[k];
     if (!std::isfinite(r)) continue;
     // Eq. 3.4-3.6 at the sector's centre, with the true distance
     const double theta = (k * sector_deg + sector_deg / 2) / kRadToDeg;

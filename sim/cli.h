@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "core/virtual_clock_runtime.h"
+#include "eval/bench.h"
 
 namespace vwc::sim {
 
@@ -40,6 +42,11 @@ inline constexpr std::int64_t kMaxJobs = 1'024;       // --jobs: threads
 CLI::Validator SeedValue();
 CLI::Validator CountUpTo(std::int64_t max);
 CLI::Validator PositiveUpTo(double max);
+
+// The speed ratios of eval/bench.h on the frames of options.scene (rendered first, seed 1, with
+// noise): `vwc bench --json`'s "speed" and the baselines'. Empty in a sanitized build, whose
+// times say nothing about the release build's (a line on stderr says so).
+std::optional<eval::SpeedRatios> MeasureSpeed(const eval::SpeedOptions& options);
 
 // The --timing option of eval, run and audio: a profile of core/virtual_clock_runtime.h by name.
 // Throws std::runtime_error naming the option for another name.

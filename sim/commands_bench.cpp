@@ -21,6 +21,7 @@ struct BenchOptions {
   std::string method = "combined";
   std::uint64_t seed = 1;
   bool json = false;
+  bool method_only = false;  // without the speed ratios of every method
 };
 
 // One run of a frame: the stages (eval/bench.h, as the report measures them) and the peer.
@@ -43,21 +44,38 @@ void PrintTable(const nlohmann::json& j) {
   std::printf("%-26s %12.3f\n", "peer: PCL RANSAC, full cloud",
               j["peer"]["ransac_full_cloud_ms"].get<double>());
   std::printf("%-26s %12.1f\n", "peak RSS (MB)", j["peak_rss_mb"].get<double>());
+  if (!j.contains("speed")) return;
+  // the speed ratios: complete, every method against the reference, side by side
+  const auto& speed = j["speed"];
+  for (const auto& [method, ratio] : speed["ratio"].items())
+    std::printf("%-26s %12.2fx %s (%.3f ms)\n", ("complete, " + method).c_str(),
+                ratio.get<double>(), speed["reference"].get<std::string>().c_str(),
+                speed["complete_ms"][method].get<double>());
+}
+
+// The frames of a scene, rendered before any timing, its name and its camera's line search.
+struct RenderedFrames {
+  std::vector<core::SensorFrame> frames;
+  std::string scene;
+  core::LineSearchParams line;
+};
+RenderedFrames Render(const std::string& scene, std::uint64_t seed, int frames) {
+  std::unique_ptr<FrameSource> source = OpenScene(scene, {seed, true, frames, true, {}});
+  RenderedFrames out{{}, source->Name(), source->LineSearch()};
+  for (int i = 0; i < source->Count(); ++i) out.frames.push_back(source->Frame(i).frame);
+  return out;
 }
 
 int Run(const BenchOptions& o) {
   if (!core::MethodFromName(o.method)) throw std::runtime_error("--method: unknown " + o.method);
   // render first: the timings exclude the simulator
-  std::unique_ptr<FrameSource> source = OpenScene(o.scene, {o.seed, true, o.frames, true, {}});
+  const RenderedFrames rendered = Render(o.scene, o.seed, o.frames);
+  const std::vector<core::SensorFrame>& frames = rendered.frames;
   core::PipelineParams params;
   params.ground.method = *core::MethodFromName(o.method);
-  params.ground.line = source->LineSearch();
-  std::vector<core::SensorFrame> frames;
+  params.ground.line = rendered.line;
   double points = 0;
-  for (int i = 0; i < source->Count(); ++i) {
-    frames.push_back(source->Frame(i).frame);
-    points += frames.back().points.size();
-  }
+  for (const core::SensorFrame& f : frames) points += f.points.size();
   std::fprintf(stderr, "bench %s: %zu frames rendered, timing %d runs each\n", o.scene.c_str(),
                frames.size(), o.repeat);
   // every stage of every frame, `repeat` times, side by side with the peer
@@ -67,8 +85,8 @@ int Run(const BenchOptions& o) {
     for (const core::SensorFrame& f : frames) Measure(f, params, tracker, s);
   }
   const eval::StageMedians m = eval::Medians(s);
-  const nlohmann::json j = {
-      {"scene", source->Name()},
+  nlohmann::json j = {
+      {"scene", rendered.scene},
       {"method", o.method},
       {"frames", frames.size()},
       {"points_mean", frames.empty() ? 0.0 : points / frames.size()},
@@ -77,6 +95,12 @@ int Run(const BenchOptions& o) {
       {"peak_rss_mb", eval::PeakRssMb()},
       {"peer", {{"ransac_full_cloud_ms", m.peer_ms}}},
   };
+  // every method's complete time against the plain RANSAC method's, on the same frames
+  if (!o.method_only) {
+    eval::SpeedOptions speed;
+    speed.scene = o.scene, speed.frames = static_cast<int>(frames.size()), speed.repeat = o.repeat;
+    j["speed"] = eval::ToJson(eval::MeasureSpeedRatios(frames, params, speed));
+  }
   if (o.json)
     std::cout << j.dump() << std::endl;
   else
@@ -85,6 +109,20 @@ int Run(const BenchOptions& o) {
 }
 
 }  // namespace
+
+std::optional<eval::SpeedRatios> MeasureSpeed(const eval::SpeedOptions& options) {
+#ifdef VWC_SANITIZED
+  std::fprintf(stderr,
+               "speed: not measured (a sanitized build: its times are not the release's)\n");
+  static_cast<void>(options);
+  return std::nullopt;
+#else
+  const RenderedFrames rendered = Render(options.scene, 1, options.frames);
+  core::PipelineParams params;
+  params.ground.line = rendered.line;
+  return eval::MeasureSpeedRatios(rendered.frames, params, options);
+#endif
+}
 
 Command AddBenchCommand(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
@@ -97,6 +135,9 @@ Command AddBenchCommand(CLI::App& app) {
       ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise")->check(SeedValue());
   cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->add_flag("--method-only", o->method_only,
+                "Time --method alone (no \"speed\": every method's complete time as a ratio to "
+                "the plain RANSAC method's, measured side by side)");
   return {cmd, [o] { return Run(*o); }};
 }
 

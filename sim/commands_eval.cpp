@@ -142,18 +142,32 @@ void PrintSummary(const eval::Report& r, const fs::path& dir) {
                 static_cast<long long>(x.missed_warnings), static_cast<long long>(x.false_warnings),
                 x.ms_per_frame);
   }
-  // the warning timing on the virtual clock
-  std::printf("timing %-9s %9s %9s %9s %10s %9s %8s %8s\n", r.timing_profile.c_str(), "lat_p50_s",
-              "lat_p95_s", "lat_max_s", "d_min_m", "episodes", "missed", "dropped");
+  // the warning timing on the virtual clock: the approaches' latency first (issue 24), then that
+  // of every episode (0 where the vibrator was on already)
+  std::printf("timing %-9s %9s %9s %9s %6s %6s %9s %10s %9s %8s %8s\n", r.timing_profile.c_str(),
+              "appr_p50", "appr_p95", "appr_max", "appr", "early", "all_p50_s", "d_min_m",
+              "episodes", "missed", "dropped");
   for (std::size_t m = 0; m < r.methods.size(); ++m) {
     const eval::Metrics x = eval::MetricsOf(pooled[m]);
     const eval::TimingCounts& t = pooled[m].timing;
-    std::printf("%-16s %9.3f %9.3f %9.3f %10.3f %9lld %8lld %8lld\n",
-                std::string(core::MethodName(r.methods[m])).c_str(), num(x.timing.latency_p50_s),
-                num(x.timing.latency_p95_s), num(x.timing.latency_max_s),
-                num(x.timing.distance_min_m), static_cast<long long>(t.episodes),
-                static_cast<long long>(t.missed_warnings),
+    std::printf("%-16s %9.3f %9.3f %9.3f %6lld %6lld %9.3f %10.3f %9lld %8lld %8lld\n",
+                std::string(core::MethodName(r.methods[m])).c_str(), num(x.timing.approach_p50_s),
+                num(x.timing.approach_p95_s), num(x.timing.approach_max_s),
+                static_cast<long long>(t.approaches), static_cast<long long>(t.early_warnings),
+                num(x.timing.latency_p50_s), num(x.timing.distance_min_m),
+                static_cast<long long>(t.episodes), static_cast<long long>(t.missed_warnings),
                 static_cast<long long>(t.frames_dropped));
+  }
+  // the truth audit (issue 24): why the missed and false warnings happened
+  std::printf("%-16s %9s %9s %9s %9s %9s\n", "warning causes", "m_unseen", "m_bound",
+              "m_farther", "f_phantom", "f_nearer");
+  for (std::size_t m = 0; m < r.methods.size(); ++m) {
+    const eval::WarningCauses& w = pooled[m].warning_causes;
+    std::printf("%-16s %9lld %9lld %9lld %9lld %9lld\n",
+                std::string(core::MethodName(r.methods[m])).c_str(),
+                static_cast<long long>(w.missed_unseen), static_cast<long long>(w.missed_boundary),
+                static_cast<long long>(w.missed_farther), static_cast<long long>(w.false_phantom),
+                static_cast<long long>(w.false_nearer));
   }
   // drop-offs and stairs (issue 14)
   std::printf("%-11s %9s %9s %9s %9s %9s %9s\n", "hazards", "recall", "false", "warned", "goal",
@@ -224,9 +238,15 @@ void PrintThesis(const eval::Report& r) {
   }
 }
 
-int CheckBaseline(const eval::Report& report, const eval::Baseline& baseline) {
+// The run against the baseline: regressions fail (exit 3); the speed ratios measured in this run
+// against the committed ones are notes (eval/bench.h).
+int CheckBaseline(const eval::Report& report, const eval::Baseline& baseline,
+                  const std::optional<eval::SpeedRatios>& speed) {
   const eval::BaselineComparison c = eval::CompareToBaseline(report, baseline);
   std::fprintf(stderr, "%s", c.FullReport().c_str());
+  if (speed && baseline.speed)
+    for (const std::string& line : eval::CompareSpeed(*speed, *baseline.speed))
+      std::fprintf(stderr, "  %s\n", line.c_str());
   return c.ExitStatus();
 }
 
@@ -270,11 +290,18 @@ int RunEval(const EvalCliOptions& o) {
   PrintSummary(out.report, o.report_dir);
   PrintReal(out.report);
   if (o.thesis) PrintThesis(out.report);
+  // the speed ratios, for a baseline to write or one that has them (same scene and frames)
+  std::optional<eval::SpeedRatios> speed;
+  if (!o.write_baseline.empty() || (baseline && baseline->speed))
+    speed = MeasureSpeed(baseline && baseline->speed ? baseline->speed->options
+                                                     : eval::SpeedOptions{});
   if (!o.write_baseline.empty()) {
-    WriteFileAtomic(o.write_baseline, eval::ToJson(eval::BaselineOf(out.report)).dump(2) + "\n");
+    eval::Baseline written = eval::BaselineOf(out.report);
+    written.speed = speed;
+    WriteFileAtomic(o.write_baseline, eval::ToJson(written).dump(2) + "\n");
     std::fprintf(stderr, "eval: baseline written to %s\n", o.write_baseline.c_str());
   }
-  return baseline ? CheckBaseline(out.report, *baseline) : 0;
+  return baseline ? CheckBaseline(out.report, *baseline, speed) : 0;
 }
 
 // --- report merge ------------------------------------------------------------------------------
@@ -332,13 +359,14 @@ struct CalibrateCliOptions {
   std::string noise = "on";
   std::uint64_t seed = 1;
   int frames = 0;
-  std::string profile_file = eval::Phab2ProProfileFile().string();
-  bool no_write = false;
+  std::string profile_file;  // empty: print the fit only (issue 24: no command writes its data)
 };
 
 int RunCalibrate(const CalibrateCliOptions& o) {
-  // only a sensor profile is rewritten: any other file (a binary, a device) is refused first
-  if (!o.no_write) renderer::LoadSensorProfile(o.profile_file);
+  // only a sensor profile the user names is rewritten: any other file (a binary, a device) is
+  // refused first; the built-in profiles are never written
+  const bool write = !o.profile_file.empty();
+  if (write) renderer::LoadSensorProfile(o.profile_file);
   eval::CalibrationOptions options;
   options.seed = o.seed, options.noise = o.noise == "on", options.frames = o.frames;
   const eval::CalibrationResult r = eval::Calibrate(scenes::LoadScene(o.scene), options);
@@ -348,7 +376,7 @@ int RunCalibrate(const CalibrateCliOptions& o) {
   else
     std::printf("vwc calibrate %s: %s\n", o.scene.c_str(), r.BriefReport().c_str());
   // where the profile takes them
-  if (!o.no_write) {
+  if (write) {
     const std::string text = eval::WithHoughCalibration(
         scenes::ReadBoundedFile(o.profile_file, scenes::kMaxTextFileBytes), r.fit.k, r.fit.d_deg);
     WriteFileAtomic(o.profile_file, text);
@@ -454,8 +482,9 @@ Command AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise")->check(SeedValue());
   cmd->add_option("--frames", o->frames, "Only the first N frames")->check(CountUpTo(kMaxCount));
   cmd->add_option("--profile-file", o->profile_file,
-                  "The profile YAML that takes hough_k, hough_d_deg");
-  cmd->add_flag("--no-write", o->no_write, "Only print the fit");
+                  "A sensor profile YAML of yours that takes the fitted hough_k, hough_d_deg "
+                  "(e.g. a copy of renderer/profiles/phab2pro.yaml); without it the fit is only "
+                  "printed");
   return {cmd, [o] { return RunCalibrate(*o); }};
 }
 

@@ -200,6 +200,43 @@ TEST(DisparityMask, TakesThePointsOfEveryLine) {
   EXPECT_TRUE(MaskCandidates(o, map, 3, {}, {}).empty());  // no line, no candidate
 }
 
+// Issue 24: the mask is one pass over the pixels with every line's band per row united; it must
+// take exactly the points the per-pixel test of Listing 4.3 takes for any line (index within
+// +-2 bins of the line's x on the pixel's row, compared in float), in the input's order, for
+// random depths, holes and lines that cross, leave the map or sit exactly on a bin.
+TEST(DisparityMask, OnePassEqualsTheUnionOfEveryLinesMask) {
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<float> depth_m(0.2f, 6.0f), unit(0.0f, 1.0f);
+  OrganizedCloud o;
+  o.width_px = 40, o.height_px = 60;
+  std::int32_t points = 0;
+  for (int px = 0; px < o.width_px * o.height_px; ++px) {
+    const bool hole = unit(rng) < 0.2f;  // a fifth of the pixels without a point
+    o.z_m.push_back(hole ? NAN : depth_m(rng));
+    o.point.push_back(hole ? -1 : points++);
+  }
+  const VDisparityMap map = ComputeVDisparity(o, {});
+  std::uniform_real_distribution<double> rho(-50, 300), theta(150, 179.9);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<HoughLine> lines;
+    for (int k = 0; k < 1 + trial % 16; ++k) lines.push_back({rho(rng), theta(rng), 1});
+    lines.push_back({102.0, 0.0, 1});  // a vertical line exactly on bin 102
+    std::vector<std::uint8_t> any(static_cast<std::size_t>(points), 0);
+    for (const HoughLine& line : lines)
+      for (int px = 0; px < o.width_px * o.height_px; ++px) {
+        const double x = line.XAtRow(px / o.width_px);
+        const int index = map.index[px];
+        const bool in =
+            index >= 0 && index >= static_cast<float>(x - 2) && index <= static_cast<float>(x + 2);
+        if (in && o.point[px] >= 0) any[o.point[px]] = 1;
+      }
+    std::vector<std::int32_t> expected;
+    for (std::int32_t i = 0; i < points; ++i)
+      if (any[i]) expected.push_back(i);
+    EXPECT_EQ(MaskCandidates(o, map, points, lines, {}), expected) << trial;
+  }
+}
+
 // The v-disparity of a known floor gives its line at the angle predicted by the geometry.
 TEST(FloorLine, SyntheticFloorGivesThePredictedTheta) {
   const Intrinsics K = Undistorted();

@@ -4,12 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
+#include "eval/json_file.h"
 #include "scenes/input_checks.h"
+#include "scenes/scene_file.h"
 #include "tests/eval/report_fixture.h"
 
 namespace vwc::eval {
 namespace {
 
+namespace fs = std::filesystem;
 using testing::AllMethods;
 using testing::CountsOf;
 using testing::ReportOf;
@@ -119,14 +125,85 @@ TEST(Baseline, ABaselineOfOtherScenesIsAnError) {
   }
 }
 
-TEST(Baseline, ScenesMissingOnEitherSideAreNotes) {
+TEST(Baseline, ASceneTheBaselineLacksFailsTheRun) {
+  // issue 24: six library scenes were missing from the main job's baseline, each only a note
   Report run = TwoScenes(90);
   Baseline baseline = BaselineOf(run);
   baseline.values.erase("stairs_up");
   const BaselineComparison c = CompareToBaseline(run, baseline);
-  EXPECT_TRUE(c.Passed());
-  ASSERT_EQ(c.notes.size(), 1u);
-  EXPECT_NE(c.notes[0].find("stairs_up"), std::string::npos);
+  EXPECT_FALSE(c.Passed());
+  EXPECT_EQ(c.ExitStatus(), 3);  // DESIGN.md: 3 regression below baseline
+  ASSERT_EQ(c.uncovered.size(), 1u);
+  EXPECT_EQ(c.uncovered[0], "stairs_up: not in the baseline");
+  EXPECT_NE(c.FullReport().find("unguarded: stairs_up"), std::string::npos) << c.FullReport();
+  // a run of some of the baseline's scenes is guarded: it passes
+  Report one = run;
+  one.scenes.pop_back();
+  EXPECT_TRUE(CompareToBaseline(one, BaselineOf(run)).Passed());
+}
+
+// A baseline of every metric family, with real recordings and speed ratios, for BaselineGaps.
+Baseline Complete(const Report& run) {
+  Baseline b = BaselineOf(run);
+  for (const auto& [scene, methods] : b.values)
+    for (const auto& [method, values] : methods) b.real["tum"][method]["floor_iou"] = 0.9;
+  b.timing = "phab2pro";
+  b.speed = SpeedRatios{};
+  for (const char* m : {"combined", "vdisparity", "ransac"}) b.speed->ratio[m] = 1.0;
+  // the hazards and timing families measured somewhere (TwoScenes has no hazards or episodes)
+  b.values["carpet_far"]["combined"]["hazard_recall"] = 1.0;
+  b.values["carpet_far"]["combined"]["approach_latency_p95_s"] = 0.3;
+  return b;
+}
+
+TEST(BaselineGaps, ACompleteBaselineHasNone) {
+  const Report run = TwoScenes(90);
+  const std::vector<std::string> methods = {"combined", "vdisparity", "ransac"};
+  EXPECT_EQ(BaselineGaps(Complete(run), {"carpet_far", "stairs_up"}, methods),
+            std::vector<std::string>{});
+}
+
+TEST(BaselineGaps, NameEveryMissingSceneFamilyRecordingAndRatio) {
+  const Report run = TwoScenes(90);
+  const std::vector<std::string> methods = {"combined", "vdisparity", "ransac"};
+  Baseline b = Complete(run);
+  b.values["stairs_up"]["ransac"].erase("floor_iou");
+  b.values.erase("carpet_far");                         // its hazards and timing values go with it
+  for (auto& [method, values] : b.values["stairs_up"])  // and stairs_up has no hazard measured
+    values["hazard_recall"] = values["false_hazard_frames"] = std::nullopt;
+  b.real.clear();
+  b.speed->ratio.erase("vdisparity");
+  const std::vector<std::string> expected = {
+      "carpet_far: not in the baseline",
+      "stairs_up ransac: no floor_iou (floor)",
+      "hazards: no measured value in any scene",
+      "real: no real recordings",
+      "speed vdisparity: no ratio",
+  };
+  EXPECT_EQ(BaselineGaps(b, {"carpet_far", "stairs_up"}, methods), expected);
+  b.speed.reset();
+  b.timing.clear();
+  const std::vector<std::string> gaps = BaselineGaps(b, {"stairs_up"}, methods);
+  EXPECT_NE(std::find(gaps.begin(), gaps.end(), "speed: no speed ratios"), gaps.end());
+  EXPECT_NE(std::find(gaps.begin(), gaps.end(),
+                      "timing: no timing profile (the timed metrics are skipped)"),
+            gaps.end());
+}
+
+// The committed baselines (the main job's and the test command's) guard every library scene,
+// method and metric family: a scene added to the library without a baseline fails here.
+TEST(BaselineFiles, CoverEveryLibrarySceneMethodAndFamily) {
+  std::vector<std::string> scenes;
+  for (const scenes::LibraryEntry& e : scenes::ListLibrary()) scenes.push_back(e.name);
+  ASSERT_GE(scenes.size(), 22u);  // the library of issue 14 on (vwc scenes)
+  const std::vector<std::string> methods = {"combined", "vdisparity", "ransac", "adaptive"};
+  for (const char* file : {"eval/baseline.json", "eval/baseline_ci.json"}) {
+    const fs::path path = fs::path(VWC_SOURCE_DIR) / file;
+    const JsonDocument doc = ReadJsonDocument(path);
+    const Baseline b = BaselineFromJson(nlohmann::json(doc.value), path, doc.text);
+    EXPECT_EQ(BaselineGaps(b, scenes, methods), std::vector<std::string>{})
+        << file << ": regenerate with scripts/write_baselines.sh";
+  }
 }
 
 // The sensitivity report (--ablate-sensor) rides along in the baseline; an effect whose floor

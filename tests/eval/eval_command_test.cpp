@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "eval/calibration.h"
 #include "eval/report.h"
 #include "tests/eval/json_schema.h"
 #include "tests/sim/vwc_process.h"
@@ -225,6 +226,20 @@ TEST(CalibrateCommand, PrintsTheFitAndWritesTheProfile) {
   const std::string yaml = ReadAll(profile);
   EXPECT_NE(yaml.find("hough_k: "), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("hough_d_deg: "), std::string::npos) << yaml;
+}
+
+TEST(CalibrateCommand, WithoutAProfileFileWritesNothing) {
+  // issue 24: a calibrate with another seed once rewrote the built-in profile and so changed
+  // every later result; without --profile-file it only prints
+  const fs::path builtin = Phab2ProProfileFile();
+  const std::string before = ReadAll(builtin);
+  const auto mtime = fs::last_write_time(builtin);
+  const sim::Result r = RunVwc("calibrate --frames 12 --seed 7");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("vwc calibrate tilt_sweep: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("written to"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadAll(builtin), before);
+  EXPECT_EQ(fs::last_write_time(builtin), mtime);
 }
 
 }  // namespace

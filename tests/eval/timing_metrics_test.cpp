@@ -106,5 +106,65 @@ TEST(FrontDistance, NearestInTheSectorOnly) {
   EXPECT_EQ(FrontDistanceM(c, std::nan(""), {}), kNone);  // no heading, nothing in front
 }
 
+// An approach at 0.5 m/s from 2.5 m: frames at 0.2 s, 0.1 m a frame. Frame 10 (2.0 s) is at
+// 1.5 m, not beyond it (ApproachParams::start_beyond_m), so frame 9 (1.8 s, 1.6 m) starts it.
+std::vector<TruthSample> Approach() {
+  std::vector<double> front_m;
+  for (int i = 0; i <= 20; ++i) front_m.push_back(2.5 - 0.1 * i);
+  return Series(front_m);
+}
+
+TEST(ApproachLatency, CountsOnlyEpisodesEnteredFromFarAfterQuiet) {
+  // the truth crosses 1 m at frame 15 (3.0 s, exactly 1.0 m): onset 3.0 s; the approach starts
+  // at frame 9 (1.8 s, 1.6 m), 1.8 s after the first frame, the vibrator off until 3.25 s
+  const TimingCounts c = TimingCountsOf(Approach(), {{3.25, true}}, 0, kLimitM);
+  EXPECT_EQ(c.approaches, 1);
+  EXPECT_EQ(c.early_warnings, 0);
+  ASSERT_EQ(c.approach_latency_s.size(), 1u);
+  EXPECT_NEAR(c.approach_latency_s[0], 0.25, 1e-9);  // 3.25 - 3.0
+  EXPECT_EQ(c.latency_s, c.approach_latency_s);      // the same episode, the same delay
+}
+
+TEST(ApproachLatency, AVibrationBeforeTheCrossingIsAnEarlyWarningNotALatency) {
+  // on at 2.5 s (1.25 m, before the 3.0 s crossing): the old figure counts latency 0
+  const TimingCounts c = TimingCountsOf(Approach(), {{2.5, true}}, 0, kLimitM);
+  EXPECT_EQ(c.approaches, 1);
+  EXPECT_EQ(c.early_warnings, 1);
+  EXPECT_TRUE(c.approach_latency_s.empty());
+  ASSERT_EQ(c.latency_s.size(), 1u);
+  EXPECT_EQ(c.latency_s[0], 0.0);  // on at the onset already (the episode figure)
+}
+
+TEST(ApproachLatency, NoApproachWhenTheVibratorWasOnOrTheObstacleAppearedNear) {
+  // on from 1.0 s to 1.5 s: within the second before the approach's start (0.8-1.8 s)
+  const TimingCounts on_before =
+      TimingCountsOf(Approach(), {{1.0, true}, {1.5, false}, {3.2, true}}, 0, kLimitM);
+  EXPECT_EQ(on_before.episodes, 1);
+  EXPECT_EQ(on_before.approaches, 0);
+  // an obstacle in front at 1.2 m from the first frame on: never beyond 1.5 m before the onset
+  const TimingCounts near = TimingCountsOf(Series({1.2, 1.2, 1.2, 1.2, 1.2, 1.2, 1.2, 0.9, 0.9}),
+                                           {{1.5, true}}, 0, kLimitM);
+  EXPECT_EQ(near.episodes, 1);
+  EXPECT_EQ(near.approaches, 0);
+  // the approach's start needs quiet_s of frames before it: frame 1 (0.2 s) is too early
+  const TimingCounts early_start =
+      TimingCountsOf(Series({2.0, 1.6, 1.2, 0.9}), {{0.7, true}}, 0, kLimitM);
+  EXPECT_EQ(early_start.approaches, 0);
+}
+
+TEST(ApproachLatency, AnApproachWithoutVibrationIsMissedAndMergesAddUp) {
+  const TimingCounts missed = TimingCountsOf(Approach(), {}, 0, kLimitM);
+  EXPECT_EQ(missed.approaches, 1);
+  EXPECT_EQ(missed.missed_approaches, 1);
+  TimingCounts pooled = TimingCountsOf(Approach(), {{3.25, true}}, 0, kLimitM);
+  pooled.Add(missed);
+  pooled.Add(TimingCountsOf(Approach(), {{3.1, true}}, 0, kLimitM));
+  EXPECT_EQ(pooled.approaches, 3);
+  EXPECT_EQ(pooled.missed_approaches, 1);
+  ASSERT_EQ(pooled.approach_latency_s.size(), 2u);
+  EXPECT_NEAR(pooled.approach_latency_s[0], 0.1, 1e-9);  // ascending after the merge: 3.1 - 3.0
+  EXPECT_NEAR(*FiguresOf(pooled).approach_max_s, 0.25, 1e-9);
+}
+
 }  // namespace
 }  // namespace vwc::eval

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <utility>
 
 #include "core/frames.h"
 #include "eval/metrics.h"
@@ -132,6 +134,103 @@ TEST(TruePolarHistogram, RayCastSceneSeesTheBoxNotTheFloor) {
   EXPECT_TRUE(std::isinf(h.nearest_m[57]));
 }
 
+// A corridor floor with a 1 m deep pit from y = 2 to 3 m, its walls objects 2 and 3 the pit's near
+// and far walls (class wall, 2 cm thick) with their tops flush with the floor, as corridor_hole's;
+// a camera 1 m up, tilted 30 deg, looking along +y.
+scenes::Scene PitScene() {
+  scenes::Scene scene;
+  scene.materials = scenes::BuiltinMaterials();
+  scene.objects.push_back({1,
+                           "floor",
+                           SemanticClass::kFloor,
+                           0,
+                           scenes::MakeFloor({{-5, -1, 5, 2}, {-5, 3, 5, 8}}),
+                           {}});
+  for (const double y_m : {1.99, 3.01}) {
+    scenes::BoxSpec wall;
+    wall.center_bottom_m = {0, y_m, -1.0};
+    wall.size_m = {10.0, 0.02, 1.0};
+    const auto id = static_cast<std::uint16_t>(scene.objects.size() + 1);
+    scene.objects.push_back({id, "pit_wall", SemanticClass::kWall, 0, scenes::MakeBox(wall), {}});
+  }
+  return scene;
+}
+
+struct PitView {
+  scenes::Scene scene;
+  Eigen::Matrix3d R_gl_camera;
+  renderer::DepthImage clean;
+  std::vector<std::uint8_t> semantic;
+  const core::Intrinsics K;  // the Phab 2 Pro's
+  PitView() : PitView(PitScene()) {}
+  explicit PitView(scenes::Scene s) : scene(std::move(s)) {
+    Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+    T_world_camera.linear() =
+        scenes::RotationWorldCamera(0, 30, 0, scenes::HoldOrientation::kLandscape);
+    T_world_camera.translation() = Eigen::Vector3d(0, 0, 1.0);
+    clean = renderer::RayCast(scene, K, T_world_camera, 0);
+    semantic.assign(clean.PixelCount(), 0);
+    for (std::size_t i = 0; i < semantic.size(); ++i)
+      if (const scenes::SceneObject* o = scene.FindObject(clean.object_id[i]))
+        semantic[i] = static_cast<std::uint8_t>(o->semantic);
+    R_gl_camera = core::RotationGlWorld() * T_world_camera.linear();
+  }
+  TruePolarHistogram Truth(const UserFloor& floor) const {
+    return ComputeTruePolarHistogram(clean, semantic, MakeRayTable(K), R_gl_camera, 4.0, {}, floor);
+  }
+};
+
+TEST(TruePolarHistogram, ADropBelowTheFloorIsNoTactileObstacle) {
+  const PitView view;
+  // without the user's floor every wall pixel counts: the near wall's top 1.98 m ahead
+  EXPECT_NEAR(view.Truth({}).nearest_m[54], 1.98, 0.02);
+  // 1 m above the floor (UserFloor, issue 24): the flush tops are floor level, the faces below
+  // the floor a drop, and nothing ahead is an obstacle to bump into
+  const TruePolarHistogram h = view.Truth({1.0, 0.07});
+  for (int k = 50; k <= 58; ++k) EXPECT_TRUE(std::isinf(h.nearest_m[k])) << k;
+  // the far wall's face inside the pit, 3 m ahead, is the drop ahead
+  EXPECT_NEAR(h.drop_nearest_m[54], 3.0, 0.05);
+  EXPECT_TRUE(std::isinf(view.Truth({}).drop_nearest_m[54]));  // unknown floor: no drop
+}
+
+TEST(TruePolarHistogram, FlushTopsAreFloorLevelFacesAndWallFeetAreNot) {
+  // a wall of the corridor 2.5 m high standing on the floor 1.5 m ahead: its foot lies within the
+  // band but the wall rises far above it
+  scenes::Scene scene = PitScene();
+  scenes::BoxSpec wall;
+  wall.center_bottom_m = {0, 1.55, 0};
+  wall.size_m = {0.6, 0.1, 2.5};
+  scene.objects.push_back({4, "wall", SemanticClass::kWall, 0, scenes::MakeBox(wall), {}});
+  const PitView view(scene);
+  const TruePolarHistogram h = view.Truth({1.0, 0.07});
+  const RayTable rays = MakeRayTable(view.K);
+  // per object: pixels in view and pixels marked floor level
+  std::map<std::uint16_t, std::pair<int, int>> seen;
+  int feet = 0, feet_marked = 0, deep = 0, deep_marked = 0;
+  for (std::size_t px = 0; px < view.clean.PixelCount(); ++px) {
+    const std::uint16_t id = view.clean.object_id[px];
+    if (id == 0) continue;
+    seen[id].first += 1;
+    seen[id].second += h.floor_level[px];
+    const Eigen::Vector3f p = view.R_gl_camera.cast<float>() * (view.clean.z_m[px] * rays.rays[px]);
+    // the wall's pixels within the 7 cm band above the floor (y = -1 m): its foot
+    if (id == 4 && p.y() < -0.93f) ++feet, feet_marked += h.floor_level[px];
+    // the far pit wall's face more than 7 cm below the floor
+    if (id == 3 && p.y() < -1.07f) ++deep, deep_marked += h.floor_level[px];
+  }
+  EXPECT_EQ(seen[1].second, seen[1].first);  // the floor itself: floor level everywhere
+  EXPECT_GT(feet, 0);                        // the wall's foot is in view
+  EXPECT_EQ(feet_marked, 0);                 // but the wall rises 2.5 m: not floor level
+  EXPECT_EQ(seen[4].second, 0);
+  // the near pit wall (object 2) shows its flush top and no face (it faces away), so all of it
+  // is floor level; the far one (3) shows its face, 1 m deep: only its top 7 cm, within the band
+  // (as the device's classification takes it), are floor level
+  EXPECT_GT(seen[2].first, 0);
+  EXPECT_EQ(seen[2].second, seen[2].first);
+  EXPECT_GT(deep, 1000);
+  EXPECT_EQ(deep_marked, 0);
+}
+
 // --- the frame's truth -------------------------------------------------------------------------
 
 // A level frame of the tiny camera without a pose (gravity along +y_C, core::RotationGlCamera
@@ -173,6 +272,46 @@ TEST(FrameTruth, ScoresPointsByTheirSurface) {
   EXPECT_EQ(t.points[3].kind, TruthKind::kExcluded);
   // the optical axis along -z_G: heading 270 (core::HeadingDeg)
   EXPECT_DOUBLE_EQ(t.heading_deg, 270.0);
+}
+
+TEST(FrameTruth, AFlushLevelSurfaceOfAnotherClassIsFloor) {
+  // a posed level camera 1 m above the floor (translated GL y = -1 is the floor); pixel 1 sees
+  // a wall-class hit; the tiny camera's rays all lie in the plane y_C = 0, i.e. at the camera's
+  // height, so a hit there is 1 m above the floor: an obstacle
+  TinyFrame f;
+  f.frame.has_pose = true;
+  // the device pose whose camera is LevelCamera() (G <- W <- D <- C, core/frames.h)
+  f.frame.T_world_device.topLeftCorner<3, 3>() = core::RotationGlWorld().transpose() *
+                                                 LevelCamera() *
+                                                 core::RotationDeviceCamera().transpose();
+  f.frame.T_world_device(2, 3) = 1.0;
+  f.Add(1, 0.9f, SemanticClass::kWall);
+  const FrameTruth posed =
+      MakeFrameTruth(f.frame, f.truth, MakeRayTable(f.frame.intrinsics), 4.0, {}, {}, 0.0);
+  EXPECT_EQ(posed.points[0].kind, TruthKind::kObstacle);
+  EXPECT_TRUE(posed.asks_warning);  // 0.9 m ahead, 1 m above the floor
+  // the same hit with the floor 1 m higher (z = 1, the camera's height): the wall's only hit in
+  // view lies at floor height, so it is floor (a flush top), and no tactile obstacle
+  const FrameTruth at_floor =
+      MakeFrameTruth(f.frame, f.truth, MakeRayTable(f.frame.intrinsics), 4.0, {}, {}, 1.0);
+  EXPECT_EQ(at_floor.points[0].kind, TruthKind::kFloor);
+  EXPECT_FALSE(at_floor.asks_warning);  // not above the floor by more than its 7 cm band
+}
+
+TEST(FrameTruth, ADropAheadAsksNoWarningButIsNotClear) {
+  // the posed level camera of the test above with the floor 0.5 m above its rays' plane: the hit
+  // 0.9 m ahead lies 0.5 m below the floor, a drop (of the floor class, walkable)
+  TinyFrame f;
+  f.frame.has_pose = true;
+  f.frame.T_world_device.topLeftCorner<3, 3>() = core::RotationGlWorld().transpose() *
+                                                 LevelCamera() *
+                                                 core::RotationDeviceCamera().transpose();
+  f.frame.T_world_device(2, 3) = 1.0;
+  f.Add(1, 0.9f, SemanticClass::kFloor);
+  const FrameTruth t =
+      MakeFrameTruth(f.frame, f.truth, MakeRayTable(f.frame.intrinsics), 4.0, {}, {}, 1.5);
+  EXPECT_FALSE(t.asks_warning);  // a drop is no tactile obstacle (issue 24)
+  EXPECT_FALSE(t.clear);         // but a vibration for it is no false warning
 }
 
 TEST(FrameTruth, TactileVerdictAtOneMetreAndTheMargin) {
