@@ -285,7 +285,7 @@ vwc_test_suite(vwc_renderer_tests LIBS vwc_renderer LABELS gl SOURCES
   tests/renderer/tof_effects_test.cpp
   tests/renderer/simulator_test.cpp
 )
-vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig::SNDFILE
+vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig::SNDFILE PNG::PNG
   SOURCES
   tests/sim/render_command_test.cpp
   tests/sim/run_command_test.cpp
@@ -294,6 +294,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/depth_png_test.cpp
   tests/sim/vtk_export_test.cpp
   tests/sim/hostile_input_test.cpp
+  tests/sim/hostile_input_crash_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

@@ -2,7 +2,10 @@
 
 #include <png.h>
 
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -11,32 +14,98 @@
 
 namespace vwc::eval {
 
+namespace {
+
+// libpng's state for one decode and everything it fills. It lives on the heap, reached through
+// one pointer set before setjmp: a longjmp out of libpng skips no destructor of a local.
+struct PngReader {
+  std::string_view bytes;
+  std::size_t offset = 0;
+  std::string error;  // libpng's message when it fails
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  std::vector<std::uint8_t> scanlines;  // raw, big-endian as PNG stores its samples
+  std::vector<png_bytep> rows;
+  Gray16Image image;
+  ~PngReader() { png_destroy_read_struct(&png, &info, nullptr); }
+};
+
+void ReadFromMemory(png_structp png, png_bytep data, png_size_t length) {
+  auto* reader = static_cast<PngReader*>(png_get_io_ptr(png));
+  if (length > reader->bytes.size() - reader->offset) png_error(png, "the file ends early");
+  std::memcpy(data, reader->bytes.data() + reader->offset, length);
+  reader->offset += length;
+}
+
+[[noreturn]] void OnError(png_structp png, png_const_charp message) {
+  static_cast<PngReader*>(png_get_error_ptr(png))->error = message ? message : "";
+  png_longjmp(png, 1);
+}
+
+// libpng's warnings (an unknown chunk, a bad CRC of an ancillary one) are not the user's business.
+void OnWarning(png_structp, png_const_charp) {}
+
+// The header's size and sample layout, checked before any pixel memory is allocated: 16-bit grey,
+// with or without alpha, each side within scenes::kMaxImageSidePx. Returns the samples per pixel.
+int CheckHeader(png_structp png, png_infop info, const std::string& where) {
+  const png_uint_32 width = png_get_image_width(png, info);
+  const png_uint_32 height = png_get_image_height(png, info);
+  const int color_type = png_get_color_type(png, info);
+  const int bit_depth = png_get_bit_depth(png, info);
+  const bool gray = color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA;
+  if (!gray || bit_depth != 16) throw scenes::InputError(where + "not a 16-bit grey PNG");
+  const auto max_side = static_cast<png_uint_32>(scenes::kMaxImageSidePx);
+  if (width == 0 || height == 0 || width > max_side || height > max_side)
+    throw scenes::InputError(where + "image sides must be 1 to " + std::to_string(max_side) +
+                             " pixels, the header says " + std::to_string(width) + "x" +
+                             std::to_string(height));
+  return color_type == PNG_COLOR_TYPE_GRAY ? 1 : 2;
+}
+
+// The header, then the raw scanlines (interlaced or not), then each pixel's grey sample.
+void Decode(PngReader& r, const std::string& where) {
+  png_set_read_fn(r.png, &r, ReadFromMemory);
+  png_read_info(r.png, r.info);
+  const int samples = CheckHeader(r.png, r.info, where);
+  png_set_interlace_handling(r.png);
+  png_read_update_info(r.png, r.info);
+  Gray16Image& out = r.image;
+  out.width_px = static_cast<int>(png_get_image_width(r.png, r.info));
+  out.height_px = static_cast<int>(png_get_image_height(r.png, r.info));
+  const std::size_t row_bytes = static_cast<std::size_t>(out.width_px) * samples * 2;
+  r.scanlines.resize(row_bytes * out.height_px);
+  r.rows.resize(out.height_px);
+  for (std::size_t v = 0; v < r.rows.size(); ++v) r.rows[v] = r.scanlines.data() + v * row_bytes;
+  png_read_image(r.png, r.rows.data());
+  png_read_end(r.png, nullptr);
+  // the grey sample of each pixel; an alpha sample after it is not depth and is skipped
+  out.values.resize(static_cast<std::size_t>(out.width_px) * out.height_px);
+  const std::uint8_t* sample = r.scanlines.data();
+  for (std::uint16_t& value : out.values) {
+    value = static_cast<std::uint16_t>(sample[0] << 8 | sample[1]);
+    sample += samples * 2;
+  }
+}
+
+}  // namespace
+
 Gray16Image DecodeGray16Png(std::string_view bytes, const std::filesystem::path& name) {
   const std::string where = scenes::Printable(name.string(), 256) + ": ";
-  // libpng's simplified reader; a 16-bit file without gamma chunks is read as linear, unchanged
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()))
+  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
+    throw scenes::InputError(where + "cannot read the depth PNG: not a PNG file");
+  // libpng's low-level reader without transformations: depth is not colour, so gAMA, sRGB, iCCP,
+  // cHRM and tRNS never change a sample, and an alpha channel is dropped, not composited
+  const auto reader = std::make_unique<PngReader>();
+  PngReader* const r = reader.get();
+  r->bytes = bytes;
+  r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r, OnError, OnWarning);
+  r->info = r->png ? png_create_info_struct(r->png) : nullptr;
+  if (!r->info) throw std::bad_alloc();
+  if (setjmp(png_jmpbuf(r->png)))
     throw scenes::InputError(where +
-                             "cannot read the depth PNG: " + scenes::Printable(image.message));
-  const bool gray16 =
-      (image.format & PNG_FORMAT_FLAG_COLOR) == 0 && (image.format & PNG_FORMAT_FLAG_LINEAR) != 0;
-  // the size within the limit before the pixels are allocated
-  const auto max_side = static_cast<png_uint_32>(scenes::kMaxImageSidePx);
-  if (!gray16 || image.width == 0 || image.height == 0 || image.width > max_side ||
-      image.height > max_side) {
-    png_image_free(&image);
-    throw scenes::InputError(
-        where + (gray16 ? "image sides must be 1 to " + std::to_string(max_side) + " pixels"
-                        : std::string("not a 16-bit grey PNG")));
-  }
-  Gray16Image out{static_cast<int>(image.width), static_cast<int>(image.height), {}};
-  image.format = PNG_FORMAT_LINEAR_Y;
-  out.values.resize(static_cast<std::size_t>(out.width_px) * out.height_px);
-  if (!png_image_finish_read(&image, nullptr, out.values.data(), 0, nullptr))
-    throw scenes::InputError(where +
-                             "cannot decode the depth PNG: " + scenes::Printable(image.message));
-  return out;
+                             "cannot decode the depth PNG: " + scenes::Printable(r->error, 200));
+  Decode(*r, where);
+  return std::move(r->image);
 }
 
 Gray16Image ReadGray16Png(const std::filesystem::path& png) {

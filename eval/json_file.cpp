@@ -319,7 +319,10 @@ std::uint64_t JsonAt<Json>::Unsigned() const {
 template <typename Json>
 std::string JsonAt<Json>::String() const {
   if (!value.is_string()) Fail("expected a text, got " + KindOf(value));
-  return value.template get<std::string>();
+  // a file name, a scene name: the C library would cut it at a NUL, so none is read
+  const std::string text = value.template get<std::string>();
+  if (text.find('\0') != std::string::npos) Fail("a text with a NUL byte (\\u0000)");
+  return text;
 }
 
 template <typename Json>

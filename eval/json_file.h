@@ -68,7 +68,8 @@ struct JsonAt {
   std::size_t Size() const;  // of an array; fails for anything else
 
   // The value as a finite number with |x| <= max_abs, a whole number in [min, max], a count
-  // (0 to 2^53, every one exact in a double), a seed (>= 0), a text, true or false.
+  // (0 to 2^53, every one exact in a double), a seed (>= 0), a text (without a NUL byte, which
+  // a file name would be cut at), true or false.
   double Number(double max_abs = 1e300) const;
   std::int64_t Integer(std::int64_t min, std::int64_t max) const;
   std::int64_t Count() const;

@@ -54,7 +54,7 @@ RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::st
   const JsonIn file = j.At("file");
   if (!file.value.is_string() || file.value.get<std::string>().empty())
     file.Fail("expected a path");
-  r.file = folder / file.value.get<std::string>();
+  r.file = folder / file.String();
   if (!fs::is_regular_file(r.file)) file.Fail(r.file.string() + " does not exist");
   if (j.Has("description") && j.At("description").value.is_string())
     r.description = j.At("description").value.get<std::string>();
@@ -159,7 +159,7 @@ RealManifest RealManifestFromJson(const json& j, const fs::path& path, std::stri
     for (const RealRecording& before : m.recordings)
       if (before.name == name.value.get<std::string>())
         name.Fail("repeated (names must be unique)");
-    m.recordings.push_back(RecordingOf(r, path.parent_path(), name.value.get<std::string>()));
+    m.recordings.push_back(RecordingOf(r, path.parent_path(), name.String()));
   }
   return m;
 }

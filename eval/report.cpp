@@ -7,6 +7,7 @@
 #include "eval/baseline.h"
 #include "eval/json_file.h"
 #include "eval/thesis.h"
+#include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
 
 namespace vwc::eval {
@@ -314,6 +315,17 @@ MethodResult MethodFrom(const In& j, core::Method method) {
   return r;
 }
 
+// The summary's pooled figures, checked as a scene's are (a count within 2^53, ...); they are
+// the sums of the scenes, so nothing of them is kept.
+void CheckSummary(const In& j, const std::vector<core::Method>& methods) {
+  for (core::Method m : methods) {
+    const In pooled = j.At(Key(m).c_str());
+    CountsFrom(pooled.At("counts"));
+    TimingFrom(pooled.At("timing"));
+    HazardFrom(pooled.At("hazard"));
+  }
+}
+
 SceneReport SceneFrom(const In& j, const std::vector<core::Method>& methods) {
   SceneReport s;
   s.scene = j.At("scene").String();
@@ -536,6 +548,9 @@ Report ReportFromJson(const OrderedJsonIn& j) {
   r.timing_profile = params.At("timing").At("name").String();
   r.seed = j.At("seed").Unsigned();
   r.seeds = static_cast<int>(j.At("seeds").Integer(1, kMaxRunCount));
+  // seed .. seed + seeds - 1 must not wrap past 2^64 - 1
+  if (const std::string why = scenes::SeedSpanProblem(r.seed, r.seeds); !why.empty())
+    j.At("seeds").Fail(why);
   r.frames_limit = static_cast<int>(j.At("frames_limit").Integer(0, kMaxRunCount));
   const In methods = j.At("methods");
   for (std::size_t i = 0; i < methods.Size(); ++i) r.methods.push_back(MethodOf(methods.At(i)));
@@ -558,6 +573,8 @@ Report ReportFromJson(const OrderedJsonIn& j) {
   }
   const In run = j.At("run");
   r.scenes = ScenesFrom(j.At("scenes"), run.At("stages"), r.methods);
+  // the summary is derived (nothing of it is kept), so one without it is still a report
+  if (j.Has("summary")) CheckSummary(j.At("summary"), r.methods);
   r.run = RunFrom(run);
   return r;
 }

@@ -17,6 +17,7 @@
 #include "eval/hazard_truth.h"
 #include "eval/params_json.h"
 #include "renderer/simulator.h"
+#include "scenes/input_checks.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::eval {
@@ -303,6 +304,9 @@ bool EvalOptions::IsValid(std::string* error) const {
       return fail("sensor_effect_off: unknown effect '" + sensor_effect_off + "'");
   }
   if (seeds < 1) return fail("seeds must be at least 1");
+  // seed, seed + 1, ... never wrap past 2^64 - 1 to seed 0
+  if (const std::string why = scenes::SeedSpanProblem(seed, seeds); !why.empty())
+    return fail("seeds: " + why);
   if (jobs < 0) return fail("jobs must not be negative");
   if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
     return fail("shard must be i/N with 0 <= i < N");

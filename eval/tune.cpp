@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "eval/params_json.h"
+#include "scenes/input_checks.h"
 
 namespace vwc::eval {
 
@@ -104,9 +105,15 @@ bool TuneOptions::IsValid(std::string* error) const {
   if (!(max_false_fraction >= 0 && max_false_fraction <= 1))
     return fail("max_false_fraction must lie in [0, 1]");
   if (train_seeds < 1 || test_seeds < 1) return fail("seeds: at least one training and one test");
-  // the held-out seeds must not overlap the training ones
-  const std::uint64_t train_end = train_seed + train_seeds, test_end = test_seed + test_seeds;
-  if (test_seed < train_end && train_seed < test_end)
+  // each range within 2^64 - 1 (never wrapped to seed 0)
+  if (const std::string why = scenes::SeedSpanProblem(train_seed, train_seeds); !why.empty())
+    return fail("train seeds: " + why);
+  if (const std::string why = scenes::SeedSpanProblem(test_seed, test_seeds); !why.empty())
+    return fail("test seeds: " + why);
+  // the held-out seeds must not overlap the training ones (last seeds inclusive: no overflow)
+  const std::uint64_t train_last = train_seed + (train_seeds - 1);
+  const std::uint64_t test_last = test_seed + (test_seeds - 1);
+  if (test_seed <= train_last && train_seed <= test_last)
     return fail("the test seeds overlap the training seeds");
   return base.IsValid(error);
 }

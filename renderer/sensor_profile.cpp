@@ -1,5 +1,6 @@
 #include "renderer/sensor_profile.h"
 
+#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 #include "scenes/yaml_reader.h"
 
@@ -11,13 +12,15 @@ using scenes::Bounds;
 using scenes::YamlNode;
 
 constexpr const char* kBuiltinName = "phab2pro";
+// one size limit for every camera image: the profile's, the depth PNG's, --size, --intrinsics
+static_assert(scenes::kMaxImageSidePx == core::kMaxImageSidePx);
 
 // intrinsics: the fields of core::Intrinsics, each defaulting to the built-in value.
 core::Intrinsics ReadIntrinsics(const YamlNode& n, core::Intrinsics K) {
   n.AllowKeys(
       {"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "k1", "k2", "p1", "p2", "k3"});
-  K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, 4096));
-  K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, 4096));
+  K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, scenes::kMaxImageSidePx));
+  K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, scenes::kMaxImageSidePx));
   K.fx_px = n.Double("fx_px", K.fx_px, Bounds::Positive());
   K.fy_px = n.Double("fy_px", K.fy_px, Bounds::Positive());
   K.cx_px = n.Double("cx_px", K.cx_px, Bounds::Between(0, K.width_px));

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 
 #include "scenes/input_limits.h"
 
@@ -135,6 +136,38 @@ std::uint64_t ParseUnsigned(std::string_view text, std::string_view field) {
   if (ec == std::errc::result_out_of_range)
     Fail(field, "must be at most 18446744073709551615, got " + Printable(text, 24));
   return value;
+}
+
+namespace {
+
+// Digits only, within 64 bits.
+bool WholeNumber(std::string_view text, std::uint64_t& value) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  return !text.empty() && ptr == end && ec == std::errc();
+}
+
+}  // namespace
+
+WholeRange ParseRange(std::string_view text, std::string_view field, std::uint64_t max_count) {
+  // "a" or "a-b", split at the first '-'
+  const std::size_t dash = text.find('-');
+  const std::string_view a_text = text.substr(0, dash);
+  const std::string_view b_text = dash == std::string_view::npos ? a_text : text.substr(dash + 1);
+  std::uint64_t a = 0, b = 0;
+  if (!WholeNumber(a_text, a) || !WholeNumber(b_text, b) || b < a || b - a >= max_count)
+    Fail(field, "expected a-b, whole numbers with 0 <= a <= b < a + " + std::to_string(max_count) +
+                    ", got '" + Printable(text, 48) + "'");
+  return {a, b - a + 1};
+}
+
+std::string SeedSpanProblem(std::uint64_t first, std::int64_t count) {
+  if (count < 1) return "at least one seed";
+  const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+  if (static_cast<std::uint64_t>(count - 1) > max - first)
+    return "seed " + std::to_string(first) + " and " + std::to_string(count) +
+           " seeds go past the last seed, " + std::to_string(max);
+  return "";
 }
 
 std::vector<double> ParseDoubleList(std::string_view text, std::string_view field,

@@ -50,6 +50,18 @@ std::int64_t ParseInteger(std::string_view text, std::string_view field, std::in
                           std::int64_t max);
 // A non-negative whole number (a seed): "-1" is refused, not wrapped. Throws InputError.
 std::uint64_t ParseUnsigned(std::string_view text, std::string_view field);
+// A run of whole numbers first .. first + count - 1 (seeds, trials).
+struct WholeRange {
+  std::uint64_t first = 0;
+  std::uint64_t count = 0;
+};
+// "a-b" or "a": whole numbers 0 <= a <= b (digits only: "-1" and "-3--2" are refused, not
+// wrapped) with b - a < max_count. Throws InputError "FIELD: expected a-b ..., got 'TEXT'".
+WholeRange ParseRange(std::string_view text, std::string_view field, std::uint64_t max_count);
+// Why seeds first .. first + count - 1 do not exist, or "": count >= 1 and the last one within
+// 2^64 - 1 (seed 18446744073709551615 and 2 seeds would wrap to seed 0).
+std::string SeedSpanProblem(std::uint64_t first, std::int64_t count);
+
 // "a,b,c": each a number (ParseDouble); `counts` lists the accepted list lengths.
 std::vector<double> ParseDoubleList(std::string_view text, std::string_view field,
                                     const std::vector<std::size_t>& counts);

@@ -26,8 +26,10 @@ inline constexpr std::size_t kMaxPcdPoints = 20'000'000;         // WIDTH x HEIG
 inline constexpr std::size_t kMaxPcdFields = 256;                // FIELDS entries
 inline constexpr std::size_t kMaxPcdCount = 1'024;               // COUNT of one field
 inline constexpr std::uintmax_t kMaxPcdDataBytes = 1024 * kMiB;  // points x point size, unpacked
-// Images: a side of a depth PNG, an --size, a sensor's width_px / height_px.
-inline constexpr int kMaxImageSidePx = 16'384;                    // pixels
+// Images: a side of a depth PNG (checked from its header, before decoding), an --size, a camera's
+// width_px / height_px (sensor profile, frames.json, --intrinsics; core::kMaxImageSidePx is the
+// same number, core includes nothing from scenes).
+inline constexpr int kMaxImageSidePx = 4'096;                     // pixels
 inline constexpr std::uintmax_t kMaxImageFileBytes = 256 * kMiB;  // bytes of a PNG
 // A folder of frames (frames.json "frames"), and a preview's length.
 inline constexpr std::size_t kMaxFrames = 1'000'000;  // frames of one folder

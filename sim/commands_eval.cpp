@@ -98,6 +98,9 @@ eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
   eval::EvalOptions e;
   e.methods = ParseMethods(o.methods);
   e.frames = o.frames, e.seed = o.seed, e.seeds = o.seeds, e.jobs = o.jobs;
+  // seed .. seed + seeds - 1 must not wrap past 2^64 - 1 to seed 0
+  if (const std::string why = scenes::SeedSpanProblem(o.seed, o.seeds); !why.empty())
+    throw scenes::InputError("--seeds: " + why);
   std::tie(e.shard_index, e.shard_count) = ParseShard(o.shard);
   // the sensitivity report compares whole sweeps: not a shard of one
   if (o.ablate_sensor && e.shard_count > 1)
@@ -279,12 +282,27 @@ int RunEval(const EvalCliOptions& o) {
 
 // --- report merge ------------------------------------------------------------------------------
 
+// What merge writes, merge reads back: the sums of the shards (counts, times) within the limits
+// report.json's reader applies (a count within 2^53, a number within 1e300), checked before any
+// output. Throws InputError naming the inputs and the field.
+void CheckMergedReadable(const eval::Report& merged, const std::vector<std::string>& inputs) {
+  std::string sources;
+  for (const std::string& input : inputs) sources += (sources.empty() ? "" : " + ") + input;
+  try {
+    eval::ReportFromJson(eval::ToJson(merged), sources);
+  } catch (const scenes::InputError& e) {
+    throw scenes::InputError("report merge: " + std::string(e.what()) +
+                             " (in the sum of the inputs: more than a report may hold)");
+  }
+}
+
 int RunMerge(const std::vector<std::string>& inputs, const std::string& report_dir) {
   CheckReplaceableDir(report_dir);
   std::vector<eval::Report> shards;
   // every field typed and checked: a bad one is "FILE:LINE:COL: field: what is wrong"
   for (const std::string& input : inputs) shards.push_back(eval::ReadReport(input));
   const eval::Report merged = eval::MergeReports(shards);
+  CheckMergedReadable(merged, inputs);
   // the worst frames' pictures, from the folder of the shard that drew them
   std::vector<eval::Picture> pictures;
   for (const eval::SceneReport& s : merged.scenes)
@@ -309,17 +327,30 @@ int RunMerge(const std::vector<std::string>& inputs, const std::string& report_d
 
 // Whether two reports are identical apart from their recorded times (eval::WithoutTiming): exit
 // 0, or 1 naming the first field that differs (a sharded run against the unsharded one).
+// A report.json as a value to compare: checked as `report merge` reads it (anything else, `[]`
+// or an arbitrary object, is refused), without its timing, its objects' keys in sorted order (a
+// report re-saved by a tool that sorts keys is the same report).
+nlohmann::json ComparableReport(const std::string& file) {
+  const eval::JsonDocument document = eval::ReadJsonDocument(file);
+  eval::ReportFromJson(document.In());
+  return nlohmann::json(eval::WithoutTiming(document.value));
+}
+
+// Whether two reports are identical apart from their recorded times (eval::WithoutTiming): exit
+// 0, or 1 naming the first field that differs (a sharded run against the unsharded one).
 int RunCompare(const std::string& a, const std::string& b) {
-  const nlohmann::ordered_json x = eval::WithoutTiming(eval::ReadJsonFile(a));
-  const nlohmann::ordered_json y = eval::WithoutTiming(eval::ReadJsonFile(b));
-  if (x == y) {
+  const nlohmann::json x = ComparableReport(a);
+  const nlohmann::json y = ComparableReport(b);
+  // sorted keys on both sides: equal exactly when the diff is empty
+  const nlohmann::json patch = nlohmann::json::diff(x, y);
+  if (patch.empty()) {
     std::printf("vwc report compare: %s and %s are identical apart from the recorded times\n",
                 a.c_str(), b.c_str());
     return 0;
   }
-  const nlohmann::ordered_json patch = nlohmann::ordered_json::diff(x, y);
   std::fprintf(stderr, "vwc report compare: %s and %s differ (%zu field(s)), first at %s\n",
-               a.c_str(), b.c_str(), patch.size(), patch[0]["path"].get<std::string>().c_str());
+               a.c_str(), b.c_str(), patch.size(),
+               scenes::Printable(patch[0]["path"].get<std::string>(), 200).c_str());
   return 1;
 }
 

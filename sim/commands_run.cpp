@@ -8,6 +8,7 @@
 #include "core/runtime.h"
 #include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
+#include "scenes/input_checks.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
 #include "sim/frame_io.h"
@@ -47,7 +48,20 @@ class RecordingSink : public core::AudioSink {
   std::vector<core::SoundEvent> events;
 };
 
+// One input per run: a scene or frames folder, --cloud or --depth; any two is an error, not one
+// of them silently ignored.
+void CheckOneInput(const RunOptions& o) {
+  if (!o.cloud.empty() && !o.depth.empty())
+    throw InputError("--depth: not together with --cloud (one input per run)");
+  const std::string& option = o.cloud.empty() ? o.depth : o.cloud;
+  if (!o.source.empty() && !option.empty())
+    throw InputError(std::string(o.cloud.empty() ? "--depth" : "--cloud") +
+                     ": not together with a scene or frames folder ('" +
+                     scenes::Printable(o.source) + "'; one input per run)");
+}
+
 std::unique_ptr<FrameSource> Open(const RunOptions& o) {
+  CheckOneInput(o);
   if (!o.cloud.empty()) {
     if (o.intrinsics.empty()) throw InputError("--cloud needs --intrinsics fx,fy,cx,cy[,...]");
     if (o.gravity.empty()) throw InputError("--cloud needs --gravity gx,gy,gz");
@@ -55,7 +69,6 @@ std::unique_ptr<FrameSource> Open(const RunOptions& o) {
                      o.size);
   }
   if (!o.depth.empty()) {
-    if (!o.cloud.empty()) throw InputError("--depth: not together with --cloud");
     if (o.intrinsics.empty()) throw InputError("--depth needs --intrinsics fx,fy,cx,cy[,...]");
     if (o.gravity.empty()) throw InputError("--depth needs --gravity gx,gy,gz");
     if (o.depth_scale == 0) throw InputError("--depth needs --depth-scale (units per metre)");

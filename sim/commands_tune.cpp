@@ -39,18 +39,40 @@ struct TuneCliOptions {
 constexpr const char* kPartFile = "trials.json";
 constexpr int kMaxBudget = 100000;
 
-// "a-b" (or "a") -> (first, count).
+// The most seeds, or trials, one range may hold.
+constexpr std::uint64_t kMaxRangeCount = 1000;
+
+// "a-b" (or "a") -> (first, count): whole numbers, never wrapped (scenes::ParseRange).
 std::pair<std::uint64_t, int> ParseSeedRange(const std::string& option, const std::string& text) {
-  unsigned long long a = 0, b = 0;
-  char dash = 0;
-  std::stringstream ss(text);
-  if (!(ss >> a)) throw std::runtime_error(option + ": expected a-b, got '" + text + "'");
-  b = a;
-  if (!ss.eof() && (!(ss >> dash >> b) || dash != '-' || !ss.eof()))
-    throw std::runtime_error(option + ": expected a-b, got '" + text + "'");
-  if (b < a || b - a >= 1000)
-    throw std::runtime_error(option + ": expected a-b with a <= b < a + 1000, got '" + text + "'");
-  return {a, static_cast<int>(b - a + 1)};
+  const scenes::WholeRange r = scenes::ParseRange(text, option, kMaxRangeCount);
+  return {r.first, static_cast<int>(r.count)};
+}
+
+// The same check as a validator of the option, before anything runs.
+CLI::Validator RangeValue() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          scenes::ParseRange(text, "range", kMaxRangeCount);
+          return "";
+        } catch (const scenes::InputError& e) {
+          const std::string what = e.what();
+          return what.substr(what.find(": ") + 2);
+        }
+      },
+      "A-B");
+}
+
+// A seed range of a part's record, checked where it stands in the file.
+std::string RangeText(const eval::OrderedJsonIn& j) {
+  const std::string text = j.String();
+  try {
+    scenes::ParseRange(text, "range", kMaxRangeCount);
+  } catch (const scenes::InputError& e) {
+    const std::string what = e.what();
+    j.Fail(what.substr(what.find(": ") + 2));
+  }
+  return text;
 }
 
 void PrintHeldOut(const eval::TuneResult& r) {
@@ -144,8 +166,8 @@ TuneCliOptions SearchOf(const eval::OrderedJsonIn& in) {
   TuneCliOptions c;
   const eval::OrderedJsonIn scenes = in.At("scenes");
   for (std::size_t i = 0; i < scenes.Size(); ++i) c.scenes.push_back(scenes.At(i).String());
-  c.train_seeds = in.At("train_seeds").String();
-  c.test_seeds = in.At("test_seeds").String();
+  c.train_seeds = RangeText(in.At("train_seeds"));
+  c.test_seeds = RangeText(in.At("test_seeds"));
   c.budget = static_cast<int>(in.At("budget").Integer(1, kMaxBudget));
   c.search_seed = in.At("search_seed").Unsigned();
   c.frames = static_cast<int>(in.At("frames").Integer(0, kMaxCount));
@@ -169,10 +191,11 @@ int Run(const TuneCliOptions& c) {
 int RunPart(const TuneCliOptions& c) {
   const eval::TuneOptions o = OptionsOf(c);
   const auto [first, count] = ParseSeedRange("--trials", c.trials);
+  // the last trial within the budget, compared before anything is narrowed to an int
+  if (first + count - 1 >= static_cast<std::uint64_t>(o.budget))
+    throw scenes::InputError("--trials: " + scenes::Printable(c.trials) +
+                             " goes past the budget's last trial " + std::to_string(o.budget - 1));
   const int last = static_cast<int>(first) + count - 1;
-  if (last >= o.budget)
-    throw std::runtime_error("--trials: " + c.trials + " goes past the budget's last trial " +
-                             std::to_string(o.budget - 1));
   CheckReplaceableDir(c.out);  // before the work, not after it
   const std::vector<scenes::Scene> scenes = eval::LoadScenes(c.scenes);
   const std::vector<eval::TrialResult> trials =
@@ -257,8 +280,10 @@ Command AddTuneCommand(CLI::App& app) {
       "Search the pipeline parameters the thesis leaves open on training seeds, report the "
       "chosen set on held-out seeds, write it for `vwc eval --params`");
   cmd->add_option("--scenes", o->scenes, "Library scenes or scene files (default: the library)");
-  cmd->add_option("--train-seeds", o->train_seeds, "Training seeds a-b (default 1-3)");
-  cmd->add_option("--test-seeds", o->test_seeds, "Held-out seeds a-b (default 4-6)");
+  cmd->add_option("--train-seeds", o->train_seeds, "Training seeds a-b (default 1-3)")
+      ->check(RangeValue());
+  cmd->add_option("--test-seeds", o->test_seeds, "Held-out seeds a-b (default 4-6)")
+      ->check(RangeValue());
   cmd->add_option("--budget", o->budget, "Trials, the base set included (default 24)")
       ->check(CLI::Range(1, kMaxBudget));
   cmd->add_option("--search-seed", o->search_seed, "Seed of the parameter draws")
@@ -270,7 +295,8 @@ Command AddTuneCommand(CLI::App& app) {
   cmd->add_option("--trials", o->trials,
                   "Only trials A-B (0-based, at most 1000) of the budget, a part of the search "
                   "for an array task: --out is then a folder, DIR/trials.json, for `vwc tune "
-                  "merge`");
+                  "merge`")
+      ->check(RangeValue());
   cmd->add_option("--out", o->out,
                   "The chosen set (default tuned.yaml; the search beside it), or with --trials "
                   "the part's folder (replaced whole on success)");

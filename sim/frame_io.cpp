@@ -227,6 +227,18 @@ std::vector<renderer::PointTruth> ReadTruth(const fs::path& path, std::size_t ex
   return truth;
 }
 
+// Whether frame `i` names a truth file ("truth" absent or null: none). Frame 0 decides for the
+// folder: every frame has a truth or none does, so that truths pair with frames one to one.
+bool HasTruth(const JsonIn& frame, std::size_t i, const JsonIn& first) {
+  const auto named = [](const JsonIn& f) { return f.Has("truth") && !f.value["truth"].is_null(); };
+  const bool has = named(frame);
+  if (has == named(first)) return has;
+  const std::string rule = " (a truth for every frame or for none)";
+  if (has)
+    frame.At("truth").Fail("frame 0 has no truth, frame " + std::to_string(i) + " has" + rule);
+  frame.FailMember("truth", "missing, frame 0 has one" + rule);
+}
+
 }  // namespace
 
 FramesDir ReadFramesDir(const fs::path& dir) {
@@ -258,8 +270,8 @@ FramesDir ReadFramesDir(const fs::path& dir) {
     f.gravity_camera = ParseGravity(fj.At("gravity"));
     f.display_rotation = ParseRotation(fj.At("display_rotation"));
     f.points = ReadCloud(FrameFile(dir, fj.At("cloud")));
-    // ground truth is optional: a folder of real recordings has none
-    if (fj.Has("truth") && fj.value["truth"].is_string())
+    // ground truth is optional (a folder of real recordings has none), but all or nothing
+    if (HasTruth(fj, i, frames.At(std::size_t{0})))
       out.truth.push_back(ReadTruth(FrameFile(dir, fj.At("truth")), f.points.size(),
                                     static_cast<std::size_t>(K.width_px) * K.height_px));
     out.frames.push_back(std::move(f));

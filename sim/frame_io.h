@@ -46,7 +46,8 @@ class FrameWriter {
 struct FramesDir {
   FramesHeader header;
   std::vector<core::SensorFrame> frames;
-  std::vector<std::vector<renderer::PointTruth>> truth;  // per frame, parallel to points
+  // per frame, parallel to its points: empty (no frame has a truth) or one per frame
+  std::vector<std::vector<renderer::PointTruth>> truth;
 };
 
 // Reads a folder written by FrameWriter. Throws InputError naming the file and field.

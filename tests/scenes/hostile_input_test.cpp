@@ -58,7 +58,7 @@ TEST(ParseNumbers, ImageSizesNeedBothSides) {
   EXPECT_EQ(MessageOf([] { ParseImageSize("x172", "--size"); }),
             "--size: expected WxH, e.g. 224x172, got 'x172'");
   EXPECT_EQ(MessageOf([] { ParseImageSize("0x172", "--size"); }),
-            "--size: must be between 1 and 16384, got 0");  // kMaxImageSidePx
+            "--size: must be between 1 and 4096, got 0");  // kMaxImageSidePx
 }
 
 TEST(ParseNumbers, ListsHaveOneOfTheirLengths) {
