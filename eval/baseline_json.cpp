@@ -6,6 +6,7 @@
 
 #include "eval/baseline.h"
 #include "eval/json_file.h"
+#include "scenes/input_checks.h"
 
 namespace vwc::eval {
 
@@ -137,6 +138,9 @@ Baseline BaselineFromJson(const json& j, const std::filesystem::path& file, std:
   b.frames_limit = static_cast<int>(top.At("frames_limit").Integer(0, 1'000'000'000));
   b.seed = top.At("seed").Unsigned();
   b.seeds = static_cast<int>(top.At("seeds").Integer(1, 1'000'000));
+  // seed .. seed + seeds - 1 must not wrap past 2^64 - 1
+  if (const std::string why = scenes::SeedSpanProblem(b.seed, b.seeds); !why.empty())
+    top.At("seeds").Fail(why);
   // older baselines have no timed metrics
   if (top.Has("timing")) b.timing = top.At("timing").String();
   if (top.Has("sensor_ablation")) {

@@ -295,6 +295,8 @@ bool YamlNode::AsBool() const {
 
 std::string YamlNode::AsString() const {
   if (!node_.IsScalar()) Fail("expected a text, got " + Describe());
+  // a file name, a scene name: the C library would cut it at a NUL ("\0"), so none is read
+  if (node_.Scalar().find('\0') != std::string::npos) Fail("a text with a NUL byte (\\0)");
   return node_.Scalar();
 }
 

@@ -258,6 +258,20 @@ TEST_F(HostileCrash, NulInAFileNameOfFramesJsonIsRefused) {
                 Out());
 }
 
+TEST_F(HostileCrash, NulInAYamlTextIsRefused) {
+  // the same for the YAML inputs: a scene's mesh file "box.obj\0x" would be opened as box.obj
+  const std::string text =
+      "name: nul\nduration_s: 1\nobjects:\n  - floor: {rects_m: [[-1, -1, 1, 1]]}\n"
+      "  - mesh: {file: \"box.obj\\0x\"}\ntrajectory:\n  keyframes:\n"
+      "    - {t_s: 0, position_m: [0, 0], height_m: 1.1, yaw_deg: 0, tilt_deg: 38}\n";
+  const fs::path scene = WriteFile(dir_ / "nul.yaml", text);
+  ExpectRefused(RunVwc("render " + scene.string() + " --frames 1 --out " + Out().string()),
+                // the mesh's file value, at its opening quote
+                scene.string() + ":" + PositionOf(text, "\"box.obj") +
+                    ": objects[1].mesh.file: a text with a NUL byte (\\0)",
+                Out());
+}
+
 TEST_F(HostileCrash, SeedAndTrialRangesNeverWrap) {
   // each wrapped to 2^64 - 1, or to trials 0-1, and ran
   const std::string rule = "expected a-b, whole numbers with 0 <= a <= b < a + 1000, got ";
@@ -274,6 +288,15 @@ TEST_F(HostileCrash, SeedAndTrialRangesNeverWrap) {
                        Out().string()),
                 "--seeds: seed 18446744073709551615 and 2 seeds go past the last seed, "
                 "18446744073709551615",
+                Out());
+  // a report of such a sweep, as report merge reads it: refused at its "seeds"
+  const auto shards = Shards(dir_, [](eval::Report& r) { r.seed = UINT64_MAX; });
+  const std::string report = ReadAll(shards[0]);
+  ExpectRefused(RunVwc("report merge " + shards[0].string() + " " + shards[1].string() +
+                       " --report " + Out().string()),
+                shards[0].string() + ":" + PositionOf(report, "\"seeds\": 2", 9) +
+                    ": seeds: seed 18446744073709551615 and 2 seeds go past the last seed, "
+                    "18446744073709551615",
                 Out());
   // a part file's range, refused where it stands in the file
   const fs::path part = dir_ / "part";
