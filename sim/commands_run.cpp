@@ -48,6 +48,18 @@ class RecordingSink : public core::AudioSink {
   std::vector<core::SoundEvent> events;
 };
 
+// The options of a camera input given without one: an error, not silently ignored.
+void CheckCameraOptions(const RunOptions& o) {
+  const bool camera = !o.cloud.empty() || !o.depth.empty();
+  if (!o.intrinsics.empty() && !camera)
+    throw InputError("--intrinsics: only with --cloud or --depth (a scene has its sensor)");
+  if (!o.gravity.empty() && !camera)
+    throw InputError("--gravity: only with --cloud or --depth (a scene has its poses)");
+  if (!o.size.empty() && o.cloud.empty())
+    throw InputError("--size: only with --cloud (a depth PNG and a scene bring their own size)");
+  if (o.depth_scale != 0 && o.depth.empty()) throw InputError("--depth-scale: only with --depth");
+}
+
 // One input per run: a scene or frames folder, --cloud or --depth; any two is an error, not one
 // of them silently ignored.
 void CheckOneInput(const RunOptions& o) {
@@ -62,6 +74,7 @@ void CheckOneInput(const RunOptions& o) {
 
 std::unique_ptr<FrameSource> Open(const RunOptions& o) {
   CheckOneInput(o);
+  CheckCameraOptions(o);
   if (!o.cloud.empty()) {
     if (o.intrinsics.empty()) throw InputError("--cloud needs --intrinsics fx,fy,cx,cy[,...]");
     if (o.gravity.empty()) throw InputError("--cloud needs --gravity gx,gy,gz");

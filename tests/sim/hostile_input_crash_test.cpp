@@ -243,6 +243,14 @@ TEST_F(HostileCrash, DepthAndCloudTogetherAreRefused) {
                 "--depth: not together with a scene or frames folder ('empty_room'; one input "
                 "per run)",
                 Out());
+  // the options of a camera input, given where they would be ignored
+  ExpectRefused(RunVwc("run empty_room" + kCamera + " --out " + Out().string()),
+                "--intrinsics: only with --cloud or --depth (a scene has its sensor)", Out());
+  ExpectRefused(RunVwc("run empty_room --depth-scale 5000 --out " + Out().string()),
+                "--depth-scale: only with --depth", Out());
+  ExpectRefused(RunVwc("run --depth " + png.string() + " --depth-scale 1000 --size 64x48" +
+                       kCamera + " --out " + Out().string()),
+                "--size: only with --cloud (a depth PNG and a scene bring their own size)", Out());
 }
 
 TEST_F(HostileCrash, NulInAFileNameOfFramesJsonIsRefused) {
