@@ -294,6 +294,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/depth_png_test.cpp
   tests/sim/vtk_export_test.cpp
   tests/sim/hostile_input_test.cpp
+  tests/sim/hostile_input_output_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

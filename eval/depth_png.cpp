@@ -30,6 +30,11 @@ Gray16Image DecodeGray16Png(std::string_view bytes, const std::filesystem::path&
         where + (gray16 ? "image sides must be 1 to " + std::to_string(max_side) + " pixels"
                         : std::string("not a 16-bit grey PNG")));
   }
+  // at most the pixels the pipeline takes (scenes/input_limits.h), whatever the file declares
+  if (const std::string why = scenes::ImageSizeProblem(image.width, image.height); !why.empty()) {
+    png_image_free(&image);
+    throw scenes::InputError(where + why);
+  }
   Gray16Image out{static_cast<int>(image.width), static_cast<int>(image.height), {}};
   image.format = PNG_FORMAT_LINEAR_Y;
   out.values.resize(static_cast<std::size_t>(out.width_px) * out.height_px);

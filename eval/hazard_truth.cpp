@@ -28,8 +28,8 @@ HazardMap::HazardMap(const scenes::Scene& scene, const HazardTruthParams& params
       lo = lo.cwiseMin(v.head<2>().cast<double>()), hi = hi.cwiseMax(v.head<2>().cast<double>());
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
   origin_m_ = lo - Eigen::Vector2d::Constant(params.cell_m);
-  width_ = static_cast<int>(std::ceil((hi.x() - origin_m_.x()) / params.cell_m)) + 2;
-  height_ = static_cast<int>(std::ceil((hi.y() - origin_m_.y()) / params.cell_m)) + 2;
+  HoldCellsInReach(static_cast<int>(std::ceil((hi.x() - origin_m_.x()) / params.cell_m)) + 2,
+                   static_cast<int>(std::ceil((hi.y() - origin_m_.y()) / params.cell_m)) + 2);
   support_m_.assign(static_cast<std::size_t>(width_) * height_, kNoFloor);
   blocked_.assign(support_m_.size(), 0);
   // 2. floor to stand on, and solids in the way (moving people are not part of the floor plan)
@@ -42,10 +42,32 @@ HazardMap::HazardMap(const scenes::Scene& scene, const HazardTruthParams& params
   }
 }
 
+// The cells of the floor plan's grid within reach of the device's extent (all without one).
+void HazardMap::HoldCellsInReach(int plan_width, int plan_height) {
+  x0_ = y0_ = 0, width_ = plan_width, height_ = plan_height;
+  if (params_.device_positions_m.empty()) return;
+  Eigen::Vector2d lo = params_.device_positions_m.front(), hi = lo;
+  for (const Eigen::Vector2d& p : params_.device_positions_m)
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  // the device's extent widened by the reach, in cells (one more each side), within the plan
+  const Eigen::Vector2d a = (lo - origin_m_) / params_.cell_m -
+                            Eigen::Vector2d::Constant(params_.reach_m / params_.cell_m + 1);
+  const Eigen::Vector2d b = (hi - origin_m_) / params_.cell_m +
+                            Eigen::Vector2d::Constant(params_.reach_m / params_.cell_m + 2);
+  const auto clamp = [](double v, int n) {
+    return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n)));
+  };
+  x0_ = clamp(std::floor(a.x()), plan_width), y0_ = clamp(std::floor(a.y()), plan_height);
+  width_ = clamp(std::ceil(b.x()), plan_width) - x0_;
+  height_ = clamp(std::ceil(b.y()), plan_height) - y0_;
+}
+
 std::optional<std::size_t> HazardMap::Cell(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d c = (p - origin_m_) / params_.cell_m;
-  if (!(c.x() >= 0 && c.y() >= 0 && c.x() < width_ && c.y() < height_)) return std::nullopt;
-  return static_cast<std::size_t>(static_cast<int>(c.y())) * width_ + static_cast<int>(c.x());
+  if (!(c.x() >= x0_ && c.y() >= y0_ && c.x() < x0_ + width_ && c.y() < y0_ + height_))
+    return std::nullopt;
+  return static_cast<std::size_t>(static_cast<int>(c.y()) - y0_) * width_ +
+         (static_cast<int>(c.x()) - x0_);
 }
 
 // Upward faces below knee height: the highest one over each cell centre.
@@ -60,12 +82,13 @@ void HazardMap::RasterizeSupport(const scenes::TriangleMesh& mesh) {
     const double area = normal.z();
     const Eigen::Vector2d lo = a.head<2>().cwiseMin(b.head<2>()).cwiseMin(c.head<2>());
     const Eigen::Vector2d hi = a.head<2>().cwiseMax(b.head<2>()).cwiseMax(c.head<2>());
-    const int x0 = std::max(0, static_cast<int>((lo.x() - origin_m_.x()) / params_.cell_m));
-    const int y0 = std::max(0, static_cast<int>((lo.y() - origin_m_.y()) / params_.cell_m));
+    // (the cells held: the map's window of the floor plan's grid)
+    const int x0 = std::max(x0_, static_cast<int>((lo.x() - origin_m_.x()) / params_.cell_m));
+    const int y0 = std::max(y0_, static_cast<int>((lo.y() - origin_m_.y()) / params_.cell_m));
     const int x1 =
-        std::min(width_ - 1, static_cast<int>((hi.x() - origin_m_.x()) / params_.cell_m));
+        std::min(x0_ + width_ - 1, static_cast<int>((hi.x() - origin_m_.x()) / params_.cell_m));
     const int y1 =
-        std::min(height_ - 1, static_cast<int>((hi.y() - origin_m_.y()) / params_.cell_m));
+        std::min(y0_ + height_ - 1, static_cast<int>((hi.y() - origin_m_.y()) / params_.cell_m));
     const auto edge = [](const Eigen::Vector3d& p, const Eigen::Vector3d& q,
                          const Eigen::Vector2d& r) {
       return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
@@ -78,7 +101,7 @@ void HazardMap::RasterizeSupport(const scenes::TriangleMesh& mesh) {
         if (wa < -1e-9 || wb < -1e-9 || wc < -1e-9) continue;
         const double z = wa * a.z() + wb * b.z() + wc * c.z();
         if (z > params_.max_support_m) continue;
-        float& s = support_m_[static_cast<std::size_t>(y) * width_ + x];
+        float& s = support_m_[static_cast<std::size_t>(y - y0_) * width_ + (x - x0_)];
         if (std::isnan(s) || z > s) s = static_cast<float>(z);
       }
   }

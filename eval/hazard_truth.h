@@ -31,6 +31,11 @@ struct HazardTruthParams {
   double cell_m = 0.02;                 // the height map's resolution
   double ray_step_deg = 2.5;            // the fan of rays over the sector
   std::vector<double> body_heights_m = {0.5, 1.0};  // where a solid blocks the way
+  // Where the device goes (its trajectory's keyframes) and how far from there the truth is asked
+  // for: the map holds only the cells within reach_m of their extent, so memory follows the walk,
+  // not the floor plan (a 600 m floor). None: the whole floor plan.
+  std::vector<Eigen::Vector2d> device_positions_m;
+  double reach_m = 0;
 };
 
 class HazardMap {
@@ -46,15 +51,19 @@ class HazardMap {
   // The walkable height at a world position (empty: no floor there), and whether a solid blocks it.
   std::optional<double> SupportAt(const Eigen::Vector2d& position_m) const;
   bool BlockedAt(const Eigen::Vector2d& position_m) const;
+  // The cells the map holds (its memory: 5 bytes each).
+  std::size_t CellCount() const { return support_m_.size(); }
 
  private:
   std::optional<std::size_t> Cell(const Eigen::Vector2d& position_m) const;
   void RasterizeSupport(const scenes::TriangleMesh& mesh);
   void RasterizeBlocking(const scenes::TriangleMesh& mesh);
+  void HoldCellsInReach(int plan_width, int plan_height);
 
   HazardTruthParams params_;
-  Eigen::Vector2d origin_m_ = Eigen::Vector2d::Zero();
-  int width_ = 0, height_ = 0;
+  Eigen::Vector2d origin_m_ = Eigen::Vector2d::Zero();  // of the floor plan's grid
+  int x0_ = 0, y0_ = 0;           // the first cell held, in the floor plan's grid
+  int width_ = 0, height_ = 0;    // cells held
   std::vector<float> support_m_;  // NaN: no walkable surface
   std::vector<std::uint8_t> blocked_;
 };

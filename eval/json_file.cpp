@@ -323,6 +323,14 @@ std::string JsonAt<Json>::String() const {
 }
 
 template <typename Json>
+std::string JsonAt<Json>::RelativePath() const {
+  std::string path = String();
+  if (path.empty()) return path;
+  if (const std::string why = scenes::RelativePathProblem(path); !why.empty()) Fail(why);
+  return path;
+}
+
+template <typename Json>
 bool JsonAt<Json>::Bool() const {
   if (!value.is_boolean()) Fail("expected true or false, got " + KindOf(value));
   return value.template get<bool>();

@@ -74,6 +74,9 @@ struct JsonAt {
   std::int64_t Count() const;
   std::uint64_t Unsigned() const;
   std::string String() const;
+  // A text naming a file inside the document's own folder ("" for none): relative, no "..", each
+  // component a plain file name (scenes::RelativePathProblem); never outside the folder.
+  std::string RelativePath() const;
   bool Bool() const;
 
  private:

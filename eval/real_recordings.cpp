@@ -16,6 +16,7 @@
 #include "core/pipeline.h"
 #include "eval/json_file.h"
 #include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 
 namespace vwc::eval {
 
@@ -133,7 +134,7 @@ RealScore ScoreFrom(const OrderedJsonIn& j, std::int64_t valid_points, bool devi
     s.verdict = j.At("verdict").String();
     s.plane_height_m = j.At("plane_height_m").Number();
   }
-  s.overlay_png = j.At("overlay_png").String();
+  s.overlay_png = j.At("overlay_png").RelativePath();
   return s;
 }
 
@@ -156,6 +157,11 @@ RealManifest RealManifestFromJson(const json& j, const fs::path& path, std::stri
     const JsonIn name = r.At("name");
     if (!name.value.is_string() || name.value.get<std::string>().empty())
       name.Fail("expected a name");
+    // the name becomes a part of the pictures' file names
+    if (const std::string why =
+            scenes::FileNameProblem(name.value.get<std::string>(), scenes::kMaxNameChars);
+        !why.empty())
+      name.Fail(why);
     for (const RealRecording& before : m.recordings)
       if (before.name == name.value.get<std::string>())
         name.Fail("repeated (names must be unique)");

@@ -7,6 +7,7 @@
 #include "eval/baseline.h"
 #include "eval/json_file.h"
 #include "eval/thesis.h"
+#include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
 
 namespace vwc::eval {
@@ -231,8 +232,8 @@ WorstFrame WorstFrom(const In& j) {
   w.heading_deg = j.At("heading_deg").Number();
   w.cph_m = DistancesFrom(j.At("cph_m"));
   w.true_m = DistancesFrom(j.At("true_m"));
-  w.overlay_png = j.At("overlay_png").String();
-  w.vdisparity_png = j.At("vdisparity_png").String();
+  w.overlay_png = j.At("overlay_png").RelativePath();
+  w.vdisparity_png = j.At("vdisparity_png").RelativePath();
   return w;
 }
 
@@ -317,6 +318,9 @@ MethodResult MethodFrom(const In& j, core::Method method) {
 SceneReport SceneFrom(const In& j, const std::vector<core::Method>& methods) {
   SceneReport s;
   s.scene = j.At("scene").String();
+  // a scene's name as the scene reader allows it (it names the pictures)
+  if (const std::string why = scenes::FileNameProblem(s.scene, scenes::kMaxNameChars); !why.empty())
+    j.At("scene").Fail(why);
   s.seeds = SeedsFrom(j.At("seeds"));
   const In by_method = j.At("methods");
   for (core::Method m : methods) s.methods.push_back(MethodFrom(by_method.At(Key(m).c_str()), m));

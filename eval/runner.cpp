@@ -85,11 +85,17 @@ void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hoo
   }
 }
 
-// The hazard truth's reach: the detector's range and sector (core::HazardParams).
-HazardTruthParams HazardTruthOf(const EvalOptions& o) {
+// The hazard truth's reach: the detector's range and sector (core::HazardParams), from where the
+// device goes (its keyframes, the sway and a metre of margin around them) out to the widest range
+// asked for (TrueHazardsOf's lenient one).
+HazardTruthParams HazardTruthOf(const scenes::Scene& scene, const EvalOptions& o) {
   HazardTruthParams p;
   p.range_m = o.pipeline.hazard.range_m;
   p.sector_half_width_deg = o.pipeline.hazard.sector_half_width_deg;
+  for (const scenes::DeviceKeyframe& k : scene.trajectory.keyframes)
+    p.device_positions_m.push_back(k.position_m);
+  p.reach_m = p.range_m + o.protocol.hazard.false_range_margin_m +
+              scene.trajectory.walking.sway_amplitude_m + 1.0;
   return p;
 }
 
@@ -138,7 +144,7 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
   std::vector<TruthSample> truth_series;
   // where the walkable floor ends, from the scene's geometry (issue 14), and per method the
   // frames' hazards against it
-  const HazardMap hazard_map(scene, HazardTruthOf(o));
+  const HazardMap hazard_map(scene, HazardTruthOf(scene, o));
   std::vector<std::vector<HazardSample>> hazards(methods);
   double end_s = 0;
   for (int i = 0; i < frames; ++i) {

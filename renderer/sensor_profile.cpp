@@ -1,5 +1,6 @@
 #include "renderer/sensor_profile.h"
 
+#include "scenes/input_checks.h"
 #include "scenes/scene_file.h"
 #include "scenes/yaml_reader.h"
 
@@ -18,6 +19,9 @@ core::Intrinsics ReadIntrinsics(const YamlNode& n, core::Intrinsics K) {
       {"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "k1", "k2", "p1", "p2", "k3"});
   K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, 4096));
   K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, 4096));
+  // the pixels in all within the one sensor size limit (scenes/input_limits.h)
+  if (const std::string why = scenes::ImageSizeProblem(K.width_px, K.height_px); !why.empty())
+    n.Fail(why);
   K.fx_px = n.Double("fx_px", K.fx_px, Bounds::Positive());
   K.fy_px = n.Double("fy_px", K.fy_px, Bounds::Positive());
   K.cx_px = n.Double("cx_px", K.cx_px, Bounds::Between(0, K.width_px));

@@ -189,4 +189,54 @@ int JsonDepth(std::string_view text) {
   return deepest;
 }
 
+std::string FileNameProblem(std::string_view name, std::size_t max_chars) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > max_chars)
+    return std::to_string(name.size()) + " characters, more than " + std::to_string(max_chars);
+  // only letters, digits and . _ - : no folder separator, no control or shell character
+  const auto allowed = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+           c == '_' || c == '-';
+  };
+  if (!std::all_of(name.begin(), name.end(), allowed))
+    return "'" + Printable(name) + "' has characters other than A-Z a-z 0-9 . _ -";
+  // never hidden, never "." or ".."
+  if (name.front() == '.') return "'" + Printable(name) + "' starts with '.'";
+  return "";
+}
+
+std::string RelativePathProblem(std::string_view path) {
+  if (path.empty()) return "must not be empty";
+  if (path.front() == '/')
+    return "'" + Printable(path, 256) + "' is absolute, not inside the folder";
+  // each component a plain file name
+  for (std::size_t start = 0; start <= path.size();) {
+    const std::size_t end = std::min(path.find('/', start), path.size());
+    const std::string why = FileNameProblem(path.substr(start, end - start), kMaxFileNameChars);
+    if (!why.empty())
+      return "'" + Printable(path, 256) + "' is not a path inside the folder: " + why;
+    start = end + 1;
+  }
+  return "";
+}
+
+std::string ImageSizeProblem(std::int64_t width_px, std::int64_t height_px,
+                             std::optional<std::size_t> points) {
+  const std::string size = std::to_string(width_px) + "x" + std::to_string(height_px);
+  if (width_px < 1 || height_px < 1 || width_px > kMaxSensorSidePx || height_px > kMaxSensorSidePx)
+    return "an image of " + size + " pixels; the limit is 1 to " +
+           std::to_string(kMaxSensorSidePx) + " a side";
+  // the pixels in all, which the pipeline holds several times over
+  const auto pixels = static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px);
+  if (pixels > kMaxSensorPixels)
+    return "an image of " + size + " pixels; the limit is " + std::to_string(kMaxSensorPixels) +
+           " pixels";
+  // an unorganized cloud cannot fill more than a bounded image
+  if (points && pixels > std::max(kMinImagePixels, kMaxPixelsPerPoint * *points))
+    return "an image of " + size + " pixels for a cloud of " + std::to_string(*points) +
+           " points; the limit is " + std::to_string(kMaxPixelsPerPoint) +
+           " pixels per point (or " + std::to_string(kMinImagePixels) + ")";
+  return "";
+}
+
 }  // namespace vwc::scenes

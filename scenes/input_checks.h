@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -60,6 +61,20 @@ struct ImageSize {
 };
 // "WxH", each side a whole number in [1, kMaxImageSidePx]. Throws InputError naming the field.
 ImageSize ParseImageSize(std::string_view text, std::string_view field);
+
+// Why `name` cannot be a part of an output file name ("" when it can): a non-empty text of at
+// most `max_chars` of [A-Za-z0-9._-], not starting with '.' (so never "." or ".."). Scene and
+// recording names (kMaxNameChars) and the components of a path in a report (kMaxFileNameChars).
+std::string FileNameProblem(std::string_view name, std::size_t max_chars);
+// Why `path` cannot be a file inside the folder it is read from ("" when it can): relative, its
+// components separated by single '/', each passing FileNameProblem (no "..", no absolute path).
+std::string RelativePathProblem(std::string_view path);
+
+// Why an image of width x height pixels is more than the pipeline takes ("" when it is not): more
+// than kMaxSensorSidePx a side or kMaxSensorPixels in all, or, for an unorganized cloud of
+// `points` points (given), more than max(kMinImagePixels, kMaxPixelsPerPoint * points).
+std::string ImageSizeProblem(std::int64_t width_px, std::int64_t height_px,
+                             std::optional<std::size_t> points = std::nullopt);
 
 // The deepest nesting of [ and { in JSON text (strings skipped); used to refuse a document
 // before a recursive parser sees it.

@@ -33,5 +33,23 @@ inline constexpr std::uintmax_t kMaxImageFileBytes = 256 * kMiB;  // bytes of a 
 inline constexpr std::size_t kMaxFrames = 1'000'000;  // frames of one folder
 inline constexpr double kMaxTimestampS = 1e7;         // seconds (115 days) of a frame's time
 inline constexpr double kMaxAudioSeconds = 86'400;    // `vwc audio --seconds`, one day
+// A preview's sound: at most this long whatever the frames' timestamps say (48 kHz stereo float
+// in memory: 1.4 GB), and no gap between two frames of a folder longer than kMaxFrameGapS.
+inline constexpr double kMaxPreviewSeconds = 3'600;  // seconds of a WAV, one hour
+inline constexpr double kMaxFrameGapS = 60;          // seconds between a frame and the next
+// Names that become parts of output file names (scenes, recordings, report pictures): a file-name
+// component of [A-Za-z0-9._-], not starting with '.', at most this long.
+inline constexpr std::size_t kMaxNameChars = 64;       // a scene's or a recording's name
+inline constexpr std::size_t kMaxFileNameChars = 255;  // one component of a path in a report
+// The world of a scene: every vertex and the trajectory within +-this of the origin in x, y and
+// z, so that the hazard truth's 2 cm map of the device's reach stays within memory.
+inline constexpr double kMaxWorldExtentM = 100;  // metres from the origin
+// Images the pipeline holds per pixel (a depth PNG, a cloud's --size or intrinsics, a sensor
+// profile): at most kMaxSensorSidePx a side and kMaxSensorPixels in all, and an unorganized cloud
+// of N points at most max(kMinImagePixels, kMaxPixelsPerPoint * N) pixels.
+inline constexpr int kMaxSensorSidePx = 4'096;              // pixels a side
+inline constexpr std::size_t kMaxSensorPixels = 4'194'304;  // pixels (2048 x 2048)
+inline constexpr std::size_t kMinImagePixels = 1'048'576;   // pixels any cloud may ask for
+inline constexpr std::size_t kMaxPixelsPerPoint = 256;      // pixels per point beyond that
 
 }  // namespace vwc::scenes

@@ -8,6 +8,8 @@
 #include <set>
 
 #include "scenes/builders.h"
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "scenes/mesh_import.h"
 #include "scenes/yaml_reader.h"
 
@@ -679,12 +681,43 @@ void CheckWellsOpen(const Context& ctx) {
                                "); leave the well open (FORMAT.md, Stairs down)");
 }
 
+// The scene's name becomes a part of output file names (the worst frames' pictures): a plain
+// file name (README "Limits and errors"), refused here before any work starts.
+void CheckName(const YamlNode& root, const std::string& name) {
+  const std::string why = FileNameProblem(name, kMaxNameChars);
+  if (why.empty()) return;
+  if (root.Has("name")) root.Required("name").Fail(why);
+  root.Fail("name (from the file name): " + why);
+}
+
+std::string OutsideWorld(double reach_m) {
+  return "reaches " + ShortNumber(reach_m) + " m from the origin; the world's limit is +-" +
+         ShortNumber(kMaxWorldExtentM) + " m in x, y and z";
+}
+
+// Every vertex of an object within the world's limit (the hazard truth maps the floor plan).
+void CheckInsideWorld(const YamlNode& item, const TriangleMesh& mesh) {
+  double reach_m = 0;
+  for (const Eigen::Vector3f& v : mesh.vertices)
+    reach_m = std::max<double>(reach_m, v.cwiseAbs().maxCoeff());
+  if (!(reach_m <= kMaxWorldExtentM)) item.Fail("the object " + OutsideWorld(reach_m));
+}
+
+// Every keyframe of the device within the world's limit.
+void CheckInsideWorld(const YamlNode& n, const Trajectory& trajectory) {
+  double reach_m = 0;
+  for (const DeviceKeyframe& k : trajectory.keyframes)
+    reach_m = std::max(reach_m, k.position_m.cwiseAbs().maxCoeff());
+  if (!(reach_m <= kMaxWorldExtentM)) n.Fail("the device " + OutsideWorld(reach_m));
+}
+
 Scene ReadScene(const YamlNode& root, const std::filesystem::path& file_name) {
   root.AllowKeys(
       {"name", "description", "duration_s", "sensor", "materials", "objects", "trajectory"});
   Scene scene;
   scene.source_file = file_name.string();
   scene.name = root.String("name", file_name.stem().string());
+  CheckName(root, scene.name);
   scene.description = root.String("description", "");
   if (scene.description.find('\n') != std::string::npos)
     root.Required("description").Fail("must be one line (vwc scenes prints it)");
@@ -698,9 +731,13 @@ Scene ReadScene(const YamlNode& root, const std::filesystem::path& file_name) {
   scene.materials = ReadMaterials(root.Optional("materials"));
   const std::vector<YamlNode> items = root.Required("objects").Items();
   if (items.size() > 65535) root.Required("objects").Fail("more than 65535 objects");
-  for (const YamlNode& item : items) scene.objects.push_back(ReadObject(item, scene, ctx));
+  for (const YamlNode& item : items) {
+    scene.objects.push_back(ReadObject(item, scene, ctx));
+    CheckInsideWorld(item, scene.objects.back().mesh);
+  }
   CheckWellsOpen(ctx);
   scene.trajectory = ReadTrajectory(root.Required("trajectory"));
+  CheckInsideWorld(root.Required("trajectory"), scene.trajectory);
   return scene;
 }
 

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "scenes/input_checks.h"
 
@@ -34,25 +35,45 @@ bool IsMarked(const fs::path& dir) {
   return fs::is_regular_file(dir / kOutputMarker, ec);
 }
 
-// Removes `<dir>.partial-PID` and `<dir>.old-PID` folders (ours: marked) of processes that ended.
-void RemoveLeftovers(const fs::path& dir) {
-  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  const std::string stem = dir.filename().string() + ".";
+// Whether a process of this pid has ended (a live one, or one of another user's, keeps its files).
+bool Ended(const std::string& digits) {
+  if (digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  const auto pid = static_cast<pid_t>(std::stol(digits));
+  return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;
+}
+
+// The entries `<target>.<tag>PID` beside `target` of processes that ended.
+std::vector<fs::directory_entry> Leftovers(const fs::path& target,
+                                           std::initializer_list<const char*> tags) {
+  const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string stem = target.filename().string() + ".";
+  std::vector<fs::directory_entry> found;
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(parent, ec)) {
     const std::string name = e.path().filename().string();
     if (name.rfind(stem, 0) != 0) continue;
     const std::string tail = name.substr(stem.size());
-    for (const char* tag : {"partial-", "old-"}) {
-      if (tail.rfind(tag, 0) != 0) continue;
-      const std::string digits = tail.substr(std::strlen(tag));
-      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-      const auto pid = static_cast<pid_t>(std::stol(digits));
-      // a live process (or one of another user's) keeps its folder
-      if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
-      std::error_code rm;
-      if (e.is_directory(rm) && IsMarked(e.path())) fs::remove_all(e.path(), rm);
-    }
+    for (const char* tag : tags)
+      if (tail.rfind(tag, 0) == 0 && Ended(tail.substr(std::strlen(tag)))) found.push_back(e);
+  }
+  return found;
+}
+
+// Removes `<dir>.partial-PID` and `<dir>.old-PID` folders (ours: marked) of processes that ended.
+void RemoveLeftovers(const fs::path& dir) {
+  for (const fs::directory_entry& e : Leftovers(dir, {"partial-", "old-"})) {
+    std::error_code rm;
+    if (e.is_directory(rm) && IsMarked(e.path())) fs::remove_all(e.path(), rm);
+  }
+}
+
+// Removes the `<file>.tmp-PID` files of processes that ended (killed while writing `file`).
+void RemoveStaleTemporaries(const fs::path& file) {
+  for (const fs::directory_entry& e : Leftovers(file, {"tmp-"})) {
+    std::error_code rm;
+    if (e.is_regular_file(rm) && !e.is_symlink(rm)) fs::remove(e.path(), rm);
   }
 }
 
@@ -109,28 +130,54 @@ void WriteFile(const fs::path& path, std::string_view bytes) {
   if (!out) throw std::runtime_error(Name(path) + ": write failed");
 }
 
-void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+void CheckReplaceableFile(const fs::path& path) {
+  // a file's name: not "", not "dir/", ".", ".."
+  const std::string name = path.filename().string();
+  if (path.empty()) throw scenes::InputError("'': not a file name");
+  if (name.empty() || name == "." || name == "..")
+    throw scenes::InputError(Name(path) + ": not a file name");
   // a regular file or nothing: a device node or a folder is never replaced
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(path, ec);
   if (fs::exists(st) && !fs::is_regular_file(st))
     throw scenes::InputError(Name(path) +
                              ": exists and is not a regular file; refusing to replace it");
-  const fs::path tmp = WithSuffix(path, "tmp");
-  try {
-    // the whole file under the temporary name
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(Name(path) + ": cannot open for writing");
-    write(out);
-    out.close();
-    if (!out) throw std::runtime_error(Name(path) + ": write failed");
-    // then in place
-    fs::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error(Name(path) + ": cannot write: " + ec.message());
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
+}
+
+StagedFile::StagedFile(fs::path path) : path_(std::move(path)), tmp_(WithSuffix(path_, "tmp")) {
+  CheckReplaceableFile(path_);
+  RemoveStaleTemporaries(path_);
+  // the whole file under the temporary name
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw std::runtime_error(Name(path_) + ": cannot open for writing");
+}
+
+StagedFile::~StagedFile() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ec;
+  fs::remove(tmp_, ec);
+}
+
+void StagedFile::Write(std::string_view bytes) {
+  out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+void StagedFile::Commit() {
+  out_.close();
+  if (!out_) throw std::runtime_error(Name(path_) + ": write failed");
+  // then in place, unless something else took the name meanwhile
+  CheckReplaceableFile(path_);
+  std::error_code ec;
+  fs::rename(tmp_, path_, ec);
+  if (ec) throw std::runtime_error(Name(path_) + ": cannot write: " + ec.message());
+  committed_ = true;
+}
+
+void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  StagedFile file(path);
+  write(file.Stream());
+  file.Commit();
 }
 
 void WriteFileAtomic(const fs::path& path, std::string_view bytes) {

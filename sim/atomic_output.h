@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <ostream>
 #include <string_view>
@@ -36,12 +37,43 @@ class StagedDir {
   bool committed_ = false;
 };
 
+// Throws InputError unless `path` may become a file vwc writes: a file name (not empty, not a
+// folder's "dir/"), absent or a regular file (never a folder, a device node or a symbolic link).
+// Commands check every output this way before any work.
+void CheckReplaceableFile(const std::filesystem::path& path);
+
+// A file written under the temporary name `<path>.tmp-<pid>` beside it, opened at construction
+// (an output that cannot be written fails before the work that fills it); Commit() renames it into
+// place, destruction without Commit() removes it. The temporaries `<path>.tmp-<pid>` of processes
+// that died (killed in the middle of a write) are removed on the way. Throws InputError when
+// CheckReplaceableFile refuses `path`, std::runtime_error naming the file when it cannot be
+// written.
+class StagedFile {
+ public:
+  explicit StagedFile(std::filesystem::path path);
+  ~StagedFile();
+  StagedFile(const StagedFile&) = delete;
+  StagedFile& operator=(const StagedFile&) = delete;
+
+  std::ostream& Stream() { return out_; }
+  void Write(std::string_view bytes);
+  // Closes the temporary (a failed write throws) and renames it into place.
+  void Commit();
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
 // Writes a file directly: for files inside a StagedDir, which appears whole on Commit().
 // Throws std::runtime_error naming the file.
 void WriteFile(const std::filesystem::path& path, std::string_view bytes);
 
-// Writes a file through a temporary name and a rename. Throws std::runtime_error naming the file
-// (and leaves no temporary behind); InputError when `path` exists and is not a regular file.
+// Writes a file through a temporary name and a rename (a StagedFile). Throws std::runtime_error
+// naming the file (and leaves no temporary behind); InputError when `path` exists and is not a
+// regular file.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 // The same with the bytes streamed by `write` (a large file need not be built in memory first).
 void WriteFileAtomic(const std::filesystem::path& path,

@@ -9,12 +9,14 @@
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <utility>
 
 #include "core/runtime.h"
 #include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
+#include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
 #include "sim/atomic_output.h"
 #include "sim/audio_render.h"
@@ -136,9 +138,11 @@ void PrintSummary(const AudioOptions& o, const AudioRun& r) {
 
 // The frames through the ground stage and the device's runtime on the virtual clock, the sink
 // rendering alongside; the simulated times of the first and the last frame.
+// Only the frames within `seconds` of the first (0: all), and never a preview longer than
+// scenes::kMaxPreviewSeconds (a frame later than that is refused, naming the source).
 std::pair<double, double> PlayThrough(FrameSource& source, const core::GroundStage& stage,
                                       core::VirtualClockRuntime& runtime, LoopbackSink& sink,
-                                      double frame_period_s) {
+                                      double frame_period_s, double seconds) {
   double first_s = 0, last_s = 0;
   // the next frames render on a second thread while the pipeline runs on this one
   ForEachFrame(
@@ -149,6 +153,15 @@ std::pair<double, double> PlayThrough(FrameSource& source, const core::GroundSta
           first_s = f.frame.timestamp_s;
           sink.RenderAhead(first_s, first_s + source.Count() * frame_period_s);
         }
+        // the preview's length: as asked, and within the limit whatever the timestamps say
+        const double after_s = f.frame.timestamp_s - first_s;
+        if (seconds > 0 && after_s >= seconds) return;
+        if (after_s + frame_period_s > scenes::kMaxPreviewSeconds)
+          throw InputError(scenes::Printable(source.Name()) + ": frame " +
+                           std::to_string(f.index) + " comes " + scenes::ShortNumber(after_s) +
+                           " s after the first; a preview is at most " +
+                           scenes::ShortNumber(scenes::kMaxPreviewSeconds) +
+                           " s long (give --seconds)");
         // the ground stage, then the frame reaches the runtime at its timestamp (the warning cycles
         // due before it run first: their bursts start before this frame's pose)
         core::GroundStageResult ground = stage(f.frame);
@@ -165,24 +178,45 @@ std::pair<double, double> PlayThrough(FrameSource& source, const core::GroundSta
   return {first_s, last_s};
 }
 
-// The WAV and the vibration track beside it, each whole or not at all.
+// The WAV and the vibration tracks beside it, all checked and opened before any work (a track
+// that cannot be written fails at once, not after the WAV was replaced), committed together once
+// all are written.
+struct AudioFiles {
+  explicit AudioFiles(const fs::path& wav)
+      : csv_path(TrackPath(wav, "csv")),
+        json_path(TrackPath(wav, "json")),
+        hazard_csv_path(TrackPath(wav, "hazard.csv")) {
+    for (const fs::path& p : {wav, csv_path, json_path, hazard_csv_path}) CheckReplaceableFile(p);
+    this->wav = std::make_unique<StagedFile>(wav);
+    csv = std::make_unique<StagedFile>(csv_path);
+    hazard_csv = std::make_unique<StagedFile>(hazard_csv_path);
+    json_track = std::make_unique<StagedFile>(json_path);
+  }
+  fs::path csv_path, json_path, hazard_csv_path;
+  std::unique_ptr<StagedFile> wav, csv, hazard_csv, json_track;
+};
+
+// The WAV and the vibration track beside it: every file written, then each put in place.
 void WriteOutputs(const AudioOptions& o, const StereoAudio& audio,
                   const std::vector<core::VibrationChange>& changes,
-                  const std::vector<core::HazardPulse>& pulses, double first_s, AudioRun& run) {
-  const fs::path out(o.out);
+                  const std::vector<core::HazardPulse>& pulses, double first_s, AudioFiles& files,
+                  AudioRun& run) {
   const SampleFormat format = o.format == "float" ? SampleFormat::kFloat : SampleFormat::kS16;
-  WriteFileAtomic(out, [&](std::ostream& file) { WriteWav(file, audio, format); });
-  run.csv = TrackPath(out, "csv");
-  run.json_track = TrackPath(out, "json");
+  WriteWav(files.wav->Stream(), audio, format);
+  run.csv = files.csv_path;
+  run.json_track = files.json_path;
   json track = VibrationJson(changes, first_s, run.duration_s);
   // beyond the thesis: the double pulses of the floor's end ahead (core/hazard.h)
   track["hazard_pulses"] = HazardPulsesJson(pulses, first_s);
   track["source"] = run.source, track["method"] = o.method, track["seed"] = o.seed;
   // the virtual clock's profile; absent for zero, whose track is the lockstep run's byte for byte
   if (o.timing != "zero") track["timing"] = o.timing;
-  WriteFileAtomic(run.csv, VibrationCsv(changes, first_s));
-  WriteFileAtomic(TrackPath(out, "hazard.csv"), HazardPulsesCsv(pulses, first_s));
-  WriteFileAtomic(run.json_track, track.dump(2) + "\n");
+  files.csv->Write(VibrationCsv(changes, first_s));
+  files.hazard_csv->Write(HazardPulsesCsv(pulses, first_s));
+  files.json_track->Write(track.dump(2) + "\n");
+  for (StagedFile* f :
+       {files.wav.get(), files.csv.get(), files.hazard_csv.get(), files.json_track.get()})
+    f->Commit();
 }
 
 int Run(const AudioOptions& o) {
@@ -193,6 +227,7 @@ int Run(const AudioOptions& o) {
   const double frame_period_s = acoustic.cycle_period_s;  // one warning cycle per frame, 5 FPS
   // everything that can be checked before the work: the output, the audio device, the source
   CheckWritable(o.out);
+  AudioFiles files(o.out);
   // the audio device opens on a second thread while the scene loads and its renderer starts
   std::future<std::unique_ptr<LoopbackSink>> opening = std::async(
       std::launch::async, [&o] { return std::make_unique<LoopbackSink>(SinkParams(o)); });
@@ -212,7 +247,7 @@ int Run(const AudioOptions& o) {
   run.source = source->Name();
   const auto [first_s, last_s] =
       PlayThrough(*source, core::DetectGroundStage(params.ground, nullptr, params.hazard), runtime,
-                  sink, frame_period_s);
+                  sink, frame_period_s, o.seconds);
   run.frames_s = Seconds(start);
   // the preview: from the first frame to the end of the last warning cycle
   const Clock::time_point audio_start = Clock::now();
@@ -225,7 +260,7 @@ int Run(const AudioOptions& o) {
     MixRumble(changes, first_s, audio.rate_hz, RumbleParams{}, audio.samples);
     MixHazardPulses(pulses, first_s, audio.rate_hz, HazardRumble(), audio.samples);
   }
-  WriteOutputs(o, audio, changes, pulses, first_s, run);
+  WriteOutputs(o, audio, changes, pulses, first_s, files, run);
   run.audio_s = Seconds(audio_start);
   run.total_s = Seconds(start);
   run.sound_events = sink.EventCount();

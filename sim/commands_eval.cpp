@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -236,6 +237,9 @@ int RunEval(const EvalCliOptions& o) {
   const auto start = Clock::now();
   eval::EvalOptions options = OptionsOf(o);
   CheckReplaceableDir(o.report_dir);  // before the work, not after it
+  // the baseline to write, opened before the work (a folder or a device is refused at once)
+  std::unique_ptr<StagedFile> new_baseline;
+  if (!o.write_baseline.empty()) new_baseline = std::make_unique<StagedFile>(o.write_baseline);
   std::optional<eval::Baseline> baseline;
   if (!o.baseline.empty()) baseline = LoadBaseline(o.baseline);
   // a baseline of another sweep would fail only after the whole run
@@ -266,18 +270,39 @@ int RunEval(const EvalCliOptions& o) {
   // the whole run's time and memory go into the report
   out.report.run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   out.report.run.peak_rss_mb = eval::PeakRssMb();
+  // the baseline's bytes first, then the report and the baseline put in place
+  if (new_baseline) new_baseline->Write(eval::ToJson(eval::BaselineOf(out.report)).dump(2) + "\n");
   WriteReportDir(o.report_dir, out.report, out.pictures);
   PrintSummary(out.report, o.report_dir);
   PrintReal(out.report);
   if (o.thesis) PrintThesis(out.report);
-  if (!o.write_baseline.empty()) {
-    WriteFileAtomic(o.write_baseline, eval::ToJson(eval::BaselineOf(out.report)).dump(2) + "\n");
+  if (new_baseline) {
+    new_baseline->Commit();
     std::fprintf(stderr, "eval: baseline written to %s\n", o.write_baseline.c_str());
   }
   return baseline ? CheckBaseline(out.report, *baseline) : 0;
 }
 
 // --- report merge ------------------------------------------------------------------------------
+
+// A picture a report names (a relative path, eval::ReadReport checked it) inside the report's
+// folder, or nothing when the folder has none; no part of the path may be a symbolic link (one
+// could point anywhere). Throws InputError naming the report.
+std::optional<fs::path> PictureSource(const std::string& report, const std::string& path) {
+  fs::path at = fs::path(report).parent_path();
+  for (const fs::path& part : fs::path(path)) {
+    at /= part;
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(at, ec);
+    if (!fs::exists(st)) return std::nullopt;
+    if (fs::is_symlink(st))
+      throw scenes::InputError(
+          scenes::FieldMessage(report, "worst_frame",
+                               "the picture " + path + " is a symbolic link (" + at.string() +
+                                   "), not a file inside the report's folder"));
+  }
+  return at;
+}
 
 int RunMerge(const std::vector<std::string>& inputs, const std::string& report_dir) {
   CheckReplaceableDir(report_dir);
@@ -293,9 +318,9 @@ int RunMerge(const std::vector<std::string>& inputs, const std::string& report_d
       for (const std::string& path : {m.worst->overlay_png, m.worst->vdisparity_png}) {
         if (path.empty()) continue;
         for (const std::string& input : inputs) {
-          const fs::path source = fs::path(input).parent_path() / path;
-          if (!fs::exists(source)) continue;
-          pictures.push_back({path, scenes::ReadBoundedFile(source, scenes::kMaxImageFileBytes)});
+          const std::optional<fs::path> source = PictureSource(input, path);
+          if (!source) continue;
+          pictures.push_back({path, scenes::ReadBoundedFile(*source, scenes::kMaxImageFileBytes)});
           break;
         }
       }

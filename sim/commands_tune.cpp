@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -106,18 +107,52 @@ void PrintTrial(const eval::TrialResult& t, int budget) {
                t.feasible ? "" : " (infeasible)");
 }
 
-// The chosen set, and the search beside it; both or neither.
-void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, const fs::path& out) {
-  fs::path record = out;
-  record.replace_extension(".search.json");
-  const std::string yaml =
-      eval::PipelineParamsYaml(result.trials[result.best].params, Header(result, o));
+// The chosen set's file and its search record beside it (tuned.yaml, tuned.search.json), both
+// checked and opened before any work: an unusable --out (a folder, a device, "") fails at once,
+// with nothing written beside it.
+struct ChoiceFiles {
+  explicit ChoiceFiles(const std::string& out);
+  fs::path yaml_path, record_path;
+  std::unique_ptr<StagedFile> record, yaml;
+};
+
+ChoiceFiles::ChoiceFiles(const std::string& out) : yaml_path(out), record_path(out) {
+  if (out.empty()) throw scenes::InputError("--out: must name a file");
+  record_path.replace_extension(".search.json");
+  // both names usable, then the folder, then both temporaries open
+  CheckReplaceableFile(yaml_path);
+  CheckReplaceableFile(record_path);
+  std::error_code ec;
+  if (yaml_path.has_parent_path()) fs::create_directories(yaml_path.parent_path(), ec);
+  record = std::make_unique<StagedFile>(record_path);
+  yaml = std::make_unique<StagedFile>(yaml_path);
+}
+
+// FNV-1a (64 bit) of a text, as 16 hex digits: the search record the chosen set belongs to.
+std::string Fnv1a64(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+// The chosen set, and the search beside it. The set's header names its record's hash, and the
+// record is renamed into place first: a kill between the two renames leaves the earlier set with
+// a record whose hash it does not name (detectable), never a set naming a record that is not
+// there as written.
+void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, ChoiceFiles& files) {
   const std::string json = eval::TuneJson(result, o).dump(1) + "\n";
-  if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  WriteFileAtomic(record, json);
-  WriteFileAtomic(out, yaml);
+  const std::string record_line = "# search record: " + files.record_path.filename().string() +
+                                  ", FNV-1a 64 " + Fnv1a64(json) + "\n";
+  const std::string yaml =
+      eval::PipelineParamsYaml(result.trials[result.best].params, Header(result, o) + record_line);
+  files.record->Write(json);
+  files.yaml->Write(yaml);
+  files.record->Commit();
+  files.yaml->Commit();
   std::printf("vwc tune: trial %d chosen -> %s (search: %s)\n", result.trials[result.best].trial,
-              out.c_str(), record.c_str());
+              files.yaml_path.c_str(), files.record_path.c_str());
   PrintHeldOut(result);
 }
 
@@ -156,11 +191,12 @@ TuneCliOptions SearchOf(const eval::OrderedJsonIn& in) {
 
 int Run(const TuneCliOptions& c) {
   const eval::TuneOptions o = OptionsOf(c);
+  ChoiceFiles files(c.out);  // before the work, not after it
   const std::vector<scenes::Scene> scenes = eval::LoadScenes(c.scenes);
   // the search, one line per trial
   const eval::TuneResult result =
       eval::RunTune(scenes, o, [&](const eval::TrialResult& t) { PrintTrial(t, o.budget); });
-  WriteChoice(result, o, c.out);
+  WriteChoice(result, o, files);
   return 0;
 }
 
@@ -230,6 +266,7 @@ Parts ReadParts(const std::vector<std::string>& dirs) {
 // `vwc tune merge DIR... --out FILE`: the parts of one search, every trial once, chosen and
 // held out as `vwc tune` does: the same params file and search JSON, byte for byte.
 int RunMerge(const std::vector<std::string>& dirs, const std::string& out, int jobs) {
+  ChoiceFiles files(out);  // before the work, not after it
   Parts parts = ReadParts(dirs);
   parts.search.jobs = jobs;
   const eval::TuneOptions o = OptionsOf(parts.search);
@@ -244,7 +281,7 @@ int RunMerge(const std::vector<std::string>& dirs, const std::string& out, int j
   }
   // the choice and the held-out run
   const std::vector<scenes::Scene> scenes = eval::LoadScenes(parts.search.scenes);
-  WriteChoice(eval::ChooseAndHoldOut(scenes, o, std::move(all)), o, out);
+  WriteChoice(eval::ChooseAndHoldOut(scenes, o, std::move(all)), o, files);
   return 0;
 }
 

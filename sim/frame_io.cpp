@@ -1,5 +1,6 @@
 #include "sim/frame_io.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -147,6 +148,9 @@ core::Intrinsics ParseIntrinsics(const JsonIn& j) {
   K.p2 = j.At("p2").Number();
   K.k3 = j.At("k3").Number();
   if (const std::string why = core::IntrinsicsProblem(K); !why.empty()) j.Fail(why);
+  // at most the pixels the pipeline takes (scenes/input_limits.h)
+  if (const std::string why = scenes::ImageSizeProblem(K.width_px, K.height_px); !why.empty())
+    j.Fail(why);
   return K;
 }
 
@@ -229,7 +233,7 @@ std::vector<renderer::PointTruth> ReadTruth(const fs::path& path, std::size_t ex
 
 }  // namespace
 
-FramesDir ReadFramesDir(const fs::path& dir) {
+FramesIndex ReadFramesIndex(const fs::path& dir, std::size_t max_frames) {
   const fs::path file = dir / "frames.json";
   if (!fs::is_regular_file(file))
     throw InputError(scenes::Printable(file.string(), 256) +
@@ -237,32 +241,71 @@ FramesDir ReadFramesDir(const fs::path& dir) {
   const eval::JsonDocument read = eval::ReadJsonDocument(file);
   const nlohmann::json document(read.value);
   const JsonIn j{document, file, read.text};
-  FramesDir out;
+  FramesIndex out;
   out.header.scene = j.At("scene").String();
+  // the scene's name as a scene file may give it (outputs are named after it)
+  if (const std::string why = scenes::FileNameProblem(out.header.scene, scenes::kMaxNameChars);
+      !why.empty())
+    j.At("scene").Fail(why);
   out.header.seed = j.At("seed").Unsigned();
   out.header.profile.intrinsics = ParseIntrinsics(j.At("sensor").At("intrinsics"));
   const core::Intrinsics& K = out.header.profile.intrinsics;
   const JsonIn frames = j.At("frames");
   if (frames.Size() > scenes::kMaxFrames)
     frames.Fail("more than " + std::to_string(scenes::kMaxFrames) + " frames");
-  for (std::size_t i = 0; i < frames.Size(); ++i) {
+  const std::size_t count = max_frames > 0 ? std::min(max_frames, frames.Size()) : frames.Size();
+  for (std::size_t i = 0; i < count; ++i) {
     const JsonIn fj = frames.At(i);
     core::SensorFrame f;
     f.intrinsics = K;
-    // time runs forward from 0: the audio and the runtime's clock depend on it
-    f.timestamp_s = fj.At("timestamp").Number(scenes::kMaxTimestampS);
-    if (f.timestamp_s < 0) fj.At("timestamp").Fail("must be >= 0");
+    // time runs forward from 0 without long gaps: the audio and the runtime's clock depend on it
+    const JsonIn t = fj.At("timestamp");
+    f.timestamp_s = t.Number(scenes::kMaxTimestampS);
+    if (f.timestamp_s < 0) t.Fail("must be >= 0");
     if (!out.frames.empty() && !(f.timestamp_s > out.frames.back().timestamp_s))
-      fj.At("timestamp").Fail("must be later than the frame before");
+      t.Fail("must be later than the frame before");
+    if (!out.frames.empty() &&
+        f.timestamp_s - out.frames.back().timestamp_s > scenes::kMaxFrameGapS)
+      t.Fail(scenes::ShortNumber(f.timestamp_s - out.frames.back().timestamp_s) +
+             " s after the frame before; the limit is " +
+             scenes::ShortNumber(scenes::kMaxFrameGapS) + " s");
     f.T_world_device = ParsePose(fj.At("pose"));
     f.gravity_camera = ParseGravity(fj.At("gravity"));
     f.display_rotation = ParseRotation(fj.At("display_rotation"));
-    f.points = ReadCloud(FrameFile(dir, fj.At("cloud")));
+    FrameFiles files{FrameFile(dir, fj.At("cloud")), std::nullopt};
     // ground truth is optional: a folder of real recordings has none
     if (fj.Has("truth") && fj.value["truth"].is_string())
-      out.truth.push_back(ReadTruth(FrameFile(dir, fj.At("truth")), f.points.size(),
-                                    static_cast<std::size_t>(K.width_px) * K.height_px));
+      files.truth = FrameFile(dir, fj.At("truth"));
     out.frames.push_back(std::move(f));
+    out.files.push_back(std::move(files));
+  }
+  return out;
+}
+
+core::SensorFrame LoadFrame(const FramesIndex& index, std::size_t i,
+                            std::vector<renderer::PointTruth>* truth) {
+  core::SensorFrame f = index.frames.at(i);
+  const FrameFiles& files = index.files.at(i);
+  f.points = ReadCloud(files.cloud);
+  // the image the intrinsics ask for, bounded by the points that fill it
+  const core::Intrinsics& K = f.intrinsics;
+  if (const std::string why = scenes::ImageSizeProblem(K.width_px, K.height_px, f.points.size());
+      !why.empty())
+    Bad(files.cloud, "POINTS", why + " (frames.json sensor.intrinsics)");
+  if (truth != nullptr && files.truth)
+    *truth = ReadTruth(*files.truth, f.points.size(),
+                       static_cast<std::size_t>(K.width_px) * K.height_px);
+  return f;
+}
+
+FramesDir ReadFramesDir(const fs::path& dir) {
+  const FramesIndex index = ReadFramesIndex(dir);
+  FramesDir out;
+  out.header = index.header;
+  for (std::size_t i = 0; i < index.frames.size(); ++i) {
+    std::vector<renderer::PointTruth> truth;
+    out.frames.push_back(LoadFrame(index, i, &truth));
+    if (index.files[i].truth) out.truth.push_back(std::move(truth));
   }
   return out;
 }

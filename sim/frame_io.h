@@ -10,6 +10,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,30 @@ struct FramesDir {
   std::vector<std::vector<renderer::PointTruth>> truth;  // per frame, parallel to points
 };
 
-// Reads a folder written by FrameWriter. Throws InputError naming the file and field.
+// A frame's files, read only when the frame is wanted: what a run holds is bounded by the frames
+// it plays, not by how often frames.json lists a cloud.
+struct FrameFiles {
+  std::filesystem::path cloud;
+  std::optional<std::filesystem::path> truth;  // absent for a recording
+};
+
+// frames.json of a folder: every frame without its points, and the files that hold them.
+struct FramesIndex {
+  FramesHeader header;
+  std::vector<core::SensorFrame> frames;  // points empty
+  std::vector<FrameFiles> files;          // parallel to frames
+};
+
+// Reads frames.json of a folder written by FrameWriter, its first `max_frames` frames (0: all).
+// Throws InputError naming the file and field.
+FramesIndex ReadFramesIndex(const std::filesystem::path& dir, std::size_t max_frames = 0);
+// Frame `i` of the index with its points, and its truth (empty without one). Throws InputError
+// naming the file and field.
+core::SensorFrame LoadFrame(const FramesIndex& index, std::size_t i,
+                            std::vector<renderer::PointTruth>* truth);
+
+// Reads a folder written by FrameWriter, every frame loaded. Throws InputError naming the file
+// and field.
 FramesDir ReadFramesDir(const std::filesystem::path& dir);
 
 }  // namespace vwc::sim

@@ -55,22 +55,20 @@ class SceneSource : public FrameSource {
   int count_;
 };
 
+// A folder's frames, each read when it is played (never the whole folder at once).
 class DirSource : public FrameSource {
  public:
-  DirSource(FramesDir dir, int max_frames) : dir_(std::move(dir)) {
-    count_ = static_cast<int>(dir_.frames.size());
-    if (max_frames > 0) count_ = std::min(count_, max_frames);
-  }
-  std::string Name() const override { return dir_.header.scene; }
-  int Count() const override { return count_; }
+  explicit DirSource(FramesIndex index) : index_(std::move(index)) {}
+  std::string Name() const override { return index_.header.scene; }
+  int Count() const override { return static_cast<int>(index_.frames.size()); }
   SourceFrame Frame(int index) override {
-    SourceFrame f{index, dir_.frames[index], {}};
-    if (index < static_cast<int>(dir_.truth.size())) f.truth = dir_.truth[index];
+    SourceFrame f{index, {}, {}};
+    f.frame = LoadFrame(index_, static_cast<std::size_t>(index), &f.truth);
     return f;
   }
   core::LineSearchParams LineSearch() const override {
     // a folder from the simulated phab2pro uses its calibration; any other camera is geometric
-    if (dir_.header.profile.name == "phab2pro")
+    if (index_.header.profile.name == "phab2pro")
       return ThesisWindow(renderer::LoadSensorProfile("phab2pro"));
     core::LineSearchParams p;
     p.mode = core::WindowMode::kGeometric;
@@ -78,8 +76,7 @@ class DirSource : public FrameSource {
   }
 
  private:
-  FramesDir dir_;
-  int count_ = 0;
+  FramesIndex index_;
 };
 
 class CloudSource : public FrameSource {
@@ -170,7 +167,9 @@ std::unique_ptr<FrameSource> OpenScene(const std::string& name_or_path,
 }
 
 std::unique_ptr<FrameSource> OpenFramesDir(const std::filesystem::path& dir, int max_frames) {
-  return std::make_unique<DirSource>(ReadFramesDir(dir), max_frames);
+  // only the frames asked for, each read when it is played
+  return std::make_unique<DirSource>(
+      ReadFramesIndex(dir, max_frames > 0 ? static_cast<std::size_t>(max_frames) : 0));
 }
 
 std::unique_ptr<FrameSource> OpenSceneOrFrames(const std::string& source,
@@ -237,6 +236,15 @@ std::unique_ptr<FrameSource> OpenCloud(const std::filesystem::path& pcd, core::I
     K.height_px = static_cast<int>(std::ceil(2 * K.cy_px));
   }
   frame.intrinsics = Checked(K, "--intrinsics");
+  // an unorganized cloud fills at most a bounded image (an organized one is its own grid)
+  const std::optional<std::size_t> points =
+      data.Organized() ? std::nullopt : std::optional<std::size_t>(data.points);
+  if (const std::string why = scenes::ImageSizeProblem(K.width_px, K.height_px, points);
+      !why.empty())
+    throw InputError((data.Organized() ? scenes::Printable(pcd.string(), 256) + ": WIDTH x HEIGHT: "
+                      : size.empty()   ? std::string("--intrinsics: ")
+                                       : std::string("--size: ")) +
+                     why);
   frame.points.resize(data.points);
   const auto& x = data.columns.at("x");
   const auto& y = data.columns.at("y");

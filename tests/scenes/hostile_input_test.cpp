@@ -200,7 +200,8 @@ TEST(SceneChecks, AnUnclosedQuoteIsNamedAsSuch) {
             "s.yaml:1:7: syntax: a quote that is never closed (it would take in the rest of the "
             "file)");
   // quotes inside a plain text, doubled single quotes and quotes in comments are not openings
-  EXPECT_EQ(SceneErrorOf("description: It's here # don't\nname: 'a''b'\nduration_s: 10\n"
+  EXPECT_EQ(SceneErrorOf("description: It's here # don't\nname: ab\nduration_s: 10\n"
+                         "materials:\n  - name: 'a''b'\n    reflectivity: 0.5\n"
                          "objects: []\n" +
                          kTrajectory),
             "");
