@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "eval/json_file.h"
 #include "eval/params_file.h"
@@ -112,20 +113,37 @@ void PrintTrial(const eval::TrialResult& t, int budget) {
 // with nothing written beside it.
 struct ChoiceFiles {
   explicit ChoiceFiles(const std::string& out);
+  ~ChoiceFiles();
+  ChoiceFiles(const ChoiceFiles&) = delete;
+  ChoiceFiles& operator=(const ChoiceFiles&) = delete;
   fs::path yaml_path, record_path;
+  std::vector<fs::path> created_dirs;  // the folders made for them, deepest first
   std::unique_ptr<StagedFile> record, yaml;
+  bool committed = false;
 };
 
 ChoiceFiles::ChoiceFiles(const std::string& out) : yaml_path(out), record_path(out) {
   if (out.empty()) throw scenes::InputError("--out: must name a file");
   record_path.replace_extension(".search.json");
-  // both names usable, then the folder, then both temporaries open
+  // both names usable, then the folder (made now, removed again if nothing is written)
   CheckReplaceableFile(yaml_path);
   CheckReplaceableFile(record_path);
   std::error_code ec;
+  for (fs::path d = yaml_path.parent_path(); !d.empty() && !fs::exists(fs::symlink_status(d, ec));
+       d = d.parent_path())
+    created_dirs.push_back(d);
   if (yaml_path.has_parent_path()) fs::create_directories(yaml_path.parent_path(), ec);
+  // both temporaries open
   record = std::make_unique<StagedFile>(record_path);
   yaml = std::make_unique<StagedFile>(yaml_path);
+}
+
+ChoiceFiles::~ChoiceFiles() {
+  if (committed) return;
+  // nothing left behind: the temporaries, then the folders made for them (if still empty)
+  record.reset(), yaml.reset();
+  std::error_code ec;
+  for (const fs::path& d : created_dirs) fs::remove(d, ec);
 }
 
 // FNV-1a (64 bit) of a text, as 16 hex digits: the search record the chosen set belongs to.
@@ -151,6 +169,7 @@ void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, Cho
   files.yaml->Write(yaml);
   files.record->Commit();
   files.yaml->Commit();
+  files.committed = true;
   std::printf("vwc tune: trial %d chosen -> %s (search: %s)\n", result.trials[result.best].trial,
               files.yaml_path.c_str(), files.record_path.c_str());
   PrintHeldOut(result);
