@@ -1,6 +1,7 @@
 // `vwc eval`, `vwc report merge`, `vwc report compare` and `vwc calibrate`: the evaluation
 // workbench (issue 4) on the command line. The work is in eval/; this file parses options, draws
 // the worst frames with sim/overlay.h, and writes the report folder whole or not at all.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -231,6 +232,17 @@ int CheckBaseline(const eval::Report& report, const eval::Baseline& baseline) {
   return c.ExitStatus();
 }
 
+// The baseline is not written into the report folder: that is replaced whole.
+void CheckOutsideReport(const fs::path& baseline, const fs::path& report_dir) {
+  std::error_code ec;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(baseline, ec).parent_path(), ec);
+  const fs::path report = fs::weakly_canonical(fs::absolute(report_dir, ec), ec);
+  const auto [r, f] = std::mismatch(report.begin(), report.end(), folder.begin(), folder.end());
+  if (r == report.end())
+    throw scenes::InputError("--write-baseline: " + scenes::Printable(baseline.string(), 256) +
+                             " is inside the --report folder, which is replaced whole");
+}
+
 int RunEval(const EvalCliOptions& o) {
   // one huge-page heap (sim/prefault.h): 20 200 -> 5 000 page faults on 3 scenes x 40 frames
   UseHugePageHeap();
@@ -239,7 +251,10 @@ int RunEval(const EvalCliOptions& o) {
   CheckReplaceableDir(o.report_dir);  // before the work, not after it
   // the baseline to write, opened before the work (a folder or a device is refused at once)
   std::unique_ptr<StagedFile> new_baseline;
-  if (!o.write_baseline.empty()) new_baseline = std::make_unique<StagedFile>(o.write_baseline);
+  if (!o.write_baseline.empty()) {
+    CheckOutsideReport(o.write_baseline, o.report_dir);
+    new_baseline = std::make_unique<StagedFile>(o.write_baseline);
+  }
   std::optional<eval::Baseline> baseline;
   if (!o.baseline.empty()) baseline = LoadBaseline(o.baseline);
   // a baseline of another sweep would fail only after the whole run

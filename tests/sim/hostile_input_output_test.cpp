@@ -200,6 +200,10 @@ TEST_F(HostileOutput, TuneChecksBothOutputsBeforeTheSearch) {
       (dir_ / "folder").string() + ": exists and is not a regular file; refusing to replace it");
   EXPECT_FALSE(fs::exists(dir_ / "folder.search.json"));
   ExpectRefused(RunVwc(search + "''"), "--out: must name a file");
+  // a device: as root, /dev/full.search.json was created beside it
+  ExpectRefused(RunVwc(search + "/dev/full"),
+                "/dev/full: exists and is not a regular file; refusing to replace it");
+  EXPECT_FALSE(fs::exists("/dev/full.search.json"));
   ExpectRefused(RunVwc(search + (dir_ / "sub").string() + "/"),
                 (dir_ / "sub").string() + "/: not a file name");
   // the record's name unusable: the set is not written either
@@ -246,6 +250,12 @@ TEST_F(HostileOutput, EvalChecksTheBaselinePathBeforeTheRun) {
                        " --write-baseline " + (dir_ / "baseline_folder").string()),
                 (dir_ / "baseline_folder").string() +
                     ": exists and is not a regular file; refusing to replace it");
+  EXPECT_EQ(ReadAll(shard / "report.json"), before);
+  // nor inside the report folder, which the run replaces whole
+  ExpectRefused(RunVwc("eval empty_room --frames 1 --methods combined --report " + shard.string() +
+                       " --write-baseline " + (shard / "b.json").string()),
+                "--write-baseline: " + (shard / "b.json").string() +
+                    " is inside the --report folder, which is replaced whole");
   EXPECT_EQ(ReadAll(shard / "report.json"), before);
 }
 
@@ -310,7 +320,28 @@ TEST_F(HostileOutput, CloudImageSizeIsBoundedByTheLimitAndThePoints) {
   ExpectRefused(RunVwc("run " + frames.string() + " --out " + Out().string()),
                 (frames / "frames.json").string() + ":" + PositionOf(text, "{\"cx_px\"") +
                     ": sensor.intrinsics: an image of 8192x8192 pixels; the limit is 1 to 4096 "
-                    "a side");
+                    "a side");  // 2048 x 2048 is within the limit, but not for a cloud of one point
+  fs::remove_all(frames);
+  const fs::path few = EditedFrames(1, [](nlohmann::json& j) {
+    j["sensor"]["intrinsics"]["width_px"] = 2048;
+    j["sensor"]["intrinsics"]["height_px"] = 2048;
+  });
+  WriteText(few / "cloud_0000.pcd", table.Serialize());
+  ExpectRefused(RunVwc("run " + few.string() + " --out " + Out().string()),
+                (few / "cloud_0000.pcd").string() +
+                    ": POINTS: an image of 2048x2048 pixels for a cloud of 1 points; the limit is "
+                    "256 pixels per point (or 1048576) (frames.json sensor.intrinsics)");
+  EXPECT_FALSE(fs::exists(Out()));
+  // a sensor profile: 4096 x 4096 is within the sides, not the pixels in all
+  const fs::path profile =
+      WriteText(dir_ / "big.yaml",
+                "name: big\nintrinsics:\n  width_px: 4096\n  height_px: 4096\n  cx_px: 100\n"
+                "  cy_px: 100\n");
+  ExpectRefused(
+      RunVwc("run empty_room --frames 1 --sensor " + profile.string() + " --out " + Out().string()),
+      profile.string() +
+          ":3:3: intrinsics: an image of 4096x4096 pixels; the limit is 4194304 "
+          "pixels");  // the intrinsics map starts at line 3, column 3
 }
 
 TEST_F(HostileOutput, FramesFolderReadsOnlyTheFramesPlayed) {
