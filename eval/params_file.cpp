@@ -1,8 +1,14 @@
 #include "eval/params_file.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
+#include "scenes/scene_file.h"
 #include "scenes/yaml_reader.h"
 
 namespace vwc::eval {
@@ -64,7 +70,60 @@ core::PipelineParams Read(const YamlNode& root, core::PipelineParams p) {
 
 core::PipelineParams LoadPipelineParams(const std::filesystem::path& path,
                                         core::PipelineParams base) {
-  return Read(YamlNode::Load(path), std::move(base));
+  const YamlNode root = YamlNode::Load(path);
+  core::PipelineParams params = Read(root, std::move(base));
+  CheckSearchRecord(scenes::ReadBoundedFile(path, scenes::kMaxTextFileBytes), path);
+  return params;
+}
+
+namespace {
+
+constexpr std::string_view kRecordPrefix = "# search record: ";
+constexpr std::string_view kHashPrefix = ", FNV-1a 64 ";
+
+std::string Fnv1a64Hex(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ull;  // the FNV-1a 64 offset basis
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace
+
+std::string SearchRecordLine(const std::string& record_name, std::string_view record_bytes) {
+  return std::string(kRecordPrefix) + record_name + std::string(kHashPrefix) +
+         Fnv1a64Hex(record_bytes) + "\n";
+}
+
+void CheckSearchRecord(const std::string& text, const std::filesystem::path& path) {
+  // the header line, if the set has one: its record's name (a plain file name) and hash
+  std::size_t start = 0;
+  int line = 1;
+  for (; start < text.size() && text.compare(start, kRecordPrefix.size(), kRecordPrefix) != 0;
+       ++line) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) return;
+    start = end + 1;
+  }
+  if (start >= text.size()) return;
+  const std::size_t end = std::min(text.find('\n', start), text.size());
+  const std::string entry =
+      text.substr(start + kRecordPrefix.size(), end - start - kRecordPrefix.size());
+  const std::size_t comma = entry.rfind(kHashPrefix);
+  if (comma == std::string::npos) return;
+  const std::string name = entry.substr(0, comma), hash = entry.substr(comma + kHashPrefix.size());
+  if (!scenes::FileNameProblem(name, scenes::kMaxFileNameChars).empty()) return;
+  // the record beside the set, if it is there, must be the one the set names
+  const std::filesystem::path record = path.parent_path() / name;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(record, ec)) return;
+  const std::string actual = Fnv1a64Hex(scenes::ReadBoundedFile(record, scenes::kMaxTextFileBytes));
+  if (actual != hash)
+    throw scenes::SceneError(scenes::ErrorMessage(
+        path, line, 1, "search record",
+        name + " beside it has FNV-1a 64 " + actual + ", not the " + scenes::Printable(hash) +
+            " this set names: the set and the record are of two searches"));
 }
 
 core::PipelineParams ParsePipelineParams(const std::string& text,

@@ -12,13 +12,15 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "core/pipeline.h"
 
 namespace vwc::eval {
 
 // `base` with the file's values. Throws scenes::SceneError "FILE:LINE:COL: field: what" on a
-// missing or unreadable file, an unknown key, or a value out of its range.
+// missing or unreadable file, an unknown key, or a value out of its range, and when the file is a
+// tuned set whose search record beside it is another search's (CheckSearchRecord).
 core::PipelineParams LoadPipelineParams(const std::filesystem::path& path,
                                         core::PipelineParams base = {});
 // The same from text (its errors name `file_name`).
@@ -28,5 +30,14 @@ core::PipelineParams ParsePipelineParams(const std::string& text,
 
 // The open parameters of `params` in the file's format, after `header` (comment lines).
 std::string PipelineParamsYaml(const core::PipelineParams& params, const std::string& header);
+
+// The header line of a chosen set that names its search record (`vwc tune`: tuned.search.json
+// beside tuned.yaml) by the FNV-1a 64 hash of the record's bytes:
+//   # search record: tuned.search.json, FNV-1a 64 0123456789abcdef
+std::string SearchRecordLine(const std::string& record_name, std::string_view record_bytes);
+// Throws scenes::SceneError "FILE:LINE:1: search record: ..." when the set's text names a record
+// that lies beside it with other bytes (a set and a record of two searches, as a kill between
+// tune's two renames leaves them). A set naming no record, or whose record is absent, passes.
+void CheckSearchRecord(const std::string& text, const std::filesystem::path& path);
 
 }  // namespace vwc::eval

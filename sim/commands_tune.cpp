@@ -146,23 +146,14 @@ ChoiceFiles::~ChoiceFiles() {
   for (const fs::path& d : created_dirs) fs::remove(d, ec);
 }
 
-// FNV-1a (64 bit) of a text, as 16 hex digits: the search record the chosen set belongs to.
-std::string Fnv1a64(std::string_view text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
-
 // The chosen set, and the search beside it. The set's header names its record's hash, and the
 // record is renamed into place first: a kill between the two renames leaves the earlier set with
 // a record whose hash it does not name (detectable), never a set naming a record that is not
 // there as written.
 void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, ChoiceFiles& files) {
   const std::string json = eval::TuneJson(result, o).dump(1) + "\n";
-  const std::string record_line = "# search record: " + files.record_path.filename().string() +
-                                  ", FNV-1a 64 " + Fnv1a64(json) + "\n";
+  const std::string record_line =
+      eval::SearchRecordLine(files.record_path.filename().string(), json);
   const std::string yaml =
       eval::PipelineParamsYaml(result.trials[result.best].params, Header(result, o) + record_line);
   files.record->Write(json);

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -228,6 +229,22 @@ TEST_F(HostileOutput, TunedSetNamesTheHashOfItsSearchRecord) {
       << yaml;
   for (const fs::directory_entry& e : fs::directory_iterator(dir_))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  // a reader of the set takes it with its own record
+  const std::string eval = "eval empty_room --frames 1 --methods combined --params " +
+                           (dir_ / "tuned.yaml").string() + " --report " + Out().string();
+  const Result matching = RunVwc(eval);
+  EXPECT_EQ(matching.status, 0) << matching.output;
+  fs::remove_all(Out());
+  // and detects another search's record beside it (a kill between the two renames)
+  const std::string other = record + " ";
+  WriteText(dir_ / "tuned.search.json", other);
+  const std::size_t at = yaml.find("# search record: ");
+  const auto line = 1 + std::count(yaml.begin(), yaml.begin() + static_cast<long>(at), '\n');
+  ExpectRefused(RunVwc(eval), (dir_ / "tuned.yaml").string() + ":" + std::to_string(line) +
+                                  ":1: search record: tuned.search.json beside it has FNV-1a 64 " +
+                                  Fnv1a64(other) + ", not the " + Fnv1a64(record) +
+                                  " this set names: the set and the record are of two searches");
+  EXPECT_FALSE(fs::exists(Out()));
 }
 
 TEST_F(HostileOutput, AudioChecksEveryTrackBeforeReplacingTheWav) {
