@@ -237,8 +237,9 @@ void CheckOutsideReport(const fs::path& baseline, const fs::path& report_dir) {
   std::error_code ec;
   const fs::path folder = fs::weakly_canonical(fs::absolute(baseline, ec).parent_path(), ec);
   const fs::path report = fs::weakly_canonical(fs::absolute(report_dir, ec), ec);
-  const auto [r, f] = std::mismatch(report.begin(), report.end(), folder.begin(), folder.end());
-  if (r == report.end())
+  // every part of the report folder's path is a part of the baseline's folder
+  if (std::mismatch(report.begin(), report.end(), folder.begin(), folder.end()).first ==
+      report.end())
     throw scenes::InputError("--write-baseline: " + scenes::Printable(baseline.string(), 256) +
                              " is inside the --report folder, which is replaced whole");
 }
