@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -84,6 +85,9 @@ int Run(const SoakOptions& o) {
   // gives the threads of each lap arenas of their own, and RSS climbs to a plateau 3 MB higher
   UseHugePageHeap();
   const Clock::time_point start = Clock::now();
+  // the samples' file checked and opened before the soak, not after it
+  std::unique_ptr<StagedFile> csv;
+  if (!o.csv.empty()) csv = std::make_unique<StagedFile>(o.csv);
   const core::AcousticParams acoustic;                    // the radar's defaults (core/warnings.h)
   const double frame_period_s = acoustic.cycle_period_s;  // 5 FPS (§3.1)
   // the first lap's source gives the method's parameters and the lap's length
@@ -132,7 +136,10 @@ int Run(const SoakOptions& o) {
   if (ground.FailedFrames() > 0)
     std::fprintf(stderr, "vwc soak: %llu frames failed in the ground stage\n",
                  static_cast<unsigned long long>(ground.FailedFrames()));
-  if (!o.csv.empty()) WriteFileAtomic(o.csv, Csv(samples));
+  if (csv) {
+    csv->Write(Csv(samples));
+    csv->Commit();
+  }
   std::printf(
       "vwc soak: %s, %d frames (%.0f s simulated) in %.0f s, RSS %.1f -> %.1f MB over %zu "
       "samples\n",

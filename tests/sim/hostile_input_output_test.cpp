@@ -276,6 +276,17 @@ TEST_F(HostileOutput, EvalChecksTheBaselinePathBeforeTheRun) {
   EXPECT_EQ(ReadAll(shard / "report.json"), before);
 }
 
+TEST_F(HostileOutput, SoakChecksItsCsvBeforeTheSoak) {
+  // the samples' file was opened only after the whole soak
+  fs::create_directories(dir_ / "samples");
+  ExpectRefused(RunVwc("soak --frames 5 --csv " + (dir_ / "samples").string()),
+                (dir_ / "samples").string() +
+                    ": exists and is not a regular file; refusing to replace it");
+  const Result r = RunVwc("soak --frames 5 --csv " + (dir_ / "s.csv").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(ReadAll(dir_ / "s.csv").rfind("frames,simulated_s,wall_s,rss_mb\n", 0), 0u);
+}
+
 TEST_F(HostileOutput, StaleTemporariesOfDeadWritersAreRemoved) {
   // a killed write left a.wav.tmp-PID for ever; a live writer's temporary is kept
   const fs::path dead = WriteText(dir_ / "a.wav.tmp-999999999", "half");  // above pid_max
