@@ -157,11 +157,10 @@ std::pair<double, double> PlayThrough(FrameSource& source, const core::GroundSta
         const double after_s = f.frame.timestamp_s - first_s;
         if (seconds > 0 && after_s >= seconds) return;
         if (after_s + frame_period_s > scenes::kMaxPreviewSeconds)
-          throw InputError(scenes::Printable(source.Name()) + ": frame " +
-                           std::to_string(f.index) + " comes " + scenes::ShortNumber(after_s) +
-                           " s after the first; a preview is at most " +
-                           scenes::ShortNumber(scenes::kMaxPreviewSeconds) +
-                           " s long (give --seconds)");
+          throw InputError(
+              scenes::Printable(source.Name()) + ": frame " + std::to_string(f.index) + " comes " +
+              scenes::ShortNumber(after_s) + " s after the first; a preview is at most " +
+              scenes::ShortNumber(scenes::kMaxPreviewSeconds) + " s long (give --seconds)");
         // the ground stage, then the frame reaches the runtime at its timestamp (the warning cycles
         // due before it run first: their bursts start before this frame's pose)
         core::GroundStageResult ground = stage(f.frame);
