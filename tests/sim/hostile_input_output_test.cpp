@@ -178,6 +178,25 @@ TEST_F(HostileOutput, RecordingAndFramesNamesMustBePlainFileNames) {
   EXPECT_FALSE(fs::exists(Out()));
 }
 
+TEST(InputNames, PathsInAReportStayInsideItsFolder) {
+  // the rule every path read from a report passes (scenes::RelativePathProblem): plain parts only
+  EXPECT_EQ(scenes::RelativePathProblem("pictures/office_clutter_combined_s1_f0003_overlay.png"),
+            "");
+  EXPECT_EQ(scenes::RelativePathProblem("pictures//x.png"),
+            "'pictures//x.png' is not a path inside the folder: must not be empty");
+  EXPECT_EQ(scenes::RelativePathProblem("pictures/"),
+            "'pictures/' is not a path inside the folder: must not be empty");
+  EXPECT_EQ(scenes::RelativePathProblem("./x.png"),
+            "'./x.png' is not a path inside the folder: '.' starts with '.'");
+  EXPECT_EQ(scenes::RelativePathProblem("a\\..\\x.png"),
+            "'a\\..\\x.png' is not a path inside the folder: 'a\\..\\x.png' has characters "
+            "other than A-Z a-z 0-9 . _ -");
+  EXPECT_EQ(scenes::RelativePathProblem(""), "must not be empty");
+  // a part of 255 characters is a file name (NAME_MAX), one of 256 is not
+  EXPECT_EQ(scenes::RelativePathProblem(std::string(255, 'p')), "");
+  EXPECT_NE(scenes::RelativePathProblem(std::string(256, 'p')), "");
+}
+
 // --- class 4: outputs checked first, committed as a set
 // -------------------------------------------
 
@@ -279,9 +298,9 @@ TEST_F(HostileOutput, EvalChecksTheBaselinePathBeforeTheRun) {
 TEST_F(HostileOutput, SoakChecksItsCsvBeforeTheSoak) {
   // the samples' file was opened only after the whole soak
   fs::create_directories(dir_ / "samples");
-  ExpectRefused(RunVwc("soak --frames 5 --csv " + (dir_ / "samples").string()),
-                (dir_ / "samples").string() +
-                    ": exists and is not a regular file; refusing to replace it");
+  ExpectRefused(
+      RunVwc("soak --frames 5 --csv " + (dir_ / "samples").string()),
+      (dir_ / "samples").string() + ": exists and is not a regular file; refusing to replace it");
   const Result r = RunVwc("soak --frames 5 --csv " + (dir_ / "s.csv").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(ReadAll(dir_ / "s.csv").rfind("frames,simulated_s,wall_s,rss_mb\n", 0), 0u);
