@@ -59,6 +59,9 @@ int CheckHeader(png_structp png, png_infop info, const std::string& where) {
     throw scenes::InputError(where + "image sides must be 1 to " + std::to_string(max_side) +
                              " pixels, the header says " + std::to_string(width) + "x" +
                              std::to_string(height));
+  // at most the pixels the pipeline takes (scenes/input_limits.h), whatever the file declares
+  if (const std::string why = scenes::ImageSizeProblem(width, height); !why.empty())
+    throw scenes::InputError(where + why);
   return color_type == PNG_COLOR_TYPE_GRAY ? 1 : 2;
 }
 

@@ -1,10 +1,12 @@
 // `vwc eval`, `vwc report merge`, `vwc report compare` and `vwc calibrate`: the evaluation
 // workbench (issue 4) on the command line. The work is in eval/; this file parses options, draws
 // the worst frames with sim/overlay.h, and writes the report folder whole or not at all.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -253,12 +255,30 @@ int CheckBaseline(const eval::Report& report, const eval::Baseline& baseline,
   return c.ExitStatus();
 }
 
+// The baseline is not written into the report folder: that is replaced whole.
+void CheckOutsideReport(const fs::path& baseline, const fs::path& report_dir) {
+  std::error_code ec;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(baseline, ec).parent_path(), ec);
+  const fs::path report = fs::weakly_canonical(fs::absolute(report_dir, ec), ec);
+  // every part of the report folder's path is a part of the baseline's folder
+  if (std::mismatch(report.begin(), report.end(), folder.begin(), folder.end()).first ==
+      report.end())
+    throw scenes::InputError("--write-baseline: " + scenes::Printable(baseline.string(), 256) +
+                             " is inside the --report folder, which is replaced whole");
+}
+
 int RunEval(const EvalCliOptions& o) {
   // one huge-page heap (sim/prefault.h): 20 200 -> 5 000 page faults on 3 scenes x 40 frames
   UseHugePageHeap();
   const auto start = Clock::now();
   eval::EvalOptions options = OptionsOf(o);
   CheckReplaceableDir(o.report_dir);  // before the work, not after it
+  // the baseline to write, opened before the work (a folder or a device is refused at once)
+  std::unique_ptr<StagedFile> new_baseline;
+  if (!o.write_baseline.empty()) {
+    CheckOutsideReport(o.write_baseline, o.report_dir);
+    new_baseline = std::make_unique<StagedFile>(o.write_baseline);
+  }
   std::optional<eval::Baseline> baseline;
   if (!o.baseline.empty()) baseline = LoadBaseline(o.baseline);
   // a baseline of another sweep would fail only after the whole run
@@ -289,19 +309,23 @@ int RunEval(const EvalCliOptions& o) {
   // the whole run's time and memory go into the report
   out.report.run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   out.report.run.peak_rss_mb = eval::PeakRssMb();
+  // the speed ratios, for a baseline to write or one that has them (same scene and frames)
+  std::optional<eval::SpeedRatios> speed;
+  if (new_baseline || (baseline && baseline->speed))
+    speed = MeasureSpeed(baseline && baseline->speed ? baseline->speed->options
+                                                     : eval::SpeedOptions{});
+  // the baseline's bytes first, then the report and the baseline put in place
+  if (new_baseline) {
+    eval::Baseline written = eval::BaselineOf(out.report);
+    written.speed = speed;
+    new_baseline->Write(eval::ToJson(written).dump(2) + "\n");
+  }
   WriteReportDir(o.report_dir, out.report, out.pictures);
   PrintSummary(out.report, o.report_dir);
   PrintReal(out.report);
   if (o.thesis) PrintThesis(out.report);
-  // the speed ratios, for a baseline to write or one that has them (same scene and frames)
-  std::optional<eval::SpeedRatios> speed;
-  if (!o.write_baseline.empty() || (baseline && baseline->speed))
-    speed = MeasureSpeed(baseline && baseline->speed ? baseline->speed->options
-                                                     : eval::SpeedOptions{});
-  if (!o.write_baseline.empty()) {
-    eval::Baseline written = eval::BaselineOf(out.report);
-    written.speed = speed;
-    WriteFileAtomic(o.write_baseline, eval::ToJson(written).dump(2) + "\n");
+  if (new_baseline) {
+    new_baseline->Commit();
     std::fprintf(stderr, "eval: baseline written to %s\n", o.write_baseline.c_str());
   }
   return baseline ? CheckBaseline(out.report, *baseline, speed) : 0;
@@ -323,6 +347,25 @@ void CheckMergedReadable(const eval::Report& merged, const std::vector<std::stri
   }
 }
 
+// A picture a report names (a relative path, eval::ReadReport checked it) inside the report's
+// folder, or nothing when the folder has none; no part of the path may be a symbolic link (one
+// could point anywhere). Throws InputError naming the report.
+std::optional<fs::path> PictureSource(const std::string& report, const std::string& path) {
+  fs::path at = fs::path(report).parent_path();
+  for (const fs::path& part : fs::path(path)) {
+    at /= part;
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(at, ec);
+    if (!fs::exists(st)) return std::nullopt;
+    if (fs::is_symlink(st))
+      throw scenes::InputError(
+          scenes::FieldMessage(report, "worst_frame",
+                               "the picture " + path + " is a symbolic link (" + at.string() +
+                                   "), not a file inside the report's folder"));
+  }
+  return at;
+}
+
 int RunMerge(const std::vector<std::string>& inputs, const std::string& report_dir) {
   CheckReplaceableDir(report_dir);
   std::vector<eval::Report> shards;
@@ -338,9 +381,9 @@ int RunMerge(const std::vector<std::string>& inputs, const std::string& report_d
       for (const std::string& path : {m.worst->overlay_png, m.worst->vdisparity_png}) {
         if (path.empty()) continue;
         for (const std::string& input : inputs) {
-          const fs::path source = fs::path(input).parent_path() / path;
-          if (!fs::exists(source)) continue;
-          pictures.push_back({path, scenes::ReadBoundedFile(source, scenes::kMaxImageFileBytes)});
+          const std::optional<fs::path> source = PictureSource(input, path);
+          if (!source) continue;
+          pictures.push_back({path, scenes::ReadBoundedFile(*source, scenes::kMaxImageFileBytes)});
           break;
         }
       }

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "eval/json_file.h"
 #include "eval/params_file.h"
@@ -128,18 +130,61 @@ void PrintTrial(const eval::TrialResult& t, int budget) {
                t.feasible ? "" : " (infeasible)");
 }
 
-// The chosen set, and the search beside it; both or neither.
-void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, const fs::path& out) {
-  fs::path record = out;
-  record.replace_extension(".search.json");
-  const std::string yaml =
-      eval::PipelineParamsYaml(result.trials[result.best].params, Header(result, o));
+// The chosen set's file and its search record beside it (tuned.yaml, tuned.search.json), both
+// checked and opened before any work: an unusable --out (a folder, a device, "") fails at once,
+// with nothing written beside it.
+struct ChoiceFiles {
+  explicit ChoiceFiles(const std::string& out);
+  ~ChoiceFiles();
+  ChoiceFiles(const ChoiceFiles&) = delete;
+  ChoiceFiles& operator=(const ChoiceFiles&) = delete;
+  fs::path yaml_path, record_path;
+  std::vector<fs::path> created_dirs;  // the folders made for them, deepest first
+  std::unique_ptr<StagedFile> record, yaml;
+  bool committed = false;
+};
+
+ChoiceFiles::ChoiceFiles(const std::string& out) : yaml_path(out), record_path(out) {
+  if (out.empty()) throw scenes::InputError("--out: must name a file");
+  record_path.replace_extension(".search.json");
+  // both names usable, then the folder (made now, removed again if nothing is written)
+  CheckReplaceableFile(yaml_path);
+  CheckReplaceableFile(record_path);
+  std::error_code ec;
+  for (fs::path d = yaml_path.parent_path(); !d.empty() && !fs::exists(fs::symlink_status(d, ec));
+       d = d.parent_path())
+    created_dirs.push_back(d);
+  if (yaml_path.has_parent_path()) fs::create_directories(yaml_path.parent_path(), ec);
+  // both temporaries open
+  record = std::make_unique<StagedFile>(record_path);
+  yaml = std::make_unique<StagedFile>(yaml_path);
+}
+
+ChoiceFiles::~ChoiceFiles() {
+  if (committed) return;
+  // nothing left behind: the temporaries, then the folders made for them (if still empty)
+  record.reset(), yaml.reset();
+  std::error_code ec;
+  for (const fs::path& d : created_dirs) fs::remove(d, ec);
+}
+
+// The chosen set, and the search beside it. The set's header names its record's hash, and the
+// record is renamed into place first: a kill between the two renames leaves the earlier set with
+// a record whose hash it does not name (detectable), never a set naming a record that is not
+// there as written.
+void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, ChoiceFiles& files) {
   const std::string json = eval::TuneJson(result, o).dump(1) + "\n";
-  if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  WriteFileAtomic(record, json);
-  WriteFileAtomic(out, yaml);
+  const std::string record_line =
+      eval::SearchRecordLine(files.record_path.filename().string(), json);
+  const std::string yaml =
+      eval::PipelineParamsYaml(result.trials[result.best].params, Header(result, o) + record_line);
+  files.record->Write(json);
+  files.yaml->Write(yaml);
+  files.record->Commit();
+  files.yaml->Commit();
+  files.committed = true;
   std::printf("vwc tune: trial %d chosen -> %s (search: %s)\n", result.trials[result.best].trial,
-              out.c_str(), record.c_str());
+              files.yaml_path.c_str(), files.record_path.c_str());
   PrintHeldOut(result);
 }
 
@@ -178,11 +223,12 @@ TuneCliOptions SearchOf(const eval::OrderedJsonIn& in) {
 
 int Run(const TuneCliOptions& c) {
   const eval::TuneOptions o = OptionsOf(c);
+  ChoiceFiles files(c.out);  // before the work, not after it
   const std::vector<scenes::Scene> scenes = eval::LoadScenes(c.scenes);
   // the search, one line per trial
   const eval::TuneResult result =
       eval::RunTune(scenes, o, [&](const eval::TrialResult& t) { PrintTrial(t, o.budget); });
-  WriteChoice(result, o, c.out);
+  WriteChoice(result, o, files);
   return 0;
 }
 
@@ -253,6 +299,7 @@ Parts ReadParts(const std::vector<std::string>& dirs) {
 // `vwc tune merge DIR... --out FILE`: the parts of one search, every trial once, chosen and
 // held out as `vwc tune` does: the same params file and search JSON, byte for byte.
 int RunMerge(const std::vector<std::string>& dirs, const std::string& out, int jobs) {
+  ChoiceFiles files(out);  // before the work, not after it
   Parts parts = ReadParts(dirs);
   parts.search.jobs = jobs;
   const eval::TuneOptions o = OptionsOf(parts.search);
@@ -267,7 +314,7 @@ int RunMerge(const std::vector<std::string>& dirs, const std::string& out, int j
   }
   // the choice and the held-out run
   const std::vector<scenes::Scene> scenes = eval::LoadScenes(parts.search.scenes);
-  WriteChoice(eval::ChooseAndHoldOut(scenes, o, std::move(all)), o, out);
+  WriteChoice(eval::ChooseAndHoldOut(scenes, o, std::move(all)), o, files);
   return 0;
 }
 
