@@ -185,6 +185,7 @@ add_library(vwc_sim
   sim/commands_sim.cpp
   sim/commands_soak.cpp
   sim/window/engine.cpp
+  sim/window/script.cpp
 )
 target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11
@@ -203,7 +204,6 @@ target_include_directories(vwc_imgui_backends PRIVATE /usr/include/imgui/backend
 target_link_libraries(vwc_imgui_backends PRIVATE PkgConfig::IMGUI PkgConfig::GLFW)
 add_library(vwc_window MODULE
   sim/window/window_main.cpp
-  sim/window/script.cpp
   sim/window/gl_functions.cpp
   sim/window/canvas_cache.cpp
   sim/window/panel_world.cpp
@@ -294,6 +294,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/depth_png_test.cpp
   tests/sim/vtk_export_test.cpp
   tests/sim/hostile_input_test.cpp
+  tests/sim/hostile_input_message_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

@@ -15,7 +15,9 @@
 
 #include "core/pipeline.h"
 #include "eval/json_file.h"
+#include "eval/report.h"
 #include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 
 namespace vwc::eval {
 
@@ -42,8 +44,9 @@ std::vector<double> Numbers(const JsonIn& v, std::size_t n) {
 
 int PositiveInt(const JsonIn& v) {
   if (!v.value.is_number_integer() || v.value.get<std::int64_t>() < 1 ||
-      v.value.get<std::int64_t>() > 100000)
-    v.Fail("expected a positive whole number of pixels");
+      v.value.get<std::int64_t>() > scenes::kMaxImageSidePx)
+    v.Fail("expected a whole number of pixels from 1 to " +
+           std::to_string(scenes::kMaxImageSidePx));
   return v.value.get<int>();
 }
 
@@ -55,7 +58,9 @@ RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::st
   if (!file.value.is_string() || file.value.get<std::string>().empty())
     file.Fail("expected a path");
   r.file = folder / file.value.get<std::string>();
-  if (!fs::is_regular_file(r.file)) file.Fail(r.file.string() + " does not exist");
+  if (const std::string what = scenes::NotARegularFile(r.file); !what.empty())
+    file.Fail(scenes::Printable(r.file.string(), 256) +
+              (what.rfind("a ", 0) == 0 ? " is " + what + ", not a file" : ": " + what));
   if (j.Has("description") && j.At("description").value.is_string())
     r.description = j.At("description").value.get<std::string>();
   // the camera: size and pinhole
@@ -67,6 +72,10 @@ RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::st
   r.intrinsics.fx_px = k[0], r.intrinsics.fy_px = k[1];
   r.intrinsics.cx_px = k[2], r.intrinsics.cy_px = k[3];
   r.intrinsics.k1 = r.intrinsics.k2 = r.intrinsics.p1 = r.intrinsics.p2 = r.intrinsics.k3 = 0;
+  // the whole camera checked here, before any recording is run: the principal point in the image
+  if (const std::string why = core::IntrinsicsProblem(r.intrinsics); !why.empty())
+    intrinsics.Fail(why + " (image " + std::to_string(r.intrinsics.width_px) + "x" +
+                    std::to_string(r.intrinsics.height_px) + ")");
   // the floor plane, with a unit normal
   const JsonIn plane = j.At("floor_plane");
   const std::vector<double> p = Numbers(plane, 4);
@@ -324,10 +333,10 @@ std::string RealCsv(const std::vector<RealResult>& results,
   };
   auto row = [&](const std::string& recording, const std::string& method, const RealScore& s) {
     const Metrics m = MetricsOf(s.counts);
-    out << recording << ',' << method << ',' << num(m.floor_iou) << ',' << num(m.floor_precision)
-        << ',' << num(m.floor_recall) << ',' << num(s.counts.pipeline_ms) << ',' << s.verdict << ','
-        << s.counts.floor_tp << ',' << s.counts.floor_fp << ',' << s.counts.floor_fn << ','
-        << s.counts.floor_tn << '\n';
+    out << CsvCell(recording) << ',' << method << ',' << num(m.floor_iou) << ','
+        << num(m.floor_precision) << ',' << num(m.floor_recall) << ',' << num(s.counts.pipeline_ms)
+        << ',' << CsvCell(s.verdict) << ',' << s.counts.floor_tp << ',' << s.counts.floor_fp << ','
+        << s.counts.floor_fn << ',' << s.counts.floor_tn << '\n';
   };
   for (const RealResult& r : results) {
     for (std::size_t m = 0; m < methods.size() && m < r.methods.size(); ++m)

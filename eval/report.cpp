@@ -585,4 +585,14 @@ json WithoutTiming(json j) {
   return j;
 }
 
+std::string CsvCell(std::string_view text) {
+  const bool quoted = text.find_first_of(",\"\r\n") != std::string_view::npos ||
+                      (!text.empty() && (text.front() == ' ' || text.back() == ' '));
+  if (!quoted) return std::string(text);
+  // in quotes, each quote doubled
+  std::string cell = "\"";
+  for (const char c : text) cell += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return cell + "\"";
+}
+
 }  // namespace vwc::eval

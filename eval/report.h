@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/ground_detection.h"
@@ -118,5 +119,9 @@ Report MergeReports(const std::vector<Report>& shards);
 
 // One row per scene and method: the metrics and the counts they come from.
 std::string ReportCsv(const Report& report);
+
+// A text as one CSV cell (RFC 4180): as it is, or in double quotes (a quote doubled) when it holds
+// a comma, a quote, a line break or a leading or trailing space. Every cell of a name is one.
+std::string CsvCell(std::string_view text);
 
 }  // namespace vwc::eval

@@ -77,7 +77,7 @@ std::string Cell(const std::optional<double>& x) {
 std::string Row(const std::string& scene, core::Method method, const Counts& c) {
   const Metrics m = MetricsOf(c);
   std::string row =
-      scene + "," + std::string(core::MethodName(method)) + "," + std::to_string(c.frames);
+      CsvCell(scene) + "," + std::string(core::MethodName(method)) + "," + std::to_string(c.frames);
   for (const std::optional<double>& x : {m.floor_iou, m.floor_precision, m.floor_recall, m.floor_f1,
                                          m.obstacle_recall, m.obstacle_recall_2m, m.cph_error_m})
     row += "," + Cell(x);

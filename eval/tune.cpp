@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "eval/params_json.h"
+#include "scenes/input_checks.h"
 
 namespace vwc::eval {
 
@@ -222,6 +223,9 @@ nlohmann::ordered_json TrialJson(const TrialResult& t) {
           {"noisy_scenes", t.noisy_scenes}};
 }
 
+// A trial's noisy scenes at most: the scenes of a search (the library holds some twenty).
+constexpr std::int64_t kMaxTrialScenes = 100'000;
+
 TrialResult TrialFromJson(const OrderedJsonIn& in, const core::PipelineParams& base,
                           std::uint64_t search_seed) {
   TrialResult t;
@@ -234,11 +238,16 @@ TrialResult TrialFromJson(const OrderedJsonIn& in, const core::PipelineParams& b
   // the figures the choice and the search JSON use
   const OrderedJsonIn train = in.At("train");
   const OrderedJsonIn iou = train.At("floor_iou");
-  if (!iou.value.is_null()) t.train.floor_iou = iou.Number(1);
-  t.train.missed_warnings = train.At("missed_warnings").Integer(0, INT64_MAX);
-  t.train.false_warnings = train.At("false_warnings").Integer(0, INT64_MAX);
+  // an IoU is a ratio in [0, 1]; the warnings are counts of frames
+  if (!iou.value.is_null()) {
+    t.train.floor_iou = iou.Number(1);
+    if (*t.train.floor_iou < 0)
+      iou.Fail("must be between 0 and 1, got " + scenes::ShortNumber(*t.train.floor_iou));
+  }
+  t.train.missed_warnings = train.At("missed_warnings").Count();
+  t.train.false_warnings = train.At("false_warnings").Count();
   t.feasible = t.train.missed_warnings == 0;
-  t.noisy_scenes = static_cast<int>(in.At("noisy_scenes").Integer(0, INT32_MAX));
+  t.noisy_scenes = static_cast<int>(in.At("noisy_scenes").Integer(0, kMaxTrialScenes));
   return t;
 }
 

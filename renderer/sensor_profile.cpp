@@ -1,5 +1,6 @@
 #include "renderer/sensor_profile.h"
 
+#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 #include "scenes/yaml_reader.h"
 
@@ -12,21 +13,32 @@ using scenes::YamlNode;
 
 constexpr const char* kBuiltinName = "phab2pro";
 
+// The ranges of a profile's numbers: every field has one, so that no value reaches the renderer
+// or OpenCV that they cannot use (README "Sensor profiles").
+constexpr double kMaxFocalPx = 100'000;  // px, fx_px and fy_px (at least 1 px)
+constexpr double kMaxRadial = 10;        // |k1|, |k2|, |k3| (Eq. 4.3)
+constexpr double kMaxTangential = 1;     // |p1|, |p2| (Brown)
+constexpr double kMaxRangeM = 100;       // m, min_range_m and max_range_m
+constexpr double kMaxHoughK = 1;         // |hough_k|, the Eq. 3.1 slope (deg per deg of tilt)
+constexpr double kMaxAmplitude = 1e3;    // the noise model's amplitudes (reference: 0.5)
+constexpr double kMaxSigmaM = 1;         // m, the axial sigmas
+constexpr double kMaxFalloff = 16;       // cos^n illumination falloff
+
 // intrinsics: the fields of core::Intrinsics, each defaulting to the built-in value.
 core::Intrinsics ReadIntrinsics(const YamlNode& n, core::Intrinsics K) {
   n.AllowKeys(
       {"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "k1", "k2", "p1", "p2", "k3"});
-  K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, 4096));
-  K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, 4096));
-  K.fx_px = n.Double("fx_px", K.fx_px, Bounds::Positive());
-  K.fy_px = n.Double("fy_px", K.fy_px, Bounds::Positive());
+  K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, scenes::kMaxImageSidePx));
+  K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, scenes::kMaxImageSidePx));
+  K.fx_px = n.Double("fx_px", K.fx_px, Bounds::Between(1, kMaxFocalPx));
+  K.fy_px = n.Double("fy_px", K.fy_px, Bounds::Between(1, kMaxFocalPx));
   K.cx_px = n.Double("cx_px", K.cx_px, Bounds::Between(0, K.width_px));
   K.cy_px = n.Double("cy_px", K.cy_px, Bounds::Between(0, K.height_px));
-  K.k1 = n.Double("k1", K.k1);
-  K.k2 = n.Double("k2", K.k2);
-  K.p1 = n.Double("p1", K.p1);
-  K.p2 = n.Double("p2", K.p2);
-  K.k3 = n.Double("k3", K.k3);
+  K.k1 = n.Double("k1", K.k1, Bounds::Between(-kMaxRadial, kMaxRadial));
+  K.k2 = n.Double("k2", K.k2, Bounds::Between(-kMaxRadial, kMaxRadial));
+  K.p1 = n.Double("p1", K.p1, Bounds::Between(-kMaxTangential, kMaxTangential));
+  K.p2 = n.Double("p2", K.p2, Bounds::Between(-kMaxTangential, kMaxTangential));
+  K.k3 = n.Double("k3", K.k3, Bounds::Between(-kMaxRadial, kMaxRadial));
   return K;
 }
 
@@ -67,12 +79,13 @@ ToFNoiseParams ReadNoise(const YamlNode& n, ToFNoiseParams p) {
   p.phase_wrapping = n.Bool("phase_wrapping", p.phase_wrapping);
   p.ambient_light = n.Bool("ambient_light", p.ambient_light);
   p.read_noise_amplitude =
-      n.Double("read_noise_amplitude", p.read_noise_amplitude, Bounds::NonNegative());
+      n.Double("read_noise_amplitude", p.read_noise_amplitude, Bounds::Between(0, kMaxAmplitude));
   p.ambient_klux = n.Double("ambient_klux", p.ambient_klux, Bounds::Between(0, 200));
   p.ambient_amplitude_per_klux =
-      n.Double("ambient_amplitude_per_klux", p.ambient_amplitude_per_klux, Bounds::NonNegative());
+      n.Double("ambient_amplitude_per_klux", p.ambient_amplitude_per_klux,
+               Bounds::Between(0, kMaxAmplitude));
   p.saturation_amplitude =
-      n.Double("saturation_amplitude", p.saturation_amplitude, Bounds::Positive());
+      n.Double("saturation_amplitude", p.saturation_amplitude, {0, kMaxAmplitude, true});
   p.modulation_frequency_hz =
       n.Double("modulation_frequency_hz", p.modulation_frequency_hz, Bounds::Between(1e5, 1e10));
   p.unambiguous_range_m =
@@ -82,19 +95,21 @@ ToFNoiseParams ReadNoise(const YamlNode& n, ToFNoiseParams p) {
   p.flying_pixels = n.Bool("flying_pixels", p.flying_pixels);
   p.range_limits = n.Bool("range_limits", p.range_limits);
   p.specular_holes = n.Bool("specular_holes", p.specular_holes);
-  p.sigma_floor_m = n.Double("sigma_floor_m", p.sigma_floor_m, Bounds::NonNegative());
-  p.sigma_ref_m = n.Double("sigma_ref_m", p.sigma_ref_m, Bounds::NonNegative());
+  p.sigma_floor_m = n.Double("sigma_floor_m", p.sigma_floor_m, Bounds::Between(0, kMaxSigmaM));
+  p.sigma_ref_m = n.Double("sigma_ref_m", p.sigma_ref_m, Bounds::Between(0, kMaxSigmaM));
   p.sigma_ref_amplitude =
-      n.Double("sigma_ref_amplitude", p.sigma_ref_amplitude, Bounds::Positive());
-  p.dropout_amplitude = n.Double("dropout_amplitude", p.dropout_amplitude, Bounds::Positive());
-  p.dropout_softness = n.Double("dropout_softness", p.dropout_softness, Bounds::Positive());
-  p.flying_threshold_m = n.Double("flying_threshold_m", p.flying_threshold_m, Bounds::Positive());
+      n.Double("sigma_ref_amplitude", p.sigma_ref_amplitude, {0, kMaxAmplitude, true});
+  p.dropout_amplitude =
+      n.Double("dropout_amplitude", p.dropout_amplitude, {0, kMaxAmplitude, true});
+  p.dropout_softness = n.Double("dropout_softness", p.dropout_softness, {0, kMaxAmplitude, true});
+  p.flying_threshold_m =
+      n.Double("flying_threshold_m", p.flying_threshold_m, {0, kMaxRangeM, true});
   p.flying_probability =
       n.Double("flying_probability", p.flying_probability, Bounds::Between(0, 1));
   p.confidence_amplitude =
-      n.Double("confidence_amplitude", p.confidence_amplitude, Bounds::Positive());
+      n.Double("confidence_amplitude", p.confidence_amplitude, {0, kMaxAmplitude, true});
   p.illumination_falloff =
-      n.Double("illumination_falloff", p.illumination_falloff, Bounds::NonNegative());
+      n.Double("illumination_falloff", p.illumination_falloff, Bounds::Between(0, kMaxFalloff));
   return p;
 }
 
@@ -130,12 +145,14 @@ SensorProfile ReadProfile(const YamlNode& root, SensorProfile profile) {
   profile.name = root.String("name", root.File().stem().string());
   if (const auto n = root.Optional("intrinsics"))
     profile.intrinsics = ReadIntrinsics(*n, profile.intrinsics);
-  profile.min_range_m = root.Double("min_range_m", profile.min_range_m, Bounds::NonNegative());
+  profile.min_range_m =
+      root.Double("min_range_m", profile.min_range_m, Bounds::Between(0, kMaxRangeM));
   // the far limit must lie beyond the near one
-  profile.max_range_m = root.Double("max_range_m", profile.max_range_m, Bounds::Positive());
+  profile.max_range_m = root.Double("max_range_m", profile.max_range_m, {0, kMaxRangeM, true});
   if (profile.max_range_m <= profile.min_range_m)
     root.Required("max_range_m").Fail("must be larger than min_range_m");
-  profile.hough_k = root.Double("hough_k", profile.hough_k);
+  profile.hough_k =
+      root.Double("hough_k", profile.hough_k, Bounds::Between(-kMaxHoughK, kMaxHoughK));
   profile.hough_d_deg = root.Double("hough_d_deg", profile.hough_d_deg, Bounds::Between(0, 180));
   if (const auto n = root.Optional("noise")) profile.noise = ReadNoise(*n, profile.noise);
   if (const auto n = root.Optional("motion")) profile.motion = ReadMotion(*n, profile.motion);

@@ -3,11 +3,13 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
 #include "scenes/input_limits.h"
@@ -43,11 +45,29 @@ std::string FieldMessage(const std::filesystem::path& file, std::string_view fie
   return Printable(file.string(), 256) + ": " + Printable(field, 128) + ": " + Printable(what, 512);
 }
 
+std::string NotARegularFile(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    // the system's reason in lower case ("too many levels of symbolic links")
+    if (errno == ENOENT || errno == ENOTDIR) return "no such file";
+    std::string why = std::strerror(errno);
+    if (!why.empty()) why[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(why[0])));
+    return why;
+  }
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISDIR(st.st_mode)) return "a folder";
+  if (S_ISCHR(st.st_mode)) return "a character device";
+  if (S_ISBLK(st.st_mode)) return "a block device";
+  if (S_ISFIFO(st.st_mode)) return "a FIFO";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  return "not a regular file";
+}
+
 std::string ReadBoundedFile(const std::filesystem::path& path, std::uintmax_t max_bytes) {
   const std::string name = Printable(path.string(), 256);
   // a regular file of a known size: never a device, a FIFO or a folder (they may never end)
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw InputError(name + ": no such file");
+  if (::stat(path.c_str(), &st) != 0) throw InputError(name + ": " + NotARegularFile(path));
   if (!S_ISREG(st.st_mode)) throw InputError(name + ": not a regular file");
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
     throw InputError(name + ": " + std::to_string(st.st_size) + " bytes, more than the limit of " +

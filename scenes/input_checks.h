@@ -24,6 +24,11 @@ class InputError : public std::runtime_error {
 std::string FieldMessage(const std::filesystem::path& file, std::string_view field,
                          std::string_view what);
 
+// What `path` is when it is not a regular file ("a folder", "a character device", "a FIFO", ...,
+// "no such file", or the system's reason it cannot be looked up: "too many levels of symbolic
+// links"); "" for a regular file.
+std::string NotARegularFile(const std::filesystem::path& path);
+
 // The whole of a regular file of at most `max_bytes`; a device, a FIFO, a folder or a larger file
 // is refused before it is read. Throws InputError "FILE: what is wrong".
 std::string ReadBoundedFile(const std::filesystem::path& path, std::uintmax_t max_bytes);
@@ -31,6 +36,10 @@ std::string ReadBoundedFile(const std::filesystem::path& path, std::uintmax_t ma
 // Text as it may be echoed in a message: control bytes and invalid UTF-8 become \xNN, and text
 // longer than `max_chars` is cut with "...".
 std::string Printable(std::string_view text, std::size_t max_chars = 64);
+
+// A name or path from the input as a message or a progress line quotes it (a scene, a folder, a
+// recording, a file): Printable, up to 256 characters.
+inline std::string Shown(std::string_view text) { return Printable(text, 256); }
 
 // A number in a message: %g, never 309 digits.
 std::string ShortNumber(double v);

@@ -1,6 +1,8 @@
 #include "sim/cli.h"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -19,6 +21,17 @@ std::string OneLine(std::string text) {
   std::replace(text.begin(), text.end(), '\n', ' ');
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return scenes::Printable(text, 600);
+}
+
+// "Too many levels of symbolic links" -> "too many ...", as the other messages read.
+std::string LowerFirst(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+// The what() of std::stoi, stoull, stod, ...: the function's name alone.
+bool IsLibraryConversion(const std::string& what) {
+  return what.size() <= 6 && what.rfind("sto", 0) == 0;
 }
 
 }  // namespace
@@ -56,9 +69,19 @@ int RunCli(int argc, char** argv) {
   } catch (const nlohmann::json::exception&) {
     std::cerr << "vwc: a JSON input has a value of the wrong type or lacks a field\n";
     return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // the path and the system's reason, not the library's "filesystem error: status: ..."
+    std::cerr << "vwc: " << OneLine(e.path1().string() + ": " + LowerFirst(e.code().message()))
+              << "\n";
+    return 1;
   } catch (const std::exception& e) {
-    // one clear message; the scene and input errors already name the file, line and field
-    std::cerr << "vwc: " << OneLine(e.what()) << "\n";
+    // one clear message; the scene and input errors already name the file, line and field (a
+    // bare "stoull" or "stod" of the standard library says nothing: a number did not convert)
+    const std::string what = e.what();
+    std::cerr << "vwc: "
+              << (IsLibraryConversion(what) ? "an input's number is not a number or out of range"
+                                            : OneLine(what))
+              << "\n";
     return 1;
   }
   return 1;

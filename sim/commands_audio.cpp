@@ -15,6 +15,7 @@
 #include "core/runtime.h"
 #include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
+#include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
 #include "sim/atomic_output.h"
 #include "sim/audio_render.h"
@@ -125,7 +126,8 @@ void PrintSummary(const AudioOptions& o, const AudioRun& r) {
     return;
   }
   std::printf("vwc audio: %s, %.1f s, %zu sound events, %zu vibration changes -> %s\n",
-              r.source.c_str(), r.duration_s, r.sound_events, r.vibration_changes, o.out.c_str());
+              scenes::Shown(r.source).c_str(), r.duration_s, r.sound_events, r.vibration_changes,
+              scenes::Shown(o.out).c_str());
   std::printf(
       "  %d Hz %s, %s; rendered in %.3f s (frames + pipeline %.3f s, audio + files %.3f s): "
       "%.0fx real time\n",

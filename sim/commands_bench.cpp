@@ -7,6 +7,7 @@
 #include "core/pipeline.h"
 #include "eval/bench.h"
 #include "eval/report.h"
+#include "scenes/input_checks.h"
 #include "sim/cli.h"
 #include "sim/frame_source.h"
 
@@ -33,7 +34,7 @@ void Measure(const core::SensorFrame& frame, const core::PipelineParams& params,
 void PrintTable(const nlohmann::json& j) {
   const auto& ms = j["ms"];
   std::printf("vwc bench: %s, %d frames, %.0f points per frame (median ms per frame)\n",
-              j["scene"].get<std::string>().c_str(), j["frames"].get<int>(),
+              scenes::Shown(j["scene"].get<std::string>()).c_str(), j["frames"].get<int>(),
               j["points_mean"].get<double>());
   std::printf("%-26s %12s %16s\n", "stage", "this machine", "phone (Tab. 5.1)");
   for (const eval::PhoneFigure& f : eval::PhoneFigures())
@@ -58,8 +59,8 @@ int Run(const BenchOptions& o) {
     frames.push_back(source->Frame(i).frame);
     points += frames.back().points.size();
   }
-  std::fprintf(stderr, "bench %s: %zu frames rendered, timing %d runs each\n", o.scene.c_str(),
-               frames.size(), o.repeat);
+  std::fprintf(stderr, "bench %s: %zu frames rendered, timing %d runs each\n",
+               scenes::Shown(o.scene).c_str(), frames.size(), o.repeat);
   // every stage of every frame, `repeat` times, side by side with the peer
   eval::StageSamples s;
   for (int r = 0; r < o.repeat; ++r) {

@@ -129,7 +129,8 @@ void WriteReportDir(const fs::path& dir, const eval::Report& report,
 void PrintSummary(const eval::Report& r, const fs::path& dir) {
   const std::vector<eval::Counts> pooled = eval::SummaryCounts(r);
   std::printf("vwc eval: %zu scene(s), %.1f s, peak RSS %.0f MB, %d job(s) -> %s\n",
-              r.scenes.size(), r.run.wall_s, r.run.peak_rss_mb, r.run.jobs, dir.c_str());
+              r.scenes.size(), r.run.wall_s, r.run.peak_rss_mb, r.run.jobs,
+              scenes::Shown(dir.string()).c_str());
   std::printf("%-11s %9s %9s %9s %9s %9s %8s %7s %7s %8s\n", "method", "floor_iou", "precision",
               "recall", "obst_rec", "obst_2m", "cph_err", "missed", "false", "ms/frame");
   auto num = [](const std::optional<double>& x) { return x ? *x : std::nan(""); };
@@ -183,7 +184,7 @@ void PrintReal(const eval::Report& r) {
     return x ? *x : std::nan("");
   };
   for (const eval::RealResult& x : r.real) {
-    std::printf("%-14s", x.recording.c_str());
+    std::printf("%-14s", scenes::Shown(x.recording).c_str());
     for (const eval::RealScore& s : x.methods) std::printf(" %11.4f", iou(s));
     std::printf(" %11.4f\n", iou(x.peer));
   }
@@ -202,18 +203,19 @@ void RunReal(const eval::RealManifest& manifest, eval::EvalOutput& out) {
     out.report.real.push_back(std::move(scored.result));
     for (eval::RealPicture& p : scored.pictures)
       out.pictures.push_back({std::move(p.path), std::move(p.png)});
-    std::fprintf(stderr, "eval: real %s done\n", recording.name.c_str());
+    std::fprintf(stderr, "eval: real %s done\n", scenes::Shown(recording.name).c_str());
   }
 }
 
 void PrintThesis(const eval::Report& r) {
   std::printf("\n§5.1 claims (pooled floor IoU combined / vdisparity / ransac):\n");
   for (const eval::Claim& c : eval::ThesisClaims(r))
-    std::printf("  %-15s %-46s %-14s %s\n", c.scene.c_str(), c.claim.c_str(),
+    std::printf("  %-15s %-46s %-14s %s\n", scenes::Shown(c.scene).c_str(), c.claim.c_str(),
                 eval::VerdictText(c.verdict), c.measured.c_str());
   std::printf("\nTables 5.1/5.2 (median ms per frame, combined; phone in the last column):\n");
   std::printf("  %-26s", "stage");
-  for (const eval::SceneReport& s : r.scenes) std::printf(" %14.14s", s.scene.c_str());
+  for (const eval::SceneReport& s : r.scenes)
+    std::printf(" %14.14s", scenes::Shown(s.scene).c_str());
   std::printf(" %12s\n", "phone");
   const nlohmann::ordered_json stages = eval::ToJson(r)["run"]["stages"];
   for (const eval::PhoneFigure& f : eval::PhoneFigures()) {
@@ -272,7 +274,7 @@ int RunEval(const EvalCliOptions& o) {
   if (o.thesis) PrintThesis(out.report);
   if (!o.write_baseline.empty()) {
     WriteFileAtomic(o.write_baseline, eval::ToJson(eval::BaselineOf(out.report)).dump(2) + "\n");
-    std::fprintf(stderr, "eval: baseline written to %s\n", o.write_baseline.c_str());
+    std::fprintf(stderr, "eval: baseline written to %s\n", scenes::Shown(o.write_baseline).c_str());
   }
   return baseline ? CheckBaseline(out.report, *baseline) : 0;
 }
@@ -314,12 +316,13 @@ int RunCompare(const std::string& a, const std::string& b) {
   const nlohmann::ordered_json y = eval::WithoutTiming(eval::ReadJsonFile(b));
   if (x == y) {
     std::printf("vwc report compare: %s and %s are identical apart from the recorded times\n",
-                a.c_str(), b.c_str());
+                scenes::Shown(a).c_str(), scenes::Shown(b).c_str());
     return 0;
   }
   const nlohmann::ordered_json patch = nlohmann::ordered_json::diff(x, y);
   std::fprintf(stderr, "vwc report compare: %s and %s differ (%zu field(s)), first at %s\n",
-               a.c_str(), b.c_str(), patch.size(), patch[0]["path"].get<std::string>().c_str());
+               scenes::Shown(a).c_str(), scenes::Shown(b).c_str(), patch.size(),
+               scenes::Shown(patch[0]["path"].get<std::string>()).c_str());
   return 1;
 }
 
@@ -346,13 +349,14 @@ int RunCalibrate(const CalibrateCliOptions& o) {
   if (o.json)
     std::cout << r.ToJson(o.samples).dump() << std::endl;
   else
-    std::printf("vwc calibrate %s: %s\n", o.scene.c_str(), r.BriefReport().c_str());
+    std::printf("vwc calibrate %s: %s\n", scenes::Shown(o.scene).c_str(), r.BriefReport().c_str());
   // where the profile takes them
   if (!o.no_write) {
     const std::string text = eval::WithHoughCalibration(
         scenes::ReadBoundedFile(o.profile_file, scenes::kMaxTextFileBytes), r.fit.k, r.fit.d_deg);
     WriteFileAtomic(o.profile_file, text);
-    std::fprintf(stderr, "calibrate: hough_k, hough_d_deg written to %s\n", o.profile_file.c_str());
+    std::fprintf(stderr, "calibrate: hough_k, hough_d_deg written to %s\n",
+                 scenes::Shown(o.profile_file).c_str());
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/simulator.h"
+#include "scenes/input_checks.h"
 #include "scenes/scene_file.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
@@ -46,7 +47,8 @@ void RenderToDir(const RenderOptions& o, const scenes::Scene& scene, const fs::p
   for (int i = 0; i < n; ++i) {
     writer.Add(sim.Frame(i));
     if ((i + 1) % 25 == 0 || i + 1 == n)
-      std::fprintf(stderr, "render %s: %d/%d frames\n", scene.name.c_str(), i + 1, n);
+      std::fprintf(stderr, "render %s: %d/%d frames\n", scenes::Shown(scene.name).c_str(), i + 1,
+                   n);
   }
   writer.Finish();
 }

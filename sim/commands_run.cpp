@@ -8,6 +8,7 @@
 #include "core/runtime.h"
 #include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
+#include "scenes/input_checks.h"
 #include "sim/atomic_output.h"
 #include "sim/cli.h"
 #include "sim/frame_io.h"
@@ -160,7 +161,8 @@ int Run(const RunOptions& o) {
                        {"obstacle_points", j["obstacle_points"]},
                        {"vibration", tactile.IsOn()}});
     if ((i + 1) % 25 == 0 || i + 1 == n)
-      std::fprintf(stderr, "run %s: %d/%d frames\n", source->Name().c_str(), i + 1, n);
+      std::fprintf(stderr, "run %s: %d/%d frames\n", scenes::Shown(source->Name()).c_str(), i + 1,
+                   n);
   }
   // the warning cycles still under way after the last frame (5 FPS: 0.2 s, §3.1)
   runtime.AdvanceTo(end_s);

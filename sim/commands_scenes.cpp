@@ -3,6 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "scenes/input_checks.h"
 #include "scenes/scene_file.h"
 #include "sim/cli.h"
 
@@ -21,7 +22,9 @@ Command AddScenesCommand(CLI::App& app) {
       std::cout << list.dump(2) << "\n";
       return 0;
     }
-    for (const auto& e : entries) std::printf("%-16s %s\n", e.name.c_str(), e.description.c_str());
+    for (const auto& e : entries)
+      std::printf("%-16s %s\n", scenes::Shown(e.name).c_str(),
+                  scenes::Printable(e.description, 1024).c_str());
     return 0;
   }};
 }

@@ -2,10 +2,13 @@
 // runs here (sim/window/engine.h); the window is the module vwc_window (GLFW, OpenGL 3.3, Dear
 // ImGui), opened on first use, so that no other command loads an X, GLFW or GL library.
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include "core/ground_detection.h"
+#include "scenes/input_checks.h"
+#include "scenes/input_limits.h"
 #include "scenes/module.h"
+#include "scenes/scene_file.h"
 #include "sim/cli.h"
 #include "sim/pcd_reader.h"
 #include "sim/prefault.h"
@@ -14,6 +17,9 @@
 namespace vwc::sim {
 
 namespace {
+
+// A headless run's simulated time at most (README "Limits and errors"): the live scene's length.
+constexpr double kMaxSimSeconds = 3600;  // s, 18 000 device frames
 
 struct SimOptions {
   std::string scene = "office_clutter";
@@ -36,16 +42,39 @@ std::pair<int, int> ParseSize(const std::string& text) {
   char x = 0;
   std::istringstream in(text);
   if (!(in >> w >> x >> h) || x != 'x' || !in.eof() || w < 320 || h < 240 || w > 8192 || h > 8192)
-    throw InputError("--size: expected WxH between 320x240 and 8192x8192, got '" + text + "'");
+    throw InputError("--size: expected WxH between 320x240 and 8192x8192, got '" +
+                     scenes::Printable(text) + "'");
   return {w, h};
 }
 
-std::string ReadText(const std::string& path, const char* option) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(std::string(option) + ": cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// What a script is checked against: the device's fields with the ranges the engine applies, its
+// methods and timing profiles, and the scenes `open` can read.
+window::ScriptRules ScriptRulesOfDevice() {
+  window::ScriptRules rules;
+  std::vector<window::ParamValue> table = window::ParamTable(core::PipelineParams{}, {});
+  for (const window::ParamValue& p :
+       window::SensorParamTable(renderer::SensorProfile{}, renderer::SensorProfile{}))
+    table.push_back(p);
+  for (const window::ParamValue& p : table)
+    rules.fields.push_back({p.name, p.min, p.max, p.integer});
+  rules.methods = {"combined", "vdisparity", "ransac", "adaptive"};
+  rules.timings = core::TimingProfileNames();
+  rules.scene_problem = [](const std::string& scene) -> std::string {
+    try {
+      scenes::LoadScene(scene);
+      return "";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  };
+  return rules;
+}
+
+// The --script file read as any text input (a regular file of bounded size) and every line
+// checked; throws InputError "FILE:LINE: FIELD: what is wrong".
+std::vector<window::ScriptEvent> ReadScript(const std::string& path) {
+  const std::string text = scenes::ReadBoundedFile(path, scenes::kMaxTextFileBytes);
+  return window::ParseScript(text, path, ScriptRulesOfDevice());
 }
 
 // Where the layout and the edited parameters are kept between runs: $XDG_CONFIG_HOME/vwc or
@@ -67,9 +96,8 @@ int Run(const SimOptions& o) {
   w.bench = o.bench;
   w.screenshot = o.screenshot;
   w.state_json = o.state;
-  if (o.seconds < 0) throw InputError("--seconds: must be positive");
   w.seconds = o.seconds > 0 ? o.seconds : (o.bench ? 10 : 4);
-  if (!o.script.empty()) w.script_text = ReadText(o.script, "--script"), w.script_name = o.script;
+  if (!o.script.empty()) w.script = ReadScript(o.script), w.script_name = o.script;
   w.ini_path = ConfigPath("sim_layout.ini");
   // the parameters are kept by the window, and by a headless run only when asked (the same
   // script must give the same frames whatever was edited before)
@@ -91,7 +119,8 @@ int Run(const SimOptions& o) {
       scenes::ModuleFunction<decltype(&window::vwc_window_run)>("vwc_window", "vwc_window_run");
   std::string error;
   const int status = run(&w, &engine, &error);
-  if (status != 0) std::fprintf(stderr, "vwc sim: %s\n", error.c_str());
+  // the window's failure as any other: one printable line (cli.cpp)
+  if (status != 0) throw std::runtime_error(error);
   return status;
 }
 
@@ -113,7 +142,8 @@ Command AddSimCommand(CLI::App& app) {
                   "Headless: also write what the window showed as JSON (panel rectangles, pose, "
                   "per-frame labels)");
   cmd->add_option("--seconds", o->seconds,
-                  "Headless: simulated seconds (default 4; 10 with --bench)");
+                  "Headless: simulated seconds (default 4; 10 with --bench; at most 3600)")
+      ->check(PositiveUpTo(kMaxSimSeconds));
   cmd->add_option("--size", o->size, "Window size WxH (default 1600x900)");
   cmd->add_option("--script", o->script,
                   "Scripted input: lines 'TIME_S COMMAND ARGS' (keys, mouse, settings; README)");
@@ -126,7 +156,7 @@ Command AddSimCommand(CLI::App& app) {
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--timing", o->timing, "The device's stage times: phab2pro, desktop or zero")
       ->check(CLI::IsMember(core::TimingProfileNames()));
-  cmd->add_option("--seed", o->seed, "Seed of the sensor noise");
+  cmd->add_option("--seed", o->seed, "Seed of the sensor noise")->check(SeedValue());
   cmd->add_flag("--no-noise", o->no_noise, "Clean depth (range limits and holes still apply)");
   cmd->add_flag("--no-audio", o->no_audio, "No live radar sound");
   cmd->add_flag("--keep-params", o->keep_params,

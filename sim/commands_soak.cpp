@@ -15,6 +15,7 @@
 
 #include "core/runtime.h"
 #include "core/warnings.h"
+#include "scenes/input_checks.h"
 #include "sim/atomic_output.h"
 #include "sim/audio_sink.h"
 #include "sim/cli.h"
@@ -136,7 +137,7 @@ int Run(const SoakOptions& o) {
   std::printf(
       "vwc soak: %s, %d frames (%.0f s simulated) in %.0f s, RSS %.1f -> %.1f MB over %zu "
       "samples\n",
-      o.scene.c_str(), done, done * frame_period_s,
+      scenes::Shown(o.scene).c_str(), done, done * frame_period_s,
       std::chrono::duration<double>(Clock::now() - start).count(), samples.front().rss_mb,
       samples.back().rss_mb, samples.size());
   return 0;

@@ -117,7 +117,7 @@ void WriteChoice(const eval::TuneResult& result, const eval::TuneOptions& o, con
   WriteFileAtomic(record, json);
   WriteFileAtomic(out, yaml);
   std::printf("vwc tune: trial %d chosen -> %s (search: %s)\n", result.trials[result.best].trial,
-              out.c_str(), record.c_str());
+              scenes::Shown(out.string()).c_str(), scenes::Shown(record.string()).c_str());
   PrintHeldOut(result);
 }
 
@@ -139,13 +139,27 @@ nlohmann::ordered_json SearchJson(const TuneCliOptions& c) {
           {"params_text", c.base_params_text}};
 }
 
+// A seed range of a part's record, checked as its option is, the message naming the part's file
+// and field (not the option).
+std::string SeedRangeOf(const eval::OrderedJsonIn& v, const std::string& option) {
+  const std::string text = v.String();
+  try {
+    ParseSeedRange(option, text);
+  } catch (const std::exception& e) {
+    const std::string what = e.what();  // "--train-seeds: what is wrong"
+    const std::size_t colon = what.find(": ");
+    v.Fail(colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+  return text;
+}
+
 // The command line back from a part's record (the same checks as the options').
 TuneCliOptions SearchOf(const eval::OrderedJsonIn& in) {
   TuneCliOptions c;
   const eval::OrderedJsonIn scenes = in.At("scenes");
   for (std::size_t i = 0; i < scenes.Size(); ++i) c.scenes.push_back(scenes.At(i).String());
-  c.train_seeds = in.At("train_seeds").String();
-  c.test_seeds = in.At("test_seeds").String();
+  c.train_seeds = SeedRangeOf(in.At("train_seeds"), "--train-seeds");
+  c.test_seeds = SeedRangeOf(in.At("test_seeds"), "--test-seeds");
   c.budget = static_cast<int>(in.At("budget").Integer(1, kMaxBudget));
   c.search_seed = in.At("search_seed").Unsigned();
   c.frames = static_cast<int>(in.At("frames").Integer(0, kMaxCount));
@@ -185,7 +199,7 @@ int RunPart(const TuneCliOptions& c) {
   WriteFile(staged.Path() / kPartFile, part.dump(1) + "\n");
   staged.Commit();
   std::printf("vwc tune: trials %d-%d of %d -> %s\n", static_cast<int>(first), last, o.budget,
-              (fs::path(c.out) / kPartFile).c_str());
+              scenes::Shown((fs::path(c.out) / kPartFile).string()).c_str());
   return 0;
 }
 

@@ -18,6 +18,7 @@
 #include "eval/true_polar_histogram.h"
 #include "renderer/sensor_profile.h"
 #include "renderer/simulator.h"
+#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 #include "sim/atomic_output.h"
 #include "sim/audio_sink.h"
@@ -175,12 +176,16 @@ const std::vector<Field>& Fields() {
 // range and Eq. 3.1 line, the ToF noise, the motion over the exposure and the pose errors.
 const std::vector<SensorField>& SensorFields() {
   static const std::vector<SensorField> fields = {
-      VWC_SENSOR_FIELD(intrinsics.width_px, 1, 4096, "px, native image width (§4.4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.height_px, 1, 4096, "px, native image height (§4.4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.width_px, 1, scenes::kMaxImageSidePx,
+                       "px, native image width (§4.4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.height_px, 1, scenes::kMaxImageSidePx,
+                       "px, native image height (§4.4.1)"),
       VWC_SENSOR_FIELD(intrinsics.fx_px, 1, 4000, "px, focal length x (Eq. 4.1)"),
       VWC_SENSOR_FIELD(intrinsics.fy_px, 1, 4000, "px, focal length y (Eq. 4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.cx_px, 0, 4096, "px, principal point x (Eq. 4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.cy_px, 0, 4096, "px, principal point y (Eq. 4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.cx_px, 0, scenes::kMaxImageSidePx,
+                       "px, principal point x (Eq. 4.1)"),
+      VWC_SENSOR_FIELD(intrinsics.cy_px, 0, scenes::kMaxImageSidePx,
+                       "px, principal point y (Eq. 4.1)"),
       VWC_SENSOR_FIELD(intrinsics.k1, -10, 10, "radial distortion (Eq. 4.3)"),
       VWC_SENSOR_FIELD(intrinsics.k2, -10, 10, "radial distortion (Eq. 4.3)"),
       VWC_SENSOR_FIELD(intrinsics.k3, -10, 10, "radial distortion (Eq. 4.3)"),

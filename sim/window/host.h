@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/window/script.h"
 #include "sim/window/snapshot.h"
 
 namespace vwc::sim::window {
@@ -77,8 +78,8 @@ struct WindowOptions {
   std::string state_json;   // write what the window showed (panel rectangles, pose, frames)
   double seconds = 4;       // how long the headless run simulates
   bool bench = false;       // print the UI frame times as one JSON line
-  std::string script_text;  // the --script file's text
-  std::string script_name;  // its name, for messages
+  std::vector<ScriptEvent> script;  // the --script file's events, checked (script.h)
+  std::string script_name;          // its name, for messages
   std::string ini_path;     // the layout file (interactive runs)
   std::string params_path;  // the edited parameter values kept between runs; "": not kept
 };

@@ -56,10 +56,12 @@ void Orbit(UiState& ui, float dx_px, float dy_px) {
   ui.orbit_pitch_deg = std::clamp(ui.orbit_pitch_deg + dy_px * kDragDegPerPx, 5.0f, 89.0f);
 }
 
-// One script event: keys into the held set, everything else to the host or the UI state.
-void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
+// One script event: keys into the held set, everything else to the host or the UI state. Its
+// numbers were checked when the script was read (ParseScript). Returns "" or why it failed.
+std::string Apply(const ScriptEvent& e, UiState& ui, Host& host) {
   const std::vector<std::string>& a = e.args;
   const std::string& c = e.command;
+  auto number = [](const std::string& text) { return std::strtod(text.c_str(), nullptr); };
   if (c == "key") {
     if (a[1] == "down")
       ui.keys_held.insert(a[0]);
@@ -68,10 +70,9 @@ void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
   } else if (c == "walk") {
     host.SetWalking(a[0] == "on");
   } else if (c == "height") {
-    host.SetWalkHeight(std::stod(a[0]));
+    host.SetWalkHeight(number(a[0]));
   } else if (c == "set") {
-    if (!host.SetParam(a[0], std::stod(a[1])))
-      ui.notice = "script line " + std::to_string(e.line) + ": unknown field " + a[0];
+    if (!host.SetParam(a[0], number(a[1]))) return "unknown field " + a[0];
   } else if (c == "method") {
     host.SetMethod(a[0]);
   } else if (c == "window") {
@@ -79,7 +80,7 @@ void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
   } else if (c == "timing") {
     host.SetTiming(a[0]);
   } else if (c == "seed") {
-    host.SetSeed(std::stoull(a[0]));
+    host.SetSeed(std::strtoull(a[0].c_str(), nullptr, 10));
   } else if (c == "noise") {
     host.SetNoise(a[0] == "on");
   } else if (c == "play") {
@@ -89,7 +90,7 @@ void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
   } else if (c == "step") {
     host.StepFrame();
   } else if (c == "speed") {
-    host.SetSpeed(std::stod(a[0]));
+    host.SetSpeed(number(a[0]));
   } else if (c == "restart") {
     host.Restart();
   } else if (c == "view") {
@@ -97,14 +98,15 @@ void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
       if (a[0] == kDeviceViewModeNames[m]) ui.view_mode = static_cast<DeviceViewMode>(m);
   } else if (c == "mouse") {
     if (a[0] == "drag")
-      Orbit(ui, std::stof(a[1]), std::stof(a[2]));
+      Orbit(ui, static_cast<float>(number(a[1])), static_cast<float>(number(a[2])));
     else
-      ui.distance_m *= std::pow(kZoomPerStep, std::stof(a[1]));
+      ui.distance_m *= std::pow(kZoomPerStep, static_cast<float>(number(a[1])));
   } else if (c == "follow") {
     ui.follow = a[0] == "on";
   } else if (c == "record") {
     const std::string error = host.RecordWalk(a[0]);
     ui.notice = error.empty() ? "walk recorded: " + a[0] : error;
+    return error;
   } else if (c == "open") {
     host.OpenScene(a[0]);
   } else if (c == "help") {
@@ -117,6 +119,19 @@ void Apply(const ScriptEvent& e, UiState& ui, Host& host) {
   } else if (c == "reset") {
     host.ResetParams();
   }
+  return "";
+}
+
+// The event applied; a failure is shown on screen, and ends a headless run with
+// "SCRIPT:LINE: COMMAND: why" in `error` (false).
+bool ApplyScripted(const ScriptEvent& e, const WindowOptions& o, UiState& ui, Host& host,
+                   std::string& error) {
+  const std::string why = Apply(e, ui, host);
+  if (why.empty()) return true;
+  ui.notice = "script line " + std::to_string(e.line) + ": " + why;
+  if (!o.headless) return true;
+  error = o.script_name + ":" + std::to_string(e.line) + ": " + e.command + ": " + why;
+  return false;
 }
 
 // --- the keyboard of the interactive window ---------------------------------------------------
@@ -444,9 +459,7 @@ int SoundingBurst(const Snapshot& s, const UiState& ui) {
 }
 
 int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
-  const std::vector<ScriptEvent> script = o.script_text.empty()
-                                              ? std::vector<ScriptEvent>{}
-                                              : ParseScript(o.script_text, o.script_name);
+  const std::vector<ScriptEvent>& script = o.script;
   // 1. the window and its OpenGL 3.3 core context
   Window w;
   if (!glfwInit()) {
@@ -537,7 +550,7 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
     // the script's events due by now (simulated time headless, the wall clock otherwise)
     const double now_s = steps > 0 ? ui_frame * kPeriodS : wall_s;
     while (next_event < script.size() && script[next_event].time_s <= now_s + 1e-9)
-      Apply(script[next_event++], ui, host);
+      if (!ApplyScripted(script[next_event++], o, ui, host, error)) return 1;
     if (interactive)
       glfwWaitEventsTimeout(1.0 / 60);  // up to 60 UI frames/s, at once on input
     else

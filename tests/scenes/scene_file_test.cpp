@@ -441,7 +441,8 @@ TEST(LoadSensorProfile, BadFilesGiveOneLocatedMessage) {
     FAIL() << "a negative focal length must be rejected";
   } catch (const SceneError& e) {
     EXPECT_EQ(std::string(e.what()),
-              file.string() + ":3:10: intrinsics.fx_px: must be > 0, got -5");
+              // fx_px: 1 to 100 000 px (renderer/sensor_profile.cpp)
+              file.string() + ":3:10: intrinsics.fx_px: must be between 1 and 100000, got -5");
   }
   std::filesystem::remove(file);
   EXPECT_THROW(renderer::LoadSensorProfile("no_such_profile"), SceneError);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -193,7 +194,7 @@ TEST(SimWindow, BadScriptLineIsNamed) {
   const Result r = RunVwc("sim empty_room --screenshot " + (dir / "x.png").string() + " --script " +
                           (dir / "bad.txt").string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("bad.txt:2: unknown command jump"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.txt:2: jump: unknown command"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "x.png"));  // no half-written output
 }
 
@@ -276,12 +277,46 @@ std::string Output(const std::string& command) {
 TEST(SimWindow, BadSceneFileLeavesTheSceneAndSaysWhy) {
   const fs::path dir = TempDir("sim_bad_scene");
   std::ofstream(dir / "broken.yaml") << "name: broken\nduration_s: -1\n";
-  const json state =
-      Sim(dir, "empty_room --seconds 1", "0.4 open " + (dir / "broken.yaml").string() + "\n");
-  // the message names the file; the running scene goes on (5 frames in 1 s at 5 FPS)
-  EXPECT_NE(state["message"].get<std::string>().find("broken.yaml"), std::string::npos)
-      << state["message"];
-  EXPECT_EQ(state["timeline"].size(), 5u);
+  // the window (the engine behind it): the message names the file, the running scene goes on
+  {
+    window::EngineOptions o;
+    o.scene = "empty_room";
+    o.manual = true;
+    o.audio = false;
+    window::Engine engine(o);
+    engine.AdvanceFrames(1);
+    engine.OpenScene((dir / "broken.yaml").string());
+    engine.AdvanceFrames(4);
+    const std::shared_ptr<const window::Snapshot> s = engine.Latest();
+    EXPECT_NE(s->status.message.find("broken.yaml"), std::string::npos) << s->status.message;
+    ASSERT_TRUE(s->scene);
+    EXPECT_EQ(s->scene->name, "empty_room");
+    EXPECT_EQ(s->status.frames, 5);  // one frame, then four more of the same scene
+  }
+  // a headless script's `open` of it: refused before the run, exit 1, no picture
+  std::ofstream(dir / "script.txt") << "0.4 open " << (dir / "broken.yaml").string() << "\n";
+  const Result r = RunVwc("sim empty_room --seconds 1 --screenshot " + (dir / "x.png").string() +
+                          " --script " + (dir / "script.txt").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.output.rfind("vwc: " + (dir / "script.txt").string() + ":1: open: ", 0), 0u)
+      << r.output;
+  EXPECT_NE(r.output.find("broken.yaml"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST(SimWindow, FailedRecordEndsAHeadlessRunWithAnError) {
+  // a `record` that cannot write was only shown on screen, exit 0
+  const fs::path dir = TempDir("sim_bad_record");
+  const fs::path walk = dir / "missing" / "walk.yaml";
+  std::ofstream(dir / "script.txt") << "0 walk on\n0.4 record " << walk.string() << "\n";
+  const Result r = RunVwc("sim empty_room --seconds 1 --screenshot " + (dir / "x.png").string() +
+                          " --script " + (dir / "script.txt").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.output.rfind("vwc: " + (dir / "script.txt").string() + ":2: record: ", 0), 0u)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;  // one line
+  EXPECT_FALSE(fs::exists(walk));
+  EXPECT_FALSE(fs::exists(dir / "x.png"));  // the run stopped before its picture
 }
 
 TEST(SimWindowModule, HeadlessVwcLoadsNoWindowLibraries) {
