@@ -45,9 +45,18 @@ std::vector<double> Numbers(const JsonIn& v, std::size_t n) {
 int PositiveInt(const JsonIn& v) {
   if (!v.value.is_number_integer() || v.value.get<std::int64_t>() < 1 ||
       v.value.get<std::int64_t>() > scenes::kMaxImageSidePx)
-    v.Fail("expected a whole number of pixels from 1 to " +
-           std::to_string(scenes::kMaxImageSidePx));
+    v.Fail("expected a positive whole number of pixels (at most " +
+           std::to_string(scenes::kMaxImageSidePx) + ")");
   return v.value.get<int>();
+}
+
+// What is wrong with a recording's file, as NotARegularFile says it: "F does not exist", "F is a
+// folder, not a file", "F: too many levels of symbolic links".
+std::string FileProblem(const fs::path& file, const std::string& what) {
+  const std::string shown = scenes::Shown(file.string());
+  if (what == "no such file") return shown + " does not exist";
+  if (what.rfind("a ", 0) == 0) return shown + " is " + what + ", not a file";
+  return shown + ": " + what;
 }
 
 RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::string& name) {
@@ -59,8 +68,7 @@ RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::st
     file.Fail("expected a path");
   r.file = folder / file.value.get<std::string>();
   if (const std::string what = scenes::NotARegularFile(r.file); !what.empty())
-    file.Fail(scenes::Printable(r.file.string(), 256) +
-              (what.rfind("a ", 0) == 0 ? " is " + what + ", not a file" : ": " + what));
+    file.Fail(FileProblem(r.file, what));
   if (j.Has("description") && j.At("description").value.is_string())
     r.description = j.At("description").value.get<std::string>();
   // the camera: size and pinhole
