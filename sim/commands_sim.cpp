@@ -87,6 +87,14 @@ std::string ConfigPath(const char* file) {
   return "";
 }
 
+// The kept parameters' file, when there is one, must be what the window can read whole: a
+// regular file of bounded size (never a FIFO that blocks or a device without end). Throws
+// InputError "FILE: what is wrong".
+void CheckKeptParamsFile(const std::string& path) {
+  if (scenes::NotARegularFile(path) == "no such file") return;  // none kept yet
+  scenes::ReadBoundedFile(path, scenes::kMaxTextFileBytes);
+}
+
 int Run(const SimOptions& o) {
   // one huge-page heap (sim/prefault.h): --bench median 2.31 -> 2.94 UI frames/s (loaded machine)
   UseHugePageHeap();
@@ -102,6 +110,7 @@ int Run(const SimOptions& o) {
   // the parameters are kept by the window, and by a headless run only when asked (the same
   // script must give the same frames whatever was edited before)
   if (!w.headless || o.keep_params) w.params_path = ConfigPath("sim_params.ini");
+  if (!w.params_path.empty()) CheckKeptParamsFile(w.params_path);
   // the device: the scene is read here (a bad file fails before a window opens); headless
   // screenshots step it frame by frame, the bench and the window run it on the wall clock
   window::EngineOptions e;

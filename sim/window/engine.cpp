@@ -112,6 +112,8 @@ bool SetFieldOf(const std::vector<FieldOf<T>>& fields, T& value, const std::stri
 
 // Every field of the pipeline's parameters but the method and window mode (their own controls)
 // and the CPH's bin counts (the polar plot is drawn for 72 x 256, §3.3.1).
+// Each range lies within the one the params file reader allows (eval/params_file.cpp), so that
+// a value set here (a script's `set` is checked against these) is one a params file may hold.
 const std::vector<Field>& Fields() {
   static const std::vector<Field> fields = {
       VWC_FIELD(ground.vdisparity.focal_baseline_m, 0.05, 1, "m, f*B of Eq. 4.4 (§4.4.1)"),
@@ -138,7 +140,7 @@ const std::vector<Field>& Fields() {
       VWC_FIELD(ground.ransac.min_height_m, 0.3, 2.5, "m, plane at least this below (§3.1)"),
       VWC_FIELD(ground.ransac.max_height_m, 0.3, 2.5, "m, plane at most this below (§3.1)"),
       VWC_FIELD(ground.ransac.height_tolerance_m, 0, 0.05, "m, rounding at the height bounds"),
-      VWC_FIELD(ground.ransac.y_filter_m, -2, 1, "m, candidates above dropped (§4.3.3)"),
+      VWC_FIELD(ground.ransac.y_filter_m, -2, 0, "m, candidates above dropped (§4.3.3)"),
       VWC_FIELD(ground.classify.floor_band_m, 0.005, 0.3, "m, floor band (§3.2.2)"),
       VWC_FIELD(ground.adaptive.min_height_m, 0.1, 2.5, "m, adaptive: lowest floor"),
       VWC_FIELD(ground.adaptive.max_height_m, 0.3, 3, "m, adaptive: highest floor"),
@@ -158,7 +160,7 @@ const std::vector<Field>& Fields() {
       VWC_FIELD(ground.adaptive.min_fit_points, 3, 1000, "adaptive: points for a fit"),
       VWC_FIELD(ground.adaptive.max_coast_frames, 0, 50, "frames, adaptive: coasting"),
       VWC_FIELD(cph.focal_baseline_m, 0.05, 1, "m, f*B of Eq. 3.3"),
-      VWC_FIELD(cph.min_count, 0, 50, "CPH outlier filter (§3.3.1)"),
+      VWC_FIELD(cph.min_count, 1, 50, "CPH outlier filter (§3.3.1)"),
   };
   return fields;
 }
@@ -174,6 +176,8 @@ const std::vector<Field>& Fields() {
 
 // Every field of the sensor profile but its name (renderer/sensor_profile.h): the camera, its
 // range and Eq. 3.1 line, the ToF noise, the motion over the exposure and the pose errors.
+// Each range lies within the profile reader's (renderer/sensor_profile.cpp); the principal point
+// is checked against the image size when it is set (SensorProblem).
 const std::vector<SensorField>& SensorFields() {
   static const std::vector<SensorField> fields = {
       VWC_SENSOR_FIELD(intrinsics.width_px, 1, scenes::kMaxImageSidePx,
@@ -215,7 +219,7 @@ const std::vector<SensorField>& SensorFields() {
       VWC_SENSOR_FIELD(noise.saturation_amplitude, 1, 200, "amplitude that saturates"),
       VWC_SENSOR_FIELD(noise.modulation_frequency_hz, 1e6, 3e8, "Hz, modulation frequency"),
       VWC_SENSOR_FIELD(noise.unambiguous_range_m, 1, 20, "m, where ranges wrap"),
-      VWC_SENSOR_FIELD(noise.dropout_amplitude, 0, 1, "amplitude at which half return"),
+      VWC_SENSOR_FIELD(noise.dropout_amplitude, 0.001, 1, "amplitude at which half return"),
       VWC_SENSOR_FIELD(noise.dropout_softness, 0.01, 5, "width of the dropout logistic"),
       VWC_SENSOR_FIELD(noise.flying_threshold_m, 0.01, 1, "m, depth jump of an edge"),
       VWC_SENSOR_FIELD(noise.flying_probability, 0, 1, "chance of a mixed edge pixel"),

@@ -90,6 +90,17 @@ TEST_F(HostileMessage, SimScriptIsReadAsABoundedRegularFile) {
                 (dir_ / "loop").string() + ": too many levels of symbolic links", Shot());
 }
 
+TEST_F(HostileMessage, SimKeptParametersFileMustBeARegularFile) {
+  // --keep-params read sim_params.ini with a bare stream: a FIFO there blocked for ever
+  fs::create_directories(dir_ / "vwc");
+  const fs::path kept = dir_ / "vwc" / "sim_params.ini";  // beside the layout (README)
+  ASSERT_EQ(::mkfifo(kept.c_str(), 0600), 0);
+  setenv("XDG_CONFIG_HOME", dir_.c_str(), 1);
+  const Result r = Sim("--keep-params");
+  unsetenv("XDG_CONFIG_HOME");
+  ExpectRefused(r, kept.string() + ": not a regular file", Shot());
+}
+
 TEST_F(HostileMessage, SymlinkLoopIsNamedWithoutLibraryText) {
   // std::filesystem's "filesystem error: status: Too many levels of symbolic links [loop]"
   const fs::path loop = dir_ / "loop";
@@ -112,6 +123,10 @@ TEST_F(HostileMessage, SimScriptFieldsAndNumbersAreCheckedBeforeTheRun) {
   // the field's range in the engine's table (sim/window/engine.cpp: fx_px 1 to 4000)
   ExpectRefused(SimScript("0 set sensor.intrinsics.fx_px 0\n"),
                 Line1() + "sensor.intrinsics.fx_px: must be between 1 and 4000, got 0", Shot());
+  // a value the params file reader refuses (y_filter_m at most 0, eval/params_file.cpp) is refused
+  // here too: the engine's range is -2 to 0
+  ExpectRefused(SimScript("0 set ground.ransac.y_filter_m 0.5\n"),
+                Line1() + "ground.ransac.y_filter_m: must be between -2 and 0, got 0.5", Shot());
   // an integer field (RANSAC iterations) takes whole numbers only
   ExpectRefused(SimScript("0 set ground.ransac.max_iterations 2.5\n"),
                 Line1() + "ground.ransac.max_iterations: expected a whole number, got 2.5", Shot());
