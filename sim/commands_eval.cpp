@@ -228,7 +228,10 @@ void PrintThesis(const eval::Report& r) {
 
 int CheckBaseline(const eval::Report& report, const eval::Baseline& baseline) {
   const eval::BaselineComparison c = eval::CompareToBaseline(report, baseline);
-  std::fprintf(stderr, "%s", c.FullReport().c_str());
+  // line by line, the scene and recording names it quotes escaped
+  std::istringstream lines(c.FullReport());
+  for (std::string line; std::getline(lines, line);)
+    std::fprintf(stderr, "%s\n", scenes::Printable(line, 4096).c_str());
   return c.ExitStatus();
 }
 

@@ -12,8 +12,10 @@
 #include <vector>
 
 #include "core/virtual_clock_runtime.h"
+#include "eval/json_file.h"
 #include "eval/real_recordings.h"
 #include "eval/report.h"
+#include "eval/tune.h"
 #include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
@@ -296,6 +298,19 @@ TEST_F(HostileMessage, TuneMergePartsNameTheirFileAndField) {
       << r.output;
   EXPECT_EQ(r.output.find("--train-seeds"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "tuned.yaml"));
+}
+
+TEST_F(HostileMessage, TuneMergeTrialFiguresHaveTheirRanges) {
+  // a trial's floor_iou of -0.5 was accepted: an IoU is a ratio in [0, 1]
+  eval::TrialResult t;
+  t.params = eval::TrialParams(core::PipelineParams{}, 1, 0);  // trial 0 of search seed 1
+  t.train.floor_iou = -0.375;
+  const std::string text = eval::TrialJson(t).dump(1);
+  const fs::path file = WriteFile(dir_ / "trials.json", text);
+  const eval::JsonDocument document = eval::ReadJsonDocument(file);
+  EXPECT_EQ(MessageOf([&] { eval::TrialFromJson(document.In(), core::PipelineParams{}, 1); }),
+            file.string() + ":" + PositionOf(text, "-0.375") +
+                ": train.floor_iou: must be between 0 and 1, got -0.375");
 }
 
 TEST(HostileCsv, CellsAreQuotedAsRfc4180) {
