@@ -209,6 +209,19 @@ struct Parts {
   std::map<int, std::pair<eval::TrialResult, std::string>> trials;
 };
 
+// The search's options of a part's record: a search the options would refuse (the test seeds
+// overlapping the training ones, ...) is reported at the record's "search" field.
+eval::TuneOptions PartOptions(const TuneCliOptions& c, const eval::OrderedJsonIn& search) {
+  try {
+    return OptionsOf(c);
+  } catch (const scenes::InputError&) {
+    throw;  // the base set's own file and field
+  } catch (const std::exception& e) {
+    const std::string what = e.what();  // "vwc tune: what is wrong"
+    search.Fail(what.rfind("vwc tune: ", 0) == 0 ? what.substr(10) : what);
+  }
+}
+
 // Reads every part; all must be of one search, and no trial may come twice.
 Parts ReadParts(const std::vector<std::string>& dirs) {
   Parts parts;
@@ -226,7 +239,7 @@ Parts ReadParts(const std::vector<std::string>& dirs) {
       in.At("search").Fail("another search than " + first_file + "'s");
     }
     // its trials, each the draw of its number and not seen before
-    const eval::TuneOptions o = OptionsOf(parts.search);
+    const eval::TuneOptions o = PartOptions(parts.search, in.At("search"));
     const eval::OrderedJsonIn list = in.At("trials");
     for (std::size_t i = 0; i < list.Size(); ++i) {
       eval::TrialResult t = eval::TrialFromJson(list.At(i), o.base.pipeline, o.search_seed);

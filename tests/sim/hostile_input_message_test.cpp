@@ -300,6 +300,21 @@ TEST_F(HostileMessage, TuneMergePartsNameTheirFileAndField) {
   EXPECT_FALSE(fs::exists(dir_ / "tuned.yaml"));
 }
 
+TEST_F(HostileMessage, TuneMergePartOfAnImpossibleSearchNamesTheFile) {
+  // test seeds 2-4 overlap the training seeds 1-3: "vwc: vwc tune: ..." named no file
+  const std::string search =
+      "{\"search\": {\"scenes\": [], \"train_seeds\": \"1-3\", \"test_seeds\": \"2-4\", "
+      "\"budget\": 2, \"search_seed\": 1, \"frames\": 0, \"params_file\": \"\", "
+      "\"params_text\": \"\"}, \"trials\": []}\n";
+  fs::create_directory(dir_ / "part");
+  const fs::path part = WriteFile(dir_ / "part" / "trials.json", search);
+  ExpectRefused(
+      RunVwc("tune merge " + (dir_ / "part").string() + " --out " + (dir_ / "tuned.yaml").string()),
+      part.string() + ":" + PositionOf(search, "{\"scenes\"") +
+          ": search: the test seeds overlap the training seeds",
+      dir_ / "tuned.yaml");
+}
+
 TEST_F(HostileMessage, TuneMergeTrialFiguresHaveTheirRanges) {
   // a trial's floor_iou of -0.5 was accepted: an IoU is a ratio in [0, 1]
   eval::TrialResult t;
