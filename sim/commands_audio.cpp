@@ -127,7 +127,8 @@ void PrintSummary(const AudioOptions& o, const AudioRun& r) {
     return;
   }
   std::printf("vwc audio: %s, %.1f s, %zu sound events, %zu vibration changes -> %s\n",
-              r.source.c_str(), r.duration_s, r.sound_events, r.vibration_changes, o.out.c_str());
+              scenes::Shown(r.source).c_str(), r.duration_s, r.sound_events, r.vibration_changes,
+              scenes::Shown(o.out).c_str());
   std::printf(
       "  %d Hz %s, %s; rendered in %.3f s (frames + pipeline %.3f s, audio + files %.3f s): "
       "%.0fx real time\n",

@@ -186,7 +186,8 @@ int Run(const RunOptions& o) {
                        {"obstacle_points", j["obstacle_points"]},
                        {"vibration", tactile.IsOn()}});
     if ((i + 1) % 25 == 0 || i + 1 == n)
-      std::fprintf(stderr, "run %s: %d/%d frames\n", source->Name().c_str(), i + 1, n);
+      std::fprintf(stderr, "run %s: %d/%d frames\n", scenes::Shown(source->Name()).c_str(), i + 1,
+                   n);
   }
   // the warning cycles still under way after the last frame (5 FPS: 0.2 s, §3.1)
   runtime.AdvanceTo(end_s);
