@@ -1,5 +1,7 @@
 // `vwc eval`, `vwc report merge` and `vwc calibrate` end to end (label gl): the report folder,
 // its JSON against the schema, the baseline's exit status 3, a merge of shards, the calibration.
+// A `vwc` that cannot open an OpenGL context exits 1 and these tests fail on its status, with its
+// message: they never skip (a skip would pass a broken install).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -22,11 +24,6 @@ nlohmann::ordered_json ReadReport(const fs::path& dir) {
   return nlohmann::ordered_json::parse(ReadAll(dir / "report.json"));
 }
 
-// Skips when the renderer cannot open an OpenGL context on this machine.
-#define SKIP_WITHOUT_GL(result)                                \
-  if ((result).output.find("GlRenderer") != std::string::npos) \
-    GTEST_SKIP() << "no OpenGL context: " << (result).output;
-
 TEST(EvalCommand, RealRecordingsGoIntoTheReportTheCsvTheHtmlAndTheBaseline) {
   const fs::path tmp = TempDir("eval_real");
   // a manifest of one recording: the project's TUM frame, by its absolute path
@@ -42,7 +39,6 @@ TEST(EvalCommand, RealRecordingsGoIntoTheReportTheCsvTheHtmlAndTheBaseline) {
       "eval thin_poles --frames 1 --methods combined,ransac --real=" + (tmp / "one.json").string() +
       " --report " + (tmp / "r").string();
   const sim::Result r = RunVwc(run + " --write-baseline " + (tmp / "b.json").string());
-  SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::ordered_json j = ReadReport(tmp / "r");
   std::ifstream schema(std::string(VWC_SOURCE_DIR) + "/eval/report.schema.json");
@@ -84,7 +80,6 @@ TEST(EvalCommand, ABadManifestFieldFailsBeforeTheSweep) {
 TEST(EvalCommand, WritesTheThreeReportFilesAndPictures) {
   const fs::path dir = TempDir("eval_report") / "report";
   const sim::Result r = RunVwc("eval thin_poles --frames 2 --report " + dir.string());
-  SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"report.json", "report.csv", "report.html"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
@@ -115,7 +110,6 @@ TEST(EvalCommand, PlantedRegressionExitsThreeNamingTheScene) {
   const sim::Result r =
       RunVwc("eval thin_poles --frames 2 --methods combined --report " + (tmp / "r").string() +
              " --baseline " + (tmp / "planted.json").string());
-  SKIP_WITHOUT_GL(r);
   EXPECT_EQ(r.status, 3) << r.output;  // DESIGN.md: 3 regression below baseline
   EXPECT_NE(r.output.find("thin_poles combined floor_iou"), std::string::npos) << r.output;
   // the run's own baseline passes
@@ -134,7 +128,6 @@ TEST(ReportMergeCommand, ShardsMergeIntoTheUnshardedReport) {
   const std::string run =
       "eval thin_poles stairs_up --frames 2 --seeds 2 --methods combined,ransac";
   const sim::Result whole = RunVwc(run + " --report " + (tmp / "whole").string());
-  SKIP_WITHOUT_GL(whole);
   ASSERT_EQ(whole.status, 0) << whole.output;
   for (int i = 0; i < 2; ++i) {
     const std::string shard = std::to_string(i) + "/2";
@@ -163,7 +156,6 @@ TEST(ReportMergeCommand, MissingShardIsAnError) {
       "eval thin_poles --frames 1 --seeds 2 --methods combined --shard 0/2 "
       "--report " +
       (tmp / "s0").string());
-  SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;
   const sim::Result merged = RunVwc("report merge " + (tmp / "s0" / "report.json").string() +
                                     " --report " + (tmp / "m").string());
@@ -176,7 +168,6 @@ TEST(ReportCompareCommand, IgnoresTheRecordedTimesAndNamesTheFirstFieldThatDiffe
   const fs::path tmp = TempDir("report_compare");
   const sim::Result r =
       RunVwc("eval thin_poles --frames 1 --methods combined --report " + (tmp / "r").string());
-  SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path a = tmp / "r" / "report.json";
   nlohmann::ordered_json j = ReadReport(tmp / "r");
@@ -213,7 +204,6 @@ TEST(CalibrateCommand, PrintsTheFitAndWritesTheProfile) {
   const fs::path profile = tmp / "phab2pro.yaml";
   std::ofstream(profile) << "name: phab2pro\nmax_range_m: 4.0\n";
   const sim::Result r = RunVwc("calibrate --frames 40 --json --profile-file " + profile.string());
-  SKIP_WITHOUT_GL(r);
   ASSERT_EQ(r.status, 0) << r.output;
   // issue 4 §4: {"k", "d", "r2", "thesis": {"k": 0.1478, "d": 163.223}} on stdout's first line
   const nlohmann::json j = nlohmann::json::parse(r.output.substr(0, r.output.find('\n')));

@@ -1,5 +1,7 @@
 // The runner on library scenes through the OSMesa renderer (label gl; issue 4 §2, §6): the same
-// report for any --jobs, and a sharded run merged equal to the unsharded one.
+// report for any --jobs, and a sharded run merged equal to the unsharded one. A GlRenderer that
+// cannot open its OpenGL context throws out of RunEvaluation and fails the test with its message:
+// nothing here skips (a skip would pass a broken install).
 #include "eval/runner.h"
 
 #include <gtest/gtest.h>
@@ -25,24 +27,13 @@ const std::vector<scenes::Scene>& Scenes() {
   return scenes;
 }
 
-// Runs, or skips the test when no OpenGL context can be opened here.
-#define RUN_OR_SKIP(out, options, hooks)                               \
-  EvalOutput out;                                                      \
-  try {                                                                \
-    out = RunEvaluation(Scenes(), options, hooks);                     \
-  } catch (const std::runtime_error& e) {                              \
-    if (std::string(e.what()).find("GlRenderer") != std::string::npos) \
-      GTEST_SKIP() << "no OpenGL context: " << e.what();               \
-    throw;                                                             \
-  }
-
 std::string Bytes(const Report& r) { return WithoutTiming(ToJson(r)).dump(); }
 
 TEST(Runner, ReportIsTheSameForAnyNumberOfJobs) {
   EvalOptions one = Small(), two = Small();
   one.jobs = 1, two.jobs = 2;
-  RUN_OR_SKIP(a, one, {});
-  RUN_OR_SKIP(b, two, {});
+  const EvalOutput a = RunEvaluation(Scenes(), one, {});
+  const EvalOutput b = RunEvaluation(Scenes(), two, {});
   EXPECT_EQ(Bytes(a.report), Bytes(b.report));
   // every frame of every seed scored: 3 frames x 2 seeds per scene
   ASSERT_EQ(a.report.scenes.size(), 2u);
@@ -53,13 +44,13 @@ TEST(Runner, ReportIsTheSameForAnyNumberOfJobs) {
 
 TEST(Runner, ShardsMergedEqualTheUnshardedRun) {
   EvalOptions whole = Small();
-  RUN_OR_SKIP(all, whole, {});
+  const EvalOutput all = RunEvaluation(Scenes(), whole, {});
   // three shards over the four units: 0/3 gets units 0 and 3, 1/3 unit 1, 2/3 unit 2
   std::vector<Report> shards;
   for (int i = 0; i < 3; ++i) {
     EvalOptions o = Small();
     o.shard_index = i, o.shard_count = 3;
-    RUN_OR_SKIP(part, o, {});
+    const EvalOutput part = RunEvaluation(Scenes(), o, {});
     // through JSON, as `vwc report merge` reads them
     shards.push_back(ReportFromJson(ToJson(part.report)));
   }
@@ -73,7 +64,7 @@ TEST(Runner, DrawsTheWorstFramesThroughTheHooks) {
   PictureHooks hooks;
   hooks.overlay_png = [](const core::GroundDetectionResult&) { return std::string("overlay"); };
   hooks.vdisparity_png = [](const core::GroundDetectionResult&) { return std::string("vd"); };
-  RUN_OR_SKIP(out, o, hooks);
+  const EvalOutput out = RunEvaluation(Scenes(), o, hooks);
   // per scene: the combined method's overlay and v-disparity map, RANSAC's overlay only
   EXPECT_EQ(out.pictures.size(), 2u * 3u);
   for (const SceneReport& s : out.report.scenes) {
@@ -93,13 +84,7 @@ TEST(Runner, ZeroTimingIsTheLockstepRunAndTimingLeavesTheScoresAlone) {
   zero.timing = core::ZeroTiming();
   EvalOptions phone = zero;
   phone.timing = core::Phab2ProTiming();
-  EvalOutput a, b;
-  try {
-    a = RunEvaluation(wall, zero), b = RunEvaluation(wall, phone);
-  } catch (const std::runtime_error& e) {
-    if (std::string(e.what()).find("GlRenderer") == std::string::npos) throw;
-    GTEST_SKIP() << "no OpenGL context: " << e.what();
-  }
+  const EvalOutput a = RunEvaluation(wall, zero), b = RunEvaluation(wall, phone);
   const Counts& z = a.report.scenes[0].methods[0].counts;
   const Counts& p = b.report.scenes[0].methods[0].counts;
   // zero: the timed vibrator is the lockstep one, frame by frame; nothing dropped
@@ -127,7 +112,7 @@ TEST(SensorAblation, OneRunPerEffectTheProfileHasOn) {
   EvalOptions o = Small();
   o.seeds = 1;
   o.methods = {core::Method::kRansac};
-  RUN_OR_SKIP(out, o, {});
+  const EvalOutput out = RunEvaluation(Scenes(), o, {});
   const SensorAblation a = AblateSensor(Scenes(), o, out.report);
   const std::vector<std::string> names = renderer::SensorEffectNames();
   ASSERT_EQ(a.rows.size(), names.size());

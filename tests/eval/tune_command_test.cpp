@@ -1,6 +1,7 @@
 // `vwc tune` split into parts (`--trials A-B --out DIR`) and `vwc tune merge` (issue 15, label
 // gl): the merge writes the single run's files byte for byte, and refuses parts that are not
-// every trial of one search once.
+// every trial of one search once. Without an OpenGL context `vwc tune` exits 1 and the tests
+// fail with its message (never skip).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -31,8 +32,6 @@ TEST(TuneCommand, ASplitSearchMergesIntoTheSingleRunsFiles) {
   const fs::path tmp = TempDir("tune_split");
   const std::string search = SmallSearch(tmp);
   const sim::Result single = RunVwc(search + " --out " + (tmp / "single" / "tuned.yaml").string());
-  if (single.output.find("GlRenderer") != std::string::npos)
-    GTEST_SKIP() << "no OpenGL context: " << single.output;
   ASSERT_EQ(single.status, 0) << single.output;
   // two parts, the later one first: the order of the parts does not matter
   for (const char* part : {"2-3", "0-1"}) {

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -124,20 +123,12 @@ Eigen::Isometry3d CameraPose(const Eigen::Vector3d& position_m, double yaw_deg, 
   return T;
 }
 
-// The renderer, or a reason why OSMesa cannot open a context here.
-std::unique_ptr<GlRenderer> MakeRenderer(const scenes::Scene& scene, std::string& why) {
-  try {
-    return std::make_unique<GlRenderer>(scene, SensorProfile{});
-  } catch (const std::runtime_error& e) {
-    why = e.what();
-    return nullptr;
-  }
+// The renderer on OSMesa (no display or GPU needed). Where it cannot open its context, or a shader
+// fails to compile, the constructor throws and the test fails with that message: it never skips
+// (a skip would pass a broken install; DESIGN.md, "Conventions").
+std::unique_ptr<GlRenderer> MakeRenderer(const scenes::Scene& scene) {
+  return std::make_unique<GlRenderer>(scene, SensorProfile{});
 }
-
-#define VWC_RENDERER_OR_SKIP(renderer, scene)     \
-  std::string why_no_gl;                          \
-  auto renderer = MakeRenderer(scene, why_no_gl); \
-  if (!renderer) GTEST_SKIP() << "no OSMesa context: " << why_no_gl
 
 // --- analytic surfaces ------------------------------------------------------------------------
 
@@ -193,7 +184,7 @@ TEST(DepthImage, StartsEmpty) {
 
 TEST(GlRenderer, DepthMatchesAnalyticWallAt4m) {
   const scenes::Scene scene = WallScene(4.0f);
-  VWC_RENDERER_OR_SKIP(renderer, scene);
+  const auto renderer = MakeRenderer(scene);
   // camera at 1 m looking straight along +y at the wall 4 m away
   ExpectWallAt(renderer->Render(CameraPose({0, 0, 1}, 0, 0, 0), 0.0), 4.0);
 }
@@ -205,7 +196,7 @@ TEST(RayCaster, DepthMatchesAnalyticWallAt4m) {
 
 TEST(GlRenderer, DepthMatchesAnalyticFloorFrom1mAt30DegTilt) {
   const scenes::Scene scene = FloorScene();
-  VWC_RENDERER_OR_SKIP(renderer, scene);
+  const auto renderer = MakeRenderer(scene);
   // the thesis's holding pose: 1 m above the floor, 30 deg down (§3.1)
   ExpectFloorFrom(renderer->Render(CameraPose({0, 0, 1}, 0, 30, 0), 0.0), 1.0, 30.0);
 }
@@ -218,7 +209,7 @@ TEST(RayCaster, DepthMatchesAnalyticFloorFrom1mAt30DegTilt) {
 
 TEST(GlRenderer, EmptySceneHitsNothing) {
   const scenes::Scene scene;
-  VWC_RENDERER_OR_SKIP(renderer, scene);
+  const auto renderer = MakeRenderer(scene);
   const DepthImage image = renderer->Render(CameraPose({0, 0, 1}, 0, 30, 0), 0.0);
   for (std::size_t i = 0; i < image.PixelCount(); ++i) {
     EXPECT_TRUE(std::isnan(image.z_m[i]));  // NaN: nothing hit
@@ -232,7 +223,7 @@ TEST(GlRenderer, DrawsBackFacesOfOpenAndInsideOutMeshes) {
   scenes::Scene scene;
   scene.objects.push_back(Object(1, Flipped(WallScene(4.0f).objects[0].mesh)));
   scene.objects.push_back(Object(2, Flipped(Box({-0.5f, 2.0f, 0.5f}, {0.5f, 2.5f, 1.5f}))));
-  VWC_RENDERER_OR_SKIP(renderer, scene);
+  const auto renderer = MakeRenderer(scene);
   const DepthImage image = renderer->Render(CameraPose({0, 0, 1}, 0, 0, 0), 0.0);
   int wall = 0, box = 0;
   for (std::size_t i = 0; i < image.PixelCount(); ++i) {
@@ -294,7 +285,7 @@ struct View {
 
 TEST(GlRenderer, AgreesWithRayCasterOnClutteredScene) {
   const scenes::Scene scene = ClutteredScene();
-  VWC_RENDERER_OR_SKIP(renderer, scene);
+  const auto renderer = MakeRenderer(scene);
   // the holding pose, a turn with roll, a steep look down, the walker at two times
   const std::vector<View> views = {
       {{0, 0, 1.0}, 0, 30, 0, 0.0},       {{0.3, 0.5, 1.2}, 15, 20, 12, 1.0},
@@ -329,7 +320,7 @@ double MeanColumnOf(const DepthImage& image, std::uint16_t id) {
 
 TEST(GlRenderer, MovingBodyIsPlacedAtTheRenderTime) {
   const scenes::Scene scene = ClutteredScene();
-  VWC_RENDERER_OR_SKIP(renderer, scene);
+  const auto renderer = MakeRenderer(scene);
   const Eigen::Isometry3d T = CameraPose({0, 0, 1}, 0, 15, 0);
   // the walker (id 7) is at x = -0.75 m at t = 1 s and +0.75 m at t = 3 s (ClutteredScene: -1.5
   // to 1.5 m in 4 s)
@@ -344,7 +335,7 @@ TEST(GlRenderer, MovingBodyIsPlacedAtTheRenderTime) {
 
 TEST(GlRenderer, HitPointsReprojectOntoTheirPixels) {
   const scenes::Scene scene = ClutteredScene();
-  VWC_RENDERER_OR_SKIP(renderer, scene);
+  const auto renderer = MakeRenderer(scene);
   const core::Intrinsics K;
   const DepthImage image = renderer->Render(CameraPose({0.3, 0.5, 1.2}, 15, 20, 12), 1.0);
   int hits = 0;
@@ -365,8 +356,8 @@ TEST(GlRenderer, HitPointsReprojectOntoTheirPixels) {
 
 TEST(GlRenderer, RenderersWorkOnSeparateThreads) {
   const scenes::Scene scene = ClutteredScene();
-  VWC_RENDERER_OR_SKIP(first, scene);
-  auto second = std::make_unique<GlRenderer>(scene, SensorProfile{});
+  const auto first = MakeRenderer(scene);
+  const auto second = MakeRenderer(scene);
   const Eigen::Isometry3d T = CameraPose({0, 0, 1}, 0, 30, 0);
   const DepthImage expected = first->Render(T, 1.0);
   // both renderers at once, each on its own thread

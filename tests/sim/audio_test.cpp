@@ -7,10 +7,14 @@
 #include <sndfile.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/warnings.h"
 #include "sim/atomic_output.h"
@@ -22,6 +26,11 @@ namespace vwc::sim {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The live sink plays on OpenAL Soft's null backend: a playback device to OpenAL that needs no
+// sound card, so the live sink's tests run, and fail, the same on every machine. Set before
+// OpenAL's first call reads it; an ALSOFT_DRIVERS already set is kept (the death test's child).
+[[maybe_unused]] const bool kNullAudioBackend = ::setenv("ALSOFT_DRIVERS", "null", 0) == 0;
 
 // --- helpers --------------------------------------------------------------------------------
 
@@ -428,15 +437,45 @@ TEST(LoopbackSink, UnknownOrMismatchedHrtfIsAClearError) {
   EXPECT_EQ(LoopbackSink(params).Info().hrtf_name, "default-48000");
 }
 
-TEST(LiveSink, PlaysOrSaysThereIsNoDevice) {
-  // there may be no sound card (CI): then one clear message, never a crash
-  try {
-    LiveSink sink;
-    sink.Play(Burst(1, 0, 0.0), Device(0.0));
-    SUCCEED() << "played on " << sink.Info().rate_hz << " Hz";
-  } catch (const AudioError& e) {
-    EXPECT_THAT(e.what(), testing::HasSubstr("no audio playback device"));
+// The live sink on OpenAL Soft's null backend (kNullAudioBackend): a playback device to OpenAL, its
+// mixer thread and all, with no sound card. The scheduler's thread plays what this thread queues.
+TEST(LiveSink, OpensTheDefaultDeviceAndPlaysWhatIsQueuedOnItsThread) {
+  LiveSink sink;
+  // a playback device takes ALC_FREQUENCY only as a hint: OpenAL Soft 1.19's default output rate,
+  // 44.1 kHz, with HRTF on and the KEMAR set for that rate (libopenal-data)
+  EXPECT_EQ(sink.Info().rate_hz, 44100);
+  EXPECT_TRUE(sink.Info().hrtf);
+  EXPECT_EQ(sink.Info().hrtf_name, "default-44100");
+  // a second of frames queued from here, 5 a second (§3.1): listener moves, bursts, the buzz
+  for (int k = 0; k < 5; ++k) {
+    const double t_s = 0.2 * k;
+    sink.MoveListener(Device(t_s, 270 + 10 * k));
+    sink.Play(Burst(1, -1, t_s + 0.05), Device(t_s));
+    sink.SetBuzz(t_s, k % 2 == 0);
   }
+  // played out in wall-clock time while this thread waits; the destructor then joins the thread
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+}
+
+// Without any playback device: one clear message, never a crash. Run in a child process that
+// starts with an OpenAL Soft offered no backend at all (a name that is none; it reads the list
+// once, at its first call, so this process's own OpenAL cannot be changed).
+TEST(LiveSink, WithoutAPlaybackDeviceSaysSo) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");  // the child runs this binary anew
+  const std::string before = std::getenv("ALSOFT_DRIVERS") ? std::getenv("ALSOFT_DRIVERS") : "";
+  ::setenv("ALSOFT_DRIVERS", "no-such-backend", 1);
+  EXPECT_EXIT(
+      {
+        try {
+          LiveSink sink;
+        } catch (const AudioError& e) {
+          std::fprintf(stderr, "%s\n", e.what());
+          std::_Exit(3);
+        }
+        std::_Exit(0);
+      },
+      testing::ExitedWithCode(3), "no audio playback device");
+  ::setenv("ALSOFT_DRIVERS", before.c_str(), 1);
 }
 
 // --- the vibration --------------------------------------------------------------------------

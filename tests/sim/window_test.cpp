@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/pipeline.h"
 #include "eval/runner.h"
@@ -24,6 +27,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+// The live radar plays on OpenAL Soft's null backend: a playback device to OpenAL (its mixer
+// thread runs, HRTF and all) that needs no sound card, so the engine's live audio opens, and its
+// test fails without it, on any machine; set before OpenAL's first call reads it.
+[[maybe_unused]] const bool kNullAudioBackend = ::setenv("ALSOFT_DRIVERS", "null", 1) == 0;
 
 struct Image {
   int width = 0, height = 0;
@@ -492,6 +500,72 @@ TEST(SimWindow, BuzzSoundsThroughTheLoopbackDeviceWhileVibrating) {
   }
   EXPECT_GE(on, 2);    // scanner_sweep vibrates for 4 frames from 4 s on (the sweep's obstacle)
   EXPECT_GE(off, 20);  // and not before
+}
+
+// The engine's status, polled from this (the UI) thread until `done` holds or 60 s pass.
+template <typename Done>
+window::EngineStatus WaitFor(const window::Engine& engine, Done done) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  window::EngineStatus status = engine.Latest()->status;
+  while (!done(status) && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    status = engine.Latest()->status;
+  }
+  if (!done(status)) ADD_FAILURE() << "the engine did not get there in 60 s";
+  return status;
+}
+
+double ParamOf(const window::Snapshot& snapshot, const std::string& name) {
+  for (const window::ParamValue& p : snapshot.params)
+    if (p.name == name) return p.value;
+  return NAN;
+}
+
+// The window's engine as the window drives it (no display: the device renders on OSMesa): paced
+// by the wall clock on its device thread, the live radar on OpenAL's null device from the live
+// sink's thread, the controls set and the snapshots read from this thread meanwhile (the threads
+// ThreadSanitizer checks, scripts/sanitize.sh thread).
+TEST(Engine, PacedRunTakesTheUiThreadsControlsAndPlaysTheLiveRadar) {
+  window::EngineOptions o;
+  o.scene = "empty_room";  // o.audio: true, o.manual: false, as `vwc sim` opens the window
+  window::Engine engine(o);
+  // at 1x the live sink opens on the default (null) device: OpenAL Soft 1.19's default output
+  // rate, 44.1 kHz (a playback device takes the asked rate as a hint), with the KEMAR set for it
+  const window::EngineStatus first = WaitFor(engine, [](const auto& s) { return s.frames >= 3; });
+  ASSERT_GE(first.frames, 3);  // 0.6 s of scene at 5 FPS (§3.1)
+  EXPECT_EQ(first.audio, "audio: HRTF radar on the default output (44100 Hz, HRTF default-44100)");
+  // a parameter set here reaches the device thread at its next frame
+  const std::string band = "ground.classify.floor_band_m";
+  ASSERT_TRUE(engine.SetParam(band, 0.05));
+  engine.SetAudio(false, 0.5);  // the volume changed: the live sink opened again
+  const std::int64_t set_at = engine.Latest()->status.frames;
+  WaitFor(engine, [&](const auto& s) { return s.frames >= set_at + 2; });
+  EXPECT_DOUBLE_EQ(ParamOf(*engine.Latest(), band), 0.05);  // set above
+  // paused: no frame runs until a step asks for one
+  engine.SetPlaying(false);
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the frame under way, if any, ends
+  const std::int64_t paused = engine.Latest()->status.frames;
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // three periods of 0.2 s
+  EXPECT_EQ(engine.Latest()->status.frames, paused);
+  engine.StepFrame();
+  EXPECT_EQ(WaitFor(engine, [&](const auto& s) { return s.frames > paused; }).frames, paused + 1);
+  // as fast as possible (speed 0): no live radar, the frames as fast as the device runs
+  engine.SetSpeed(0);
+  engine.SetPlaying(true);
+  const std::int64_t fast_from = engine.Latest()->status.frames;
+  const window::EngineStatus fast =
+      WaitFor(engine, [&](const auto& s) { return s.frames >= fast_from + 10; });
+  EXPECT_GE(fast.frames, fast_from + 10);
+  EXPECT_DOUBLE_EQ(fast.speed, 0);  // set above
+  // a restart asked for while paused: the device built again, its first frame run, no other
+  engine.SetPlaying(false);
+  engine.Restart();
+  const window::EngineStatus restarted =
+      WaitFor(engine, [](const auto& s) { return !s.playing && s.frames == 1; });
+  EXPECT_EQ(restarted.frames, 1);  // next_index after frame 0
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_EQ(engine.Latest()->status.frames, 1);
+  EXPECT_DOUBLE_EQ(ParamOf(*engine.Latest(), band), 0.05);  // a restart keeps what was set
 }
 
 }  // namespace
