@@ -9,7 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 build=${VWC_FUZZ_BUILD:-build-fuzz}
-targets=(fuzz_scene_yaml fuzz_mesh fuzz_pcd fuzz_json fuzz_cli_numbers)
+targets=(fuzz_scene_yaml fuzz_mesh fuzz_pcd fuzz_json fuzz_cli_numbers fuzz_sensor_profile
+  fuzz_params_file fuzz_report_json fuzz_real_manifest)
 if ! command -v clang++ >/dev/null; then
   echo "fuzz: clang++ is missing (scripts/bootstrap.sh installs clang and libclang-rt-14-dev)" >&2
   exit 1

@@ -1,0 +1,3 @@
+name: [a, b]
+motion:
+  &x {exposure_s: *x}
