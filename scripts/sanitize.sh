@@ -5,10 +5,14 @@
 #            (its ASan + UBSan compile costs about what GCC's -O3 release build does; GCC's about
 #            1.8 times that), in build-asan; every test binary (all of CTest) unless TARGETs are
 #            given;
-#   thread:  ThreadSanitizer, built with GCC, in build-tsan: the tests of the threaded code
-#            (core's runtime and virtual clock, sim's audio sink and `vwc audio`/`vwc run`,
-#            eval's runner jobs) of TARGETs (default vwc_core_tests vwc_sim_tests
-#            vwc_eval_gl_tests).
+#   thread:  ThreadSanitizer, built with GCC, in build-tsan: the tests of the threaded code of
+#            TARGETs (default vwc_core_tests vwc_sim_tests vwc_eval_gl_tests vwc_window_tests):
+#            core's runtime and virtual clock; sim's loopback sink (its render-ahead thread), the
+#            live sink (its scheduler thread, on OpenAL Soft's null device) and `vwc audio`/
+#            `vwc run`; eval's runner with 1 and 2 worker threads (its pool);
+#            the window's engine, its device thread paced by the wall clock with the live radar
+#            and the UI thread's controls (Engine.*, headless: OSMesa, no display) and driven
+#            frame by frame into a loopback device.
 # A finding fails its test (scripts/sanitizer_env.sh). Usage: scripts/sanitize.sh address|thread [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,9 +30,10 @@ case $kind in
     sanitize=thread
     build=${VWC_TSAN_BUILD:-build-tsan}
     compilers=()
-    ((${#targets[@]})) || targets=(vwc_core_tests vwc_sim_tests vwc_eval_gl_tests)
+    ((${#targets[@]})) || targets=(vwc_core_tests vwc_sim_tests vwc_eval_gl_tests vwc_window_tests)
     filter='PointCloudProvider.*:Runtime.*:LockstepDriver.*:VirtualClockRuntime.*:LoopbackSink.*'
     filter+=':LiveSink.*:AudioCommand.*:RunCommand.*:Runner.*'
+    filter+=':Engine.*:SimWindow.BuzzSoundsThroughTheLoopbackDeviceWhileVibrating'
     ;;
   *)
     echo "sanitize: unknown kind '$kind' (address or thread)" >&2

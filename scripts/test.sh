@@ -23,7 +23,7 @@ baseline=0
 rm -rf "$asan/ci_report"
 "$asan/vwc" eval --real --frames 8 --baseline eval/baseline_ci.json --report "$asan/ci_report" ||
   baseline=$?
-scripts/sanitize.sh thread vwc_core_tests
+scripts/sanitize.sh thread
 scripts/fuzz.sh 10
 if ((baseline)); then
   echo "baseline check failed (exit $baseline): see above" >&2
