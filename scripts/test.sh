@@ -27,7 +27,7 @@ baseline=0
 rm -rf build/ci_report
 build/vwc eval --real --frames 8 --baseline eval/baseline_ci.json --report build/ci_report ||
   baseline=$?
-scripts/sanitize.sh thread vwc_core_tests
+scripts/sanitize.sh thread
 scripts/fuzz.sh 10
 if [[ $(tree_status) != "$status_before" ]]; then
   echo "the tests changed the source tree (git status --porcelain):" >&2
