@@ -118,6 +118,13 @@ double UserFloorZ(const HazardMap& map, const core::SensorFrame& true_pose) {
   return map.SupportAt(at).value_or(0.0);
 }
 
+// The approaches as the device's timing allows them: its shortest capture-to-vibration time.
+ApproachParams ApproachOf(const core::TimingProfile& timing) {
+  ApproachParams p;
+  p.min_delay_s = timing.GroundTimeS(0) + timing.CphTimeS(0);
+  return p;
+}
+
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
@@ -184,7 +191,7 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
     runtimes[m]->AdvanceTo(end_s);
     u.counts[m].timing =
         TimingCountsOf(truth_series, tactile[m]->Changes(), runtimes[m]->Stats().frames_dropped,
-                       o.protocol.tactile.distance_m);
+                       o.protocol.tactile.distance_m, ApproachOf(o.timing));
     u.counts[m].hazard = HazardCountsOf(hazards[m], o.protocol.hazard);
   }
   // the worst frames' pictures

@@ -95,8 +95,9 @@ void CountApproach(const std::vector<TruthSample>& truth, std::size_t first, dou
   const std::optional<double> start_s = ApproachStartS(truth, first, changes, p);
   if (!start_s) return;
   ++out.approaches;
-  // vibration before the true crossing: an early warning, not a delay
-  if (onset_s > *start_s && OnDuring(changes, *start_s, onset_s - 1e-9)) {
+  // vibration from a frame taken before the true crossing: an early warning, not a delay
+  const double early_until_s = onset_s + p.min_delay_s - 1e-9;
+  if (early_until_s > *start_s && OnDuring(changes, *start_s, early_until_s)) {
     ++out.early_warnings;
     return;
   }

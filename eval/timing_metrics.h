@@ -27,6 +27,9 @@ struct TruthSample {
 struct ApproachParams {
   double start_beyond_m = 1.5;  // the obstacle beyond this at the approach's start
   double quiet_s = 1.0;         // the vibrator off for this long before it
+  double min_delay_s = 0;       // the device's shortest capture-to-vibration time (its timing
+                                // profile's ground + CPH stage times): a switch-on sooner than
+                                // this after the onset comes from a frame taken before it
 };
 
 // Per scene and method, summed over seeds and scenes.
@@ -79,9 +82,10 @@ double FrontDistanceM(const std::vector<Eigen::Vector4f>& centroids, double head
 //    off;
 //  - approaches (ApproachParams): of the episodes, those whose last frame beyond
 //    start_beyond_m before the onset comes quiet_s or more after the first frame, with the
-//    vibrator off for quiet_s before it. A switch-on between that frame and the onset is an
-//    early warning (the device warned of what the truth does not yet ask); otherwise its latency
-//    is the onset to the first switch-on before the next onset, none: a missed approach.
+//    vibrator off for quiet_s before it. A switch-on between that frame and min_delay_s after
+//    the onset is an early warning (the device warned of what the truth did not yet ask when the
+//    frame was taken); otherwise its latency is the onset to the first switch-on before the next
+//    onset, none: a missed approach.
 TimingCounts TimingCountsOf(const std::vector<TruthSample>& truth,
                             const std::vector<core::VibrationChange>& changes,
                             std::int64_t frames_dropped, double warning_distance_m,

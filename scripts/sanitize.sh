@@ -5,7 +5,8 @@
 #            (its ASan + UBSan compile costs about what GCC's -O3 release build does; GCC's about
 #            1.8 times that), in build-asan; every test binary (all of CTest) unless TARGETs are
 #            given;
-#   thread:  ThreadSanitizer, built with GCC, in build-tsan: the tests of the threaded code of
+#   thread:  ThreadSanitizer, built with clang (cheaper to compile than GCC's, as for address), in
+#            build-tsan: the tests of the threaded code of
 #            TARGETs (default vwc_core_tests vwc_sim_tests vwc_eval_gl_tests vwc_window_tests):
 #            core's runtime and virtual clock; sim's loopback sink (its render-ahead thread), the
 #            live sink (its scheduler thread, on OpenAL Soft's null device) and `vwc audio`/
@@ -29,7 +30,7 @@ case $kind in
   thread)
     sanitize=thread
     build=${VWC_TSAN_BUILD:-build-tsan}
-    compilers=()
+    compilers=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)
     ((${#targets[@]})) || targets=(vwc_core_tests vwc_sim_tests vwc_eval_gl_tests vwc_window_tests)
     filter='PointCloudProvider.*:Runtime.*:LockstepDriver.*:VirtualClockRuntime.*:LoopbackSink.*'
     filter+=':LiveSink.*:AudioCommand.*:RunCommand.*:Runner.*'

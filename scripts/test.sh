@@ -9,7 +9,9 @@
 #  3. with its vwc, the evaluation's baseline check on a shortened run (the first 8 frames of
 #     every scene, and the real recordings of eval/real/; exit 3 on a regression, reported last),
 #     with the speed ratios against the committed ones (notes);
-#  4. the threaded code under ThreadSanitizer (GCC, build-tsan; scripts/sanitize.sh thread);
+#  4. the threaded code under ThreadSanitizer (clang, build-tsan; scripts/sanitize.sh thread): the
+#     runtime, the audio sinks' threads, the eval runner's worker pool, the window engine's device
+#     thread against the UI thread;
 #  5. the readers of untrusted input under ASan + UBSan and each of their libFuzzer targets for
 #     10 s (scripts/fuzz.sh; clang and the sanitizer runtimes are required, not optional);
 #  6. that nothing above changed the source tree (git status --porcelain as it was at the start).

@@ -135,6 +135,22 @@ TEST(ApproachLatency, AVibrationBeforeTheCrossingIsAnEarlyWarningNotALatency) {
   EXPECT_EQ(c.latency_s[0], 0.0);  // on at the onset already (the episode figure)
 }
 
+TEST(ApproachLatency, ASwitchOnSoonerThanTheDeviceCanReactIsEarly) {
+  // the phone needs 0.15 s from capture to vibration (ApproachParams::min_delay_s): on at 3.1 s,
+  // 0.1 s after the 3.0 s crossing, comes from a frame taken before it (issue 24: the 0.02 s
+  // "latencies" of office_clutter)
+  ApproachParams phone;
+  phone.min_delay_s = 0.15;
+  const TimingCounts soon = TimingCountsOf(Approach(), {{3.1, true}}, 0, kLimitM, phone);
+  EXPECT_EQ(soon.early_warnings, 1);
+  EXPECT_TRUE(soon.approach_latency_s.empty());
+  // on at 3.25 s: 0.25 s, a reaction to a frame after the crossing
+  const TimingCounts later = TimingCountsOf(Approach(), {{3.25, true}}, 0, kLimitM, phone);
+  EXPECT_EQ(later.early_warnings, 0);
+  ASSERT_EQ(later.approach_latency_s.size(), 1u);
+  EXPECT_NEAR(later.approach_latency_s[0], 0.25, 1e-9);
+}
+
 TEST(ApproachLatency, NoApproachWhenTheVibratorWasOnOrTheObstacleAppearedNear) {
   // on from 1.0 s to 1.5 s: within the second before the approach's start (0.8-1.8 s)
   const TimingCounts on_before =
