@@ -239,11 +239,13 @@ TEST_F(HostileProfile, EveryProfileFieldHasARange) {
 }
 
 TEST(HostileReadme, SensorWidthLimitIsTheReaders) {
-  // README "Limits and errors" states the limit of scenes/input_limits.h
+  // README "Limits and errors" states the limit of scenes/input_limits.h (the reader's 4096,
+  // which the README once gave as 16 384)
   const std::string readme = ReadAll(fs::path(VWC_SOURCE_DIR) / "README.md");
-  EXPECT_NE(readme.find("a sensor's `width_px`/`height_px`) | 1..16 384 pixels a side"),
+  EXPECT_NE(readme.find("a sensor's `width_px`/`height_px`, frames.json's intrinsics) | 1..4 096 "
+                        "pixels a side"),
             std::string::npos);
-  EXPECT_EQ(scenes::kMaxImageSidePx, 16384);  // the README's "16 384"
+  EXPECT_EQ(scenes::kMaxImageSidePx, 4096);  // the README's "4 096"
 }
 
 // A manifest of one recording: `fields` replace the defaults of a 64 x 48 PCD camera.
@@ -389,7 +391,8 @@ TEST(HostileCsv, ReportCsvKeepsItsColumnsForAnyName) {
 }
 
 TEST_F(HostileMessage, ProgressLinesEscapeNames) {
-  // a frames folder whose scene is named with ESC and BEL: `vwc run DIR` printed the name raw
+  // a frames folder whose scene is named with ESC and BEL: `vwc run DIR` printed the name raw;
+  // such a name is no file name (scenes::FileNameProblem), and the message says so escaped
   const fs::path frames = dir_ / "frames";
   const Result render = RunVwc("render empty_room --frames 1 --out " + frames.string());
   ASSERT_EQ(render.status, 0) << render.output;
@@ -397,7 +400,7 @@ TEST_F(HostileMessage, ProgressLinesEscapeNames) {
   header["scene"] = "room\x1b[31m\x07";
   WriteFile(frames / "frames.json", header.dump());
   const Result r = RunVwc("run " + frames.string() + " --out " + (dir_ / "out").string());
-  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.status, 1) << r.output;  // DESIGN.md: 1 bad input
   EXPECT_EQ(r.output.find('\x1b'), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find('\x07'), std::string::npos) << r.output;
   // the name escaped as every message quotes input (scenes::Printable)

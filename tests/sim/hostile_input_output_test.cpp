@@ -330,7 +330,7 @@ TEST_F(HostileOutput, DepthPngSizeIsBoundedBeforeItsPixels) {
   ExpectRefused(
       RunVwc("run --depth " + wide.string() + camera + Out().string()),
       wide.string() +
-          ": an image of 4097x1 pixels; the limit is 1 to 4096 a side");  // kMaxSensorSidePx
+          ": image sides must be 1 to 4096 pixels, the header says 4097x1");  // kMaxImageSidePx
   const std::size_t pixels = 2049u * 2048u;
   const fs::path big = WriteText(
       dir_ / "big.png", EncodePngGray16(2049, 2048, std::vector<std::uint16_t>(pixels, 0)));
@@ -352,7 +352,7 @@ TEST_F(HostileOutput, CloudImageSizeIsBoundedByTheLimitAndThePoints) {
                           " --intrinsics 60,60,31.5,23.5 --gravity 0,9.81,0 --out " +
                           Out().string() + " --size ";
   ExpectRefused(RunVwc(run + "16384x16384"),
-                "--size: an image of 16384x16384 pixels; the limit is 1 to 4096 a side");
+                "--size: must be between 1 and 4096, got 16384");  // kMaxImageSidePx
   // one point cannot need four million pixels (kMaxPixelsPerPoint, kMinImagePixels)
   ExpectRefused(RunVwc(run + "2000x2000"),
                 "--size: an image of 2000x2000 pixels for a cloud of 1 points; the limit is 256 "
@@ -364,10 +364,11 @@ TEST_F(HostileOutput, CloudImageSizeIsBoundedByTheLimitAndThePoints) {
     j["sensor"]["intrinsics"]["height_px"] = 8192;
   });
   const std::string text = ReadAll(frames / "frames.json");
-  ExpectRefused(RunVwc("run " + frames.string() + " --out " + Out().string()),
-                (frames / "frames.json").string() + ":" + PositionOf(text, "{\"cx_px\"") +
-                    ": sensor.intrinsics: an image of 8192x8192 pixels; the limit is 1 to 4096 "
-                    "a side");  // 2048 x 2048 is within the limit, but not for a cloud of one point
+  ExpectRefused(
+      RunVwc("run " + frames.string() + " --out " + Out().string()),
+      (frames / "frames.json").string() + ":" + PositionOf(text, "\"width_px\":8192", 11) +
+          ": sensor.intrinsics.width_px: expected a whole number between 1 and 4096, "
+          "got 8192");  // 2048 x 2048 is within the limit, but not for a cloud of one point
   fs::remove_all(frames);
   const fs::path few = EditedFrames(1, [](nlohmann::json& j) {
     j["sensor"]["intrinsics"]["width_px"] = 2048;
