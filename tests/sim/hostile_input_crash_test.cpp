@@ -17,6 +17,7 @@
 #include "tests/eval/report_fixture.h"
 #include "tests/input_error_message.h"
 #include "tests/sim/depth_png_files.h"
+#include "tests/sim/hostile_input.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
@@ -25,20 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kCamera = " --intrinsics 60,60,31.5,23.5 --gravity 0,9.81,0";
-
-fs::path WriteFile(const fs::path& file, const std::string& bytes) {
-  std::ofstream(file, std::ios::binary) << bytes;
-  return file;
-}
-
-// The checks every bad input must pass: exit 1, one line, the expected text, no output.
-void ExpectRefused(const Result& r, const std::string& expected, const fs::path& out = {}) {
-  EXPECT_EQ(r.status, 1) << r.output;  // DESIGN.md: 1 bad input
-  EXPECT_EQ(r.output, "vwc: " + expected + "\n");
-  if (!out.empty()) {
-    EXPECT_FALSE(fs::exists(out)) << out;
-  }
-}
 
 // A 64 x 48 depth image of a floor plane for `vwc run --depth` with kCamera (pinhole 60, 60,
 // 31.5, 23.5; gravity along +y): the camera 1.2 m above it, so row v below the centre sees the
@@ -53,14 +40,9 @@ std::vector<std::uint16_t> FloorDepthMm() {
 
 // --- fixtures -------------------------------------------------------------------------------
 
-class HostileCrash : public ::testing::Test {
+class HostileCrash : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = TempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path Out() const { return dir_ / "out"; }
-  fs::path dir_;
 };
 
 // A folder written by `vwc render` (2 frames of empty_room), its frames.json edited by `edit`.

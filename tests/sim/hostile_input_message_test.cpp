@@ -20,6 +20,7 @@
 #include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 #include "tests/input_error_message.h"
+#include "tests/sim/hostile_input.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
@@ -27,26 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path WriteFile(const fs::path& file, const std::string& bytes) {
-  std::ofstream(file, std::ios::binary) << bytes;
-  return file;
-}
-
-// The checks every bad input must pass: exit 1, exactly this line, no output file.
-void ExpectRefused(const Result& r, const std::string& expected, const fs::path& out = {}) {
-  EXPECT_EQ(r.status, 1) << r.output;  // DESIGN.md: 1 bad input
-  EXPECT_EQ(r.output, "vwc: " + expected + "\n");
-  if (!out.empty()) {
-    EXPECT_FALSE(fs::exists(out)) << out;
-  }
-}
-
-class HostileMessage : public ::testing::Test {
+class HostileMessage : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = TempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path Shot() const { return dir_ / "shot.png"; }
   // A headless `vwc sim` of empty_room with these options.
   Result Sim(const std::string& options) {
@@ -58,7 +41,6 @@ class HostileMessage : public ::testing::Test {
   }
   fs::path Script() const { return dir_ / "walk.txt"; }
   std::string Line1() const { return Script().string() + ":1: "; }
-  fs::path dir_;
 };
 
 TEST_F(HostileMessage, SimSecondsAndSeedFollowTheOptionRules) {

@@ -24,6 +24,7 @@
 #include "sim/pcd_writer.h"
 #include "sim/png_io.h"
 #include "tests/input_error_message.h"
+#include "tests/sim/hostile_input.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
@@ -31,23 +32,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path WriteText(const fs::path& file, const std::string& bytes) {
-  std::ofstream(file, std::ios::binary) << bytes;
-  return file;
-}
-
-// Exit 1 (DESIGN.md: bad input), exactly this one line.
-void ExpectRefused(const Result& r, const std::string& expected) {
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_EQ(r.output, "vwc: " + expected + "\n");
-}
-
-class HostileOutput : public ::testing::Test {
+class HostileOutput : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = TempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path Out() const { return dir_ / "out"; }
 
   // A folder written by `vwc render` (`frames` frames of empty_room), frames.json edited.
@@ -59,7 +45,7 @@ class HostileOutput : public ::testing::Test {
         0);
     nlohmann::json j = nlohmann::json::parse(ReadAll(dir / "frames.json"));
     edit(j);
-    WriteText(dir / "frames.json", j.dump());
+    WriteFile(dir / "frames.json", j.dump());
     return dir;
   }
 
@@ -71,8 +57,6 @@ class HostileOutput : public ::testing::Test {
         0);
     return shard;
   }
-
-  fs::path dir_;
 };
 
 // A scene file with this name line (or none) around one floor.
@@ -85,7 +69,7 @@ std::string SceneText(const std::string& name_line, double floor_to_m = 4) {
 
 TEST_F(HostileOutput, ReportMergeRefusesPicturePathsOutsideTheReport) {
   // "../../victim.txt" (or an absolute path) as a worst frame's picture copied that file
-  const fs::path victim = WriteText(dir_ / "victim.txt", "precious\n");
+  const fs::path victim = WriteFile(dir_ / "victim.txt", "precious\n");
   const fs::path shard = Shard();
   const fs::path report = shard / "report.json";
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(ReadAll(report));
@@ -93,7 +77,7 @@ TEST_F(HostileOutput, ReportMergeRefusesPicturePathsOutsideTheReport) {
   for (const std::string& path : {std::string("../../victim.txt"), victim.string()}) {
     j["scenes"][0]["methods"]["combined"]["worst_frame"]["overlay_png"] = path;
     const std::string text = j.dump(1);
-    WriteText(report, text);
+    WriteFile(report, text);
     const std::string why = path[0] == '/' ? "'" + path + "' is absolute, not inside the folder"
                                            : "'" + path +
                                                  "' is not a path inside the folder: '..' starts "
@@ -108,7 +92,7 @@ TEST_F(HostileOutput, ReportMergeRefusesPicturePathsOutsideTheReport) {
 
 TEST_F(HostileOutput, ReportMergeRefusesPicturesBehindSymbolicLinks) {
   // a plain relative path whose file is a link to a file outside the report folder
-  const fs::path victim = WriteText(dir_ / "victim.txt", "precious\n");
+  const fs::path victim = WriteFile(dir_ / "victim.txt", "precious\n");
   const fs::path shard = Shard();
   const fs::path report = shard / "report.json";
   const nlohmann::json j = nlohmann::json::parse(ReadAll(report));
@@ -143,14 +127,14 @@ TEST_F(HostileOutput, SceneNamesMustBePlainFileNames) {
       {"a\\x1bb", "'a\\x1Bb' has characters other than A-Z a-z 0-9 . _ -"},  // ESC as \x1b
       {".hidden", "'.hidden' starts with '.'"}};
   for (const auto& [name, why] : cases) {
-    const fs::path scene = WriteText(dir_ / "s.yaml", SceneText("name: \"" + name + "\"\n"));
+    const fs::path scene = WriteFile(dir_ / "s.yaml", SceneText("name: \"" + name + "\"\n"));
     // the name's value starts at line 1, column 7 ("name: " is 6 characters)
     ExpectRefused(RunVwc("eval " + scene.string() + " --frames 1 --report " + Out().string()),
                   scene.string() + ":1:7: name: " + why);
     EXPECT_FALSE(fs::exists(Out()));
   }
   // a name taken from the file's own name is held to the same rule
-  const fs::path unnamed = WriteText(dir_ / "a b.yaml", SceneText(""));
+  const fs::path unnamed = WriteFile(dir_ / "a b.yaml", SceneText(""));
   ExpectRefused(RunVwc("run '" + unnamed.string() + "' --frames 1 --out " + Out().string()),
                 unnamed.string() +
                     ":1:1: document: name (from the file name): 'a b' has characters other "
@@ -162,7 +146,7 @@ TEST_F(HostileOutput, SceneNamesMustBePlainFileNames) {
 
 TEST_F(HostileOutput, RecordingAndFramesNamesMustBePlainFileNames) {
   // a recording's name makes the file names of its pictures
-  const fs::path manifest = WriteText(dir_ / "recordings.json",
+  const fs::path manifest = WriteFile(dir_ / "recordings.json",
                                       R"({"recordings": [{"name": "../../X", "file": "x.pcd"}]})");
   ExpectRefused(RunVwc("eval empty_room --frames 1 --report " + Out().string() +
                        " --real=" + manifest.string()),
@@ -256,7 +240,7 @@ TEST_F(HostileOutput, TunedSetNamesTheHashOfItsSearchRecord) {
   fs::remove_all(Out());
   // and detects another search's record beside it (a kill between the two renames)
   const std::string other = record + " ";
-  WriteText(dir_ / "tuned.search.json", other);
+  WriteFile(dir_ / "tuned.search.json", other);
   const std::size_t at = yaml.find("# search record: ");
   const auto line = 1 + std::count(yaml.begin(), yaml.begin() + static_cast<long>(at), '\n');
   ExpectRefused(RunVwc(eval), (dir_ / "tuned.yaml").string() + ":" + std::to_string(line) +
@@ -268,7 +252,7 @@ TEST_F(HostileOutput, TunedSetNamesTheHashOfItsSearchRecord) {
 
 TEST_F(HostileOutput, AudioChecksEveryTrackBeforeReplacingTheWav) {
   // the WAV was replaced before the vibration track was known writable
-  const fs::path wav = WriteText(dir_ / "a.wav", "old wav\n");
+  const fs::path wav = WriteFile(dir_ / "a.wav", "old wav\n");
   fs::create_directories(dir_ / "a.vibration.json");
   ExpectRefused(RunVwc("audio empty_room --seconds 0.4 -o " + wav.string()),
                 (dir_ / "a.vibration.json").string() +
@@ -308,9 +292,9 @@ TEST_F(HostileOutput, SoakChecksItsCsvBeforeTheSoak) {
 
 TEST_F(HostileOutput, StaleTemporariesOfDeadWritersAreRemoved) {
   // a killed write left a.wav.tmp-PID for ever; a live writer's temporary is kept
-  const fs::path dead = WriteText(dir_ / "a.wav.tmp-999999999", "half");  // above pid_max
+  const fs::path dead = WriteFile(dir_ / "a.wav.tmp-999999999", "half");  // above pid_max
   const fs::path live =
-      WriteText(dir_ / ("a.wav.tmp-" + std::to_string(::getpid())), "another writer's");
+      WriteFile(dir_ / ("a.wav.tmp-" + std::to_string(::getpid())), "another writer's");
   const Result r = RunVwc("audio empty_room --seconds 0.4 -o " + (dir_ / "a.wav").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(fs::exists(dead));
@@ -326,13 +310,13 @@ TEST_F(HostileOutput, DepthPngSizeIsBoundedBeforeItsPixels) {
   const std::string camera =
       " --depth-scale 1000 --intrinsics 60,60,31.5,23.5 --gravity 0,9.81,0 --out ";
   const fs::path wide =
-      WriteText(dir_ / "wide.png", EncodePngGray16(4097, 1, std::vector<std::uint16_t>(4097, 0)));
+      WriteFile(dir_ / "wide.png", EncodePngGray16(4097, 1, std::vector<std::uint16_t>(4097, 0)));
   ExpectRefused(
       RunVwc("run --depth " + wide.string() + camera + Out().string()),
       wide.string() +
           ": image sides must be 1 to 4096 pixels, the header says 4097x1");  // kMaxImageSidePx
   const std::size_t pixels = 2049u * 2048u;
-  const fs::path big = WriteText(
+  const fs::path big = WriteFile(
       dir_ / "big.png", EncodePngGray16(2049, 2048, std::vector<std::uint16_t>(pixels, 0)));
   ExpectRefused(
       RunVwc("run --depth " + big.string() + camera + Out().string()),
@@ -347,7 +331,7 @@ TEST_F(HostileOutput, CloudImageSizeIsBoundedByTheLimitAndThePoints) {
   table.AddFloat("x", {0.1f});
   table.AddFloat("y", {0.2f});
   table.AddFloat("z", {1.0f});
-  const fs::path pcd = WriteText(dir_ / "one.pcd", table.Serialize());
+  const fs::path pcd = WriteFile(dir_ / "one.pcd", table.Serialize());
   const std::string run = "run --cloud " + pcd.string() +
                           " --intrinsics 60,60,31.5,23.5 --gravity 0,9.81,0 --out " +
                           Out().string() + " --size ";
@@ -374,7 +358,7 @@ TEST_F(HostileOutput, CloudImageSizeIsBoundedByTheLimitAndThePoints) {
     j["sensor"]["intrinsics"]["width_px"] = 2048;
     j["sensor"]["intrinsics"]["height_px"] = 2048;
   });
-  WriteText(few / "cloud_0000.pcd", table.Serialize());
+  WriteFile(few / "cloud_0000.pcd", table.Serialize());
   ExpectRefused(RunVwc("run " + few.string() + " --out " + Out().string()),
                 (few / "cloud_0000.pcd").string() +
                     ": POINTS: an image of 2048x2048 pixels for a cloud of 1 points; the limit is "
@@ -382,7 +366,7 @@ TEST_F(HostileOutput, CloudImageSizeIsBoundedByTheLimitAndThePoints) {
   EXPECT_FALSE(fs::exists(Out()));
   // a sensor profile: 4096 x 4096 is within the sides, not the pixels in all
   const fs::path profile =
-      WriteText(dir_ / "big.yaml",
+      WriteFile(dir_ / "big.yaml",
                 "name: big\nintrinsics:\n  width_px: 4096\n  height_px: 4096\n  cx_px: 100\n"
                 "  cy_px: 100\n");
   ExpectRefused(
@@ -409,12 +393,12 @@ TEST_F(HostileOutput, FramesFolderReadsOnlyTheFramesPlayed) {
 
 TEST_F(HostileOutput, ScenesBeyondTheWorldLimitAreRefusedAtRead) {
   // a 100 km floor ended in "out of memory" with no file or field; a box 700 m away took 3 GB
-  const fs::path far_floor = WriteText(dir_ / "far.yaml", SceneText("", 150));
+  const fs::path far_floor = WriteFile(dir_ / "far.yaml", SceneText("", 150));
   ExpectRefused(RunVwc("run " + far_floor.string() + " --frames 1 --out " + Out().string()),
                 far_floor.string() +
                     ":3:5: objects[0]: the object reaches 150 m from the origin; the world's "
                     "limit is +-100 m in x, y and z");  // "  - floor:" at line 3, column 5
-  const fs::path far_walk = WriteText(
+  const fs::path far_walk = WriteFile(
       dir_ / "walk.yaml",
       "duration_s: 1\nobjects: []\ntrajectory: {keyframes: [{t_s: 0, position_m: [0, 700]}]}\n");
   ExpectRefused(RunVwc("run " + far_walk.string() + " --frames 1 --out " + Out().string()),

@@ -15,6 +15,7 @@
 #include "sim/pcd_reader.h"
 #include "sim/pcd_writer.h"
 #include "tests/input_error_message.h"
+#include "tests/sim/hostile_input.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
@@ -24,12 +25,6 @@ namespace fs = std::filesystem;
 
 const std::string kCamera = "--intrinsics 60,60,31.5,23.5 --gravity 0,9.81,0";
 
-// A PCD file of this header text and body bytes.
-fs::path WriteFile(const fs::path& file, const std::string& bytes) {
-  std::ofstream(file, std::ios::binary) << bytes;
-  return file;
-}
-
 std::string PcdHeader(const std::string& fields, const std::string& size, const std::string& type,
                       const std::string& count, const std::string& width, const std::string& points,
                       const std::string& data) {
@@ -38,27 +33,13 @@ std::string PcdHeader(const std::string& fields, const std::string& size, const 
          "\nDATA " + data + "\n";
 }
 
-// The checks every bad input must pass: exit 1, one line, the expected text, no output folder.
-void ExpectRefused(const Result& r, const std::string& expected, const fs::path& out = {}) {
-  EXPECT_EQ(r.status, 1) << r.output;  // DESIGN.md: 1 bad input
-  EXPECT_EQ(r.output, "vwc: " + expected + "\n");
-  if (!out.empty()) {
-    EXPECT_FALSE(fs::exists(out)) << out;
-  }
-}
-
-class HostileInput : public ::testing::Test {
+class HostileInput : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = TempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   Result RunCloud(const fs::path& pcd, const std::string& extra = "") {
     return RunVwc("run --cloud " + pcd.string() + " " + kCamera + " " + extra + " --out " +
                   Out().string());
   }
   fs::path Out() const { return dir_ / "out"; }
-  fs::path dir_;
 };
 
 TEST_F(HostileInput, PcdSizesThatWrapAroundAreRefused) {
