@@ -254,6 +254,17 @@ struct TinyFrame {
   FrameTruth Truth() const {
     return MakeFrameTruth(frame, truth, MakeRayTable(frame.intrinsics), 4.0, {}, {});
   }
+  // The same camera posed 1 m above the world's floor: the device pose whose camera is
+  // LevelCamera() (G <- W <- D <- C, core/frames.h).
+  static TinyFrame Posed() {
+    TinyFrame f;
+    f.frame.has_pose = true;
+    f.frame.T_world_device.topLeftCorner<3, 3>() = core::RotationGlWorld().transpose() *
+                                                   LevelCamera() *
+                                                   core::RotationDeviceCamera().transpose();
+    f.frame.T_world_device(2, 3) = 1.0;
+    return f;
+  }
 };
 
 TEST(FrameTruth, ScoresPointsByTheirSurface) {
@@ -278,13 +289,7 @@ TEST(FrameTruth, AFlushLevelSurfaceOfAnotherClassIsFloor) {
   // a posed level camera 1 m above the floor (translated GL y = -1 is the floor); pixel 1 sees
   // a wall-class hit; the tiny camera's rays all lie in the plane y_C = 0, i.e. at the camera's
   // height, so a hit there is 1 m above the floor: an obstacle
-  TinyFrame f;
-  f.frame.has_pose = true;
-  // the device pose whose camera is LevelCamera() (G <- W <- D <- C, core/frames.h)
-  f.frame.T_world_device.topLeftCorner<3, 3>() = core::RotationGlWorld().transpose() *
-                                                 LevelCamera() *
-                                                 core::RotationDeviceCamera().transpose();
-  f.frame.T_world_device(2, 3) = 1.0;
+  TinyFrame f = TinyFrame::Posed();
   f.Add(1, 0.9f, SemanticClass::kWall);
   const FrameTruth posed =
       MakeFrameTruth(f.frame, f.truth, MakeRayTable(f.frame.intrinsics), 4.0, {}, {}, 0.0);
@@ -301,12 +306,7 @@ TEST(FrameTruth, AFlushLevelSurfaceOfAnotherClassIsFloor) {
 TEST(FrameTruth, ADropAheadAsksNoWarningButIsNotClear) {
   // the posed level camera of the test above with the floor 0.5 m above its rays' plane: the hit
   // 0.9 m ahead lies 0.5 m below the floor, a drop (of the floor class, walkable)
-  TinyFrame f;
-  f.frame.has_pose = true;
-  f.frame.T_world_device.topLeftCorner<3, 3>() = core::RotationGlWorld().transpose() *
-                                                 LevelCamera() *
-                                                 core::RotationDeviceCamera().transpose();
-  f.frame.T_world_device(2, 3) = 1.0;
+  TinyFrame f = TinyFrame::Posed();
   f.Add(1, 0.9f, SemanticClass::kFloor);
   const FrameTruth t =
       MakeFrameTruth(f.frame, f.truth, MakeRayTable(f.frame.intrinsics), 4.0, {}, {}, 1.5);
