@@ -181,8 +181,9 @@ std::string TimingTable(const Report& r) {
       ")</h2>\n<p>From the moment the true nearest obstacle in the tactile sector comes within "
       "1 m to vibration on, with the device's stage times (params.timing); the distance is the "
       "true one when the vibration starts. The approach latency counts only the episodes "
-      "entered from beyond 1.5 m after a second without vibration; a vibration before the true "
-      "crossing is an early warning. See the protocol's \"timing\".</p>\n<table><tr>"
+      "entered from beyond 1.5 m after a second without vibration; a vibration from a frame taken "
+      "before the true crossing is an early warning, not a latency. See the protocol's "
+      "\"timing\".</p>\n<table><tr>"
       "<th class=l>scene</th><th class=l>method</th>" +
       std::string(header) + "</tr>\n";
   const std::vector<Counts> pooled = SummaryCounts(r);

@@ -36,7 +36,6 @@ add_library(vwc_parsers STATIC
   ${VWC_ROOT}/scenes/input_checks.cpp
   ${VWC_ROOT}/core/intrinsics.cpp
   ${VWC_ROOT}/eval/json_file.cpp
-  ${VWC_ROOT}/eval/baseline_json.cpp
   ${VWC_ROOT}/eval/depth_png.cpp
   ${VWC_ROOT}/sim/pcd_reader.cpp
 )
@@ -61,9 +60,11 @@ target_link_libraries(vwc_pcd_pcl PRIVATE ${PCL_IO_LIBRARIES})
 add_dependencies(vwc_parsers vwc_pcd_pcl)
 
 # the readers that sit on the pipeline's own types (issue 24): sensor profiles, params files,
-# reports (`vwc report merge`/`compare`) and the real recordings' manifest, with what they need
-# of core and eval (the pipeline's parameters, the counts a report pools); no renderer or GL
+# reports (`vwc report merge`/`compare`), baselines (with their speed ratios, eval/bench.h) and
+# the real recordings' manifest, with what they need of core and eval (the pipeline's parameters,
+# the counts a report pools); no renderer or GL
 add_library(vwc_eval_readers STATIC
+  ${VWC_ROOT}/eval/baseline_json.cpp
   ${VWC_ROOT}/core/sensor_frame.cpp
   ${VWC_ROOT}/core/adaptive_ground.cpp
   ${VWC_ROOT}/core/ground_detection.cpp
@@ -105,7 +106,7 @@ foreach(target fuzz_scene_yaml fuzz_mesh fuzz_pcd fuzz_json fuzz_cli_numbers fuz
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(${target} PRIVATE vwc_parsers)
 endforeach()
-foreach(target fuzz_sensor_profile fuzz_params_file fuzz_report_json fuzz_real_manifest)
+foreach(target fuzz_json fuzz_sensor_profile fuzz_params_file fuzz_report_json fuzz_real_manifest)
   target_link_libraries(${target} PRIVATE vwc_eval_readers)
 endforeach()
 target_compile_definitions(fuzz_real_manifest PRIVATE VWC_ROOT="${VWC_ROOT}")
