@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/sim/vwc_process.h"
@@ -28,6 +30,22 @@ inline void ExpectRefused(const Result& r, const std::string& expected,
   if (!out.empty()) {
     EXPECT_FALSE(std::filesystem::exists(out)) << out;
   }
+}
+
+// A folder `dir`/frames written by `vwc render` (`frames` frames of empty_room), its frames.json
+// edited by `edit`.
+inline std::filesystem::path EditedFrames(const std::filesystem::path& dir,
+                                          const std::function<void(nlohmann::json&)>& edit,
+                                          int frames = 2) {
+  const std::filesystem::path out = dir / "frames";
+  EXPECT_EQ(
+      RunVwc("render empty_room --frames " + std::to_string(frames) + " --out " + out.string())
+          .status,
+      0);
+  nlohmann::json j = nlohmann::json::parse(ReadAll(out / "frames.json"));
+  edit(j);
+  WriteFile(out / "frames.json", j.dump());
+  return out;
 }
 
 // A fixture with a fresh temporary folder `dir_` per test, removed after it.

@@ -45,16 +45,6 @@ class HostileCrash : public TempDirTest {
   fs::path Out() const { return dir_ / "out"; }
 };
 
-// A folder written by `vwc render` (2 frames of empty_room), its frames.json edited by `edit`.
-fs::path EditedFrames(const fs::path& dir, const std::function<void(nlohmann::json&)>& edit) {
-  const fs::path frames = dir / "frames";
-  EXPECT_EQ(RunVwc("render empty_room --frames 2 --out " + frames.string()).status, 0);
-  nlohmann::json j = nlohmann::json::parse(ReadAll(frames / "frames.json"));
-  edit(j);
-  std::ofstream(frames / "frames.json") << j.dump();
-  return frames;
-}
-
 // Two shards of one sweep (seeds 1 and 2 of one scene, the combined method), as `vwc eval
 // --shard i/2` writes them; `edit` changes both.
 std::array<fs::path, 2> Shards(const fs::path& dir,

@@ -38,15 +38,7 @@ class HostileOutput : public TempDirTest {
 
   // A folder written by `vwc render` (`frames` frames of empty_room), frames.json edited.
   fs::path EditedFrames(int frames, const std::function<void(nlohmann::json&)>& edit) {
-    const fs::path dir = dir_ / "frames";
-    EXPECT_EQ(
-        RunVwc("render empty_room --frames " + std::to_string(frames) + " --out " + dir.string())
-            .status,
-        0);
-    nlohmann::json j = nlohmann::json::parse(ReadAll(dir / "frames.json"));
-    edit(j);
-    WriteFile(dir / "frames.json", j.dump());
-    return dir;
+    return sim::EditedFrames(dir_, edit, frames);
   }
 
   // A shard's report folder of one frame of empty_room, combined only.

@@ -217,16 +217,6 @@ TEST_F(HostileInput, CalibrateWritesOnlyIntoAProfile) {
   EXPECT_EQ(b.output.find('\x7f'), std::string::npos) << "raw bytes echoed";
 }
 
-// A folder written by `vwc render` (2 frames of empty_room), its frames.json edited by `edit`.
-fs::path EditedFrames(const fs::path& dir, const std::function<void(nlohmann::json&)>& edit) {
-  const fs::path frames = dir / "frames";
-  EXPECT_EQ(RunVwc("render empty_room --frames 2 --out " + frames.string()).status, 0);
-  nlohmann::json j = nlohmann::json::parse(ReadAll(frames / "frames.json"));
-  edit(j);
-  std::ofstream(frames / "frames.json") << j.dump();
-  return frames;
-}
-
 TEST_F(HostileInput, FramesFoldersAreChecked) {
   // negative timestamps: a bad_alloc on the audio thread that nothing caught
   const fs::path frames =
