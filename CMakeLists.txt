@@ -40,6 +40,10 @@ add_library(vwc_core
   core/sensor_frame.cpp
   core/adaptive_ground.cpp
   core/ground_detection.cpp
+  core/method_registry.cpp
+  core/methods/combined.cpp
+  core/methods/vdisparity.cpp
+  core/methods/ransac.cpp
   core/plane_model.cpp
   core/least_squares_plane.cpp
   core/pipeline.cpp
@@ -184,6 +188,7 @@ add_library(vwc_sim
   sim/vtk_export.cpp
   sim/commands_sim.cpp
   sim/commands_soak.cpp
+  sim/commands_methods.cpp
   sim/window/engine.cpp
   sim/window/script.cpp
 )
@@ -263,6 +268,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/intrinsics_test.cpp
   tests/core/dependency_test.cpp
   tests/core/ground_detection_test.cpp
+  tests/core/method_registry_test.cpp
   tests/core/adaptive_ground_test.cpp
   tests/core/polar_histogram_test.cpp
   tests/core/warnings_test.cpp
@@ -297,6 +303,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_crash_test.cpp
   tests/sim/hostile_input_output_test.cpp
   tests/sim/hostile_input_message_test.cpp
+  tests/sim/methods_command_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

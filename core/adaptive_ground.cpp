@@ -8,6 +8,7 @@
 
 #include "core/frames.h"
 #include "core/ground_detection.h"
+#include "core/method_registry.h"
 
 namespace vwc::core {
 
@@ -318,10 +319,10 @@ std::optional<Eigen::Vector4f> GravityConstrainedPlane(
     // not 30 % of the band
     fit = LevelFit(band, expected, g.adaptive.height_gate_m, min_inliers, g, r.plane);
     const bool vertical = r.plane.verdict == PlaneVerdict::kNotDominantY &&
-                          TiltFromUpDeg(r.plane.coefficients) > g.adaptive.max_normal_deg;
+                          TiltFromUpDeg(*r.plane.coefficients) > g.adaptive.max_normal_deg;
     if (fit || !vertical) break;
     // without the vertical plane's points
-    const Eigen::Vector4f wall = r.plane.coefficients;
+    const Eigen::Vector4f wall = *r.plane.coefficients;
     std::erase_if(band, [&](const Eigen::Vector3f& q) {
       return std::abs(wall.head<3>().dot(q) + wall.w()) < g.ransac.distance_threshold_m;
     });
@@ -452,10 +453,9 @@ void FloorTracker::Update(const SensorFrame& frame, const std::optional<Eigen::V
 GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
                                            const GroundDetectionParams& params,
                                            FloorTracker& tracker) {
-  const auto start = Clock::now();
   const AdaptiveParams& a = params.adaptive;
   // 1. organize (Eq. 4.1-4.3), and the valid points in the gravity frame
-  GroundDetectionResult r = BeginDetection(frame, Method::kAdaptive);
+  GroundDetectionResult r = BeginDetection(frame, params.method);
   const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
   auto t = Clock::now();
   const std::vector<Eigen::Vector3f> sample =
@@ -486,9 +486,35 @@ GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
   if (!plane && r.plane.verdict == PlaneVerdict::kAccepted)
     r.plane.verdict = PlaneVerdict::kTooFewPoints;
   r.times.classify_ms = MsSince(t);
-  r.obstacles_gl = ObstaclesGl(frame.points, r.labels, R);
-  r.times.total_ms = MsSince(start);
+  // the rows of Table 5.1 its times fill: the line search's always, the mask's with a line, the
+  // RANSAC's when a fit had points
+  r.times.vdisparity_row = true;
+  r.times.filter_row = r.line.chosen.has_value();
+  r.times.ransac_row = r.plane.input_points > 0;
   return r;
+}
+
+namespace {
+
+GroundDetectionResult DetectAdaptive(const SensorFrame& frame, const GroundDetectionParams& params,
+                                     MethodState& state) {
+  // the floor tracked over this sequence's frames
+  return DetectGroundAdaptive(frame, params, state.Get<FloorTracker>());
+}
+
+}  // namespace
+
+const GroundMethod& AdaptiveMethod() {
+  static const GroundMethod method{
+      .name = "adaptive",
+      .description =
+          "ours: tracked holding height, roll compensation, gravity-constrained fit (issue 11)",
+      .parameter_groups = {"vdisparity", "line", "mask", "ransac", "classify", "adaptive"},
+      .state = "the floor plane, carried with the device pose (FloorTracker)",
+      .vdisparity_image = true,
+      .detect = DetectAdaptive,
+  };
+  return method;
 }
 
 }  // namespace vwc::core

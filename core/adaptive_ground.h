@@ -87,7 +87,8 @@ class FloorTracker {
   int coasted_ = 0;                                     // frames kept without support
 };
 
-// Ground detection by the adaptive method; `tracker` is read and updated.
+// Ground detection by the adaptive method (registered as `adaptive`, core/method_registry.h):
+// the labels and the plane; `tracker` is read and updated. DetectGround adds the obstacle cloud.
 GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
                                            const GroundDetectionParams& params,
                                            FloorTracker& tracker);

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/ivdep.h"
+#include "core/method_registry.h"
 #include "core/plane_model.h"
 
 namespace vwc::core {
@@ -269,25 +270,6 @@ GroundDetectionResult BeginDetection(const SensorFrame& frame, Method method) {
   return r;
 }
 
-std::string_view MethodName(Method m) {
-  switch (m) {
-    case Method::kVDisparity:
-      return "vdisparity";
-    case Method::kRansac:
-      return "ransac";
-    case Method::kAdaptive:
-      return "adaptive";
-    default:
-      return "combined";
-  }
-}
-
-std::optional<Method> MethodFromName(std::string_view name) {
-  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac, Method::kAdaptive})
-    if (MethodName(m) == name) return m;
-  return std::nullopt;
-}
-
 std::string_view VerdictName(PlaneVerdict v) {
   switch (v) {
     case PlaneVerdict::kAccepted:
@@ -508,67 +490,63 @@ Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame) {
   return R;
 }
 
-GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params,
-                                   FloorTracker* tracker) {
-  if (params.method == Method::kAdaptive) {
-    // ours (core/adaptive_ground.h): the caller's tracker, or a fresh one for a lone frame
-    FloorTracker fresh;
-    return DetectGroundAdaptive(frame, params, tracker ? *tracker : fresh);
-  }
-  const auto start = Clock::now();
-  // step 1: organize
-  GroundDetectionResult r = BeginDetection(frame, params.method);
-  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
+bool FindLineCandidates(const SensorFrame& frame, const GroundDetectionParams& params,
+                        GroundDetectionResult& r) {
+  r.times.vdisparity_row = true;
+  // step 2: v-disparity map
   auto t = Clock::now();
-  if (params.method != Method::kRansac) {
-    // step 2: v-disparity map
-    t = Clock::now();
-    r.vdisparity = ComputeVDisparity(r.organized, params.vdisparity);
-    r.times.vdisparity_ms = MsSince(t);
-    // step 3: Canny + Hough inside the window
-    t = Clock::now();
-    r.line = FindFloorLine(r.vdisparity, r.tilt_deg, frame.intrinsics, frame.display_rotation,
-                           params.line, params.vdisparity);
-    r.times.hough_ms = MsSince(t);
-    // step 4: no line, no floor (Fig. 3.1)
-    if (!r.line.chosen) {
-      r.plane.verdict = PlaneVerdict::kNoLine;
-      r.obstacles_gl = ObstaclesGl(frame.points, r.labels, R);
-      r.times.total_ms = MsSince(start);
-      return r;
-    }
-    // step 5: the disparity mask gives the floor candidates
-    t = Clock::now();
-    // (every accepted line, PIPELINE.md step 5, or the strongest alone)
-    const std::vector<HoughLine> mask_lines =
-        params.mask.all_accepted_lines ? r.line.accepted : std::vector<HoughLine>{*r.line.chosen};
-    r.candidates =
-        MaskCandidates(r.organized, r.vdisparity, frame.points.size(), mask_lines, params.mask);
-    r.times.filter_ms = MsSince(t);
-  } else {
-    r.candidates = AllValid(r.labels);
+  r.vdisparity = ComputeVDisparity(r.organized, params.vdisparity);
+  r.times.vdisparity_ms = MsSince(t);
+  // step 3: Canny + Hough inside the window
+  t = Clock::now();
+  r.line = FindFloorLine(r.vdisparity, r.tilt_deg, frame.intrinsics, frame.display_rotation,
+                         params.line, params.vdisparity);
+  r.times.hough_ms = MsSince(t);
+  // step 4: no line, no floor (Fig. 3.1)
+  if (!r.line.chosen) {
+    r.plane.verdict = PlaneVerdict::kNoLine;
+    return false;
   }
-  if (params.method == Method::kVDisparity) {
-    // the mask alone decides floor (§5.1 "v-disparity only")
-    for (std::int32_t i : r.candidates) r.labels[i] = PointLabel::kFloor;
-    r.plane.verdict = PlaneVerdict::kAccepted;
-    r.plane.input_points = static_cast<int>(r.candidates.size());
-  } else {
-    // step 6: RANSAC in the gravity frame
-    t = Clock::now();
-    const std::vector<Eigen::Vector3f> cloud =
-        GravityFrameCandidates(frame.points, r.candidates, R, params.ransac);
-    r.times.transform_ms = MsSince(t);
-    t = Clock::now();
-    r.plane = FitFloorPlane(cloud, params.ransac);
-    r.times.ransac_ms = MsSince(t);
-    // step 7: classify the whole cloud by the plane
-    t = Clock::now();
-    if (r.plane.verdict == PlaneVerdict::kAccepted)
-      ClassifyByPlane(frame.points, R, r.plane.coefficients, params.classify, r.labels);
-    r.times.classify_ms = MsSince(t);
-  }
-  r.obstacles_gl = ObstaclesGl(frame.points, r.labels, R);
+  // step 5: the disparity mask gives the floor candidates (every accepted line, PIPELINE.md
+  // step 5, or the strongest alone)
+  t = Clock::now();
+  const std::vector<HoughLine> mask_lines =
+      params.mask.all_accepted_lines ? r.line.accepted : std::vector<HoughLine>{*r.line.chosen};
+  r.candidates =
+      MaskCandidates(r.organized, r.vdisparity, frame.points.size(), mask_lines, params.mask);
+  r.times.filter_ms = MsSince(t);
+  r.times.filter_row = true;
+  return true;
+}
+
+void FitAndClassify(const SensorFrame& frame, const GroundDetectionParams& params,
+                    GroundDetectionResult& r) {
+  const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
+  r.times.ransac_row = true;
+  // step 6: RANSAC in the gravity frame
+  auto t = Clock::now();
+  const std::vector<Eigen::Vector3f> cloud =
+      GravityFrameCandidates(frame.points, r.candidates, R, params.ransac);
+  r.times.transform_ms = MsSince(t);
+  t = Clock::now();
+  r.plane = FitFloorPlane(cloud, params.ransac);
+  r.times.ransac_ms = MsSince(t);
+  // step 7: classify the whole cloud by the plane
+  t = Clock::now();
+  if (r.plane.verdict == PlaneVerdict::kAccepted)
+    ClassifyByPlane(frame.points, R, *r.plane.coefficients, params.classify, r.labels);
+  r.times.classify_ms = MsSince(t);
+}
+
+GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetectionParams& params,
+                                   MethodState* state) {
+  const auto start = Clock::now();
+  // the method's labels and plane (core/method_registry.h), with this sequence's state or a
+  // fresh one for a lone frame
+  MethodState fresh;
+  GroundDetectionResult r = MethodInfo(params.method).detect(frame, params, state ? *state : fresh);
+  // step 8: the obstacle cloud of every method's labels
+  r.obstacles_gl = ObstaclesGl(frame.points, r.labels, r.R_gl_camera.cast<float>());
   r.times.total_ms = MsSince(start);
   return r;
 }

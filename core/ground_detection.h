@@ -12,19 +12,10 @@
 #include <vector>
 
 #include "core/adaptive_ground.h"
+#include "core/method.h"
 #include "core/sensor_frame.h"
 
 namespace vwc::core {
-
-// §5.1 compares the first three; the fourth is ours (core/adaptive_ground.h).
-enum class Method {
-  kCombined,    // the thesis: v-disparity candidates refined by RANSAC
-  kVDisparity,  // the v-disparity mask alone decides floor
-  kRansac,      // RANSAC with the same plane checks on the whole cloud
-  kAdaptive,    // beyond the thesis: tracked height, roll compensation, gravity-constrained fit
-};
-std::string_view MethodName(Method m);
-std::optional<Method> MethodFromName(std::string_view name);
 
 // --- step 1: organize ----------------------------------------------------------------------
 
@@ -179,8 +170,9 @@ std::string_view VerdictName(PlaneVerdict v);
 
 struct PlaneResult {
   PlaneVerdict verdict = PlaneVerdict::kNoLine;
-  Eigen::Vector4f coefficients = Eigen::Vector4f::Zero();  // n.p + d = 0 in the gravity frame,
-                                                           // |n| = 1, n_y > 0
+  // n.p + d = 0 in the gravity frame, |n| = 1, n_y > 0; none when no plane was fitted (the
+  // v-disparity method accepts its mask without one)
+  std::optional<Eigen::Vector4f> coefficients;
   int input_points = 0;
   int inliers = 0;
   double height_m = 0;  // distance of the device above the plane
@@ -189,23 +181,25 @@ struct PlaneResult {
 enum class PointLabel : std::uint8_t { kNoReturn = 0, kFloor = 1, kObstacle = 2 };
 
 struct GroundDetectionParams {
-  Method method = Method::kCombined;
+  Method method;  // the registered method that runs (core/method_registry.h); first: combined
   VDisparityParams vdisparity;
   LineSearchParams line;
   MaskParams mask;
   RansacParams ransac;
   ClassifyParams classify;
-  AdaptiveParams adaptive;  // only Method::kAdaptive reads it
+  AdaptiveParams adaptive;  // only the adaptive method reads it
 };
 
 // Per stage wall-clock times of one frame, the rows of Tables 5.1 (milliseconds).
 struct StageTimes {
   double organize_ms = 0, vdisparity_ms = 0, hough_ms = 0, filter_ms = 0;
   double ransac_ms = 0, transform_ms = 0, classify_ms = 0, total_ms = 0;
+  // which rows of Table 5.1 this frame's times fill (a stage the method did not run has none)
+  bool vdisparity_row = false, filter_row = false, ransac_row = false;
 };
 
 struct GroundDetectionResult {
-  Method method = Method::kCombined;
+  Method method;
   double tilt_deg = 0;
   OrganizedCloud organized;
   VDisparityMap vdisparity;
@@ -239,6 +233,16 @@ Eigen::Matrix3d RotationGlCamera(const Eigen::Matrix4d& T_world_device);
 // the organized image (step 1) with its time.
 GroundDetectionResult BeginDetection(const SensorFrame& frame, Method method);
 
+// Steps 2-5 of the thesis's pipeline over `r` (after BeginDetection): the v-disparity map, the
+// floor line inside the window, and the mask's candidates. False when there is no floor line:
+// then no floor (verdict kNoLine, Fig. 3.1).
+bool FindLineCandidates(const SensorFrame& frame, const GroundDetectionParams& params,
+                        GroundDetectionResult& r);
+// Steps 6-7: RANSAC over r.candidates in the gravity frame with the plane's checks (§4.3.3), and
+// the whole cloud classified by an accepted plane.
+void FitAndClassify(const SensorFrame& frame, const GroundDetectionParams& params,
+                    GroundDetectionResult& r);
+
 // The stages the adaptive method shares (step 7, the labels and the obstacle cloud; step 5 is
 // MaskCandidates above).
 void ClassifyByPlane(const std::vector<PointXYZC>& points, const Eigen::Matrix3f& R,
@@ -250,10 +254,12 @@ std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
                                          const std::vector<PointLabel>& labels,
                                          const Eigen::Matrix3f& R);
 
-// One frame; `tracker` carries the floor between frames for the methods that track it
-// (kAdaptive); null: a fresh tracker, the frame alone. The thesis methods ignore it.
+// One frame by the method `params.method`, dispatched through the registry
+// (core/method_registry.h), then its obstacle cloud (step 8) and total time. `state` carries
+// what the method keeps between the frames of a sequence (adaptive's floor); null: the frame
+// alone. The thesis's methods keep nothing.
 GroundDetectionResult DetectGround(const SensorFrame& frame,
                                    const GroundDetectionParams& params = {},
-                                   FloorTracker* tracker = nullptr);
+                                   MethodState* state = nullptr);
 
 }  // namespace vwc::core

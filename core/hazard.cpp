@@ -262,13 +262,11 @@ std::optional<Eigen::Vector4f> PlaneOfFloorPoints(const Coordinates& g,
 // The sector and the floor plane of a frame whose returns are `g` in the gravity frame.
 std::optional<Sector> SectorOf(const Coordinates& g, const GroundDetectionResult& ground,
                                const HazardParams& p) {
-  // the method's plane, or the plane of the floor it labelled
-  Eigen::Vector4f plane = ground.plane.coefficients;
-  if (plane.head<3>().squaredNorm() < 0.5f) {
-    const std::optional<Eigen::Vector4f> fitted = PlaneOfFloorPoints(g, ground.labels, p);
-    if (!fitted) return std::nullopt;
-    plane = *fitted;
-  }
+  // the method's plane, or, from a method that fits none, the plane of the floor it labelled
+  std::optional<Eigen::Vector4f> fitted = ground.plane.coefficients;
+  if (!fitted) fitted = PlaneOfFloorPoints(g, ground.labels, p);
+  if (!fitted) return std::nullopt;
+  const Eigen::Vector4f& plane = *fitted;
   // the heading of the optical axis, as the CPH and the tactile module take it (§3.3.2)
   const Eigen::Vector3d forward = ground.R_gl_camera.col(2);
   if (!std::isfinite(HeadingDeg(forward))) return std::nullopt;

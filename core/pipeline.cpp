@@ -19,10 +19,10 @@ DeviceState DeviceStateOf(double time_s, const Eigen::Matrix3d& R_gl_camera) {
 }
 
 FrameResult RunPipeline(const SensorFrame& frame, const PipelineParams& params,
-                        FloorTracker* tracker) {
+                        MethodState* state) {
   // the lockstep driver without warning modules: the same stage code as the runtime (§3.4)
-  FloorTracker fresh;
-  LockstepDriver driver({}, DetectGroundStage(params.ground, tracker ? tracker : &fresh, params.hazard),
+  MethodState fresh;
+  LockstepDriver driver({}, DetectGroundStage(params.ground, state ? state : &fresh, params.hazard),
                         params.cph);
   return driver.Step(frame);
 }

@@ -31,9 +31,9 @@ DeviceState DeviceStateOf(double time_s, const Eigen::Matrix3d& R_gl_camera);
 DeviceState DeviceStateOf(const SensorFrame& frame, const Eigen::Matrix3d& R_gl_camera);
 
 // Ground detection and the CPH of one frame: the same stage code for batch and runtime. A
-// caller that runs a sequence keeps one `tracker` per (sequence, method) and passes it with each
-// frame in order (core/adaptive_ground.h); null: the frame alone.
+// caller that runs a sequence keeps one `state` per (sequence, method) and passes it with each
+// frame in order (core/method.h); null: the frame alone.
 FrameResult RunPipeline(const SensorFrame& frame, const PipelineParams& params = {},
-                        FloorTracker* tracker = nullptr);
+                        MethodState* state = nullptr);
 
 }  // namespace vwc::core

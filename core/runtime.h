@@ -44,17 +44,17 @@ using GroundStage = std::function<GroundStageResult(const SensorFrame&)>;
 
 // The thesis' ground stage: DetectGround, then DeviceStateOf (core/pipeline.h), then the floor's
 // end ahead (DetectHazard, beyond the thesis, with `hazard`). Inline, so that
-// only the code that uses it links the detector. The stage owns the floor tracker of the methods
-// that carry the floor between frames (core/adaptive_ground.h), or uses the caller's `tracker`
-// (not owned; it must outlive the stage). Copies of a stage share its tracker: one stage, one
-// frame sequence.
+// only the code that uses it links the detector. The stage owns the state that the method keeps
+// between frames (core/method.h: adaptive's floor tracker), or uses the caller's `state` (not
+// owned; it must outlive the stage). Copies of a stage share its state: one stage, one frame
+// sequence.
 inline GroundStage DetectGroundStage(GroundDetectionParams params = {},
-                                     FloorTracker* tracker = nullptr, HazardParams hazard = {}) {
-  std::shared_ptr<FloorTracker> owned = tracker ? nullptr : std::make_shared<FloorTracker>();
-  return [params, owned, tracker, hazard](const SensorFrame& frame) {
+                                     MethodState* state = nullptr, HazardParams hazard = {}) {
+  std::shared_ptr<MethodState> owned = state ? nullptr : std::make_shared<MethodState>();
+  return [params, owned, state, hazard](const SensorFrame& frame) {
     GroundStageResult out;
     // floor and obstacles (§3.2), with the floor tracked from the previous frames
-    out.ground = DetectGround(frame, params, tracker ? tracker : owned.get());
+    out.ground = DetectGround(frame, params, state ? state : owned.get());
     // the device's heading and rotation, translation removed (§3.3.2)
     out.device = DeviceStateOf(frame, out.ground.R_gl_camera);
     // where the floor plane ends ahead: drop-offs and stairs (§6.2's future work)

@@ -14,21 +14,15 @@ using Clock = std::chrono::steady_clock;
 
 void StageSamples::Add(const core::FrameResult& r) {
   const core::StageTimes& t = r.ground.times;
-  // which stages ran: without a floor line there is no mask and no RANSAC (Fig. 3.1)
-  const core::Method method = r.ground.method;
-  const bool has_line = r.ground.line.chosen.has_value();
-  const bool masked = method != core::Method::kRansac && has_line;
-  const bool fitted = method == core::Method::kRansac ||
-                      (method == core::Method::kCombined && has_line) ||
-                      (method == core::Method::kAdaptive && r.ground.plane.input_points > 0);
-  // the rows as Table 5.1 defines them: "complete" includes the transformations
-  if (method != core::Method::kRansac) {
+  // the rows as Table 5.1 defines them, for the stages the method ran (without a floor line there
+  // is no mask and no RANSAC, Fig. 3.1): "complete" includes the transformations
+  if (t.vdisparity_row) {
     vdisparity.push_back(t.vdisparity_ms);
     hough.push_back(t.hough_ms);
     vdisparity_complete.push_back(t.organize_ms + t.vdisparity_ms + t.hough_ms + t.filter_ms);
   }
-  if (masked) filter.push_back(t.filter_ms);
-  if (fitted) {
+  if (t.filter_row) filter.push_back(t.filter_ms);
+  if (t.ransac_row) {
     ransac.push_back(t.ransac_ms);
     ransac_transformations.push_back(t.transform_ms + t.ransac_ms + t.classify_ms);
   }
@@ -112,9 +106,6 @@ const std::vector<PhoneFigure>& PhoneFigures() {
 
 namespace {
 
-const std::vector<core::Method> kSpeedMethods = {core::Method::kCombined, core::Method::kVDisparity,
-                                                 core::Method::kRansac, core::Method::kAdaptive};
-
 std::string Ratio(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2fx", x);
@@ -126,16 +117,17 @@ std::string Ratio(double x) {
 SpeedRatios MeasureSpeedRatios(const std::vector<core::SensorFrame>& frames,
                                const core::PipelineParams& params, const SpeedOptions& o) {
   std::map<std::string, std::vector<double>> samples;
+  const std::vector<core::Method> methods = core::AllMethods();
   for (int round = 0; round < o.repeat; ++round)
-    for (std::size_t k = 0; k < kSpeedMethods.size(); ++k) {
+    for (std::size_t k = 0; k < methods.size(); ++k) {
       // the methods' order turns each round, so that none always runs first
-      const core::Method method = kSpeedMethods[(k + round) % kSpeedMethods.size()];
+      const core::Method method = methods[(k + round) % methods.size()];
       core::PipelineParams p = params;
       p.ground.method = method;
-      core::FloorTracker tracker;  // each run walks the scene from its start
+      core::MethodState state;  // each run walks the scene from its start
       std::vector<double>& complete = samples[std::string(core::MethodName(method))];
       for (const core::SensorFrame& f : frames) {
-        const core::FrameResult r = core::RunPipeline(f, p, &tracker);
+        const core::FrameResult r = core::RunPipeline(f, p, &state);
         complete.push_back(r.ground.times.total_ms + r.cph_ms);
       }
     }

@@ -40,17 +40,11 @@ std::string Escape(const std::string& text) {
   return out;
 }
 
+// A method's colour: the palette in the registry's order (core/method.h), repeating after eight.
 const char* MethodColour(core::Method m) {
-  switch (m) {
-    case core::Method::kVDisparity:
-      return "#d95f02";
-    case core::Method::kRansac:
-      return "#7570b3";
-    case core::Method::kAdaptive:
-      return "#e7298a";
-    default:
-      return "#1b9e77";
-  }
+  static const char* const kPalette[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
+                                         "#66a61e", "#e6ab02", "#a6761d", "#666666"};
+  return kPalette[m.Index() % std::size(kPalette)];
 }
 
 std::string Name(core::Method m) { return std::string(core::MethodName(m)); }

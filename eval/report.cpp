@@ -60,7 +60,12 @@ std::vector<std::uint64_t> SeedsFrom(const In& j) {
 core::Method MethodOf(const In& j) {
   const std::string name = j.String();
   const auto m = core::MethodFromName(name);
-  if (!m) j.Fail("unknown method \"" + name + "\" (combined, vdisparity, ransac, adaptive)");
+  if (!m) {
+    // the registered methods (core/method.h)
+    std::string known;
+    for (const std::string& n : core::MethodNames()) known += (known.empty() ? "" : ", ") + n;
+    j.Fail("unknown method \"" + name + "\" (" + known + ")");
+  }
   return *m;
 }
 

@@ -41,7 +41,7 @@ struct WorstFrame {
 bool WorseThan(const WorstFrame& a, const WorstFrame& b);
 
 struct MethodResult {
-  core::Method method = core::Method::kCombined;
+  core::Method method;
   Counts counts;
   std::optional<WorstFrame> worst;
 };

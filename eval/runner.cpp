@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/method_registry.h"
 #include "eval/hazard_truth.h"
 #include "eval/params_json.h"
 #include "renderer/simulator.h"
@@ -80,7 +81,7 @@ void DrawWorst(const std::string& scene, core::Method m, const PictureHooks& hoo
     worst.frame->overlay_png = PicturePath(scene, m, *worst.frame, "overlay");
     pictures.push_back({worst.frame->overlay_png, hooks.overlay_png(worst.ground)});
   }
-  if (hooks.vdisparity_png && m != core::Method::kRansac) {
+  if (hooks.vdisparity_png && core::MethodInfo(m).vdisparity_image) {
     worst.frame->vdisparity_png = PicturePath(scene, m, *worst.frame, "vdisparity");
     pictures.push_back({worst.frame->vdisparity_png, hooks.vdisparity_png(worst.ground)});
   }
@@ -125,6 +126,9 @@ ApproachParams ApproachOf(const core::TimingProfile& timing) {
   return p;
 }
 
+// Tables 5.1 and 5.2 time the stages of the thesis's method (Report::stages).
+bool TimesTheStages(core::Method m) { return core::MethodName(m) == "combined"; }
+
 // Renders every frame of one (scene, seed) once and scores every method on it.
 UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOptions& o,
                    const PictureHooks& hooks) {
@@ -154,8 +158,8 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
         std::vector<core::WarningModule*>{tactile.back().get()}, o.timing, o.pipeline.cph,
         pose_at));
   }
-  // per method the floor tracker of this (scene, seed) run, fed the frames in order
-  std::vector<core::FloorTracker> trackers(methods);
+  // per method its state over this (scene, seed) run (adaptive's floor), fed the frames in order
+  std::vector<core::MethodState> states(methods);
   std::vector<TruthSample> truth_series;
   // where the walkable floor ends, from the scene's geometry (issue 14), and per method the
   // frames' hazards against it
@@ -174,11 +178,11 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
     end_s = f.frame.timestamp_s + kPeriodS;
     for (std::size_t m = 0; m < methods; ++m) {
       // the device pipeline, scored
-      const core::FrameResult r = core::RunPipeline(f.frame, params[m], &trackers[m]);
+      const core::FrameResult r = core::RunPipeline(f.frame, params[m], &states[m]);
       const FrameScore score = ScoreFrame(r, truth, o.pipeline.cph, o.protocol);
       u.counts[m].Add(score.counts);
       u.series[m].push_back(MetricsOf(score.counts).floor_iou);
-      if (o.methods[m] == core::Method::kCombined) u.stages.Add(r);
+      if (TimesTheStages(o.methods[m])) u.stages.Add(r);
       TrackWorst(score, truth, r, seed, i, worst[m]);
       hazards[m].push_back({hazard_truth, hazard_lenient, r.hazard});
       // the frame reaches the device's runtime at its timestamp

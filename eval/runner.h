@@ -19,9 +19,9 @@
 namespace vwc::eval {
 
 struct EvalOptions {
-  // Which methods run on every frame (§5.1 compares the thesis's three; adaptive is ours).
-  std::vector<core::Method> methods = {core::Method::kCombined, core::Method::kVDisparity,
-                                       core::Method::kRansac, core::Method::kAdaptive};
+  // Which methods run on every frame: every registered one (core/method_registry.h; §5.1
+  // compares the thesis's three, adaptive is ours).
+  std::vector<core::Method> methods = core::AllMethods();
   // The first N frames of every scene; 0: every frame of the scene's duration at 5 FPS.
   int frames = 0;
   // The sensor noise seeds: seed, seed + 1, ..., seed + seeds - 1; each is a run of every scene.

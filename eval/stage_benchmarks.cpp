@@ -100,44 +100,38 @@ void BM_Organize(benchmark::State& state) {
 }
 BENCHMARK(BM_Organize)->Unit(benchmark::kMicrosecond);
 
+// One run per registered method (the benchmark's argument: its index, core/method.h).
+void EveryMethod(benchmark::internal::Benchmark* b) {
+  for (const core::Method m : core::AllMethods()) b->Arg(m.Index());
+}
+
 void BM_DetectGround(benchmark::State& state) {
   Fixture& f = Fixture::Get();
-  const core::PipelineParams p = Params(static_cast<core::Method>(state.range(0)));
+  const core::PipelineParams p = Params(core::AllMethods().at(state.range(0)));
   state.SetLabel(std::string(core::MethodName(p.ground.method)));
   int i = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(core::DetectGround(f.frames[i++ % kFrames].frame, p.ground));
 }
-BENCHMARK(BM_DetectGround)
-    ->Arg(static_cast<int>(core::Method::kCombined))
-    ->Arg(static_cast<int>(core::Method::kVDisparity))
-    ->Arg(static_cast<int>(core::Method::kRansac))
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectGround)->Apply(EveryMethod)->Unit(benchmark::kMillisecond);
 
 void BM_PolarHistogram(benchmark::State& state) {
   Fixture& f = Fixture::Get();
   std::vector<std::vector<Eigen::Vector3f>> obstacles;
   for (const renderer::SimFrame& frame : f.frames)
     obstacles.push_back(
-        core::DetectGround(frame.frame, Params(core::Method::kCombined).ground).obstacles_gl);
+        core::DetectGround(frame.frame, Params(core::MethodNamed("combined")).ground).obstacles_gl);
   int i = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(core::ComputePolarHistogram(obstacles[i++ % kFrames]));
 }
 BENCHMARK(BM_PolarHistogram)->Unit(benchmark::kMicrosecond);
 
-// One run per method (the benchmark's argument).
-void EveryMethod(benchmark::internal::Benchmark* b) {
-  for (const core::Method m : {core::Method::kCombined, core::Method::kVDisparity,
-                               core::Method::kRansac, core::Method::kAdaptive})
-    b->Arg(static_cast<int>(m));
-}
-
 // The drop-off and stairs detector alone (beyond the thesis, core/hazard.h), on each frame's
 // ground result from the method (the v-disparity method's trimmed plane fit is its own cost).
 void BM_DetectHazard(benchmark::State& state) {
   Fixture& f = Fixture::Get();
-  const core::PipelineParams p = Params(static_cast<core::Method>(state.range(0)));
+  const core::PipelineParams p = Params(core::AllMethods().at(state.range(0)));
   state.SetLabel(std::string(core::MethodName(p.ground.method)));
   std::vector<core::GroundDetectionResult> grounds;
   for (const renderer::SimFrame& frame : f.frames)
@@ -154,7 +148,7 @@ BENCHMARK(BM_DetectHazard)->Apply(EveryMethod)->Unit(benchmark::kMicrosecond);
 // BM_DetectHazard's cold caches; `vwc bench` times it in the pipeline, in between).
 void BM_DetectHazardWarm(benchmark::State& state) {
   Fixture& f = Fixture::Get();
-  const core::PipelineParams p = Params(static_cast<core::Method>(state.range(0)));
+  const core::PipelineParams p = Params(core::AllMethods().at(state.range(0)));
   state.SetLabel(std::string(core::MethodName(p.ground.method)));
   const core::SensorFrame& frame = f.frames[kFrames / 2].frame;
   const core::GroundDetectionResult ground = core::DetectGround(frame, p.ground);

@@ -13,14 +13,16 @@ struct SceneIous {
 
 SceneIous IousOf(const SceneReport& s) {
   SceneIous out;
+  // §5.1's claims are about the thesis's three methods, by name; other methods have none
   for (const MethodResult& m : s.methods) {
     const Metrics metrics = MetricsOf(m.counts);
-    if (m.method == core::Method::kCombined) {
+    const std::string_view name = core::MethodName(m.method);
+    if (name == "combined") {
       out.c = metrics.floor_iou;
       out.steps = metrics.steps_obstacle_fraction;
     }
-    if (m.method == core::Method::kVDisparity) out.v = metrics.floor_iou;
-    if (m.method == core::Method::kRansac) out.r = metrics.floor_iou;
+    if (name == "vdisparity") out.v = metrics.floor_iou;
+    if (name == "ransac") out.r = metrics.floor_iou;
   }
   return out;
 }

@@ -36,10 +36,14 @@ class Draws {
   std::uint64_t state_;
 };
 
+// The method whose open parameters vwc tune chooses: the thesis's (README "The thesis method's
+// open choices").
+core::Method TunedMethod() { return core::MethodNamed("combined"); }
+
 // Where the combined method stands in a report's methods.
 std::size_t CombinedIndex(const Report& report) {
   for (std::size_t m = 0; m < report.methods.size(); ++m)
-    if (report.methods[m] == core::Method::kCombined) return m;
+    if (report.methods[m] == TunedMethod()) return m;
   throw std::logic_error("tune: the report has no combined method");
 }
 
@@ -180,7 +184,7 @@ std::vector<TrialResult> RunTrials(const std::vector<scenes::Scene>& scenes, con
   for (int t = first; t <= last; ++t) {
     TrialResult trial{t, TrialParams(o.base.pipeline, o.search_seed, t), {}, false, 0};
     const EvalOptions e =
-        StageOptions(o, trial.params, o.train_seed, o.train_seeds, {core::Method::kCombined});
+        StageOptions(o, trial.params, o.train_seed, o.train_seeds, {TunedMethod()});
     const Report train = RunEvaluation(scenes, e).report;
     trial.train = CombinedMetrics(train);
     trial.feasible = trial.train.missed_warnings == 0;

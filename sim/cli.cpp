@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/method.h"
 #include "scenes/input_checks.h"
 #include "scenes/scene_file.h"
 
@@ -46,6 +47,7 @@ int RunCli(int argc, char** argv) {
       AddBenchCommand(app),     AddEvalCommand(app),   AddReportCommand(app),
       AddCalibrateCommand(app), AddAudioCommand(app),  AddValidateCommand(app),
       AddTuneCommand(app),      AddSimCommand(app),    AddSoakCommand(app),
+      AddMethodsCommand(app),
   };
   try {
     app.parse(argc, argv);
@@ -122,6 +124,22 @@ CLI::Validator PositiveUpTo(double max) {
     if (!(v > 0))
       throw scenes::InputError("number: must be > 0, got " + scenes::Printable(text, 24));
   });
+}
+
+std::string MethodList() {
+  const std::vector<std::string> names = core::MethodNames();
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return list;
+}
+
+CLI::Option* AddMethodOption(CLI::App* cmd, std::string& method) {
+  method = std::string(core::MethodName(core::DefaultMethod()));
+  return cmd
+      ->add_option("--method", method,
+                   "Ground method: " + MethodList() + " (`vwc methods`; default " + method + ")")
+      ->check(CLI::IsMember(core::MethodNames()));
 }
 
 core::TimingProfile TimingOption(const std::string& name) {

@@ -33,6 +33,7 @@ Command AddValidateCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
 Command AddSimCommand(CLI::App& app);
 Command AddSoakCommand(CLI::App& app);
+Command AddMethodsCommand(CLI::App& app);
 
 // Checks of option values before CLI11 converts them (scenes/input_checks.h), with short
 // messages: a seed is a whole number >= 0 ("-1" is refused, not wrapped to 2^64 - 1), a count a
@@ -47,6 +48,12 @@ CLI::Validator PositiveUpTo(double max);
 // noise): `vwc bench --json`'s "speed" and the baselines'. Empty in a sanitized build, whose
 // times say nothing about the release build's (a line on stderr says so).
 std::optional<eval::SpeedRatios> MeasureSpeed(const eval::SpeedOptions& options);
+
+// The --method option of run, bench, audio and sim: one of the registered ground methods
+// (core/method.h, `vwc methods`), the default one unless chosen.
+CLI::Option* AddMethodOption(CLI::App* cmd, std::string& method);
+// The registered methods' names as a sentence: "combined, vdisparity, ransac or adaptive".
+std::string MethodList();
 
 // The --timing option of eval, run and audio: a profile of core/virtual_clock_runtime.h by name.
 // Throws std::runtime_error naming the option for another name.

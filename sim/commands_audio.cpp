@@ -42,7 +42,7 @@ constexpr int kFramesAhead = 8;
 struct AudioOptions {
   std::string source;  // scene name, scene file or frames folder
   std::string out;     // the WAV file
-  std::string method = "combined";
+  std::string method{core::MethodName(core::DefaultMethod())};
   double seconds = 0;  // 0: the whole scene
   std::uint64_t seed = 1;
   std::string sensor;  // --sensor: overrides the scene's profile
@@ -282,9 +282,7 @@ Command AddAudioCommand(CLI::App& app) {
                   "The WAV file (written whole or not at all); the vibration "
                   "track goes beside it as NAME.vibration.csv and .json")
       ->required();
-  cmd->add_option("--method", o->method,
-                  "combined (the thesis), vdisparity, ransac or adaptive (ours)")
-      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
+  AddMethodOption(cmd, o->method);
   cmd->add_option("--seconds", o->seconds, "Only the first S seconds of the scene")
       ->check(PositiveUpTo(scenes::kMaxAudioSeconds));
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (scenes)")->check(SeedValue());

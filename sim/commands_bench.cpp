@@ -19,7 +19,7 @@ struct BenchOptions {
   std::string scene = "office_clutter";
   int frames = 50;
   int repeat = 5;  // runs per frame: the thesis averaged 1000 runs of one static scene
-  std::string method = "combined";
+  std::string method{core::MethodName(core::DefaultMethod())};
   std::uint64_t seed = 1;
   bool json = false;
   bool method_only = false;  // without the speed ratios of every method
@@ -27,8 +27,8 @@ struct BenchOptions {
 
 // One run of a frame: the stages (eval/bench.h, as the report measures them) and the peer.
 void Measure(const core::SensorFrame& frame, const core::PipelineParams& params,
-             core::FloorTracker& tracker, eval::StageSamples& s) {
-  s.Add(core::RunPipeline(frame, params, &tracker));
+             core::MethodState& state, eval::StageSamples& s) {
+  s.Add(core::RunPipeline(frame, params, &state));
   s.peer.push_back(eval::PclRansacFullCloudMs(frame, params.ground.ransac));
 }
 
@@ -82,8 +82,8 @@ int Run(const BenchOptions& o) {
   // every stage of every frame, `repeat` times, side by side with the peer
   eval::StageSamples s;
   for (int r = 0; r < o.repeat; ++r) {
-    core::FloorTracker tracker;  // each run walks the scene from its start, in frame order
-    for (const core::SensorFrame& f : frames) Measure(f, params, tracker, s);
+    core::MethodState state;  // each run walks the scene from its start, in frame order
+    for (const core::SensorFrame& f : frames) Measure(f, params, state, s);
   }
   const eval::StageMedians m = eval::Medians(s);
   nlohmann::json j = {
@@ -132,8 +132,7 @@ Command AddBenchCommand(CLI::App& app) {
   cmd->add_option("--scene", o->scene, "Library scene or scene file");
   cmd->add_option("--frames", o->frames, "Frames to render and time")->check(CountUpTo(kMaxCount));
   cmd->add_option("--repeat", o->repeat, "Runs per frame")->check(CountUpTo(kMaxCount));
-  cmd->add_option("--method", o->method, "combined, vdisparity, ransac or adaptive")
-      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
+  AddMethodOption(cmd, o->method);
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise")->check(SeedValue());
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_flag("--method-only", o->method_only,

@@ -79,8 +79,7 @@ std::vector<core::Method> ParseMethods(const std::string& text) {
   while (std::getline(ss, name, ',')) {
     const auto m = core::MethodFromName(name);
     if (!m)
-      throw std::runtime_error("--methods: unknown method '" + name +
-                               "' (combined, vdisparity, ransac, adaptive)");
+      throw std::runtime_error("--methods: unknown method '" + name + "' (" + MethodList() + ")");
     methods.push_back(*m);
   }
   return methods;
@@ -474,7 +473,7 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("scenes", o->scenes,
                   "Library scenes or scene files (default: the whole library)");
   cmd->add_option("--methods", o->methods,
-                  "Comma-separated: combined,vdisparity,ransac,adaptive (default all)");
+                  "Comma-separated, of " + MethodList() + " (`vwc methods`; default all)");
   cmd->add_option("--frames", o->frames, "Only the first N frames of each scene")
       ->check(CountUpTo(kMaxCount));
   cmd->add_option("--seed", o->seed, "Seed of the sensor noise (the first seed)")

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "core/method_registry.h"
 #include "core/pipeline.h"
 #include "core/runtime.h"
 #include "core/virtual_clock_runtime.h"
@@ -31,7 +32,7 @@ struct RunOptions {
   std::string depth;       // or a 16-bit depth PNG
   double depth_scale = 0;  // the PNG's stored units per metre (TUM RGB-D: 5000)
   std::string intrinsics, gravity, size;
-  std::string method = "combined";
+  std::string method{core::MethodName(core::DefaultMethod())};
   std::string window;  // thesis | geometric; empty: what the source's camera calls for
   std::string out_dir;
   int frames = 0;
@@ -144,7 +145,7 @@ int Run(const RunOptions& o) {
   core::VirtualClockRuntime runtime({&tactile, &acoustic}, TimingOption(o.timing), params.cph,
                                     source->NewestPose());
   json summary = json::array();
-  core::FloorTracker tracker;  // the floor carried from frame to frame (adaptive)
+  core::MethodState state;  // what the method carries from frame to frame (adaptive's floor)
   std::optional<VtkWalk> vtk;
   if (o.vtk) vtk.emplace(staged.Path(), source->SourceScene());
   const int n = source->Count();
@@ -154,7 +155,7 @@ int Run(const RunOptions& o) {
     sink.events.clear();
     // the frame's pipeline result, and the frame at the runtime: the warnings below are those
     // the device gave since the previous frame (zero: this frame's own)
-    const core::FrameResult r = core::RunPipeline(f.frame, params, &tracker);
+    const core::FrameResult r = core::RunPipeline(f.frame, params, &state);
     runtime.Publish(f.frame.timestamp_s, f.frame.points.size(), core::WarningInputOf(r),
                     f.frame.has_pose);
     end_s = f.frame.timestamp_s + 0.2;
@@ -173,7 +174,7 @@ int Run(const RunOptions& o) {
     WriteFile(staged.Path() / FrameFileName("frame", i, "json"), j.dump());
     // the pictures: labelled image in the thesis's colours, and the v-disparity map
     WriteFile(staged.Path() / FrameFileName("overlay", i, "png"), OverlayPng(r.ground));
-    if (params.ground.method != core::Method::kRansac)
+    if (core::MethodInfo(params.ground.method).vdisparity_image)
       WriteFile(staged.Path() / FrameFileName("vdisparity", i, "png"), VDisparityPng(r.ground));
     if (vtk) vtk->Add(f, r.ground);
     // a PCD input gets its own points back with their labels
@@ -223,9 +224,7 @@ Command AddRunCommand(CLI::App& app) {
                   "With --cloud or --depth: gravity in the camera frame gx,gy,gz (pointing down, "
                   "any length)");
   cmd->add_option("--size", o->size, "With an unorganized --cloud: image size WxH");
-  cmd->add_option("--method", o->method,
-                  "combined (the thesis), vdisparity, ransac or adaptive (ours)")
-      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
+  AddMethodOption(cmd, o->method);
   cmd->add_option("--window", o->window, "Hough angle window: thesis (Eq. 3.1) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--out", o->out_dir, "Output folder (replaced whole on success)")->required();

@@ -27,7 +27,7 @@ struct SimOptions {
   std::string screenshot, state, script, size = "1600x900";
   double seconds = 0;  // 0: 4 s for a screenshot, 10 s for --bench
   bool bench = false;
-  std::string method = "combined";
+  std::string method{core::MethodName(core::DefaultMethod())};
   std::string window;
   std::string timing = "phab2pro";
   std::uint64_t seed = 1;
@@ -57,7 +57,7 @@ window::ScriptRules ScriptRulesOfDevice() {
     table.push_back(p);
   for (const window::ParamValue& p : table)
     rules.fields.push_back({p.name, p.min, p.max, p.integer});
-  rules.methods = {"combined", "vdisparity", "ransac", "adaptive"};
+  rules.methods = core::MethodNames();
   rules.timings = core::TimingProfileNames();
   rules.scene_problem = [](const std::string& scene) -> std::string {
     try {
@@ -159,8 +159,7 @@ Command AddSimCommand(CLI::App& app) {
   cmd->add_flag("--bench", o->bench,
                 "Run the window with the device on the wall clock for --seconds and print "
                 "{ui_fps_median, ui_ms_p95, ui_ms_max, device_realtime_factor}");
-  cmd->add_option("--method", o->method, "combined (default), vdisparity, ransac or adaptive")
-      ->check(CLI::IsMember({"combined", "vdisparity", "ransac", "adaptive"}));
+  AddMethodOption(cmd, o->method);
   cmd->add_option("--window", o->window, "Hough angle window: thesis (Eq. 3.1) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--timing", o->timing, "The device's stage times: phab2pro, desktop or zero")

@@ -94,7 +94,8 @@ int Run(const SoakOptions& o) {
   // the first lap's source gives the method's parameters and the lap's length
   std::unique_ptr<FrameSource> source = OpenScene(o.scene, {o.seed, true, 0, false, {}});
   if (source->Count() == 0) throw InputError(o.scene + ": no frames");
-  const core::PipelineParams params = PipelineParamsFor("combined", *source);
+  const core::PipelineParams params =
+      PipelineParamsFor(std::string(core::MethodName(core::DefaultMethod())), *source);
   const double lap_s = source->Count() * frame_period_s;
   // the threaded runtime of §3.4, polled at a fortieth of the frame period so that a frame is
   // published as soon as the previous one was warned about (simulated time, not the wall clock)

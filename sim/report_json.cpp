@@ -14,8 +14,10 @@ json ToJson(const core::HoughLine& l) {
 }
 
 json ToJson(const core::PlaneResult& p) {
+  // no plane is written as four zeros, as the frames' files have always had it
+  const Eigen::Vector4f c = p.coefficients.value_or(Eigen::Vector4f::Zero());
   return {{"verdict", core::VerdictName(p.verdict)},
-          {"coefficients", {p.coefficients[0], p.coefficients[1], p.coefficients[2], p.coefficients[3]}},
+          {"coefficients", {c[0], c[1], c[2], c[3]}},
           {"input_points", p.input_points},
           {"inliers", p.inliers},
           {"height_m", p.height_m}};

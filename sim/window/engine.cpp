@@ -541,7 +541,7 @@ struct Engine::Device {
   eval::RayTable rays;
   std::shared_ptr<const SceneGeometry> geometry;
   core::PipelineParams defaults, params;
-  core::FloorTracker tracker;
+  core::MethodState method_state;  // what the method carries between frames (adaptive)
   std::unique_ptr<core::TactileWarning> tactile;
   BurstSink sink;
   std::unique_ptr<core::AcousticWarning> acoustic;
@@ -736,7 +736,7 @@ void Engine::ProcessFrame(const Controls& c) {
       d.timing = c.timing;
     }
     // the method's parameters for this camera, then the fields set by hand
-    if (restart || c.method != d.method || c.window_mode != d.window_mode) d.tracker.Reset();
+    if (restart || c.method != d.method || c.window_mode != d.window_mode) d.method_state.Reset();
     if (d.frames) {
       d.defaults = PipelineParamsFor(c.method, *frames_, c.window_mode);  // as `vwc run DIR`
     } else {
@@ -818,7 +818,7 @@ void Engine::ProcessFrame(const Controls& c) {
         eval::MakeFrameTruth(d.frames ? f.frame : eval::TruePoseOf(f), f.truth, d.rays,
                              d.profile.max_range_m, d.params.cph, protocol);
     // 3. the pipeline (§3.2, §3.3), scored
-    const core::FrameResult r = core::RunPipeline(f.frame, d.params, &d.tracker);
+    const core::FrameResult r = core::RunPipeline(f.frame, d.params, &d.method_state);
     const eval::FrameScore score = eval::ScoreFrame(r, truth, d.params.cph, protocol);
     // 4. the device's runtime: the warnings given until the next frame comes (§3.4)
     d.sink.events.clear();
@@ -942,6 +942,7 @@ void Engine::Publish(const Controls& c) {
   st.frames = d.next_index;
   st.realtime_factor = d.work_s > 0 ? d.next_index * kPeriodS / d.work_s : 0;
   st.method = c.method, st.window_mode = c.window_mode, st.timing = c.timing;
+  st.methods = core::MethodNames();
   st.seed = c.seed, st.noise = c.noise;
   st.audio = d.audio_line;
   st.muted = c.muted, st.volume = c.volume, st.buzz = c.buzz;

@@ -35,7 +35,7 @@ namespace vwc::sim::window {
 struct EngineOptions {
   std::string scene;       // library name or scene file
   std::string frames_dir;  // a folder written by `vwc render`, played instead of a scene
-  std::string method = "combined";
+  std::string method{core::MethodName(core::DefaultMethod())};
   std::string window_mode;          // thesis | geometric; empty: the camera's own
   std::string timing = "phab2pro";  // core::TimingProfileByName
   std::uint64_t seed = 1;

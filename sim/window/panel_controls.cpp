@@ -64,8 +64,7 @@ void DrawControlsPanel(const Snapshot& s, UiState& ui, Host& host) {
     // the device
     if (ImGui::CollapsingHeader("Device", ImGuiTreeNodeFlags_DefaultOpen)) {
       std::string chosen;
-      if (Combo("method", st.method, {"combined", "vdisparity", "ransac", "adaptive"}, chosen))
-        host.SetMethod(chosen);
+      if (Combo("method", st.method, st.methods, chosen)) host.SetMethod(chosen);
       if (Combo("window", st.window_mode, {"", "thesis", "geometric"}, chosen))
         host.SetWindowMode(chosen);
       if (Combo("timing", st.timing, {"phab2pro", "desktop", "zero"}, chosen))

@@ -127,6 +127,7 @@ struct EngineStatus {
   std::int64_t frames = 0;
   double realtime_factor = 0;  // simulated seconds per second of the device thread's work
   std::string method, window_mode, timing;
+  std::vector<std::string> methods;  // the method control's choices: the registered methods
   std::uint64_t seed = 1;
   bool noise = true;
   std::string audio;  // one line: the output device, or why there is none

@@ -75,7 +75,7 @@ SensorFrame Frame(const std::vector<Patch>& patches, double tilt_deg, double rol
 
 GroundDetectionParams Adaptive() {
   GroundDetectionParams p;
-  p.method = Method::kAdaptive;
+  p.method = MethodNamed("adaptive");
   return p;
 }
 
@@ -94,8 +94,8 @@ std::pair<int, int> FloorAt(const SensorFrame& f, const GroundDetectionResult& r
 }
 
 TEST(AdaptiveGround, NameRoundTrips) {
-  EXPECT_EQ(MethodName(Method::kAdaptive), "adaptive");
-  EXPECT_EQ(MethodFromName("adaptive"), Method::kAdaptive);
+  EXPECT_EQ(MethodName(MethodNamed("adaptive")), "adaptive");
+  EXPECT_EQ(MethodFromName("adaptive"), MethodNamed("adaptive"));
 }
 
 // 0.4 m and 2.2 m are outside the thesis's 0.8-1.3 m gate (§3.1) and inside the 0.3-2.5.
@@ -151,9 +151,10 @@ TEST(AdaptiveGround, ChoosesTheFloorUnderADesk) {
 
 // The tracked plane moves with the pose: the device 0.3 m higher sees it 0.3 m further down.
 TEST(FloorTracker, CarriesThePlaneWithThePose) {
-  FloorTracker tracker;
+  MethodState state;  // the sequence's: the adaptive method keeps its FloorTracker there
+  const FloorTracker& tracker = state.Get<FloorTracker>();
   const SensorFrame f0 = Frame({{1.0}}, 40);
-  DetectGround(f0, Adaptive(), &tracker);
+  DetectGround(f0, Adaptive(), &state);
   ASSERT_TRUE(tracker.HasPlane());
   const SensorFrame lifted = Frame({}, 40, 0, 0.3);  // no points; only the pose counts here
   const std::optional<Eigen::Vector4f> p = tracker.Predict(lifted);
@@ -164,25 +165,26 @@ TEST(FloorTracker, CarriesThePlaneWithThePose) {
 // An empty frame keeps the tracked plane; a floor a stair riser lower replaces it; frames
 // without support beyond max_coast_frames drop it.
 TEST(FloorTracker, KeepsThePlaneThroughAnEmptyFrameAndDropsItOnAStep) {
-  FloorTracker tracker;
+  MethodState state;  // the sequence's: the adaptive method keeps its FloorTracker there
+  const FloorTracker& tracker = state.Get<FloorTracker>();
   const GroundDetectionParams p = Adaptive();
-  DetectGround(Frame({{1.0}}, 40), p, &tracker);
+  DetectGround(Frame({{1.0}}, 40), p, &state);
   // an empty frame: the plane is kept (coasted), and reported as the frame's floor
-  const GroundDetectionResult empty = DetectGround(Frame({}, 40), p, &tracker);
+  const GroundDetectionResult empty = DetectGround(Frame({}, 40), p, &state);
   EXPECT_TRUE(tracker.HasPlane());
   EXPECT_EQ(tracker.CoastedFrames(), 1);
   EXPECT_EQ(empty.plane.verdict, PlaneVerdict::kAccepted);
   EXPECT_NEAR(empty.plane.height_m, 1.0, 0.01);
   // the floor steps down by a stair riser (0.17 m, a typical step): the new floor, not the old
   const SensorFrame stepped = Frame({{1.17}}, 40);
-  const GroundDetectionResult r = DetectGround(stepped, p, &tracker);
+  const GroundDetectionResult r = DetectGround(stepped, p, &state);
   EXPECT_NEAR(r.plane.height_m, 1.17, 0.01);
   EXPECT_NEAR(tracker.Predict(stepped)->w(), 1.17, 0.01);
   EXPECT_EQ(tracker.CoastedFrames(), 0);
   // max_coast_frames empty frames keep it, one more drops it (no stale plane)
-  for (int i = 0; i < p.adaptive.max_coast_frames; ++i) DetectGround(Frame({}, 40), p, &tracker);
+  for (int i = 0; i < p.adaptive.max_coast_frames; ++i) DetectGround(Frame({}, 40), p, &state);
   EXPECT_TRUE(tracker.HasPlane());
-  DetectGround(Frame({}, 40), p, &tracker);
+  DetectGround(Frame({}, 40), p, &state);
   EXPECT_FALSE(tracker.HasPlane());
 }
 
@@ -191,13 +193,13 @@ TEST(FloorTracker, KeepsThePlaneThroughAnEmptyFrameAndDropsItOnAStep) {
 // view. The floor stays the floor, and none of the tread is (RANSAC alone takes a plane tilted
 // between the two: 1.147 m, half the tread floor).
 TEST(FloorTracker, KeepsTheFloorStripBeforeAStepUp) {
-  FloorTracker tracker;
+  MethodState state;  // the sequence's: the adaptive method keeps its FloorTracker there
   const GroundDetectionParams p = Adaptive();
-  DetectGround(Frame({{1.1}}, 40), p, &tracker);  // the floor, seen whole
+  DetectGround(Frame({{1.1}}, 40), p, &state);  // the floor, seen whole
   const Patch floor{1.1};
   const Patch tread{0.93, -kInf, kInf, 1.05, kInf};  // from 1.05 m ahead
   const SensorFrame f = Frame({tread, floor}, 40);
-  const GroundDetectionResult r = DetectGround(f, p, &tracker);
+  const GroundDetectionResult r = DetectGround(f, p, &state);
   ASSERT_EQ(r.plane.verdict, PlaneVerdict::kAccepted);
   EXPECT_NEAR(r.plane.height_m, 1.1, 0.01);  // the floor the user stands on
   const auto [tread_floor, tread_total] = FloorAt(f, r, 0.93);
@@ -212,9 +214,9 @@ TEST(AdaptiveGround, SameFramesGiveTheSameResult) {
   const std::vector<SensorFrame> frames = {Frame({{1.2}, {0.45, -0.3, 0.3, 1.0, 1.6}}, 40, 10),
                                            Frame({}, 40), Frame({{1.1}}, 30, -15)};
   auto run = [&frames] {
-    FloorTracker tracker;
+    MethodState state;
     std::vector<GroundDetectionResult> out;
-    for (const SensorFrame& f : frames) out.push_back(DetectGround(f, Adaptive(), &tracker));
+    for (const SensorFrame& f : frames) out.push_back(DetectGround(f, Adaptive(), &state));
     return out;
   };
   const std::vector<GroundDetectionResult> a = run(), b = run();

@@ -7,47 +7,12 @@
 #include <limits>
 #include <random>
 
+#include "tests/core/floor_frame.h"
+
 namespace vwc::core {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-
-// Camera axes in the z-up world for a device held in portrait, facing +y, tilted down (frames.h).
-Eigen::Matrix3d PortraitCamera(double tilt_deg) {
-  const double p = tilt_deg * kDegToRad;
-  const Eigen::Vector3d forward(0, std::cos(p), -std::sin(p)), right(1, 0, 0);
-  const Eigen::Vector3d down = forward.cross(right);
-  Eigen::Matrix3d R;
-  R << down, -right, forward;  // portrait: x_C = down, y_C = left
-  return R;
-}
-
-SensorFrame EmptyFrame(double tilt_deg, const Intrinsics& K = {}) {
-  SensorFrame f;
-  const Eigen::Matrix3d R = PortraitCamera(tilt_deg);
-  f.intrinsics = K;
-  f.display_rotation = DisplayRotation::kRot90;
-  f.T_world_device.topLeftCorner<3, 3>() = R * RotationDeviceCamera().transpose();
-  f.gravity_camera = R.transpose() * Eigen::Vector3d(0, 0, -9.81);
-  return f;
-}
-
-// Every pixel's ray hits a floor `height_m` below the camera (up to `max_range_m`).
-SensorFrame FloorFrame(double height_m, double tilt_deg, const Intrinsics& K = {},
-                       double max_range_m = 6.0) {
-  SensorFrame f = EmptyFrame(tilt_deg, K);
-  const Eigen::Matrix3d R = PortraitCamera(tilt_deg);
-  for (int v = 0; v < K.height_px; ++v)
-    for (int u = 0; u < K.width_px; ++u) {
-      const Eigen::Vector3d ray = PixelRay(K, {u, v});
-      const double down = -(R * ray).z();  // metres fallen per unit of z along the ray
-      if (down <= 0) continue;
-      const Eigen::Vector3d p = ray * (height_m / down);
-      if (p.norm() > max_range_m) continue;
-      f.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1.0f});
-    }
-  return f;
-}
 
 Intrinsics Undistorted() {
   Intrinsics K;
@@ -55,7 +20,7 @@ Intrinsics Undistorted() {
   return K;
 }
 
-GroundDetectionParams Geometric(Method m = Method::kCombined) {
+GroundDetectionParams Geometric(Method m = MethodNamed("combined")) {
   GroundDetectionParams p;
   p.method = m;
   p.line.mode = WindowMode::kGeometric;
@@ -275,7 +240,7 @@ TEST(GroundDetection, FloorsAt0_5And1_6MetresAreRejected) {
     const GroundDetectionResult combined = DetectGround(FloorFrame(h, 35), Geometric());
     EXPECT_NE(combined.plane.verdict, PlaneVerdict::kAccepted) << h;
     // RANSAC alone finds the plane and rejects it by its height (Y filter off for 0.5 m)
-    GroundDetectionParams p = Geometric(Method::kRansac);
+    GroundDetectionParams p = Geometric(MethodNamed("ransac"));
     p.ransac.y_filter_m = 0.0;
     const GroundDetectionResult ransac = DetectGround(FloorFrame(h, 35), p);
     EXPECT_EQ(ransac.plane.verdict, PlaneVerdict::kOutsideHeight) << h;
@@ -292,7 +257,7 @@ TEST(GroundDetection, WallDominatedCloudFailsTheDominantYTest) {
       const Eigen::Vector3d p = R.transpose() * Eigen::Vector3d(x, 1.5, z);
       f.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1});
     }
-  const GroundDetectionResult r = DetectGround(f, Geometric(Method::kRansac));
+  const GroundDetectionResult r = DetectGround(f, Geometric(MethodNamed("ransac")));
   EXPECT_EQ(r.plane.verdict, PlaneVerdict::kNotDominantY) << VerdictName(r.plane.verdict);
 }
 
@@ -308,7 +273,7 @@ TEST(GroundDetection, UnderThirtyPercentInliersIsRejected) {
     const Eigen::Vector3d p = R_camera_gl * Eigen::Vector3d(x(rng), y(rng), z(rng));
     f.points.push_back({float(p.x()), float(p.y()), float(p.z()), 1});
   }
-  const GroundDetectionResult r = DetectGround(f, Geometric(Method::kRansac));
+  const GroundDetectionResult r = DetectGround(f, Geometric(MethodNamed("ransac")));
   EXPECT_EQ(r.plane.verdict, PlaneVerdict::kTooFewInliers) << VerdictName(r.plane.verdict);
 }
 
@@ -325,7 +290,7 @@ TEST(GroundDetection, NoLineMeansEveryPointIsAnObstacle) {
 TEST(GroundDetection, DegenerateCloudsGiveAReasonAndNoCrash) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac}) {
+  for (Method m : {MethodNamed("combined"), MethodNamed("vdisparity"), MethodNamed("ransac")}) {
     SensorFrame empty = EmptyFrame(35);
     const GroundDetectionResult r0 = DetectGround(empty, Geometric(m));
     EXPECT_NE(r0.plane.verdict, PlaneVerdict::kAccepted) << MethodName(m);
@@ -343,7 +308,7 @@ TEST(GroundDetection, DegenerateCloudsGiveAReasonAndNoCrash) {
 }
 
 TEST(GroundDetection, MethodNamesRoundTrip) {
-  for (Method m : {Method::kCombined, Method::kVDisparity, Method::kRansac})
+  for (Method m : {MethodNamed("combined"), MethodNamed("vdisparity"), MethodNamed("ransac")})
     EXPECT_EQ(MethodFromName(MethodName(m)), m);
   EXPECT_FALSE(MethodFromName("hough").has_value());
 }

@@ -39,8 +39,9 @@ void Print(const core::Hazard& h, const core::FloorProfile& p) {
 }  // namespace
 
 int main() {
-  const std::vector<core::Method> methods = {core::Method::kCombined, core::Method::kVDisparity,
-                                             core::Method::kRansac, core::Method::kAdaptive};
+  const std::vector<core::Method> methods = {
+      core::MethodNamed("combined"), core::MethodNamed("vdisparity"), core::MethodNamed("ransac"),
+      core::MethodNamed("adaptive")};
   int hazards = 0;
   for (const char* name : {"kerb_drop", "stairs_down", "corridor_hole", "office_clutter"}) {
     const scenes::Scene scene = scenes::LoadScene(name);
@@ -50,7 +51,7 @@ int main() {
       core::PipelineParams params;
       params.ground.method = m;
       params.ground.line = eval::LineSearchFor(profile, params.ground.line);
-      core::FloorTracker tracker;
+      core::MethodState tracker;  // what the method carries between frames
       // every third frame of the walk, the ground found as the device finds it
       for (int i = 0; i < sim.FrameCount(); i += 3) {
         const core::SensorFrame frame = sim.Frame(i).frame;

@@ -107,7 +107,7 @@ TEST(HazardDetection, FloorLabelledWithoutAPlaneGetsItsOwn) {
   // no points at all (NaN): the trimmed fit follows neither
   SensorFrame frame = Render({[](double f) { return f < 2.0 ? 0.0 : -0.5; }});
   GroundDetectionResult ground = FloorFound();
-  ground.plane.coefficients = Eigen::Vector4f::Zero();  // no plane of its own
+  ground.plane.coefficients = std::nullopt;  // no plane of its own
   const Eigen::Matrix3d R = ground.R_gl_camera;
   for (std::size_t i = 0; i < frame.points.size(); ++i) {
     PointXYZC& q = frame.points[i];

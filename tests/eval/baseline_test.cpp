@@ -191,12 +191,13 @@ TEST(BaselineGaps, NameEveryMissingSceneFamilyRecordingAndRatio) {
 }
 
 // The committed baselines (the main job's and the test command's) guard every library scene,
-// method and metric family: a scene added to the library without a baseline fails here.
+// method and metric family: a scene added to the library, or a method to the registry
+// (core/method_registry.h), without a baseline fails here.
 TEST(BaselineFiles, CoverEveryLibrarySceneMethodAndFamily) {
   std::vector<std::string> scenes;
   for (const scenes::LibraryEntry& e : scenes::ListLibrary()) scenes.push_back(e.name);
   ASSERT_GE(scenes.size(), 22u);  // the library of issue 14 on (vwc scenes)
-  const std::vector<std::string> methods = {"combined", "vdisparity", "ransac", "adaptive"};
+  const std::vector<std::string> methods = core::MethodNames();  // every registered method
   for (const char* file : {"eval/baseline.json", "eval/baseline_ci.json"}) {
     const fs::path path = fs::path(VWC_SOURCE_DIR) / file;
     const JsonDocument doc = ReadJsonDocument(path);

@@ -257,7 +257,8 @@ TEST(RealScoring, ScoresEveryMethodAndThePeerWithPictures) {
     EXPECT_EQ(labels.size(), truth.size());
     return std::string("png");
   };
-  const std::vector<core::Method> methods = {core::Method::kCombined, core::Method::kRansac};
+  const std::vector<core::Method> methods = {core::MethodNamed("combined"),
+                                             core::MethodNamed("ransac")};
   const RealScored s = ScoreRecording(r, f, methods, hook);
   EXPECT_EQ(s.result.methods.size(), 2u);  // one score per method asked for
   EXPECT_EQ(drawn, 3);                     // two methods and the peer
@@ -274,7 +275,7 @@ TEST(RealScoring, ScoresEveryMethodAndThePeerWithPictures) {
 
 Report ReportWithReal(std::int64_t tp, std::int64_t fp) {
   Report report;
-  report.methods = {core::Method::kCombined};
+  report.methods = {core::MethodNamed("combined")};
   RealResult r;
   r.recording = "tum";
   RealScore s;
@@ -298,7 +299,7 @@ TEST(RealBaseline, CarriesAndComparesTheRealFigures) {
   EXPECT_EQ(worse.ExitStatus(), 3);  // DESIGN.md: 3 regression below baseline
   // a run without --real only notes it
   Report none;
-  none.methods = {core::Method::kCombined};
+  none.methods = {core::MethodNamed("combined")};
   const BaselineComparison c = CompareToBaseline(none, b);
   EXPECT_TRUE(c.Passed());
   ASSERT_EQ(c.notes.size(), 1u);

@@ -71,8 +71,8 @@ inline Report ReportOf(const std::vector<SceneReport>& scenes,
 }
 
 inline const std::vector<core::Method>& AllMethods() {
-  static const std::vector<core::Method> m = {core::Method::kCombined, core::Method::kVDisparity,
-                                              core::Method::kRansac};
+  static const std::vector<core::Method> m = {
+      core::MethodNamed("combined"), core::MethodNamed("vdisparity"), core::MethodNamed("ransac")};
   return m;
 }
 

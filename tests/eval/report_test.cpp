@@ -27,6 +27,13 @@ testing::SchemaValidator ReportSchema() {
   return testing::SchemaValidator(nlohmann::json::parse(in));
 }
 
+// The keys of a schema object's "properties", in order.
+std::vector<std::string> Keys(const nlohmann::ordered_json& properties) {
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : properties.items()) keys.push_back(key);
+  return keys;
+}
+
 Report Sample() {
   return ReportOf(
       {SceneOf("carpet_far", 1,
@@ -380,6 +387,18 @@ TEST(ThesisClaims, StepsAreObstaclesFromTheStepPoints) {
   EXPECT_EQ(VerdictOf(r, "stairs_down"), Verdict::kHolds);
   r.scenes[0].methods[0].counts.steps_detected = 70;
   EXPECT_EQ(VerdictOf(r, "stairs_down"), Verdict::kDoesNotHold);
+}
+
+// The schema names the methods a report may hold: the registered ones (core/method_registry.h),
+// so that a method added to the registry and not to the schema fails here (docs/add-a-method.md).
+TEST(ReportSchema, NamesEveryRegisteredMethod) {
+  std::ifstream in(std::string(VWC_SOURCE_DIR) + "/eval/report.schema.json");
+  const nlohmann::ordered_json schema = nlohmann::ordered_json::parse(in);
+  const std::vector<std::string> registered = core::MethodNames();
+  EXPECT_EQ(schema["$defs"]["method"]["enum"].get<std::vector<std::string>>(), registered);
+  const auto& scene = schema["properties"]["scenes"]["items"]["properties"];
+  EXPECT_EQ(Keys(scene["methods"]["properties"]), registered);
+  EXPECT_EQ(Keys(schema["properties"]["summary"]["properties"]), registered);
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ TEST(Runner, ShardsMergedEqualTheUnshardedRun) {
 TEST(Runner, DrawsTheWorstFramesThroughTheHooks) {
   EvalOptions o = Small();
   o.seeds = 1;
-  o.methods = {core::Method::kCombined, core::Method::kRansac};
+  o.methods = {core::MethodNamed("combined"), core::MethodNamed("ransac")};
   PictureHooks hooks;
   hooks.overlay_png = [](const core::GroundDetectionResult&) { return std::string("overlay"); };
   hooks.vdisparity_png = [](const core::GroundDetectionResult&) { return std::string("vd"); };
@@ -80,7 +80,7 @@ TEST(Runner, ZeroTimingIsTheLockstepRunAndTimingLeavesTheScoresAlone) {
   static const std::vector<scenes::Scene> wall = LoadScenes({"wall_approach"});
   EvalOptions zero;
   zero.frames = 48, zero.seeds = 1, zero.progress = false;
-  zero.methods = {core::Method::kCombined};
+  zero.methods = {core::MethodNamed("combined")};
   zero.timing = core::ZeroTiming();
   EvalOptions phone = zero;
   phone.timing = core::Phab2ProTiming();
@@ -111,7 +111,7 @@ TEST(Runner, ZeroTimingIsTheLockstepRunAndTimingLeavesTheScoresAlone) {
 TEST(SensorAblation, OneRunPerEffectTheProfileHasOn) {
   EvalOptions o = Small();
   o.seeds = 1;
-  o.methods = {core::Method::kRansac};
+  o.methods = {core::MethodNamed("ransac")};
   const EvalOutput out = RunEvaluation(Scenes(), o, {});
   const SensorAblation a = AblateSensor(Scenes(), o, out.report);
   const std::vector<std::string> names = renderer::SensorEffectNames();
@@ -142,7 +142,7 @@ TEST(EvalOptions, RejectsImpossibleOptions) {
   o.shard_index = 2, o.shard_count = 2;
   EXPECT_FALSE(o.IsValid(&why));
   o = {};
-  o.methods = {core::Method::kRansac, core::Method::kRansac};
+  o.methods = {core::MethodNamed("ransac"), core::MethodNamed("ransac")};
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("twice"), std::string::npos);
 }

@@ -50,7 +50,7 @@ class HostileCrash : public TempDirTest {
 std::array<fs::path, 2> Shards(const fs::path& dir,
                                const std::function<void(eval::Report&)>& edit = {}) {
   using namespace eval::testing;
-  const std::vector<core::Method> methods = {core::Method::kCombined};
+  const std::vector<core::Method> methods = {core::MethodNamed("combined")};
   std::array<fs::path, 2> files;
   for (std::uint64_t seed : {1, 2}) {
     eval::Report r =
@@ -70,8 +70,8 @@ TEST_F(HostileCrash, ReportCompareTakesSortedKeysForTheSameReport) {
   // a report re-saved by a tool that sorts keys: the diff was empty, patch[0] a SIGSEGV
   const eval::Report report = eval::testing::ReportOf(
       {eval::testing::SceneOf("carpet_far", 1, {eval::testing::CountsOf(90, 5, 5, 50)},
-                              {core::Method::kCombined})},
-      {core::Method::kCombined});
+                              {core::MethodNamed("combined")})},
+      {core::MethodNamed("combined")});
   const nlohmann::ordered_json ordered = eval::ToJson(report);
   const fs::path a = WriteFile(dir_ / "a.json", ordered.dump(1));
   const fs::path b = WriteFile(dir_ / "b.json", nlohmann::json(ordered).dump(1));  // keys sorted

@@ -346,10 +346,10 @@ std::vector<std::string> CsvRecord(const std::string& text, std::size_t& pos) {
 TEST(HostileCsv, ReportCsvKeepsItsColumnsForAnyName) {
   // a scene named with a comma and a newline shifted the row's columns
   eval::Report report;
-  report.methods = {core::Method::kCombined};
+  report.methods = {core::MethodNamed("combined")};
   eval::SceneReport scene;
   scene.scene = "hall, north\nwing";
-  scene.methods.push_back({core::Method::kCombined, {}, std::nullopt});
+  scene.methods.push_back({core::MethodNamed("combined"), {}, std::nullopt});
   report.scenes.push_back(scene);
   const std::string csv = eval::ReportCsv(report);
   std::size_t pos = 0;

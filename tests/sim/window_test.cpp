@@ -168,7 +168,7 @@ TEST(SimWindow, ScriptedParameterChangesTheLabelsAsThePipelineAloneWould) {
   params.ground.line = eval::LineSearchFor(profile, params.ground.line);
   core::PipelineParams narrow = params;
   narrow.ground.classify.floor_band_m = 0.02;
-  core::FloorTracker tracker;
+  core::MethodState tracker;                 // what the method carries between frames
   ASSERT_EQ(state["timeline"].size(), 10u);  // 2 s at 5 FPS
   int differs = 0;
   for (int i = 0; i < 10; ++i) {
@@ -211,7 +211,7 @@ TEST(SimWindow, BadScriptLineIsNamed) {
 std::vector<int> FloorPointsOfFolder(const fs::path& dir, const core::PipelineParams& params,
                                      const core::PipelineParams& changed, int from) {
   const std::unique_ptr<FrameSource> source = OpenFramesDir(dir);
-  core::FloorTracker tracker;
+  core::MethodState tracker;  // what the method carries between frames
   std::vector<int> floor;
   for (int i = 0; i < source->Count(); ++i) {
     const core::FrameResult r =
@@ -398,7 +398,7 @@ std::vector<FrameLabels> LabelsWithSensor(const renderer::SensorProfile& changed
   renderer::Simulator after(scene, changed, {1, true, 0.2});
   core::PipelineParams params;
   params.ground.line = eval::LineSearchFor(profile, params.ground.line);
-  core::FloorTracker tracker;
+  core::MethodState tracker;  // what the method carries between frames
   std::vector<FrameLabels> labels;
   for (int i = 0; i < frames; ++i) {
     const renderer::SimFrame f = (i < from ? before : after).Frame(i);
