@@ -64,8 +64,8 @@ struct SpeedRatios {
   std::map<std::string, double> ratio;        // complete_ms / the reference's
 };
 
-// Times every method on the frames: `repeat` rounds, each running every method over every frame
-// in order with a fresh floor tracker, the methods' order turned by one each round.
+// Times every registered method on the frames: `repeat` rounds, each running every method over
+// every frame in order with a fresh MethodState, the methods' order turned by one each round.
 SpeedRatios MeasureSpeedRatios(const std::vector<core::SensorFrame>& frames,
                                const core::PipelineParams& params, const SpeedOptions& options);
 nlohmann::json ToJson(const SpeedRatios& speed);
