@@ -34,6 +34,16 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
+# --- core/input: the input checks every reader uses (bounded reads, numbers by field, limits,
+# checked JSON): the lowest room, standard library and nlohmann's JSON only ---------------------
+add_library(vwc_input
+  core/input/input_checks.cpp
+  core/input/json_file.cpp
+)
+target_include_directories(vwc_input PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_input PUBLIC nlohmann_json::nlohmann_json)
+vwc_target_policy(vwc_input)
+
 # --- core: the device pipeline (Eigen, PCL, OpenCV only) --------------------------------------
 add_library(vwc_core
   core/intrinsics.cpp
@@ -68,7 +78,7 @@ set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS
 # those of the scalar code (no reassociation)
 set_source_files_properties(renderer/tof_model.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fno-trapping-math")
-target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
+target_link_libraries(vwc_core PUBLIC vwc_input Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} opencv_core opencv_imgproc
   Threads::Threads)
 target_include_directories(vwc_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
@@ -83,10 +93,9 @@ add_library(vwc_scenes
   scenes/mesh_import.cpp
   scenes/module.cpp
   scenes/yaml_reader.cpp
-  scenes/input_checks.cpp
 )
 target_include_directories(vwc_scenes PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vwc_scenes PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(vwc_scenes PUBLIC vwc_input Eigen3::Eigen PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(vwc_scenes PRIVATE
   VWC_SCENE_LIBRARY_DIR="${CMAKE_SOURCE_DIR}/scenes/library"
   VWC_MODULE_DIR="$<TARGET_FILE_DIR:vwc_pcd_pcl>")
@@ -95,12 +104,12 @@ vwc_target_policy(vwc_scenes)
 # --- modules: parts opened on first use (scenes/module.h), so that a process loads PCL's io
 # library (and VTK, OpenNI, boost with it: ~50 shared objects, ~38 ms per start) only when it
 # reads a PCD. Meshes are read by our own code (scenes/mesh_import.cpp) -------------------------
-add_library(vwc_pcd_pcl MODULE sim/pcd_pcl.cpp)
+add_library(vwc_pcd_pcl MODULE sim/io/pcd_pcl.cpp)
 target_include_directories(vwc_pcd_pcl PRIVATE ${CMAKE_SOURCE_DIR})
 target_include_directories(vwc_pcd_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(vwc_pcd_pcl PRIVATE ${PCL_IO_LIBRARIES})
 vwc_target_policy(vwc_pcd_pcl)
-add_library(vwc_vtk_io MODULE sim/vtk_export_vtk.cpp)
+add_library(vwc_vtk_io MODULE sim/io/vtk_export_vtk.cpp)
 target_include_directories(vwc_vtk_io PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(vwc_vtk_io PRIVATE Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML)
@@ -141,7 +150,6 @@ add_library(vwc_eval
   eval/report_merge.cpp
   eval/baseline.cpp
   eval/baseline_json.cpp
-  eval/json_file.cpp
   eval/thesis.cpp
   eval/html_report.cpp
   eval/calibration.cpp
@@ -159,41 +167,63 @@ target_compile_definitions(vwc_eval PRIVATE
   VWC_REAL_DIR="${CMAKE_SOURCE_DIR}/eval/real")
 vwc_target_policy(vwc_eval)
 
-# --- sim: the vwc command line (a library so tests can reach it, and a thin main) -------------
-add_library(vwc_sim
-  sim/cli.cpp
-  sim/frame_io.cpp
-  sim/pcd_writer.cpp
-  sim/pcd_reader.cpp
-  sim/png_io.cpp
-  sim/atomic_output.cpp
-  sim/commands_scenes.cpp
-  sim/commands_render.cpp
-  sim/commands_run.cpp
-  sim/commands_bench.cpp
-  sim/frame_source.cpp
-  sim/overlay.cpp
-  sim/report_json.cpp
-  sim/commands_eval.cpp
-  sim/audio_render.cpp
-  sim/audio_sink.cpp
-  sim/prefault.cpp
-  sim/commands_audio.cpp
-  sim/commands_tune.cpp
-  sim/commands_validate.cpp
-  sim/vtk_export.cpp
-  sim/commands_sim.cpp
-  sim/commands_soak.cpp
-  sim/window/engine.cpp
-  sim/window/script.cpp
+# --- sim/: the programs, one room and one library each (README "The folders"); tests/sim/
+# rooms_test.cpp checks what each room may include. Lowest first:
+# process settings (memory prefault and locking for the threads that must not page-fault)
+add_library(vwc_sim_process sim/process/prefault.cpp)
+target_include_directories(vwc_sim_process PUBLIC ${CMAKE_SOURCE_DIR})
+vwc_target_policy(vwc_sim_process)
+# the file formats: frames folders, PCD, PNG, overlays, run JSON, VTK export, the frame sources
+add_library(vwc_sim_io
+  sim/io/atomic_output.cpp
+  sim/io/frame_io.cpp
+  sim/io/frame_source.cpp
+  sim/io/overlay.cpp
+  sim/io/pcd_reader.cpp
+  sim/io/pcd_writer.cpp
+  sim/io/png_io.cpp
+  sim/io/report_json.cpp
+  sim/io/vtk_export.cpp
 )
-target_include_directories(vwc_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vwc_sim PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json PNG::PNG PkgConfig::OPENAL yaml-cpp)
-add_dependencies(vwc_sim vwc_pcd_pcl vwc_vtk_io vwc_window)
+target_include_directories(vwc_sim_io PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_sim_io PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
+add_dependencies(vwc_sim_io vwc_pcd_pcl vwc_vtk_io)
+vwc_target_policy(vwc_sim_io)
+# audio: the HRTF radar's sound into OpenAL Soft, live or through its loopback device into WAV
+add_library(vwc_sim_audio sim/audio/audio_render.cpp sim/audio/audio_sink.cpp)
+target_include_directories(vwc_sim_audio PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_sim_audio PUBLIC vwc_core PRIVATE vwc_sim_process PkgConfig::OPENAL)
+vwc_target_policy(vwc_sim_audio)
+# the device engine behind the window: its device thread, the host interface the window calls,
+# the snapshot it draws, the script it plays headless
+add_library(vwc_sim_engine sim/engine/engine.cpp sim/engine/script.cpp)
+target_include_directories(vwc_sim_engine PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_sim_engine PUBLIC vwc_core vwc_scenes vwc_renderer vwc_eval
+  PRIVATE vwc_sim_io vwc_sim_audio yaml-cpp)
+vwc_target_policy(vwc_sim_engine)
+# the command line: `vwc` and its subcommands (a library so tests can reach it, and a thin main)
+add_library(vwc_cli
+  sim/cli/cli.cpp
+  sim/cli/commands_audio.cpp
+  sim/cli/commands_bench.cpp
+  sim/cli/commands_eval.cpp
+  sim/cli/commands_render.cpp
+  sim/cli/commands_run.cpp
+  sim/cli/commands_scenes.cpp
+  sim/cli/commands_sim.cpp
+  sim/cli/commands_soak.cpp
+  sim/cli/commands_tune.cpp
+  sim/cli/commands_validate.cpp
+)
+target_include_directories(vwc_cli PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vwc_cli PUBLIC vwc_sim_io vwc_sim_audio vwc_sim_engine vwc_sim_process
+  CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
+add_dependencies(vwc_cli vwc_window)
+vwc_target_policy(vwc_cli)
 
 # --- the simulator window (`vwc sim`): a module opened on first use, so that the other commands
-# load no X, GLFW or GL library. It calls the device only through sim/window/host.h (virtual),
+# load no X, GLFW or GL library. It calls the device only through sim/engine/host.h (virtual),
 # so it links none of the workbench: -z defs proves it. Dear ImGui's GLFW and OpenGL 3 backends
 # are compiled from the sources libimgui-dev ships (not ours: no -Werror on them).
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
@@ -228,10 +258,9 @@ if(NOT (VWC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
   target_link_options(vwc_window PRIVATE -Wl,-z,defs)
 endif()
 vwc_target_policy(vwc_window)
-vwc_target_policy(vwc_sim)
 
-add_executable(vwc sim/main.cpp)
-target_link_libraries(vwc PRIVATE vwc_sim)
+add_executable(vwc sim/cli/main.cpp)
+target_link_libraries(vwc PRIVATE vwc_cli)
 vwc_target_policy(vwc)
 
 # --- benchmarks: Google Benchmark of the stages (`vwc bench` is the Table 5.1 view) -----------
@@ -285,7 +314,7 @@ vwc_test_suite(vwc_renderer_tests LIBS vwc_renderer LABELS gl SOURCES
   tests/renderer/tof_effects_test.cpp
   tests/renderer/simulator_test.cpp
 )
-vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig::SNDFILE PNG::PNG
+vwc_test_suite(vwc_sim_tests LIBS vwc_cli nlohmann_json::nlohmann_json PkgConfig::SNDFILE PNG::PNG
   SOURCES
   tests/sim/render_command_test.cpp
   tests/sim/run_command_test.cpp
@@ -297,6 +326,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_crash_test.cpp
   tests/sim/hostile_input_output_test.cpp
   tests/sim/hostile_input_message_test.cpp
+  tests/sim/rooms_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
@@ -350,7 +380,7 @@ add_dependencies(vwc_hazard_clones_tests vwc_hazard_probe vwc_hazard_probe_gener
 # without a display or an OpenGL 3.3 context the window does not open and the tests fail
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(vwc_window_tests tests/sim/window_test.cpp)
-target_link_libraries(vwc_window_tests PRIVATE vwc_sim nlohmann_json::nlohmann_json PNG::PNG
+target_link_libraries(vwc_window_tests PRIVATE vwc_cli nlohmann_json::nlohmann_json PNG::PNG
   GTest::gtest_main)
 target_compile_definitions(vwc_window_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_window_tests vwc vwc_window)

@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "core/input/input_limits.h"
+
 namespace vwc::core {
 
 namespace {
@@ -51,11 +53,12 @@ Eigen::Vector3d PixelRay(const Intrinsics& K, const Eigen::Vector2d& pixel) {
 }
 
 std::string IntrinsicsProblem(const Intrinsics& K) {
-  // the limits of scenes/input_limits.h (core includes nothing from scenes)
+  // the limits of core/input/input_limits.h (core includes nothing from scenes)
   constexpr double kMaxDistortion = 1e3;
-  if (K.width_px < 1 || K.height_px < 1 || K.width_px > kMaxImageSidePx ||
-      K.height_px > kMaxImageSidePx)
-    return "the image size must be 1 to " + std::to_string(kMaxImageSidePx) + " pixels a side";
+  if (K.width_px < 1 || K.height_px < 1 || K.width_px > input::kMaxImageSidePx ||
+      K.height_px > input::kMaxImageSidePx)
+    return "the image size must be 1 to " + std::to_string(input::kMaxImageSidePx) +
+           " pixels a side";
   if (!std::isfinite(K.fx_px) || !std::isfinite(K.fy_px) || !(K.fx_px > 0) || !(K.fy_px > 0))
     return "focal lengths must be positive finite numbers";
   if (!(K.cx_px >= 0 && K.cx_px <= K.width_px) || !(K.cy_px >= 0 && K.cy_px <= K.height_px))

@@ -29,11 +29,8 @@ struct Intrinsics {
   bool HasDistortion() const { return k1 != 0 || k2 != 0 || k3 != 0 || p1 != 0 || p2 != 0; }
 };
 
-// The largest side of a camera image, in pixels (scenes::kMaxImageSidePx, README "Limits").
-inline constexpr int kMaxImageSidePx = 4'096;
-
-// Why a camera cannot be used, or "" if it can: a size within 1..kMaxImageSidePx, finite positive
-// focal lengths, the principal point inside the image, finite distortion of a sane size.
+// Why a camera cannot be used, or "" if it can: a size within 1..input::kMaxImageSidePx, finite
+// positive focal lengths, the principal point inside the image, finite distortion of a sane size.
 std::string IntrinsicsProblem(const Intrinsics& K);
 
 // Why a gravity vector (any unit, pointing down) cannot be used, or "" if it can: finite

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "scenes/input_checks.h"
+#include "core/input/input_checks.h"
 
 namespace vwc::eval {
 
@@ -269,7 +269,7 @@ BaselineComparison CompareToBaseline(const Report& report, const Baseline& b) {
   AblationNotes(report, b, c);
   // a baseline that shares nothing with the run checks nothing: that is not a pass
   if (c.compared == 0 && !(report.scenes.empty() && report.real.empty()))
-    throw scenes::InputError(
+    throw input::InputError(
         "baseline: none of this run's scenes, methods or recordings is in "
         "it (0 values compared); a baseline for other scenes?");
   return c;

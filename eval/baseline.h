@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input/json_file.h"
 #include "eval/bench.h"
-#include "eval/json_file.h"
 #include "eval/report.h"
 
 namespace vwc::eval {
@@ -71,7 +71,7 @@ constexpr double kAblationNoteIoU = 0.02;
 // The baseline of a report, with the default tolerances.
 Baseline BaselineOf(const Report& report);
 nlohmann::json ToJson(const Baseline& baseline);
-// Throws scenes::InputError "FILE:LINE:COL: field: what is wrong" (eval/json_file.h); without
+// Throws input::InputError "FILE:LINE:COL: field: what is wrong" (core/input/json_file.h); without
 // the file's text (a baseline made in memory) "FILE: field: what is wrong".
 Baseline BaselineFromJson(const nlohmann::json& json,
                           const std::filesystem::path& file = "baseline",
@@ -80,9 +80,9 @@ Baseline BaselineFromJson(const nlohmann::json& json,
 // Checks the fields of a sensitivity report (eval/sensor_ablation.h, "sensor_ablation" of a report
 // or a baseline) that the comparison and the HTML page read: {"effects": [{"effect", "active",
 // "methods": {NAME: {"delta_floor_iou", "delta_missed_warnings", ...}}}]}; null (not run) passes.
-// Throws scenes::InputError naming the field.
+// Throws input::InputError naming the field.
 template <typename Json>
-void CheckAblationJson(const JsonAt<Json>& ablation);
+void CheckAblationJson(const input::JsonAt<Json>& ablation);
 
 struct Regression {
   std::string scene, method, metric;
@@ -107,7 +107,7 @@ struct BaselineComparison {
 // Compares every scene and method both hold; a scene, method or recording of the run that the
 // baseline lacks fails the comparison (it would go unguarded). Throws std::runtime_error when the
 // baseline was measured on another sweep (frames, seed or seeds differ): its figures would not
-// apply; and scenes::InputError when it shares no value with the run (a baseline of other scenes).
+// apply; and input::InputError when it shares no value with the run (a baseline of other scenes).
 BaselineComparison CompareToBaseline(const Report& report, const Baseline& baseline);
 // The first of those checks alone, for a run not yet made: throws std::runtime_error when the
 // baseline was measured with other frames, seed or seeds.

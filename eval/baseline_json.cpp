@@ -1,12 +1,12 @@
 // The baseline file (eval/baseline.h): the metrics it holds and its JSON, read through the
-// checked reader of eval/json_file.h. Apart from the comparison so that the JSON side builds alone
-// (the fuzz target tests/fuzz/fuzz_json.cpp).
+// checked reader of core/input/json_file.h. Apart from the comparison so that the JSON side builds
+// alone (the fuzz target tests/fuzz/fuzz_json.cpp).
 #include <cmath>
 #include <stdexcept>
 
+#include "core/input/input_checks.h"
+#include "core/input/json_file.h"
 #include "eval/baseline.h"
-#include "eval/json_file.h"
-#include "scenes/input_checks.h"
 
 namespace vwc::eval {
 
@@ -98,7 +98,7 @@ json ToJson(const Baseline& b) {
 namespace {
 
 // A metric's value: a number, or null where the baseline run had none.
-std::optional<double> MetricValue(const JsonIn& v) {
+std::optional<double> MetricValue(const input::JsonIn& v) {
   if (v.value.is_null()) return std::nullopt;
   return v.Number();
 }
@@ -106,15 +106,15 @@ std::optional<double> MetricValue(const JsonIn& v) {
 // scene (or recording) -> method -> metric -> value, each name checked by `known`.
 template <typename Known>
 void ReadValues(
-    const JsonIn& table, Known known,
+    const input::JsonIn& table, Known known,
     std::map<std::string, std::map<std::string, std::map<std::string, std::optional<double>>>>&
         out) {
   if (!table.value.is_object()) table.Fail("expected an object");
   for (const auto& [scene, methods] : table.value.items()) {
-    const JsonIn m = table.At(scene.c_str());
+    const input::JsonIn m = table.At(scene.c_str());
     if (!methods.is_object()) m.Fail("expected an object of methods");
     for (const auto& [method, metrics] : methods.items()) {
-      const JsonIn values = m.At(method.c_str());
+      const input::JsonIn values = m.At(method.c_str());
       if (!metrics.is_object()) values.Fail("expected an object of metrics");
       for (const auto& [name, value] : metrics.items()) {
         if (!known(name)) values.At(name.c_str()).Fail("unknown metric");
@@ -127,37 +127,38 @@ void ReadValues(
 }  // namespace
 
 template <typename Json>
-void CheckAblationJson(const JsonAt<Json>& ablation) {
+void CheckAblationJson(const input::JsonAt<Json>& ablation) {
   if (ablation.value.is_null()) return;
-  const JsonAt<Json> effects = ablation.At("effects");
+  const input::JsonAt<Json> effects = ablation.At("effects");
   for (std::size_t i = 0; i < effects.Size(); ++i) {
     // an effect: its name, whether the profile has it, the changes per method
-    const JsonAt<Json> row = effects.At(i);
+    const input::JsonAt<Json> row = effects.At(i);
     row.At("effect").String();
     row.At("active").Bool();
-    const JsonAt<Json> methods = row.At("methods");
+    const input::JsonAt<Json> methods = row.At("methods");
     if (!methods.value.is_object()) methods.Fail("expected an object of methods");
     for (const auto& [name, figures] : methods.value.items()) {
-      const JsonAt<Json> m = methods.At(name.c_str());
-      if (const JsonAt<Json> iou = m.At("delta_floor_iou"); !iou.value.is_null()) iou.Number();
+      const input::JsonAt<Json> m = methods.At(name.c_str());
+      if (const input::JsonAt<Json> iou = m.At("delta_floor_iou"); !iou.value.is_null())
+        iou.Number();
       for (const char* key :
            {"delta_missed_warnings", "delta_false_warnings", "delta_timed_missed_warnings"})
-        m.At(key).Integer(-kMaxJsonCount, kMaxJsonCount);
+        m.At(key).Integer(-input::kMaxJsonCount, input::kMaxJsonCount);
     }
   }
 }
 
-template void CheckAblationJson(const JsonAt<nlohmann::json>&);
-template void CheckAblationJson(const JsonAt<nlohmann::ordered_json>&);
+template void CheckAblationJson(const input::JsonAt<nlohmann::json>&);
+template void CheckAblationJson(const input::JsonAt<nlohmann::ordered_json>&);
 
 Baseline BaselineFromJson(const json& j, const std::filesystem::path& file, std::string_view text) {
-  const JsonIn top{j, file, text};
+  const input::JsonIn top{j, file, text};
   Baseline b;
   b.frames_limit = static_cast<int>(top.At("frames_limit").Integer(0, 1'000'000'000));
   b.seed = top.At("seed").Unsigned();
   b.seeds = static_cast<int>(top.At("seeds").Integer(1, 1'000'000));
   // seed .. seed + seeds - 1 must not wrap past 2^64 - 1
-  if (const std::string why = scenes::SeedSpanProblem(b.seed, b.seeds); !why.empty())
+  if (const std::string why = input::SeedSpanProblem(b.seed, b.seeds); !why.empty())
     top.At("seeds").Fail(why);
   // older baselines have no timed metrics
   if (top.Has("timing")) b.timing = top.At("timing").String();
@@ -165,7 +166,7 @@ Baseline BaselineFromJson(const json& j, const std::filesystem::path& file, std:
     CheckAblationJson(top.At("sensor_ablation"));
     b.sensor_ablation = j.at("sensor_ablation");
   }
-  const JsonIn tolerance = top.At("tolerance");
+  const input::JsonIn tolerance = top.At("tolerance");
   if (!tolerance.value.is_object()) tolerance.Fail("expected an object");
   for (const auto& [name, tol] : tolerance.value.items()) {
     if (!FindBaselineMetric(name)) tolerance.At(name.c_str()).Fail("unknown metric");

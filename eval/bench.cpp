@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "eval/json_file.h"
+#include "core/input/json_file.h"
 
 namespace vwc::eval {
 
@@ -156,14 +156,14 @@ nlohmann::json ToJson(const SpeedRatios& s) {
 
 SpeedRatios SpeedRatiosFromJson(const nlohmann::json& j, const std::filesystem::path& file,
                                 std::string_view text) {
-  const JsonIn top{j, file, text};
+  const input::JsonIn top{j, file, text};
   SpeedRatios s;
   s.options.scene = top.At("scene").String();
   s.options.frames = static_cast<int>(top.At("frames").Integer(1, 100'000));
   s.options.repeat = static_cast<int>(top.At("repeat").Integer(1, 1'000));
   s.options.reference = top.At("reference").String();
   if (!core::MethodFromName(s.options.reference)) top.At("reference").Fail("unknown method");
-  const JsonIn ratio = top.At("ratio");
+  const input::JsonIn ratio = top.At("ratio");
   if (!ratio.value.is_object()) ratio.Fail("expected an object of methods");
   for (const auto& [method, x] : ratio.value.items()) {
     if (!core::MethodFromName(method)) ratio.At(method.c_str()).Fail("unknown method");

@@ -70,7 +70,7 @@ SpeedRatios MeasureSpeedRatios(const std::vector<core::SensorFrame>& frames,
                                const core::PipelineParams& params, const SpeedOptions& options);
 nlohmann::json ToJson(const SpeedRatios& speed);
 // {"scene", "frames", "repeat", "reference", "ratio": {METHOD: x}} as ToJson writes it (the
-// measured times are not read). Throws scenes::InputError naming the field.
+// measured times are not read). Throws input::InputError naming the field.
 SpeedRatios SpeedRatiosFromJson(const nlohmann::json& json, const std::filesystem::path& file,
                                 std::string_view text = {});
 // One line per method: "speed: combined 2.51x ransac (committed 2.48x)", then a

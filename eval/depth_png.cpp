@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 
 namespace vwc::eval {
 
@@ -46,22 +46,22 @@ void ReadFromMemory(png_structp png, png_bytep data, png_size_t length) {
 void OnWarning(png_structp, png_const_charp) {}
 
 // The header's size and sample layout, checked before any pixel memory is allocated: 16-bit grey,
-// with or without alpha, each side within scenes::kMaxImageSidePx. Returns the samples per pixel.
+// with or without alpha, each side within input::kMaxImageSidePx. Returns the samples per pixel.
 int CheckHeader(png_structp png, png_infop info, const std::string& where) {
   const png_uint_32 width = png_get_image_width(png, info);
   const png_uint_32 height = png_get_image_height(png, info);
   const int color_type = png_get_color_type(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
   const bool gray = color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA;
-  if (!gray || bit_depth != 16) throw scenes::InputError(where + "not a 16-bit grey PNG");
-  const auto max_side = static_cast<png_uint_32>(scenes::kMaxImageSidePx);
+  if (!gray || bit_depth != 16) throw input::InputError(where + "not a 16-bit grey PNG");
+  const auto max_side = static_cast<png_uint_32>(input::kMaxImageSidePx);
   if (width == 0 || height == 0 || width > max_side || height > max_side)
-    throw scenes::InputError(where + "image sides must be 1 to " + std::to_string(max_side) +
-                             " pixels, the header says " + std::to_string(width) + "x" +
-                             std::to_string(height));
-  // at most the pixels the pipeline takes (scenes/input_limits.h), whatever the file declares
-  if (const std::string why = scenes::ImageSizeProblem(width, height); !why.empty())
-    throw scenes::InputError(where + why);
+    throw input::InputError(where + "image sides must be 1 to " + std::to_string(max_side) +
+                            " pixels, the header says " + std::to_string(width) + "x" +
+                            std::to_string(height));
+  // at most the pixels the pipeline takes (core/input/input_limits.h), whatever the file declares
+  if (const std::string why = input::ImageSizeProblem(width, height); !why.empty())
+    throw input::InputError(where + why);
   return color_type == PNG_COLOR_TYPE_GRAY ? 1 : 2;
 }
 
@@ -93,9 +93,9 @@ void Decode(PngReader& r, const std::string& where) {
 }  // namespace
 
 Gray16Image DecodeGray16Png(std::string_view bytes, const std::filesystem::path& name) {
-  const std::string where = scenes::Printable(name.string(), 256) + ": ";
+  const std::string where = input::Printable(name.string(), 256) + ": ";
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
-    throw scenes::InputError(where + "cannot read the depth PNG: not a PNG file");
+    throw input::InputError(where + "cannot read the depth PNG: not a PNG file");
   // libpng's low-level reader without transformations: depth is not colour, so gAMA, sRGB, iCCP,
   // cHRM and tRNS never change a sample, and an alpha channel is dropped, not composited
   const auto reader = std::make_unique<PngReader>();
@@ -105,14 +105,14 @@ Gray16Image DecodeGray16Png(std::string_view bytes, const std::filesystem::path&
   r->info = r->png ? png_create_info_struct(r->png) : nullptr;
   if (!r->info) throw std::bad_alloc();
   if (setjmp(png_jmpbuf(r->png)))
-    throw scenes::InputError(where +
-                             "cannot decode the depth PNG: " + scenes::Printable(r->error, 200));
+    throw input::InputError(where +
+                            "cannot decode the depth PNG: " + input::Printable(r->error, 200));
   Decode(*r, where);
   return std::move(r->image);
 }
 
 Gray16Image ReadGray16Png(const std::filesystem::path& png) {
-  return DecodeGray16Png(scenes::ReadBoundedFile(png, scenes::kMaxImageFileBytes), png);
+  return DecodeGray16Png(input::ReadBoundedFile(png, input::kMaxImageFileBytes), png);
 }
 
 DepthGrid DepthGridOf(const Gray16Image& image, const core::Intrinsics& intrinsics,

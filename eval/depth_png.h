@@ -23,8 +23,8 @@ struct Gray16Image {
 
 // The samples are read raw: depth is not colour, so gAMA, sRGB, iCCP, cHRM and tRNS change no
 // value, and of 16-bit grey + alpha the grey sample is the depth (the alpha is ignored).
-// Throws scenes::InputError naming the file when it is missing, cannot be decoded, is not 16-bit
-// grey or its header's size is larger than scenes/input_limits.h allows (before decoding).
+// Throws input::InputError naming the file when it is missing, cannot be decoded, is not 16-bit
+// grey or its header's size is larger than core/input/input_limits.h allows (before decoding).
 Gray16Image ReadGray16Png(const std::filesystem::path& png);
 // The same from the file's bytes (`name` for the messages).
 Gray16Image DecodeGray16Png(std::string_view bytes, const std::filesystem::path& name);

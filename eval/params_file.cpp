@@ -6,8 +6,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 #include "scenes/scene_file.h"
 #include "scenes/yaml_reader.h"
 
@@ -72,7 +72,7 @@ core::PipelineParams LoadPipelineParams(const std::filesystem::path& path,
                                         core::PipelineParams base) {
   const YamlNode root = YamlNode::Load(path);
   core::PipelineParams params = Read(root, std::move(base));
-  CheckSearchRecord(scenes::ReadBoundedFile(path, scenes::kMaxTextFileBytes), path);
+  CheckSearchRecord(input::ReadBoundedFile(path, input::kMaxTextFileBytes), path);
   return params;
 }
 
@@ -113,16 +113,16 @@ void CheckSearchRecord(const std::string& text, const std::filesystem::path& pat
   const std::size_t comma = entry.rfind(kHashPrefix);
   if (comma == std::string::npos) return;
   const std::string name = entry.substr(0, comma), hash = entry.substr(comma + kHashPrefix.size());
-  if (!scenes::FileNameProblem(name, scenes::kMaxFileNameChars).empty()) return;
+  if (!input::FileNameProblem(name, input::kMaxFileNameChars).empty()) return;
   // the record beside the set, if it is there, must be the one the set names
   const std::filesystem::path record = path.parent_path() / name;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(record, ec)) return;
-  const std::string actual = Fnv1a64Hex(scenes::ReadBoundedFile(record, scenes::kMaxTextFileBytes));
+  const std::string actual = Fnv1a64Hex(input::ReadBoundedFile(record, input::kMaxTextFileBytes));
   if (actual != hash)
     throw scenes::SceneError(scenes::ErrorMessage(
         path, line, 1, "search record",
-        name + " beside it has FNV-1a 64 " + actual + ", not the " + scenes::Printable(hash) +
+        name + " beside it has FNV-1a 64 " + actual + ", not the " + input::Printable(hash) +
             " this set names: the set and the record are of two searches"));
 }
 

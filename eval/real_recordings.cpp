@@ -13,11 +13,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
+#include "core/input/json_file.h"
 #include "core/pipeline.h"
-#include "eval/json_file.h"
 #include "eval/report.h"
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
 
 namespace vwc::eval {
 
@@ -31,7 +31,7 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kUnitNormalTolerance = 0.01;
 
 // An array of exactly n finite numbers.
-std::vector<double> Numbers(const JsonIn& v, std::size_t n) {
+std::vector<double> Numbers(const input::JsonIn& v, std::size_t n) {
   const std::string expected = "expected " + std::to_string(n) + " finite numbers";
   if (!v.value.is_array() || v.value.size() != n) v.Fail(expected);
   std::vector<double> out;
@@ -42,39 +42,39 @@ std::vector<double> Numbers(const JsonIn& v, std::size_t n) {
   return out;
 }
 
-int PositiveInt(const JsonIn& v) {
+int PositiveInt(const input::JsonIn& v) {
   if (!v.value.is_number_integer() || v.value.get<std::int64_t>() < 1 ||
-      v.value.get<std::int64_t>() > scenes::kMaxImageSidePx)
+      v.value.get<std::int64_t>() > input::kMaxImageSidePx)
     v.Fail("expected a positive whole number of pixels (at most " +
-           std::to_string(scenes::kMaxImageSidePx) + ")");
+           std::to_string(input::kMaxImageSidePx) + ")");
   return v.value.get<int>();
 }
 
 // What is wrong with a recording's file, as NotARegularFile says it: "F does not exist", "F is a
 // folder, not a file", "F: too many levels of symbolic links".
 std::string FileProblem(const fs::path& file, const std::string& what) {
-  const std::string shown = scenes::Shown(file.string());
+  const std::string shown = input::Shown(file.string());
   if (what == "no such file") return shown + " does not exist";
   if (what.rfind("a ", 0) == 0) return shown + " is " + what + ", not a file";
   return shown + ": " + what;
 }
 
-RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::string& name) {
+RealRecording RecordingOf(const input::JsonIn& j, const fs::path& folder, const std::string& name) {
   RealRecording r;
   r.name = name;
   // the file, relative to the manifest
-  const JsonIn file = j.At("file");
+  const input::JsonIn file = j.At("file");
   if (!file.value.is_string() || file.value.get<std::string>().empty())
     file.Fail("expected a path");
   r.file = folder / file.String();
-  if (const std::string what = scenes::NotARegularFile(r.file); !what.empty())
+  if (const std::string what = input::NotARegularFile(r.file); !what.empty())
     file.Fail(FileProblem(r.file, what));
   if (j.Has("description") && j.At("description").value.is_string())
     r.description = j.At("description").value.get<std::string>();
   // the camera: size and pinhole
   r.intrinsics.width_px = PositiveInt(j.At("width"));
   r.intrinsics.height_px = PositiveInt(j.At("height"));
-  const JsonIn intrinsics = j.At("intrinsics");
+  const input::JsonIn intrinsics = j.At("intrinsics");
   const std::vector<double> k = Numbers(intrinsics, 4);
   if (!(k[0] > 0) || !(k[1] > 0)) intrinsics.Fail("focal lengths fx, fy must be positive");
   r.intrinsics.fx_px = k[0], r.intrinsics.fy_px = k[1];
@@ -85,21 +85,21 @@ RealRecording RecordingOf(const JsonIn& j, const fs::path& folder, const std::st
     intrinsics.Fail(why + " (image " + std::to_string(r.intrinsics.width_px) + "x" +
                     std::to_string(r.intrinsics.height_px) + ")");
   // the floor plane, with a unit normal
-  const JsonIn plane = j.At("floor_plane");
+  const input::JsonIn plane = j.At("floor_plane");
   const std::vector<double> p = Numbers(plane, 4);
   r.floor_plane = Eigen::Vector4d(p[0], p[1], p[2], p[3]);
   const double norm = r.floor_plane.head<3>().norm();
   if (std::abs(norm - 1) > kUnitNormalTolerance)
     plane.Fail("the normal (a, b, c) has length " + std::to_string(norm) + ", expected 1");
   // gravity, any non-zero length
-  const JsonIn gravity = j.At("gravity_down");
+  const input::JsonIn gravity = j.At("gravity_down");
   const std::vector<double> g = Numbers(gravity, 3);
   r.gravity_down = Eigen::Vector3d(g[0], g[1], g[2]);
   if (const std::string why = core::GravityProblem(r.gravity_down); !why.empty()) gravity.Fail(why);
   // a PNG's scale, and only a PNG's
   const bool png = r.IsPng();
   if (j.Has("depth_scale")) {
-    const JsonIn s = j.At("depth_scale");
+    const input::JsonIn s = j.At("depth_scale");
     if (!png) s.Fail("only for a 16-bit PNG file, not " + r.file.string());
     if (!s.value.is_number() || !std::isfinite(s.value.get<double>()) ||
         !(s.value.get<double>() > 0))
@@ -137,7 +137,7 @@ nlohmann::ordered_json ScoreJson(const RealScore& s, bool device) {
   return j;
 }
 
-RealScore ScoreFrom(const OrderedJsonIn& j, std::int64_t valid_points, bool device) {
+RealScore ScoreFrom(const input::OrderedJsonIn& j, std::int64_t valid_points, bool device) {
   RealScore s;
   s.counts.frames = 1;
   s.counts.valid_points = valid_points;
@@ -159,23 +159,23 @@ RealScore ScoreFrom(const OrderedJsonIn& j, std::int64_t valid_points, bool devi
 bool RealRecording::IsPng() const { return Lower(file.extension().string()) == ".png"; }
 
 RealManifest RealManifestFromJson(const json& j, const fs::path& path, std::string_view text) {
-  const JsonIn top{j, path, text};
+  const input::JsonIn top{j, path, text};
   RealManifest m;
   m.path = path;
   if (!j.is_object()) top.Fail("expected an object with \"recordings\"");
   if (top.Has("about") && j["about"].is_string()) m.about = j["about"].get<std::string>();
-  const JsonIn list = top.At("recordings");
+  const input::JsonIn list = top.At("recordings");
   if (!list.value.is_array() || list.value.empty()) list.Fail("expected a non-empty array");
   for (std::size_t i = 0; i < list.Size(); ++i) {
     // a recording, named once
-    const JsonIn r = list.At(i);
+    const input::JsonIn r = list.At(i);
     if (!r.value.is_object()) r.Fail("expected an object");
-    const JsonIn name = r.At("name");
+    const input::JsonIn name = r.At("name");
     if (!name.value.is_string() || name.value.get<std::string>().empty())
       name.Fail("expected a name");
     // the name becomes a part of the pictures' file names
     if (const std::string why =
-            scenes::FileNameProblem(name.value.get<std::string>(), scenes::kMaxNameChars);
+            input::FileNameProblem(name.value.get<std::string>(), input::kMaxNameChars);
         !why.empty())
       name.Fail(why);
     for (const RealRecording& before : m.recordings)
@@ -187,7 +187,7 @@ RealManifest RealManifestFromJson(const json& j, const fs::path& path, std::stri
 }
 
 RealManifest ReadRealManifest(const fs::path& path) {
-  const JsonDocument document = ReadJsonDocument(path);
+  const input::JsonDocument document = input::ReadJsonDocument(path);
   return RealManifestFromJson(json(document.value), path, document.text);
 }
 
@@ -320,12 +320,13 @@ nlohmann::ordered_json ToJson(const RealResult& r, const std::vector<core::Metho
           {"peer", ScoreJson(r.peer, false)}};
 }
 
-RealResult RealResultFromJson(const OrderedJsonIn& j, const std::vector<core::Method>& methods) {
+RealResult RealResultFromJson(const input::OrderedJsonIn& j,
+                              const std::vector<core::Method>& methods) {
   RealResult r;
   r.recording = j.At("recording").String();
   r.valid_points = j.At("valid_points").Count();
   r.floor_points = j.At("floor_points").Count();
-  const OrderedJsonIn by_method = j.At("methods");
+  const input::OrderedJsonIn by_method = j.At("methods");
   for (core::Method m : methods)
     r.methods.push_back(ScoreFrom(by_method.At(Key(m).c_str()), r.valid_points, true));
   r.peer = ScoreFrom(j.At("peer"), r.valid_points, false);

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "core/ground_detection.h"
+#include "core/input/json_file.h"
 #include "core/intrinsics.h"
 #include "core/sensor_frame.h"
-#include "eval/json_file.h"
 #include "eval/metrics.h"
 
 namespace vwc::eval {
@@ -41,7 +41,7 @@ struct RealManifest {
   std::vector<RealRecording> recordings;
 };
 
-// Reads and checks a manifest. Throws scenes::InputError "FILE:LINE:COL: recordings[i].field:
+// Reads and checks a manifest. Throws input::InputError "FILE:LINE:COL: recordings[i].field:
 // what is wrong" for the first bad field (a missing or non-finite number, a plane normal that is
 // not unit within 0.01, a size or focal length that is not positive, a file that does not exist,
 // a PNG without depth_scale or a PCD with one), or when the file is missing or not JSON.
@@ -97,7 +97,7 @@ struct RealResult {
 };
 
 // The error view of labels against the truth: correct floor green, false floor magenta, missed
-// floor yellow, other points grey; drawn in sim/ (sim/overlay.h), which eval may not include.
+// floor yellow, other points grey; drawn in sim/ (sim/io/overlay.h), which eval may not include.
 using ErrorPictureHook = std::function<std::string(
     const core::OrganizedCloud&, const std::vector<core::PointLabel>&, const std::vector<bool>&)>;
 
@@ -118,9 +118,9 @@ RealScored ScoreRecording(const RealRecording& recording, const core::SensorFram
                           const ErrorPictureHook& picture = {}, const RealScoreParams& params = {});
 
 // report.json's "real" entry of one recording, and back (every field typed and checked; throws
-// scenes::InputError naming the field and, with the file's text, its position).
+// input::InputError naming the field and, with the file's text, its position).
 nlohmann::ordered_json ToJson(const RealResult& result, const std::vector<core::Method>& methods);
-RealResult RealResultFromJson(const JsonAt<nlohmann::ordered_json>& json,
+RealResult RealResultFromJson(const input::JsonAt<nlohmann::ordered_json>& json,
                               const std::vector<core::Method>& methods);
 
 // real.csv: one row per recording and method (the peer last, as peer_gravity_ransac).

@@ -4,20 +4,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
+#include "core/input/json_file.h"
 #include "eval/baseline.h"
-#include "eval/json_file.h"
 #include "eval/thesis.h"
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
 
 namespace vwc::eval {
 
 using json = nlohmann::ordered_json;
-using In = OrderedJsonIn;
+using In = input::OrderedJsonIn;
 
 namespace {
 
-// What `vwc eval` can have written (sim/cli.h: --frames and --seeds at most 1 000 000, --jobs
+// What `vwc eval` can have written (sim/cli/cli.h: --frames and --seeds at most 1 000 000, --jobs
 // at most 1 024).
 constexpr std::int64_t kMaxRunCount = 1'000'000;
 constexpr std::int64_t kMaxJobs = 1'024;
@@ -253,7 +253,7 @@ json ToJson(const WorstFrame& w) {
 WorstFrame WorstFrom(const In& j) {
   WorstFrame w;
   w.seed = j.At("seed").Unsigned();
-  w.frame = static_cast<int>(j.At("frame").Integer(0, scenes::kMaxFrames));
+  w.frame = static_cast<int>(j.At("frame").Integer(0, input::kMaxFrames));
   w.floor_iou = j.At("floor_iou").Number();
   w.heading_deg = j.At("heading_deg").Number();
   w.cph_m = DistancesFrom(j.At("cph_m"));
@@ -298,7 +298,7 @@ std::vector<SeedSeries> SeriesFrom(const In& j, const std::vector<core::Method>&
 
 StageMedians StagesFrom(const In& j) {
   StageMedians m;
-  m.frames = static_cast<int>(j.At("frames").Integer(0, scenes::kMaxFrames));
+  m.frames = static_cast<int>(j.At("frames").Integer(0, input::kMaxFrames));
   m.points = j.At("points").Number();
   m.cph_points = j.At("cph_points").Number();
   const In ms = j.At("ms");
@@ -356,7 +356,7 @@ SceneReport SceneFrom(const In& j, const std::vector<core::Method>& methods) {
   SceneReport s;
   s.scene = j.At("scene").String();
   // a scene's name as the scene reader allows it (it names the pictures)
-  if (const std::string why = scenes::FileNameProblem(s.scene, scenes::kMaxNameChars); !why.empty())
+  if (const std::string why = input::FileNameProblem(s.scene, input::kMaxNameChars); !why.empty())
     j.At("scene").Fail(why);
   s.seeds = SeedsFrom(j.At("seeds"));
   const In by_method = j.At("methods");
@@ -587,7 +587,7 @@ json ToJson(const Report& r) {
           {"run", RunJson(r)}};
 }
 
-Report ReportFromJson(const OrderedJsonIn& j) {
+Report ReportFromJson(const input::OrderedJsonIn& j) {
   Report r;
   r.protocol = ProtocolFrom(j.At("protocol"));
   const In params = j.At("params");
@@ -596,7 +596,7 @@ Report ReportFromJson(const OrderedJsonIn& j) {
   r.seed = j.At("seed").Unsigned();
   r.seeds = static_cast<int>(j.At("seeds").Integer(1, kMaxRunCount));
   // seed .. seed + seeds - 1 must not wrap past 2^64 - 1
-  if (const std::string why = scenes::SeedSpanProblem(r.seed, r.seeds); !why.empty())
+  if (const std::string why = input::SeedSpanProblem(r.seed, r.seeds); !why.empty())
     j.At("seeds").Fail(why);
   r.frames_limit = static_cast<int>(j.At("frames_limit").Integer(0, kMaxRunCount));
   const In methods = j.At("methods");
@@ -627,11 +627,11 @@ Report ReportFromJson(const OrderedJsonIn& j) {
 }
 
 Report ReportFromJson(const nlohmann::ordered_json& json, const std::filesystem::path& file) {
-  return ReportFromJson(OrderedJsonIn(json, file));
+  return ReportFromJson(input::OrderedJsonIn(json, file));
 }
 
 Report ReadReport(const std::filesystem::path& file) {
-  const JsonDocument document = ReadJsonDocument(file);
+  const input::JsonDocument document = input::ReadJsonDocument(file);
   return ReportFromJson(document.In());
 }
 

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "core/ground_detection.h"
+#include "core/input/json_file.h"
 #include "eval/bench.h"
-#include "eval/json_file.h"
 #include "eval/metrics.h"
 #include "eval/real_recordings.h"
 
@@ -101,13 +101,13 @@ nlohmann::json ToJson(const StageMedians& medians);
 
 // Keys in the order above (report.json is read by people too).
 nlohmann::ordered_json ToJson(const Report& report);
-// Reads a report written by ToJson, every field typed and checked (eval/json_file.h). Throws
-// scenes::InputError "FILE:LINE:COL: field: what is wrong"; for a report made in memory (no
+// Reads a report written by ToJson, every field typed and checked (core/input/json_file.h). Throws
+// input::InputError "FILE:LINE:COL: field: what is wrong"; for a report made in memory (no
 // text) "FILE: field: what is wrong", FILE the name given.
-Report ReportFromJson(const JsonAt<nlohmann::ordered_json>& json);
+Report ReportFromJson(const input::JsonAt<nlohmann::ordered_json>& json);
 Report ReportFromJson(const nlohmann::ordered_json& json,
                       const std::filesystem::path& file = "report.json");
-// Reads and checks a report.json. Throws scenes::InputError as above.
+// Reads and checks a report.json. Throws input::InputError as above.
 Report ReadReport(const std::filesystem::path& file);
 // The report without its timing fields ("run", "ms_per_frame", "pipeline_ms", "ms").
 nlohmann::ordered_json WithoutTiming(nlohmann::ordered_json json);

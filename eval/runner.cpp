@@ -14,10 +14,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/input/input_checks.h"
 #include "eval/hazard_truth.h"
 #include "eval/params_json.h"
 #include "renderer/simulator.h"
-#include "scenes/input_checks.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::eval {
@@ -327,7 +327,7 @@ bool EvalOptions::IsValid(std::string* error) const {
   }
   if (seeds < 1) return fail("seeds must be at least 1");
   // seed, seed + 1, ... never wrap past 2^64 - 1 to seed 0
-  if (const std::string why = scenes::SeedSpanProblem(seed, seeds); !why.empty())
+  if (const std::string why = input::SeedSpanProblem(seed, seeds); !why.empty())
     return fail("seeds: " + why);
   if (jobs < 0) return fail("jobs must not be negative");
   if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)

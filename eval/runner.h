@@ -50,7 +50,7 @@ struct EvalOptions {
   bool IsValid(std::string* error) const;
 };
 
-// How the worst frames are drawn: the report's pictures come from sim/ (sim/overlay.h), which
+// How the worst frames are drawn: the report's pictures come from sim/ (sim/io/overlay.h), which
 // eval may not include; empty functions draw nothing.
 struct PictureHooks {
   std::function<std::string(const core::GroundDetectionResult&)> overlay_png;

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "core/input/input_checks.h"
 #include "eval/params_json.h"
-#include "scenes/input_checks.h"
 
 namespace vwc::eval {
 
@@ -106,9 +106,9 @@ bool TuneOptions::IsValid(std::string* error) const {
     return fail("max_false_fraction must lie in [0, 1]");
   if (train_seeds < 1 || test_seeds < 1) return fail("seeds: at least one training and one test");
   // each range within 2^64 - 1 (never wrapped to seed 0)
-  if (const std::string why = scenes::SeedSpanProblem(train_seed, train_seeds); !why.empty())
+  if (const std::string why = input::SeedSpanProblem(train_seed, train_seeds); !why.empty())
     return fail("train seeds: " + why);
-  if (const std::string why = scenes::SeedSpanProblem(test_seed, test_seeds); !why.empty())
+  if (const std::string why = input::SeedSpanProblem(test_seed, test_seeds); !why.empty())
     return fail("test seeds: " + why);
   // the held-out seeds must not overlap the training ones (last seeds inclusive: no overflow)
   const std::uint64_t train_last = train_seed + (train_seeds - 1);
@@ -232,7 +232,7 @@ nlohmann::ordered_json TrialJson(const TrialResult& t) {
 // A trial's noisy scenes at most: the scenes of a search (the library holds some twenty).
 constexpr std::int64_t kMaxTrialScenes = 100'000;
 
-TrialResult TrialFromJson(const OrderedJsonIn& in, const core::PipelineParams& base,
+TrialResult TrialFromJson(const input::OrderedJsonIn& in, const core::PipelineParams& base,
                           std::uint64_t search_seed) {
   TrialResult t;
   t.trial = static_cast<int>(in.At("trial").Integer(0, 100000));
@@ -242,13 +242,13 @@ TrialResult TrialFromJson(const OrderedJsonIn& in, const core::PipelineParams& b
     in.At("params").Fail("not the parameters of trial " + std::to_string(t.trial) +
                          " of this search (another search seed, base set or build of vwc)");
   // the figures the choice and the search JSON use
-  const OrderedJsonIn train = in.At("train");
-  const OrderedJsonIn iou = train.At("floor_iou");
+  const input::OrderedJsonIn train = in.At("train");
+  const input::OrderedJsonIn iou = train.At("floor_iou");
   // an IoU is a ratio in [0, 1]; the warnings are counts of frames
   if (!iou.value.is_null()) {
     t.train.floor_iou = iou.Number(1);
     if (*t.train.floor_iou < 0)
-      iou.Fail("must be between 0 and 1, got " + scenes::ShortNumber(*t.train.floor_iou));
+      iou.Fail("must be between 0 and 1, got " + input::ShortNumber(*t.train.floor_iou));
   }
   t.train.missed_warnings = train.At("missed_warnings").Count();
   t.train.false_warnings = train.At("false_warnings").Count();

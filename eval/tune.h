@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "eval/json_file.h"
+#include "core/input/json_file.h"
 #include "eval/runner.h"
 
 namespace vwc::eval {
@@ -69,9 +69,9 @@ TuneResult ChooseAndHoldOut(const std::vector<scenes::Scene>& scenes, const Tune
 // One trial's figures as JSON (its entry of the search JSON), and back: the parameters are
 // redrawn from (base, search seed, trial) and must equal the recorded ones, so that a trial run
 // by another build of vwc is not merged. `in` names the file and field in the messages; throws
-// scenes::InputError.
+// input::InputError.
 nlohmann::ordered_json TrialJson(const TrialResult& trial);
-TrialResult TrialFromJson(const JsonAt<nlohmann::ordered_json>& in,
+TrialResult TrialFromJson(const input::JsonAt<nlohmann::ordered_json>& in,
                           const core::PipelineParams& base, std::uint64_t search_seed);
 
 // The search as JSON: options, every trial's parameters and training figures, the choice, and

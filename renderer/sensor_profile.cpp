@@ -1,7 +1,7 @@
 #include "renderer/sensor_profile.h"
 
-#include "scenes/input_limits.h"
-#include "scenes/input_checks.h"
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 #include "scenes/scene_file.h"
 #include "scenes/yaml_reader.h"
 
@@ -13,8 +13,6 @@ using scenes::Bounds;
 using scenes::YamlNode;
 
 constexpr const char* kBuiltinName = "phab2pro";
-// one size limit for every camera image: the profile's, the depth PNG's, --size, --intrinsics
-static_assert(scenes::kMaxImageSidePx == core::kMaxImageSidePx);
 
 // The ranges of a profile's numbers: every field has one, so that no value reaches the renderer
 // or OpenCV that they cannot use (README "Sensor profiles").
@@ -31,10 +29,10 @@ constexpr double kMaxFalloff = 16;       // cos^n illumination falloff
 core::Intrinsics ReadIntrinsics(const YamlNode& n, core::Intrinsics K) {
   n.AllowKeys(
       {"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "k1", "k2", "p1", "p2", "k3"});
-  K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, scenes::kMaxImageSidePx));
-  K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, scenes::kMaxImageSidePx));
-  // the pixels in all within the one sensor size limit (scenes/input_limits.h)
-  if (const std::string why = scenes::ImageSizeProblem(K.width_px, K.height_px); !why.empty())
+  K.width_px = n.Int("width_px", K.width_px, Bounds::Between(1, input::kMaxImageSidePx));
+  K.height_px = n.Int("height_px", K.height_px, Bounds::Between(1, input::kMaxImageSidePx));
+  // the pixels in all within the one sensor size limit (core/input/input_limits.h)
+  if (const std::string why = input::ImageSizeProblem(K.width_px, K.height_px); !why.empty())
     n.Fail(why);
   K.fx_px = n.Double("fx_px", K.fx_px, Bounds::Between(1, kMaxFocalPx));
   K.fy_px = n.Double("fy_px", K.fy_px, Bounds::Between(1, kMaxFocalPx));

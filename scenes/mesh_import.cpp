@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::scenes {
@@ -23,8 +23,8 @@ namespace {
 // Every check of the readers below fails through this: "FILE:WHERE: what is wrong".
 [[noreturn]] void Fail(const std::filesystem::path& path, const std::string& where,
                        const std::string& what) {
-  throw SceneError(Printable(path.string(), 256) + (where.empty() ? "" : ":" + where) + ": " +
-                   what);
+  throw SceneError(input::Printable(path.string(), 256) + (where.empty() ? "" : ":" + where) +
+                   ": " + what);
 }
 
 // A mesh under construction: vertices checked as they come, polygons split into a fan.
@@ -35,28 +35,28 @@ struct MeshBuilder {
   void AddVertex(double x, double y, double z, const std::string& where) {
     // finite and of a sane size: NaN, inf or 1e300 would poison every later sum
     for (double v : {x, y, z})
-      if (!(std::abs(v) <= kMaxCoordinate))
+      if (!(std::abs(v) <= input::kMaxCoordinate))
         Fail(path, where,
-             "vertex coordinate " + ShortNumber(v) + " is not a finite number within " +
-                 ShortNumber(kMaxCoordinate));
-    if (mesh.vertices.size() >= kMaxMeshVertices)
-      Fail(path, where, "more than " + std::to_string(kMaxMeshVertices) + " vertices");
+             "vertex coordinate " + input::ShortNumber(v) + " is not a finite number within " +
+                 input::ShortNumber(input::kMaxCoordinate));
+    if (mesh.vertices.size() >= input::kMaxMeshVertices)
+      Fail(path, where, "more than " + std::to_string(input::kMaxMeshVertices) + " vertices");
     mesh.vertices.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
   }
   // A polygon of vertex indices (0-based, each checked), split into triangles (v0, vi, vi+1).
   void AddPolygon(const std::vector<std::int64_t>& corners, const std::string& where) {
-    if (corners.size() > kMaxPolygonVertices)
+    if (corners.size() > input::kMaxPolygonVertices)
       Fail(path, where,
            "a face of " + std::to_string(corners.size()) + " corners (at most " +
-               std::to_string(kMaxPolygonVertices) + ")");
+               std::to_string(input::kMaxPolygonVertices) + ")");
     for (std::int64_t i : corners)
       if (i < 0 || i >= static_cast<std::int64_t>(mesh.vertices.size()))
         Fail(path, where,
              "vertex index " + std::to_string(i) + " out of range (" +
                  std::to_string(mesh.vertices.size()) + " vertices, counted from 0)");
     for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
-      if (mesh.triangles.size() >= kMaxMeshTriangles)
-        Fail(path, where, "more than " + std::to_string(kMaxMeshTriangles) + " triangles");
+      if (mesh.triangles.size() >= input::kMaxMeshTriangles)
+        Fail(path, where, "more than " + std::to_string(input::kMaxMeshTriangles) + " triangles");
       mesh.triangles.emplace_back(static_cast<int>(corners[0]), static_cast<int>(corners[k]),
                                   static_cast<int>(corners[k + 1]));
     }
@@ -78,7 +78,7 @@ std::vector<std::string_view> Words(std::string_view line) {
 
 std::optional<double> Number(std::string_view word) {
   double v = 0;
-  if (ScanDouble(word, v) != NumberText::kOk) return std::nullopt;
+  if (input::ScanDouble(word, v) != input::NumberText::kOk) return std::nullopt;
   return v;
 }
 
@@ -109,11 +109,12 @@ TriangleMesh ReadObj(const std::filesystem::path& path, std::string_view text) {
     } else if (w[0] == "f") {
       // each corner among the vertices written so far: 1-based, or negative from the last one
       std::vector<std::int64_t> corners;
-      for (std::size_t k = 1; k < w.size() && corners.size() <= kMaxPolygonVertices; ++k) {
+      for (std::size_t k = 1; k < w.size() && corners.size() <= input::kMaxPolygonVertices; ++k) {
         const std::optional<std::int64_t> i = Integer(w[k].substr(0, w[k].find('/')));
         if (!i || *i == 0)
           Fail(path, where,
-               "f: '" + Printable(w[k], 24) + "' is not a vertex index (1-based, or negative)");
+               "f: '" + input::Printable(w[k], 24) +
+                   "' is not a vertex index (1-based, or negative)");
         const auto count = static_cast<std::int64_t>(b.mesh.vertices.size());
         if (*i > count || *i < -count)
           Fail(path, where,
@@ -207,15 +208,15 @@ PlyHeader ReadPlyHeader(const std::filesystem::path& path, std::string_view text
       else if (w[1] == "binary_big_endian")
         h.format = PlyFormat::kBig;
       else
-        Fail(path, where, "format: unknown '" + Printable(w[1], 32) + "'");
+        Fail(path, where, "format: unknown '" + input::Printable(w[1], 32) + "'");
       has_format = true;
     } else if (w[0] == "element") {
       const std::optional<std::int64_t> n = w.size() == 3 ? Integer(w[2]) : std::nullopt;
       if (!n || *n < 0) Fail(path, where, "element: expected 'element NAME COUNT'");
-      if (static_cast<std::uint64_t>(*n) > kMaxMeshTriangles)
+      if (static_cast<std::uint64_t>(*n) > input::kMaxMeshTriangles)
         Fail(path, where,
-             "element " + Printable(w[1], 32) + ": " + std::to_string(*n) +
-                 " items, more than the limit of " + std::to_string(kMaxMeshTriangles));
+             "element " + input::Printable(w[1], 32) + ": " + std::to_string(*n) +
+                 " items, more than the limit of " + std::to_string(input::kMaxMeshTriangles));
       h.elements.push_back({std::string(w[1]), *n, {}});
     } else if (w[0] == "property") {
       if (h.elements.empty()) Fail(path, where, "property: before any element");
@@ -236,7 +237,7 @@ PlyHeader ReadPlyHeader(const std::filesystem::path& path, std::string_view text
              "COUNT_TYPE TYPE NAME' with known integer or float types");
       h.elements.back().properties.push_back(p);
     } else {
-      Fail(path, where, "'" + Printable(w[0], 32) + "' is not a PLY header keyword");
+      Fail(path, where, "'" + input::Printable(w[0], 32) + "' is not a PLY header keyword");
     }
   }
 }
@@ -269,7 +270,8 @@ class PlyBody {
     const std::optional<double> v = Number(data_.substr(start, at_ - start));
     if (!v)
       Fail(path_, "",
-           where + ": '" + Printable(data_.substr(start, at_ - start), 24) + "' is not a number");
+           where + ": '" + input::Printable(data_.substr(start, at_ - start), 24) +
+               "' is not a number");
     return *v;
   }
   static double Decode(const std::uint8_t* b, int size, bool is_float, bool is_signed) {
@@ -313,7 +315,7 @@ TriangleMesh ReadPly(const std::filesystem::path& path, std::string_view text) {
     const std::uint64_t item = MinItemBytes(e, h.format);
     if (item > 0 && static_cast<std::uint64_t>(e.count) > (available - min_bytes) / item)
       Fail(path, "",
-           "element " + Printable(e.name, 32) + ": the file is too short for its " +
+           "element " + input::Printable(e.name, 32) + ": the file is too short for its " +
                std::to_string(e.count) + " items");
     min_bytes += item * static_cast<std::uint64_t>(e.count);
   }
@@ -338,7 +340,8 @@ TriangleMesh ReadPly(const std::filesystem::path& path, std::string_view text) {
     if (is_face && !has_vertices) Fail(path, "", "element face: comes before element vertex");
     has_vertices |= is_vertex, has_faces |= is_face;
     for (std::int64_t item = 0; item < e.count; ++item) {
-      const std::string where = "element " + Printable(e.name, 32) + " " + std::to_string(item);
+      const std::string where =
+          "element " + input::Printable(e.name, 32) + " " + std::to_string(item);
       double v[3] = {0, 0, 0};
       std::vector<std::int64_t> corners;
       for (int k = 0; k < static_cast<int>(e.properties.size()); ++k) {
@@ -351,16 +354,16 @@ TriangleMesh ReadPly(const std::filesystem::path& path, std::string_view text) {
         }
         // a list: its count, then that many items
         const double n = body.Next(p.count_size, false, p.count_signed, where);
-        if (!(n >= 0) || n > static_cast<double>(kMaxPolygonVertices) || n != std::floor(n))
+        if (!(n >= 0) || n > static_cast<double>(input::kMaxPolygonVertices) || n != std::floor(n))
           Fail(path, "",
-               where + ": list of " + ShortNumber(n) + " items (at most " +
-                   std::to_string(kMaxPolygonVertices) + ")");
+               where + ": list of " + input::ShortNumber(n) + " items (at most " +
+                   std::to_string(input::kMaxPolygonVertices) + ")");
         for (int i = 0; i < static_cast<int>(n); ++i) {
           const double x = body.Next(p.size, p.is_float, p.is_signed, where);
           if (k != indices) continue;
           // a whole number a vertex count can reach, before any cast (ascii gives any double)
-          if (!(x >= -1 && x <= static_cast<double>(kMaxMeshVertices)) || x != std::floor(x))
-            Fail(path, "", where + ": '" + ShortNumber(x) + "' is not a vertex index");
+          if (!(x >= -1 && x <= static_cast<double>(input::kMaxMeshVertices)) || x != std::floor(x))
+            Fail(path, "", where + ": '" + input::ShortNumber(x) + "' is not a vertex index");
           corners.push_back(static_cast<std::int64_t>(x));
         }
       }
@@ -391,7 +394,8 @@ TriangleMesh ParseMesh(std::string_view bytes, const std::filesystem::path& name
   else if (ext == ".ply")
     mesh = ReadPly(name, bytes);
   else
-    Fail(name, "", "unsupported mesh format '" + Printable(ext, 16) + "' (expected .obj or .ply)");
+    Fail(name, "",
+         "unsupported mesh format '" + input::Printable(ext, 16) + "' (expected .obj or .ply)");
   if (mesh.triangles.empty()) Fail(name, "", "the file holds no triangles");
   return mesh;
 }
@@ -399,8 +403,8 @@ TriangleMesh ParseMesh(std::string_view bytes, const std::filesystem::path& name
 TriangleMesh ImportMesh(const std::filesystem::path& path) {
   std::string bytes;
   try {
-    bytes = ReadBoundedFile(path, kMaxMeshFileBytes);
-  } catch (const InputError& e) {
+    bytes = input::ReadBoundedFile(path, input::kMaxMeshFileBytes);
+  } catch (const input::InputError& e) {
     throw SceneError(e.what());
   }
   return ParseMesh(bytes, path);

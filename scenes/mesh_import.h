@@ -1,7 +1,7 @@
 // Triangle meshes from files, for the scene format's `mesh` objects: Wavefront OBJ and PLY
 // (ascii or binary, either byte order), read by our own checked readers (VTK's crashed on broken
 // files, issue 13); polygons are split into triangle fans. Every vertex must be finite and every
-// index in range; the limits are scenes/input_limits.h.
+// index in range; the limits are core/input/input_limits.h.
 #pragma once
 
 #include <filesystem>

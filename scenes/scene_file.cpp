@@ -7,9 +7,9 @@
 #include <optional>
 #include <set>
 
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 #include "scenes/builders.h"
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
 #include "scenes/mesh_import.h"
 #include "scenes/yaml_reader.h"
 
@@ -221,8 +221,9 @@ Body ReadTable(const YamlNode& n, Context&) {
   // the legs must stand under the top
   if (2 * spec.leg_radius_m >= spec.top_size_m.minCoeff())
     n.Required("leg_radius_m")
-        .Fail("legs " + ShortNumber(2 * spec.leg_radius_m) + " m wide do not fit under a top " +
-              ShortNumber(spec.top_size_m.minCoeff()) + " m wide");
+        .Fail("legs " + input::ShortNumber(2 * spec.leg_radius_m) +
+              " m wide do not fit under a top " + input::ShortNumber(spec.top_size_m.minCoeff()) +
+              " m wide");
   const double max_inset = spec.top_size_m.minCoeff() / 2 - spec.leg_radius_m;
   spec.leg_inset_m = n.Double("leg_inset_m", std::min(spec.leg_inset_m, max_inset),
                               Bounds::Between(spec.leg_radius_m, max_inset));
@@ -684,15 +685,15 @@ void CheckWellsOpen(const Context& ctx) {
 // The scene's name becomes a part of output file names (the worst frames' pictures): a plain
 // file name (README "Limits and errors"), refused here before any work starts.
 void CheckName(const YamlNode& root, const std::string& name) {
-  const std::string why = FileNameProblem(name, kMaxNameChars);
+  const std::string why = input::FileNameProblem(name, input::kMaxNameChars);
   if (why.empty()) return;
   if (root.Has("name")) root.Required("name").Fail(why);
   root.Fail("name (from the file name): " + why);
 }
 
 std::string OutsideWorld(double reach_m) {
-  return "reaches " + ShortNumber(reach_m) + " m from the origin; the world's limit is +-" +
-         ShortNumber(kMaxWorldExtentM) + " m in x, y and z";
+  return "reaches " + input::ShortNumber(reach_m) + " m from the origin; the world's limit is +-" +
+         input::ShortNumber(input::kMaxWorldExtentM) + " m in x, y and z";
 }
 
 // Every vertex of an object within the world's limit (the hazard truth maps the floor plan).
@@ -700,7 +701,7 @@ void CheckInsideWorld(const YamlNode& item, const TriangleMesh& mesh) {
   double reach_m = 0;
   for (const Eigen::Vector3f& v : mesh.vertices)
     reach_m = std::max<double>(reach_m, v.cwiseAbs().maxCoeff());
-  if (!(reach_m <= kMaxWorldExtentM)) item.Fail("the object " + OutsideWorld(reach_m));
+  if (!(reach_m <= input::kMaxWorldExtentM)) item.Fail("the object " + OutsideWorld(reach_m));
 }
 
 // Every keyframe of the device within the world's limit.
@@ -708,7 +709,7 @@ void CheckInsideWorld(const YamlNode& n, const Trajectory& trajectory) {
   double reach_m = 0;
   for (const DeviceKeyframe& k : trajectory.keyframes)
     reach_m = std::max(reach_m, k.position_m.cwiseAbs().maxCoeff());
-  if (!(reach_m <= kMaxWorldExtentM)) n.Fail("the device " + OutsideWorld(reach_m));
+  if (!(reach_m <= input::kMaxWorldExtentM)) n.Fail("the device " + OutsideWorld(reach_m));
 }
 
 Scene ReadScene(const YamlNode& root, const std::filesystem::path& file_name) {
@@ -726,7 +727,7 @@ Scene ReadScene(const YamlNode& root, const std::filesystem::path& file_name) {
   ctx.dir = file_name.parent_path();
   scene.sensor = SensorOf(root, ctx.dir);
   if (const std::optional<YamlNode> sensor = root.Optional("sensor"))
-    scene.sensor_origin = Printable(file_name.string(), 256) + ":" +
+    scene.sensor_origin = input::Printable(file_name.string(), 256) + ":" +
                           std::to_string(sensor->Line()) + ":" + std::to_string(sensor->Column());
   scene.materials = ReadMaterials(root.Optional("materials"));
   const std::vector<YamlNode> items = root.Required("objects").Items();

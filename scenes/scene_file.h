@@ -7,16 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "scenes/input_checks.h"
+#include "core/input/input_checks.h"
 #include "scenes/scene.h"
 
 namespace vwc::scenes {
 
 // A rejected scene file. what() is the one message a user sees:
 //   FILE:LINE:COL: field: what is wrong
-class SceneError : public InputError {
+class SceneError : public input::InputError {
  public:
-  using InputError::InputError;
+  using input::InputError::InputError;
 };
 
 // Parses scene text; `file_name` is used in messages and to resolve relative mesh paths.

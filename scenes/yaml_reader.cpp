@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::scenes {
@@ -28,7 +28,7 @@ std::string FormatNumber(double v) {
 std::string OneLine(std::string_view text) {
   std::string s(text);
   std::replace(s.begin(), s.end(), '\n', ' ');
-  return Printable(s, 512);
+  return input::Printable(s, 512);
 }
 
 // "a, b or c" for messages that list the accepted words.
@@ -127,8 +127,9 @@ std::pair<int, int> UnclosedQuote(std::string_view text) {
 std::string ErrorMessage(const std::filesystem::path& file, int line, int column,
                          std::string_view field, std::string_view what) {
   std::ostringstream out;
-  out << Printable(file.string(), 256) << ':' << line << ':' << column << ": "
-      << (field.empty() ? std::string("document") : Printable(field, 128)) << ": " << OneLine(what);
+  out << input::Printable(file.string(), 256) << ':' << line << ':' << column << ": "
+      << (field.empty() ? std::string("document") : input::Printable(field, 128)) << ": "
+      << OneLine(what);
   return out.str();
 }
 
@@ -163,10 +164,10 @@ YamlNode YamlNode::Load(const std::filesystem::path& path) {
   // a regular file within the limit (never /dev/zero or a FIFO), else an error at 1:1
   std::string text;
   try {
-    text = ReadBoundedFile(path, kMaxTextFileBytes);
-  } catch (const InputError& e) {
+    text = input::ReadBoundedFile(path, input::kMaxTextFileBytes);
+  } catch (const input::InputError& e) {
     const std::string what = e.what();
-    const std::string name = Printable(path.string(), 256) + ": ";
+    const std::string name = input::Printable(path.string(), 256) + ": ";
     throw SceneError(ErrorMessage(path, 1, 1, "file",
                                   what.rfind(name, 0) == 0 ? what.substr(name.size()) : what));
   }
@@ -191,7 +192,7 @@ std::string YamlNode::Describe() const {
   if (node_.IsMap()) return "a map";
   if (node_.IsSequence()) return "a list";
   const std::string tag = node_.Tag() == "?" || node_.Tag() == "!" ? "" : " tagged " + node_.Tag();
-  return "'" + Printable(node_.Scalar()) + "'" + tag;
+  return "'" + input::Printable(node_.Scalar()) + "'" + tag;
 }
 
 bool YamlNode::Has(std::string_view key) const {
@@ -268,10 +269,10 @@ void YamlNode::CheckBounds(double value, const Bounds& bounds) const {
 
 double YamlNode::AsDouble(const Bounds& bounds) const {
   double value = 0;
-  const NumberText scanned =
-      IsPlainScalar(node_) ? ScanDouble(node_.Scalar(), value) : NumberText::kNotANumber;
-  if (scanned == NumberText::kOutOfRange) Fail("a number beyond any sensible range");
-  if (scanned != NumberText::kOk) Fail("expected a number, got " + Describe());
+  const input::NumberText scanned = IsPlainScalar(node_) ? input::ScanDouble(node_.Scalar(), value)
+                                                         : input::NumberText::kNotANumber;
+  if (scanned == input::NumberText::kOutOfRange) Fail("a number beyond any sensible range");
+  if (scanned != input::NumberText::kOk) Fail("expected a number, got " + Describe());
   CheckBounds(value, bounds);
   return value;
 }

@@ -1,4 +1,4 @@
-// The message of a scenes::InputError, and where a text stands in a file, for the tests of bad
+// The message of a input::InputError, and where a text stands in a file, for the tests of bad
 // input.
 #pragma once
 
@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <string>
 
-#include "scenes/input_checks.h"
+#include "core/input/input_checks.h"
 
 namespace vwc {
 
@@ -16,7 +16,7 @@ template <typename F>
 std::string MessageOf(F&& f) {
   try {
     f();
-  } catch (const scenes::InputError& e) {
+  } catch (const input::InputError& e) {
     return e.what();
   }
   return "";

@@ -1,5 +1,5 @@
 // The window's panels (issue 12): one function each, drawing from a snapshot of the latest
-// results (sim/window/snapshot.h) and the UI's own state; controls go to the Host.
+// results (sim/engine/snapshot.h) and the UI's own state; controls go to the Host.
 #pragma once
 
 #include <imgui.h>
@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "sim/engine/host.h"
+#include "sim/engine/snapshot.h"
 #include "sim/window/canvas_cache.h"
 #include "sim/window/gl_functions.h"
-#include "sim/window/host.h"
-#include "sim/window/snapshot.h"
 
 namespace vwc::sim::window {
 

@@ -18,9 +18,9 @@
 #include <optional>
 #include <sstream>
 
+#include "sim/engine/script.h"
 #include "sim/window/gl_functions.h"
 #include "sim/window/panels.h"
-#include "sim/window/script.h"
 
 #include <GLFW/glfw3.h>
 

@@ -11,4 +11,12 @@ TEST(CoreDependencies, CoreIncludesOnlyItselfAndTheDeviceLibraries) {
   EXPECT_GT(vwc::tests::ExpectNoForbiddenIncludes("core", forbidden), 0);  // the scan saw core/
 }
 
+TEST(CoreDependencies, InputChecksAreTheLowestRoom) {
+  // core/input/ is what every reader of files uses (scenes, renderer, eval, sim/io): it includes
+  // nothing of the project but itself, not even the rest of core
+  const std::regex forbidden(R"(#include\s*[<"](renderer|scenes|sim|eval|core/(?!input/))/?)",
+                             std::regex::icase);
+  EXPECT_GT(vwc::tests::ExpectNoForbiddenIncludes("core/input", forbidden), 0);  // saw the room
+}
+
 }  // namespace

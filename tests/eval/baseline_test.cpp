@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "eval/json_file.h"
-#include "scenes/input_checks.h"
+#include "core/input/input_checks.h"
+#include "core/input/json_file.h"
 #include "scenes/scene_file.h"
 #include "tests/eval/report_fixture.h"
 
@@ -118,7 +118,7 @@ TEST(Baseline, ABaselineOfOtherScenesIsAnError) {
   try {
     CompareToBaseline(run, baseline);
     FAIL() << "a baseline sharing no value with the run passed";
-  } catch (const scenes::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "baseline: none of this run's scenes, methods or recordings is in it (0 values "
                  "compared); a baseline for other scenes?");
@@ -199,7 +199,7 @@ TEST(BaselineFiles, CoverEveryLibrarySceneMethodAndFamily) {
   const std::vector<std::string> methods = {"combined", "vdisparity", "ransac", "adaptive"};
   for (const char* file : {"eval/baseline.json", "eval/baseline_ci.json"}) {
     const fs::path path = fs::path(VWC_SOURCE_DIR) / file;
-    const JsonDocument doc = ReadJsonDocument(path);
+    const input::JsonDocument doc = input::ReadJsonDocument(path);
     const Baseline b = BaselineFromJson(nlohmann::json(doc.value), path, doc.text);
     EXPECT_EQ(BaselineGaps(b, scenes, methods), std::vector<std::string>{})
         << file << ": regenerate with scripts/write_baselines.sh";

@@ -1,25 +1,26 @@
-// Issue 13: the checked JSON reader (eval/json_file.h) and the baseline file on it: every bad
+// Issue 13: the checked JSON reader (core/input/json_file.h) and the baseline file on it: every bad
 // input is one located line, never nlohmann's exception text or a stack overflow.
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "core/input/input_checks.h"
+#include "core/input/json_file.h"
 #include "eval/baseline.h"
-#include "eval/json_file.h"
-#include "scenes/input_checks.h"
 #include "tests/input_error_message.h"
 
 namespace vwc::eval {
 namespace {
 
 std::string BaselineError(const std::string& text) {
-  return MessageOf(
-      [&] { BaselineFromJson(nlohmann::json(ParseJsonText(text, "b.json")), "b.json", text); });
+  return MessageOf([&] {
+    BaselineFromJson(nlohmann::json(input::ParseJsonText(text, "b.json")), "b.json", text);
+  });
 }
 
 // The offset LocateJson finds for `path` in `text`, or -1 for none.
-long Located(std::string_view text, const std::vector<JsonStep>& path) {
-  const std::optional<std::size_t> at = LocateJson(text, path);
+long Located(std::string_view text, const std::vector<input::JsonStep>& path) {
+  const std::optional<std::size_t> at = input::LocateJson(text, path);
   return at ? static_cast<long>(*at) : -1;
 }
 
@@ -27,28 +28,30 @@ long Located(std::string_view text, const std::vector<JsonStep>& path) {
 template <typename Read>
 std::string ReadError(const std::string& text, Read read) {
   const std::filesystem::path file = "f.json";
-  const nlohmann::ordered_json j = ParseJsonText(text, file);
-  return MessageOf([&] { read(OrderedJsonIn(j, file, text)); });
+  const nlohmann::ordered_json j = input::ParseJsonText(text, file);
+  return MessageOf([&] { read(input::OrderedJsonIn(j, file, text)); });
 }
 
 TEST(ParseJsonText, SyntaxErrorsAreLocatedWithoutTheBytesRead) {
   // line 2, column 9: the 'x' nlohmann stopped at; its "last read" bytes are not echoed
-  EXPECT_EQ(MessageOf([] { ParseJsonText("{\n  \"a\": x}", "f.json"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseJsonText("{\n  \"a\": x}", "f.json"); }),
             "f.json:2:8: syntax: not valid JSON (syntax error while parsing value - invalid "
             "literal)");
 }
 
 TEST(ParseJsonText, NumbersBeyondADoubleAreErrors) {
   // nlohmann's out_of_range.406 escaped every handler (found by fuzz_json)
-  EXPECT_EQ(MessageOf([] { ParseJsonText("[1e400]", "f.json"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseJsonText("[1e400]", "f.json"); }),
             "f.json: syntax: a number too large for a double");
 }
 
 TEST(ParseJsonText, DeepNestingIsRefusedBeforeParsing) {
   // the campaign's 100 000-deep array overflowed the stack
-  EXPECT_EQ(MessageOf([] { ParseJsonText(std::string(100000, '['), "f.json"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseJsonText(std::string(100000, '['), "f.json"); }),
             "f.json: nested deeper than 64 levels; not a file vwc wrote");  // kMaxJsonDepth
-  EXPECT_EQ(MessageOf([] { ParseJsonText(std::string(64, '[') + std::string(64, ']'), "f.json"); }),
+  EXPECT_EQ(MessageOf([] {
+              input::ParseJsonText(std::string(64, '[') + std::string(64, ']'), "f.json");
+            }),
             "");  // 64 levels are allowed
 }
 
@@ -134,36 +137,38 @@ TEST(LocateJson, AbsentValuesAreNotFound) {
 TEST(JsonAt, FieldErrorsCarryTheValuesPosition) {
   const std::string text = "{\n  \"a\": {\n    \"b\": \"x\",\n    \"n\": [1, -2]\n  }\n}\n";
   // line 3 "    "b": "x",": the text starts at column 10
-  EXPECT_EQ(ReadError(text, [](const OrderedJsonIn& in) { in.At("a").At("b").Number(); }),
+  EXPECT_EQ(ReadError(text, [](const input::OrderedJsonIn& in) { in.At("a").At("b").Number(); }),
             "f.json:3:10: a.b: expected a number, got a text");
   // line 4 "    "n": [1, -2]": -2 at column 14
-  EXPECT_EQ(ReadError(text, [](const OrderedJsonIn& in) { in.At("a").At("n").At(1).Count(); }),
-            "f.json:4:14: a.n[1]: expected a whole number between 0 and 9007199254740992, got -2");
+  EXPECT_EQ(
+      ReadError(text, [](const input::OrderedJsonIn& in) { in.At("a").At("n").At(1).Count(); }),
+      "f.json:4:14: a.n[1]: expected a whole number between 0 and 9007199254740992, got -2");
   // a missing member at its object's brace: line 2 "  "a": {", column 8
-  EXPECT_EQ(ReadError(text, [](const OrderedJsonIn& in) { in.At("a").At("c"); }),
+  EXPECT_EQ(ReadError(text, [](const input::OrderedJsonIn& in) { in.At("a").At("c"); }),
             "f.json:2:8: a.c: missing");
   // an item past the end at its list: line 4, column 10
-  EXPECT_EQ(ReadError(text, [](const OrderedJsonIn& in) { in.At("a").At("n").At(2); }),
+  EXPECT_EQ(ReadError(text, [](const input::OrderedJsonIn& in) { in.At("a").At("n").At(2); }),
             "f.json:4:10: a.n: has no item 2");
 }
 
 TEST(JsonAt, CountsAreWholeNumbersUpToTwoToThe53) {
   // 2^53 = 9007199254740992 is a count; 2^53 + 2 is not (every double above 2^53 is even)
   EXPECT_EQ(ReadError("[9007199254740992]",
-                      [](const OrderedJsonIn& in) { in.At(std::size_t{0}).Count(); }),
+                      [](const input::OrderedJsonIn& in) { in.At(std::size_t{0}).Count(); }),
             "");
   EXPECT_EQ(ReadError("[9007199254740994]",
-                      [](const OrderedJsonIn& in) { in.At(std::size_t{0}).Count(); }),
+                      [](const input::OrderedJsonIn& in) { in.At(std::size_t{0}).Count(); }),
             "f.json:1:2: [0]: expected a whole number between 0 and 9007199254740992, got "
             "9007199254740994");
-  EXPECT_EQ(ReadError("[2.5]", [](const OrderedJsonIn& in) { in.At(std::size_t{0}).Count(); }),
-            "f.json:1:2: [0]: expected a whole number between 0 and 9007199254740992, got 2.5");
+  EXPECT_EQ(
+      ReadError("[2.5]", [](const input::OrderedJsonIn& in) { in.At(std::size_t{0}).Count(); }),
+      "f.json:1:2: [0]: expected a whole number between 0 and 9007199254740992, got 2.5");
 }
 
 TEST(JsonAt, RawBytesInFieldNamesAreEscaped) {
   const nlohmann::json j = {{"a\x1b", 1}};
   const std::filesystem::path file = "f.json";
-  const JsonIn in{j, file};
+  const input::JsonIn in{j, file};
   EXPECT_EQ(MessageOf([&] { in.At("a\x1b").String(); }),
             "f.json: a\\x1B: expected a text, got a number");
 }

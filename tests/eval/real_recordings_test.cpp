@@ -267,7 +267,7 @@ TEST(RealScoring, ScoresEveryMethodAndThePeerWithPictures) {
   EXPECT_EQ(s.result.methods[1].overlay_png, "pictures/real_tiny_ransac.png");
   // and back from its JSON
   const RealResult back =
-      RealResultFromJson(OrderedJsonIn(ToJson(s.result, methods), "report.json"), methods);
+      RealResultFromJson(input::OrderedJsonIn(ToJson(s.result, methods), "report.json"), methods);
   EXPECT_EQ(back.peer.counts.floor_tp, s.result.peer.counts.floor_tp);
   EXPECT_EQ(back.methods[0].verdict, s.result.methods[0].verdict);
 }

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/input/json_file.h"
 #include "eval/html_report.h"
-#include "eval/json_file.h"
 #include "eval/thesis.h"
 #include "tests/eval/json_schema.h"
 #include "tests/eval/report_fixture.h"
@@ -112,8 +112,8 @@ struct BrokenReport {
 const std::filesystem::path kBrokenFile = "a/report.json";
 
 std::string ReadError(const std::string& text) {
-  const nlohmann::ordered_json parsed = ParseJsonText(text, kBrokenFile);
-  return MessageOf([&] { ReportFromJson(OrderedJsonIn(parsed, kBrokenFile, text)); });
+  const nlohmann::ordered_json parsed = input::ParseJsonText(text, kBrokenFile);
+  return MessageOf([&] { ReportFromJson(input::OrderedJsonIn(parsed, kBrokenFile, text)); });
 }
 
 BrokenReport ReadBroken(const nlohmann::ordered_json& j, const std::string& marker) {
@@ -131,7 +131,7 @@ nlohmann::json Validation(const std::string& sensor, int seed) {
           {"cases", nlohmann::json::array()}};
 }
 
-// "expected a whole number between 0 and 2^53" (eval::kMaxJsonCount, a count)
+// "expected a whole number between 0 and 2^53" (input::kMaxJsonCount, a count)
 const std::string kCount = "expected a whole number between 0 and 9007199254740992";
 
 TEST(ReportFromJson, ACountOfTheWrongTypeNamesTheFieldAndPosition) {

@@ -33,11 +33,11 @@ add_library(vwc_parsers STATIC
   ${VWC_ROOT}/scenes/mesh_import.cpp
   ${VWC_ROOT}/scenes/module.cpp
   ${VWC_ROOT}/scenes/yaml_reader.cpp
-  ${VWC_ROOT}/scenes/input_checks.cpp
+  ${VWC_ROOT}/core/input/input_checks.cpp
   ${VWC_ROOT}/core/intrinsics.cpp
-  ${VWC_ROOT}/eval/json_file.cpp
+  ${VWC_ROOT}/core/input/json_file.cpp
   ${VWC_ROOT}/eval/depth_png.cpp
-  ${VWC_ROOT}/sim/pcd_reader.cpp
+  ${VWC_ROOT}/sim/io/pcd_reader.cpp
 )
 target_include_directories(vwc_parsers PUBLIC ${VWC_ROOT})
 target_include_directories(vwc_parsers SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
@@ -50,8 +50,8 @@ target_compile_definitions(vwc_parsers PRIVATE
   VWC_SCENE_LIBRARY_DIR="${VWC_ROOT}/scenes/library"
   VWC_MODULE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
-# PCL's reader, opened by sim/pcd_reader.cpp as in vwc (PCL itself is not instrumented)
-add_library(vwc_pcd_pcl MODULE ${VWC_ROOT}/sim/pcd_pcl.cpp)
+# PCL's reader, opened by sim/io/pcd_reader.cpp as in vwc (PCL itself is not instrumented)
+add_library(vwc_pcd_pcl MODULE ${VWC_ROOT}/sim/io/pcd_pcl.cpp)
 target_include_directories(vwc_pcd_pcl PRIVATE ${VWC_ROOT})
 target_include_directories(vwc_pcd_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_options(vwc_pcd_pcl PRIVATE ${SANITIZE})

@@ -1,5 +1,5 @@
-// libFuzzer target: the PCD header checks and PCL's reader behind them (sim/pcd_reader.h), and the
-// 16-bit depth PNG decoder (eval/depth_png.h). The first byte picks the reader (even: PCD, odd:
+// libFuzzer target: the PCD header checks and PCL's reader behind them (sim/io/pcd_reader.h), and
+// the 16-bit depth PNG decoder (eval/depth_png.h). The first byte picks the reader (even: PCD, odd:
 // PNG); the rest is the file (a PCD goes through a file, as PCL reads only files).
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "eval/depth_png.h"
-#include "sim/pcd_reader.h"
+#include "sim/io/pcd_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // every column holds one value per point
     for (const auto& [name, column] : pcd.columns)
       if (column.size() != pcd.points) __builtin_trap();
-  } catch (const vwc::scenes::InputError&) {
+  } catch (const vwc::input::InputError&) {
   }
   return 0;
 }

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <string_view>
 
-#include "eval/json_file.h"
+#include "core/input/input_checks.h"
+#include "core/input/json_file.h"
 #include "eval/real_recordings.h"
-#include "scenes/input_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -16,11 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::filesystem::path(VWC_ROOT) / "eval/real/recordings.json";
   try {
     const vwc::eval::RealManifest m =
-        vwc::eval::RealManifestFromJson(vwc::eval::ParseJsonText(text, manifest), manifest, text);
+        vwc::eval::RealManifestFromJson(vwc::input::ParseJsonText(text, manifest), manifest, text);
     // every recording read names an existing file and a camera of positive size
     for (const vwc::eval::RealRecording& r : m.recordings)
       if (!std::filesystem::is_regular_file(r.file)) __builtin_trap();
-  } catch (const vwc::scenes::InputError&) {
+  } catch (const vwc::input::InputError&) {
   }
   return 0;
 }

@@ -1,5 +1,5 @@
 // Issue 13: bad input of every class the hostile-input campaign found, at the readers of scenes/:
-// the shared number parsers and file reads (scenes/input_checks.h), the mesh readers, the YAML
+// the shared number parsers and file reads (core/input/input_checks.h), the mesh readers, the YAML
 // reader and the scene checks. Each input is built here; each expectation is the exact message.
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <fstream>
 #include <string>
 
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 #include "scenes/mesh_import.h"
 #include "scenes/scene_file.h"
 #include "tests/input_error_message.h"
@@ -27,76 +27,78 @@ std::string SceneErrorOf(const std::string& yaml) {
 // --- numbers with a field name ------------------------------------------------------------------
 
 TEST(ParseNumbers, RefuseWhatIsNotAFiniteNumber) {
-  EXPECT_EQ(ParseDouble("1.5", "--x"), 1.5);
-  EXPECT_EQ(ParseDouble("+2", "--x"), 2.0);
-  EXPECT_EQ(MessageOf([] { ParseDouble("nan", "--x"); }), "--x: 'nan' is not a number");
-  EXPECT_EQ(MessageOf([] { ParseDouble("inf", "--x"); }), "--x: 'inf' is not a number");
-  EXPECT_EQ(MessageOf([] { ParseDouble("", "--x"); }), "--x: '' is not a number");
+  EXPECT_EQ(input::ParseDouble("1.5", "--x"), 1.5);
+  EXPECT_EQ(input::ParseDouble("+2", "--x"), 2.0);
+  EXPECT_EQ(MessageOf([] { input::ParseDouble("nan", "--x"); }), "--x: 'nan' is not a number");
+  EXPECT_EQ(MessageOf([] { input::ParseDouble("inf", "--x"); }), "--x: 'inf' is not a number");
+  EXPECT_EQ(MessageOf([] { input::ParseDouble("", "--x"); }), "--x: '' is not a number");
   // beyond a double: a short message, never the 309 digits of DBL_MAX
-  EXPECT_EQ(MessageOf([] { ParseDouble("1e400", "--x"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseDouble("1e400", "--x"); }),
             "--x: 1e400 is out of range (at most 1e+300 in magnitude)");
   // a denormal is a number (the campaign saw "4e-320 is not a number")
-  EXPECT_GT(ParseDouble("4e-320", "--x"), 0.0);
+  EXPECT_GT(input::ParseDouble("4e-320", "--x"), 0.0);
 }
 
 TEST(ParseNumbers, SeedsAreNeverWrapped) {
-  EXPECT_EQ(ParseUnsigned("18446744073709551615", "--seed"), 18446744073709551615ull);  // 2^64-1
+  EXPECT_EQ(input::ParseUnsigned("18446744073709551615", "--seed"),
+            18446744073709551615ull);  // 2^64-1
   // "-1" was read as 2^64 - 1 by CLI11's conversion
-  EXPECT_EQ(MessageOf([] { ParseUnsigned("-1", "--seed"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseUnsigned("-1", "--seed"); }),
             "--seed: '-1' is not a whole number >= 0");
-  EXPECT_EQ(MessageOf([] { ParseUnsigned("18446744073709551616", "--seed"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseUnsigned("18446744073709551616", "--seed"); }),
             "--seed: must be at most 18446744073709551615, got 18446744073709551616");
 }
 
 TEST(ParseNumbers, ImageSizesNeedBothSides) {
-  const ImageSize s = ParseImageSize("224x172", "--size");
+  const input::ImageSize s = input::ParseImageSize("224x172", "--size");
   EXPECT_EQ(s.width_px, 224);  // the Phab 2 Pro's ToF image, §4.4.1
   EXPECT_EQ(s.height_px, 172);
   // "224x" and "x172" crashed vwc run (an empty list indexed)
-  EXPECT_EQ(MessageOf([] { ParseImageSize("224x", "--size"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseImageSize("224x", "--size"); }),
             "--size: expected WxH, e.g. 224x172, got '224x'");
-  EXPECT_EQ(MessageOf([] { ParseImageSize("x172", "--size"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseImageSize("x172", "--size"); }),
             "--size: expected WxH, e.g. 224x172, got 'x172'");
-  EXPECT_EQ(MessageOf([] { ParseImageSize("0x172", "--size"); }),
+  EXPECT_EQ(MessageOf([] { input::ParseImageSize("0x172", "--size"); }),
             "--size: must be between 1 and 4096, got 0");  // kMaxImageSidePx
 }
 
 TEST(ParseNumbers, ListsHaveOneOfTheirLengths) {
-  EXPECT_EQ(ParseDoubleList("1,2,3", "--gravity", {3}).size(), 3u);
-  EXPECT_EQ(MessageOf([] { ParseDoubleList("1,,3", "--gravity", {3}); }),
+  EXPECT_EQ(input::ParseDoubleList("1,2,3", "--gravity", {3}).size(), 3u);
+  EXPECT_EQ(MessageOf([] { input::ParseDoubleList("1,,3", "--gravity", {3}); }),
             "--gravity: '' is not a number");
   EXPECT_EQ(MessageOf([] {
-              ParseDoubleList("1,2", "--intrinsics", {4, 9});
+              input::ParseDoubleList("1,2", "--intrinsics", {4, 9});
             }),
             "--intrinsics: expected 4 or 9 comma-separated numbers, got 2");
 }
 
 TEST(Printable, NoRawBytesReachTheTerminal) {
   // control bytes and invalid UTF-8 as \xNN; valid UTF-8 (a file name "Küche") as it is
-  EXPECT_EQ(Printable(std::string("a\x1b[31m\xff", 7)), "a\\x1B[31m\\xFF");
-  EXPECT_EQ(Printable("K\xc3\xbc"
-                      "che"),
+  EXPECT_EQ(input::Printable(std::string("a\x1b[31m\xff", 7)), "a\\x1B[31m\\xFF");
+  EXPECT_EQ(input::Printable("K\xc3\xbc"
+                             "che"),
             "K\xc3\xbc"
             "che");
-  EXPECT_EQ(Printable(std::string(100, 'x'), 4), "xxxx...");
+  EXPECT_EQ(input::Printable(std::string(100, 'x'), 4), "xxxx...");
 }
 
 TEST(JsonDepth, CountsNestingOutsideStrings) {
-  EXPECT_EQ(JsonDepth(R"({"a": [1, {"b": "[[["}]})"),
+  EXPECT_EQ(input::JsonDepth(R"({"a": [1, {"b": "[[["}]})"),
             3);  // the brackets in the string do not count
-  EXPECT_EQ(JsonDepth(std::string(100000, '[')), 100000);  // the campaign's stack overflow
+  EXPECT_EQ(input::JsonDepth(std::string(100000, '[')), 100000);  // the campaign's stack overflow
 }
 
 // --- files: bounded, regular -------------------------------------------------------------------
 
 TEST(ReadBoundedFile, RefusesDevicesAndLargeFiles) {
   // /dev/zero never ends: a scene file of it ran to the memory limit
-  EXPECT_EQ(MessageOf([] { ReadBoundedFile("/dev/zero", 100); }), "/dev/zero: not a regular file");
+  EXPECT_EQ(MessageOf([] { input::ReadBoundedFile("/dev/zero", 100); }),
+            "/dev/zero: not a regular file");
   const std::filesystem::path big = std::filesystem::temp_directory_path() / "vwc_bounded_test";
   std::ofstream(big) << std::string(101, 'x');
-  EXPECT_EQ(MessageOf([&] { ReadBoundedFile(big, 100); }),
+  EXPECT_EQ(MessageOf([&] { input::ReadBoundedFile(big, 100); }),
             big.string() + ": 101 bytes, more than the limit of 100");
-  EXPECT_EQ(ReadBoundedFile(big, 101).size(), 101u);
+  EXPECT_EQ(input::ReadBoundedFile(big, 101).size(), 101u);
   std::filesystem::remove(big);
 }
 

@@ -17,9 +17,9 @@
 #include <thread>
 
 #include "core/warnings.h"
-#include "sim/atomic_output.h"
-#include "sim/audio_render.h"
-#include "sim/audio_sink.h"
+#include "sim/audio/audio_render.h"
+#include "sim/audio/audio_sink.h"
+#include "sim/io/atomic_output.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {

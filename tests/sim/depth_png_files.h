@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/png_io.h"
+#include "sim/io/png_io.h"
 
 namespace vwc::sim {
 

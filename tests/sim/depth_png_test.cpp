@@ -1,5 +1,5 @@
 // 16-bit depth PNGs of other cameras (eval/depth_png.h): the stored values, 0 = no reading, the
-// scale, and the back-projection into an organized frame; written in the test with sim/png_io.h.
+// scale, and the back-projection into an organized frame; written in the test with sim/io/png_io.h.
 #include "eval/depth_png.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/png_io.h"
+#include "sim/io/png_io.h"
 #include "tests/input_error_message.h"
 #include "tests/sim/depth_png_files.h"
 #include "tests/sim/vwc_process.h"
@@ -126,7 +126,7 @@ TEST(DepthPng, AnInterlacedImageGivesTheSameValues) {
 
 TEST(DepthPng, TheHeadersSizeIsCheckedBeforeDecoding) {
   // the header declares 8192 x 8192 and the data holds one pixel: refused for its size, not
-  // for its data (nothing of 8192^2 is allocated); the limit is scenes::kMaxImageSidePx
+  // for its data (nothing of 8192^2 is allocated); the limit is input::kMaxImageSidePx
   EXPECT_EQ(MessageOf([] { Decoded(sim::PngDeclaring(8192, 8192)); }),
             "test.png: image sides must be 1 to 4096 pixels, the header says 8192x8192");
   EXPECT_EQ(MessageOf([] { Decoded(sim::PngDeclaring(1, 4097)); }),

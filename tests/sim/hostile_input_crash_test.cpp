@@ -136,7 +136,7 @@ TEST_F(HostileCrash, DepthPngLargerThanTheSensorLimitIsRefusedFromItsHeader) {
   const fs::path big = WriteFile(dir_ / "big.png", PngDeclaring(8192, 8192));
   ExpectRefused(RunVwc("run --depth " + big.string() + " --depth-scale 1000" + kCamera + " --out " +
                        Out().string()),
-                // scenes::kMaxImageSidePx, the sensor profile's width_px limit too
+                // input::kMaxImageSidePx, the sensor profile's width_px limit too
                 big.string() + ": image sides must be 1 to 4096 pixels, the header says 8192x8192",
                 Out());
   // one pixel past the limit, in one side only
@@ -308,14 +308,14 @@ TEST_F(HostileCrash, ReportCompareRefusesWhatIsNotAReport) {
 TEST_F(HostileCrash, ReportMergeRefusesSumsItsReaderWouldRefuse) {
   // two counts of 2^53 (each within a report's limit) summed to 2^54, written, then refused by
   // the reader; so were run times of 1.2e300
-  constexpr std::int64_t kTwoTo53 = std::int64_t{1} << 53;  // eval::kMaxJsonCount
+  constexpr std::int64_t kTwoTo53 = std::int64_t{1} << 53;  // input::kMaxJsonCount
   const auto counts =
       Shards(dir_, [](eval::Report& r) { r.scenes[0].methods[0].counts.floor_tn = kTwoTo53; });
   ExpectRefused(
       RunVwc("report merge " + counts[0].string() + " " + counts[1].string() + " --report " +
              Out().string()),
       "report merge: " + counts[0].string() + " + " + counts[1].string() +
-          // 2 x 2^53, past eval::kMaxJsonCount
+          // 2 x 2^53, past input::kMaxJsonCount
           ": scenes[0].methods.combined.counts.floor_tn: expected a whole number between 0 and "
           "9007199254740992, got 18014398509481984 (in the sum of the inputs: more than a "
           "report may hold)",

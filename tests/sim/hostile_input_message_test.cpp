@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
+#include "core/input/json_file.h"
 #include "core/virtual_clock_runtime.h"
-#include "eval/json_file.h"
 #include "eval/real_recordings.h"
 #include "eval/report.h"
 #include "eval/tune.h"
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
 #include "tests/input_error_message.h"
 #include "tests/sim/hostile_input.h"
@@ -47,7 +47,7 @@ TEST_F(HostileMessage, SimSecondsAndSeedFollowTheOptionRules) {
   // --seconds inf ran one frame, nan became 4 s, 1e9 hung; --seed -1 and 2^64 were accepted
   ExpectRefused(Sim("--seconds inf"), "--seconds: 'inf' is not a number (see --help)", Shot());
   ExpectRefused(Sim("--seconds nan"), "--seconds: 'nan' is not a number (see --help)", Shot());
-  // at most 3600 s, the live scene's length (sim/commands_sim.cpp, README)
+  // at most 3600 s, the live scene's length (sim/cli/commands_sim.cpp, README)
   ExpectRefused(Sim("--seconds 1e9"),
                 "--seconds: 1e9 is out of range (at most 3600 in magnitude) (see --help)", Shot());
   ExpectRefused(Sim("--seconds 0"), "--seconds: must be > 0, got 0 (see --help)", Shot());
@@ -104,7 +104,7 @@ TEST_F(HostileMessage, SimScriptFieldsAndNumbersAreCheckedBeforeTheRun) {
                 Line1() + "ground.classify.floor_band_m: 'nan' is not a number", Shot());
   ExpectRefused(SimScript("0 set ground.classify.floor_band_m inf\n"),
                 Line1() + "ground.classify.floor_band_m: 'inf' is not a number", Shot());
-  // the field's range in the engine's table (sim/window/engine.cpp: fx_px 1 to 4000)
+  // the field's range in the engine's table (sim/engine/engine.cpp: fx_px 1 to 4000)
   ExpectRefused(SimScript("0 set sensor.intrinsics.fx_px 0\n"),
                 Line1() + "sensor.intrinsics.fx_px: must be between 1 and 4000, got 0", Shot());
   // a value the params file reader refuses (y_filter_m at most 0, eval/params_file.cpp) is refused
@@ -134,7 +134,7 @@ TEST_F(HostileMessage, SimScriptNamesAndRangesAreChecked) {
                 Line1() + "timing: expected " + timings + ", got 'slow'", Shot());
   ExpectRefused(SimScript("0 window wide\n"),
                 Line1() + "window: expected thesis or geometric, got 'wide'", Shot());
-  // the engine's speeds: 0 or 0.1 to 10 (sim/window/script.h)
+  // the engine's speeds: 0 or 0.1 to 10 (sim/engine/script.h)
   ExpectRefused(SimScript("0 speed -5\n"),
                 Line1() + "speed: must be 0 (as fast as possible) or between 0.1 and 10, got -5",
                 Shot());
@@ -162,7 +162,7 @@ TEST_F(HostileMessage, SimScriptOpenOfABadSceneFailsBeforeTheRun) {
   const std::string why = MessageOf([&] { scenes::LoadScene(broken.string()); });
   ASSERT_FALSE(why.empty());  // the scene reader refuses it
   ExpectRefused(SimScript("0.4 open " + broken.string() + "\n"),
-                Line1() + "open: " + scenes::Printable(why, 600), Shot());
+                Line1() + "open: " + input::Printable(why, 600), Shot());
 }
 
 TEST_F(HostileMessage, SimScriptEchoesNoRawBytes) {
@@ -213,21 +213,21 @@ TEST_F(HostileProfile, EveryProfileFieldHasARange) {
       RunWithProfile("noise:\n  saturation_amplitude: 1e300\n"),
       profile_.string() + ":2:25: noise.saturation_amplitude: must be > 0 and <= 1000, got 1e+300",
       dir_ / "out");
-  // the image side's limit is scenes/input_limits.h's, as the README says
+  // the image side's limit is core/input/input_limits.h's, as the README says
   ExpectRefused(RunWithProfile("intrinsics:\n  width_px: 20000\n"),
                 profile_.string() + ":2:13: intrinsics.width_px: must be between 1 and " +
-                    std::to_string(scenes::kMaxImageSidePx) + ", got 20000",
+                    std::to_string(input::kMaxImageSidePx) + ", got 20000",
                 dir_ / "out");
 }
 
 TEST(HostileReadme, SensorWidthLimitIsTheReaders) {
-  // README "Limits and errors" states the limit of scenes/input_limits.h (the reader's 4096,
+  // README "Limits and errors" states the limit of core/input/input_limits.h (the reader's 4096,
   // which the README once gave as 16 384)
   const std::string readme = ReadAll(fs::path(VWC_SOURCE_DIR) / "README.md");
   EXPECT_NE(readme.find("a sensor's `width_px`/`height_px`, frames.json's intrinsics) | 1..4 096 "
                         "pixels a side"),
             std::string::npos);
-  EXPECT_EQ(scenes::kMaxImageSidePx, 4096);  // the README's "4 096"
+  EXPECT_EQ(input::kMaxImageSidePx, 4096);  // the README's "4 096"
 }
 
 // A manifest of one recording: `fields` replace the defaults of a 64 x 48 PCD camera.
@@ -306,7 +306,7 @@ TEST_F(HostileMessage, TuneMergeTrialFiguresHaveTheirRanges) {
   t.train.floor_iou = -0.375;
   const std::string text = eval::TrialJson(t).dump(1);
   const fs::path file = WriteFile(dir_ / "trials.json", text);
-  const eval::JsonDocument document = eval::ReadJsonDocument(file);
+  const input::JsonDocument document = input::ReadJsonDocument(file);
   EXPECT_EQ(MessageOf([&] { eval::TrialFromJson(document.In(), core::PipelineParams{}, 1); }),
             file.string() + ":" + PositionOf(text, "-0.375") +
                 ": train.floor_iou: must be between 0 and 1, got -0.375");
@@ -374,7 +374,7 @@ TEST(HostileCsv, ReportCsvKeepsItsColumnsForAnyName) {
 
 TEST_F(HostileMessage, ProgressLinesEscapeNames) {
   // a frames folder whose scene is named with ESC and BEL: `vwc run DIR` printed the name raw;
-  // such a name is no file name (scenes::FileNameProblem), and the message says so escaped
+  // such a name is no file name (input::FileNameProblem), and the message says so escaped
   const fs::path frames = dir_ / "frames";
   const Result render = RunVwc("render empty_room --frames 1 --out " + frames.string());
   ASSERT_EQ(render.status, 0) << render.output;
@@ -385,7 +385,7 @@ TEST_F(HostileMessage, ProgressLinesEscapeNames) {
   EXPECT_EQ(r.status, 1) << r.output;  // DESIGN.md: 1 bad input
   EXPECT_EQ(r.output.find('\x1b'), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find('\x07'), std::string::npos) << r.output;
-  // the name escaped as every message quotes input (scenes::Printable)
+  // the name escaped as every message quotes input (input::Printable)
   EXPECT_NE(r.output.find("room\\x1B[31m\\x07"), std::string::npos) << r.output;
 }
 

@@ -16,13 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
 #include "eval/hazard_truth.h"
 #include "scenes/builders.h"
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
 #include "scenes/scene_file.h"
-#include "sim/pcd_writer.h"
-#include "sim/png_io.h"
+#include "sim/io/pcd_writer.h"
+#include "sim/io/png_io.h"
 #include "tests/input_error_message.h"
 #include "tests/sim/hostile_input.h"
 #include "tests/sim/vwc_process.h"
@@ -73,7 +73,7 @@ TEST_F(HostileOutput, ReportMergeRefusesPicturePathsOutsideTheReport) {
     const std::string why = path[0] == '/' ? "'" + path + "' is absolute, not inside the folder"
                                            : "'" + path +
                                                  "' is not a path inside the folder: '..' starts "
-                                                 "with '.'";  // scenes::RelativePathProblem
+                                                 "with '.'";  // input::RelativePathProblem
     ExpectRefused(RunVwc("report merge " + report.string() + " --report " + Out().string()),
                   report.string() + ":" + PositionOf(text, "\"" + path + "\"") +
                       ": scenes[0].methods.combined.worst_frame.overlay_png: " + why);
@@ -115,7 +115,7 @@ TEST_F(HostileOutput, SceneNamesMustBePlainFileNames) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"../../X", "'../../X' has characters other than A-Z a-z 0-9 . _ -"},
       {"a/b", "'a/b' has characters other than A-Z a-z 0-9 . _ -"},
-      {long_name, "240 characters, more than 64"},  // scenes::kMaxNameChars
+      {long_name, "240 characters, more than 64"},                           // input::kMaxNameChars
       {"a\\x1bb", "'a\\x1Bb' has characters other than A-Z a-z 0-9 . _ -"},  // ESC as \x1b
       {".hidden", "'.hidden' starts with '.'"}};
   for (const auto& [name, why] : cases) {
@@ -133,7 +133,7 @@ TEST_F(HostileOutput, SceneNamesMustBePlainFileNames) {
                     "than A-Z a-z 0-9 . _ -");
   // every library scene's name passes
   for (const fs::directory_entry& e : fs::directory_iterator(scenes::LibraryDir()))
-    EXPECT_EQ(scenes::FileNameProblem(e.path().stem().string(), scenes::kMaxNameChars), "");
+    EXPECT_EQ(input::FileNameProblem(e.path().stem().string(), input::kMaxNameChars), "");
 }
 
 TEST_F(HostileOutput, RecordingAndFramesNamesMustBePlainFileNames) {
@@ -155,22 +155,22 @@ TEST_F(HostileOutput, RecordingAndFramesNamesMustBePlainFileNames) {
 }
 
 TEST(InputNames, PathsInAReportStayInsideItsFolder) {
-  // the rule every path read from a report passes (scenes::RelativePathProblem): plain parts only
-  EXPECT_EQ(scenes::RelativePathProblem("pictures/office_clutter_combined_s1_f0003_overlay.png"),
+  // the rule every path read from a report passes (input::RelativePathProblem): plain parts only
+  EXPECT_EQ(input::RelativePathProblem("pictures/office_clutter_combined_s1_f0003_overlay.png"),
             "");
-  EXPECT_EQ(scenes::RelativePathProblem("pictures//x.png"),
+  EXPECT_EQ(input::RelativePathProblem("pictures//x.png"),
             "'pictures//x.png' is not a path inside the folder: must not be empty");
-  EXPECT_EQ(scenes::RelativePathProblem("pictures/"),
+  EXPECT_EQ(input::RelativePathProblem("pictures/"),
             "'pictures/' is not a path inside the folder: must not be empty");
-  EXPECT_EQ(scenes::RelativePathProblem("./x.png"),
+  EXPECT_EQ(input::RelativePathProblem("./x.png"),
             "'./x.png' is not a path inside the folder: '.' starts with '.'");
-  EXPECT_EQ(scenes::RelativePathProblem("a\\..\\x.png"),
+  EXPECT_EQ(input::RelativePathProblem("a\\..\\x.png"),
             "'a\\..\\x.png' is not a path inside the folder: 'a\\..\\x.png' has characters "
             "other than A-Z a-z 0-9 . _ -");
-  EXPECT_EQ(scenes::RelativePathProblem(""), "must not be empty");
+  EXPECT_EQ(input::RelativePathProblem(""), "must not be empty");
   // a part of 255 characters is a file name (NAME_MAX), one of 256 is not
-  EXPECT_EQ(scenes::RelativePathProblem(std::string(255, 'p')), "");
-  EXPECT_NE(scenes::RelativePathProblem(std::string(256, 'p')), "");
+  EXPECT_EQ(input::RelativePathProblem(std::string(255, 'p')), "");
+  EXPECT_NE(input::RelativePathProblem(std::string(256, 'p')), "");
 }
 
 // --- class 4: outputs checked first, committed as a set
@@ -457,7 +457,7 @@ TEST_F(HostileOutput, PreviewLengthIsBoundedByTheSecondsAndTheLimit) {
   });
   ExpectRefused(RunVwc("audio " + hour.string() + " -o " + (dir_ / "b.wav").string()),
                 "empty_room: frame 62 comes 3658 s after the first; a preview is at most 3600 s "
-                "long (give --seconds)");  // 62 x 59 s; scenes::kMaxPreviewSeconds
+                "long (give --seconds)");  // 62 x 59 s; input::kMaxPreviewSeconds
   EXPECT_FALSE(fs::exists(dir_ / "b.wav"));
 }
 

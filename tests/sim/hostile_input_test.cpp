@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/pcd_reader.h"
-#include "sim/pcd_writer.h"
+#include "sim/io/pcd_reader.h"
+#include "sim/io/pcd_writer.h"
 #include "tests/input_error_message.h"
 #include "tests/sim/hostile_input.h"
 #include "tests/sim/vwc_process.h"
@@ -258,7 +258,7 @@ TEST_F(HostileInput, ReportMergeNamesABrokenFieldAtItsPosition) {
       RunVwc("report merge " + (shard / "report.json").string() + " --report " + Out().string()),
       (shard / "report.json").string() + ":" + PositionOf(text, "\"many\"") +
           ": scenes[0].methods.combined.counts.floor_tp: expected a whole number between 0 and "
-          "9007199254740992, got a text",  // 2^53, eval::kMaxJsonCount
+          "9007199254740992, got a text",  // 2^53, input::kMaxJsonCount
       Out());
   // a missing field at its object's brace: the counts' '{' (the scene's, 10 spaces in; the
   // summary's are 6 in)

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim/atomic_output.h"
-#include "sim/frame_io.h"
-#include "sim/pcd_reader.h"
-#include "sim/pcd_writer.h"
+#include "sim/io/atomic_output.h"
+#include "sim/io/frame_io.h"
+#include "sim/io/pcd_reader.h"
+#include "sim/io/pcd_writer.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim/pcd_reader.h"
-#include "sim/pcd_writer.h"
-#include "sim/png_io.h"
+#include "sim/io/pcd_reader.h"
+#include "sim/io/pcd_writer.h"
+#include "sim/io/png_io.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {

@@ -1,5 +1,5 @@
-// The walk for ParaView (sim/vtk_export.h, `vwc run --vtk`): VTK reads back what was written.
-#include "sim/vtk_export.h"
+// The walk for ParaView (sim/io/vtk_export.h, `vwc run --vtk`): VTK reads back what was written.
+#include "sim/io/vtk_export.h"
 
 #include <gtest/gtest.h>
 

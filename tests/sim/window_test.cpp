@@ -18,9 +18,9 @@
 #include "renderer/sensor_profile.h"
 #include "renderer/simulator.h"
 #include "scenes/scene_file.h"
-#include "sim/audio_sink.h"
-#include "sim/frame_source.h"
-#include "sim/window/engine.h"
+#include "sim/audio/audio_sink.h"
+#include "sim/engine/engine.h"
+#include "sim/io/frame_source.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {

@@ -1,3 +1,0 @@
-#include "sim/cli.h"
-
-int main(int argc, char** argv) { return vwc::sim::RunCli(argc, argv); }
