@@ -323,29 +323,6 @@ vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
 target_compile_definitions(vwc_eval_gl_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_eval_gl_tests vwc)
 
-# the AVX2 clones of core/hazard.cpp against its generic code (issue 24): one probe linked with
-# core as shipped, one with a copy of hazard.cpp compiled without the clones (its object comes
-# before libvwc_core.a, so the archive's hazard.cpp.o is never pulled); HazardClones compares
-# their output bit for bit
-add_library(vwc_hazard_generic OBJECT core/hazard.cpp)
-target_compile_definitions(vwc_hazard_generic PRIVATE VWC_NO_AVX2_CLONES)
-target_compile_options(vwc_hazard_generic PRIVATE
-  "-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
-target_link_libraries(vwc_hazard_generic PRIVATE vwc_core)
-vwc_target_policy(vwc_hazard_generic)
-foreach(probe vwc_hazard_probe vwc_hazard_probe_generic)
-  add_executable(${probe} tests/core/hazard_probe.cpp)
-  target_link_libraries(${probe} PRIVATE vwc_eval)
-  vwc_target_policy(${probe})
-endforeach()
-target_sources(vwc_hazard_probe_generic PRIVATE $<TARGET_OBJECTS:vwc_hazard_generic>)
-vwc_test_suite(vwc_hazard_clones_tests LIBS vwc_core LABELS gl SOURCES
-  tests/core/hazard_clones_test.cpp)
-target_compile_definitions(vwc_hazard_clones_tests PRIVATE
-  VWC_HAZARD_PROBE="$<TARGET_FILE:vwc_hazard_probe>"
-  VWC_HAZARD_PROBE_GENERIC="$<TARGET_FILE:vwc_hazard_probe_generic>")
-add_dependencies(vwc_hazard_clones_tests vwc_hazard_probe vwc_hazard_probe_generic)
-
 # the simulator window under Xvfb (issue 12): the tests run through xvfb-run, on Mesa's llvmpipe;
 # without a display or an OpenGL 3.3 context the window does not open and the tests fail
 find_program(XVFB_RUN xvfb-run REQUIRED)

@@ -134,20 +134,9 @@ struct Sector {
   }
 };
 
-// GCC's clones of a function for AVX2 (eight lanes), chosen at load time where the CPU has it;
-// not under a sanitizer, whose run time is not ready when the loader picks a clone.
-// VWC_NO_AVX2_CLONES: the generic code alone (the test probe that checks the clones against it).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && !defined(VWC_NO_AVX2_CLONES)
-#define VWC_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define VWC_AVX2_CLONES
-#endif
-
 // The returns in the gravity frame; NaN where a point is not in front of the camera (an
 // organized grid's holes are NaN already), so that BinOf puts it outside the sector.
-VWC_AVX2_CLONES void ToGravity(const Eigen::Matrix3f& rotation, const std::vector<PointXYZC>& q,
-                               Coordinates& g) {
+void ToGravity(const Eigen::Matrix3f& rotation, const std::vector<PointXYZC>& q, Coordinates& g) {
   const Eigen::Matrix3f R = rotation;  // copied, so that the stores cannot alias it
   for (std::size_t i = 0; i < q.size(); ++i) {
     const float x = q[i].x_m, y = q[i].y_m, z = q[i].z_m;
@@ -170,8 +159,8 @@ struct Bins {
 // The bins of the rays of the grid (in the camera frame) from `begin`, and of the returns (in the
 // gravity frame): the two loops that take most of the detector's time. The sector is copied, so
 // that the stores cannot alias it.
-VWC_AVX2_CLONES void BinRays(const Sector& sector, const Rays& rays, std::size_t begin,
-                             std::size_t count, Bins& out) {
+void BinRays(const Sector& sector, const Rays& rays, std::size_t begin, std::size_t count,
+             Bins& out) {
   const Sector s = sector;
   const Eigen::Matrix3f& R = s.R;
   for (std::size_t k = 0; k < count; ++k) {
@@ -180,8 +169,8 @@ VWC_AVX2_CLONES void BinRays(const Sector& sector, const Rays& rays, std::size_t
                          R(2, 0) * x + R(2, 1) * y + R(2, 2), out.ground_m[k], out.height_m[k]);
   }
 }
-VWC_AVX2_CLONES void BinReturns(const Sector& sector, const Coordinates& g, std::size_t begin,
-                                std::size_t count, Bins& out) {
+void BinReturns(const Sector& sector, const Coordinates& g, std::size_t begin, std::size_t count,
+                Bins& out) {
   const Sector s = sector;
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = begin + k;
@@ -192,8 +181,7 @@ VWC_AVX2_CLONES void BinReturns(const Sector& sector, const Coordinates& g, std:
 // The moments of the points within `band_m` of a plane (n . g + d = 0), about the plane's point
 // under the device: one pass without branches, the sums in float (the loop vectorises, the sums
 // reordered across lanes; float's rounding over offsets of a few metres is far below a floor's
-// noise). Not cloned for AVX2: eight lanes would sum in another order than the generic code's
-// four, and the plane, hence drop_m, would differ in its last bits (HazardClones, issue 24).
+// noise).
 PlaneMoments MomentsWithinBand(const Coordinates& g, const Eigen::Vector3f& n, float d,
                                float band_m) {
   const float nx = n.x(), ny = n.y(), nz = n.z(), ox = -d * nx, oy = -d * ny, oz = -d * nz;

@@ -4,8 +4,8 @@
 #     with clang in build-asan, and all of CTest there (scripts/sanitize.sh address): GoogleTest
 #     (the GL and audio tests run on OSMesa and OpenAL's loopback device, no GPU or sound card
 #     needed; without a context they fail), the window under Xvfb, the Slurm sweep;
-#  2. the release build as the main job ships it (build/, GCC -O3 with the per-file float flags
-#     and the hazard detector's AVX2 clones) and all of CTest there, HazardClones included;
+#  2. the release build as the main job ships it (build/, GCC -O3 with the per-file float flags)
+#     and all of CTest there;
 #  3. with its vwc, the evaluation's baseline check on a shortened run (the first 8 frames of
 #     every scene, and the real recordings of eval/real/; exit 3 on a regression, reported last),
 #     with the speed ratios against the committed ones (notes);
