@@ -27,39 +27,13 @@ struct Coordinates {
   }
 };
 
-// The unit-z rays (x, y, 1) of a stride grid over a camera's native image, made once per camera,
-// in tiles of 8 x 8 neighbours (each tile's rays contiguous) with the cone that holds each tile:
-// a tile wholly outside the sector, or wholly above the floor's horizon, is skipped (TileFilter).
+// The unit-z rays (x, y, 1) of a stride grid over a camera's native image, row by row.
 struct Rays {
-  struct Tile {
-    std::size_t begin = 0, end = 0;
-    Eigen::Vector3f axis;      // unit, camera frame
-    float sin_half_angle = 1;  // of the cone about the axis that holds every ray of the tile
-  };
   std::vector<float> x, y;
-  std::vector<Tile> tiles;
+  std::size_t size() const { return x.size(); }
 };
 
-// A tile of the grid (unit-z rays): its rays into `rays`, and its cone.
-void AddTile(const std::vector<Eigen::Vector3d>& tile_rays, Rays& rays) {
-  Rays::Tile tile;
-  tile.begin = rays.x.size();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& r : tile_rays) {
-    rays.x.push_back(static_cast<float>(r.x())), rays.y.push_back(static_cast<float>(r.y()));
-    sum += r.normalized();
-  }
-  tile.end = rays.x.size();
-  const Eigen::Vector3d axis = sum.normalized();
-  tile.axis = axis.cast<float>();
-  double half_angle = 0;
-  for (const Eigen::Vector3d& r : tile_rays)
-    half_angle = std::max(half_angle, std::acos(std::clamp(axis.dot(r.normalized()), -1.0, 1.0)));
-  // a milliradian wider for rounding; a cone of a half angle of 90 degrees or more is never skipped
-  tile.sin_half_angle =
-      static_cast<float>(std::sin(std::min(half_angle + 1e-3, std::numbers::pi / 2)));
-  rays.tiles.push_back(tile);
-}
+// The ray grid of a camera and stride, made once and kept (per thread) while they stay the same.
 const Rays& RayGrid(const Intrinsics& K, int stride_px) {
   struct Cache {
     Intrinsics K;
@@ -74,15 +48,11 @@ const Rays& RayGrid(const Intrinsics& K, int stride_px) {
   };
   if (cache.stride_px == stride_px && same(cache.K)) return cache.rays;
   cache.K = K, cache.stride_px = stride_px, cache.rays = {};
-  constexpr int kTile = 8;  // rays a side
-  const int step_px = kTile * stride_px;
-  for (int v0 = stride_px / 2; v0 < K.height_px; v0 += step_px)
-    for (int u0 = stride_px / 2; u0 < K.width_px; u0 += step_px) {
-      std::vector<Eigen::Vector3d> tile;
-      for (int v = v0; v < std::min(K.height_px, v0 + step_px); v += stride_px)
-        for (int u = u0; u < std::min(K.width_px, u0 + step_px); u += stride_px)
-          tile.push_back(PixelRay(K, Eigen::Vector2d(u, v)));
-      AddTile(tile, cache.rays);
+  for (int v = stride_px / 2; v < K.height_px; v += stride_px)
+    for (int u = stride_px / 2; u < K.width_px; u += stride_px) {
+      const Eigen::Vector3d ray = PixelRay(K, Eigen::Vector2d(u, v));
+      cache.rays.x.push_back(static_cast<float>(ray.x()));
+      cache.rays.y.push_back(static_cast<float>(ray.y()));
     }
   return cache.rays;
 }
@@ -321,38 +291,6 @@ void AddRaised(float height_m, float ground_m, const Sector& s, const HazardPara
   levels.Add(height_m, ground_m);
 }
 
-// Which tiles of rays may meet the floor in the sector: not those whose cone lies wholly beyond
-// one side of the sector (a vertical plane through the device, here a degree wider for rounding),
-// nor those wholly above the plane's horizon (their rays meet it nowhere ahead). Both tests in
-// the camera frame, on the cone's axis: a cone is wholly on the negative side of a plane through
-// its apex when the axis is more than its half angle beyond it.
-class TileFilter {
- public:
-  TileFilter(const Sector& s, const HazardParams& p) {
-    const double half_deg = p.sector_half_width_deg + 1;
-    sides_ = half_deg < 89;  // a sector of 180 degrees or more has no such sides
-    const Eigen::Vector3f ahead(s.ahead_xz.x(), 0, s.ahead_xz.y()),
-        across(-ahead.z(), 0, ahead.x());
-    const float sin_half = static_cast<float>(std::sin(half_deg * kDegToRad));
-    const float cos_half = static_cast<float>(std::cos(half_deg * kDegToRad));
-    // inward normals of the two sides, and the plane's upward normal, in the camera frame
-    left_ = s.R.transpose() * (sin_half * ahead + cos_half * across);
-    right_ = s.R.transpose() * (sin_half * ahead - cos_half * across);
-    up_ = s.R.transpose() * s.n.normalized();
-  }
-  bool MayMeet(const Rays::Tile& t) const {
-    const float margin = t.sin_half_angle;
-    const bool dips_below_horizon = up_.dot(t.axis) <= margin;
-    const bool within_sides =
-        !sides_ || (left_.dot(t.axis) >= -margin && right_.dot(t.axis) >= -margin);
-    return dips_below_horizon && within_sides;
-  }
-
- private:
-  bool sides_ = false;
-  Eigen::Vector3f left_, right_, up_;
-};
-
 Profile MeasureProfile(const Intrinsics& K, const Coordinates& g, const Sector& s,
                        const HazardParams& p) {
   Profile out{{}, {}, {}, Levels(p, s.range_m)};
@@ -362,12 +300,10 @@ Profile MeasureProfile(const Intrinsics& K, const Coordinates& g, const Sector& 
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
   const Rays& rays = RayGrid(K, p.ray_stride_px);
-  const TileFilter filter(s, p);
   Bins bins;
-  for (const Rays::Tile& tile : rays.tiles) {
-    if (!filter.MayMeet(tile)) continue;
-    const std::size_t count = tile.end - tile.begin;
-    BinRays(s, rays, tile.begin, count, bins);
+  for (std::size_t begin = 0; begin < rays.size(); begin += Bins::kChunk) {
+    const std::size_t count = std::min(Bins::kChunk, rays.size() - begin);
+    BinRays(s, rays, begin, count, bins);
     for (std::size_t k = 0; k < count; ++k)
       if (bins.bin[k] >= 0) c.expected[bins.bin[k]] += weight;
   }

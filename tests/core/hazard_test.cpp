@@ -224,8 +224,8 @@ TEST(HazardDetection, ProfileCountsThePixelsThatShouldSeeTheFloor) {
 }
 
 TEST(HazardDetection, ExpectedPixelsAreEveryGridRayThatMeetsTheFloorInTheSector) {
-  // a camera rolled and turned, a sector wide enough that its sides cut through the ray tiles the
-  // detector skips: its expected profile against every ray of the grid, counted here one by one
+  // a camera rolled and turned, a 25-degree sector whose sides cut across the image: its expected
+  // profile against every ray of the grid, counted here one by one
   const double roll = 12 * std::numbers::pi / 180;
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix() *
                             Tilted(40) *
@@ -257,7 +257,7 @@ TEST(HazardDetection, ExpectedPixelsAreEveryGridRayThatMeetsTheFloorInTheSector)
   ASSERT_EQ(profile.expected.size(), expected.size());
   double total = 0;
   for (std::size_t b = 0; b < expected.size(); ++b) {
-    // to within two rays of float rounding at a bin's edges (a skipped tile is up to 64 rays)
+    // to within two rays of float rounding at a bin's edges (the detector bins in float)
     EXPECT_NEAR(profile.expected[b], expected[b], 8) << "bin " << b;
     total += expected[b];
   }
