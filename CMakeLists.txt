@@ -52,13 +52,11 @@ add_library(vwc_core
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
 set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# the hazard detector's loops over every ray and return compute both sides of a select (a ray's
-# division and root where it meets no floor included): vectorised only when no FP operation traps;
-# its plane's sums are reordered across lanes where a loop says so (`omp simd reduction`, no
-# OpenMP run time); clang's sanitizer and fuzz builds (-O1) do not vectorise, which it would
-# otherwise report as an error under -Werror
+# the hazard detector's v-disparity plane sums its moments across lanes where the loop says so
+# (`omp simd reduction`, no OpenMP run time: the same bits as main's build); clang's sanitizer and
+# fuzz builds (-O1) do not vectorise it, which it would otherwise report as an error under -Werror
 set_source_files_properties(core/hazard.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
+  "-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 # multipath's sums over the senders vectorise only when their order may change (deterministic for
 # a build: the same binary gives the same bytes)
 set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS

@@ -18,7 +18,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// Points or rays by coordinate (x, y, z arrays: the loops over them vectorise).
+// Points by coordinate (x, y, z arrays).
 struct Coordinates {
   std::vector<float> x, y, z;
   std::size_t size() const { return x.size(); }
@@ -70,25 +70,24 @@ struct Sector {
   // Where a ray from the device through a point (gx, gy, gz) of the gravity frame meets the
   // plane: the bin of ground distance, or kOutside when the ray leaves the sector ahead (or the
   // point is NaN: not in front of the camera), or kNowhere when it meets the plane nowhere within
-  // the range and the sensor's reach (level or rising, or beyond). Without branches (both sides
-  // of each select computed), so that the loops over every ray and every return vectorise;
-  // `ground_m` and `height_m` receive the point's own ground distance and height above the plane.
+  // the range and the sensor's reach (level or rising, or beyond). Within the sector, `ground_m`
+  // and `height_m` receive the point's own ground distance and height above the plane.
   static constexpr int kOutside = -2, kNowhere = -1;
   int BinOf(float gx, float gy, float gz, float& ground_m, float& height_m) const {
-    // in the sector: within the half width of the heading on the ground (NaN fails)
+    // 1. in the sector: within the half width of the heading on the ground (NaN fails)
     const float along = gx * ahead_xz.x() + gz * ahead_xz.y(), ground_sq = gx * gx + gz * gz;
-    const bool ahead = (along >= 0) & (along * along >= cos_half_sq * ground_sq);
-    // it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
-    // nearer than the range on the ground and the sensor's reach in slant
-    const float down = n.x() * gx + n.y() * gy + n.z() * gz, t = -d / down;
+    if (!(along >= 0 && along * along >= cos_half_sq * ground_sq)) return kOutside;
+    // 2. the point's own ground distance and height above the plane
+    const float down = n.x() * gx + n.y() * gy + n.z() * gz;
     ground_m = std::sqrt(ground_sq), height_m = down + d;
-    const float meet_ground_m = ground_m * t;
-    const bool meets = (down < 0) & (meet_ground_m < range_m) &
-                       ((ground_sq + gy * gy) * t * t <= max_slant_m * max_slant_m);
-    float bin = std::min(meet_ground_m * per_bin, static_cast<float>(bins - 1));  // float rounding
-    bin = meets ? bin : static_cast<float>(kNowhere);
-    bin = ahead ? bin : static_cast<float>(kOutside);
-    return static_cast<int>(bin);
+    // 3. it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
+    //    nearer than the range on the ground and the sensor's reach in slant
+    if (!(down < 0)) return kNowhere;
+    const float t = -d / down, meet_ground_m = ground_m * t;
+    if (!(meet_ground_m < range_m)) return kNowhere;
+    if (!((ground_sq + gy * gy) * t * t <= max_slant_m * max_slant_m)) return kNowhere;
+    // 4. its bin, the last one at most (float rounding at the range's end)
+    return static_cast<int>(std::min(meet_ground_m * per_bin, static_cast<float>(bins - 1)));
   }
   // The point on the plane at a ground distance and bearing (relative to the heading).
   Eigen::Vector3f OnPlane(double ground_m, double bearing_deg) const {
@@ -106,45 +105,13 @@ struct Sector {
 
 // The returns in the gravity frame; NaN where a point is not in front of the camera (an
 // organized grid's holes are NaN already), so that BinOf puts it outside the sector.
-void ToGravity(const Eigen::Matrix3f& rotation, const std::vector<PointXYZC>& q, Coordinates& g) {
-  const Eigen::Matrix3f R = rotation;  // copied, so that the stores cannot alias it
+void ToGravity(const Eigen::Matrix3f& R, const std::vector<PointXYZC>& q, Coordinates& g) {
   for (std::size_t i = 0; i < q.size(); ++i) {
     const float x = q[i].x_m, y = q[i].y_m, z = q[i].z_m;
     const float in_front = z > 0 ? 1.0f : std::numeric_limits<float>::quiet_NaN();
     g.x[i] = (R(0, 0) * x + R(0, 1) * y + R(0, 2) * z) * in_front;
     g.y[i] = (R(1, 0) * x + R(1, 1) * y + R(1, 2) * z) * in_front;
     g.z[i] = (R(2, 0) * x + R(2, 1) * y + R(2, 2) * z) * in_front;
-  }
-}
-
-// Per ray or return of a chunk: its bin where its ray meets the plane, its ground distance and
-// its height (Sector::BinOf). A chunk at a time, so that they stay in the first-level cache
-// between the loop that computes them and the loop that counts them.
-struct Bins {
-  static constexpr std::size_t kChunk = 256;
-  std::array<int, kChunk> bin;
-  std::array<float, kChunk> ground_m, height_m;
-};
-
-// The bins of the rays of the grid (in the camera frame) from `begin`, and of the returns (in the
-// gravity frame): the two loops that take most of the detector's time. The sector is copied, so
-// that the stores cannot alias it.
-void BinRays(const Sector& sector, const Rays& rays, std::size_t begin, std::size_t count,
-             Bins& out) {
-  const Sector s = sector;
-  const Eigen::Matrix3f& R = s.R;
-  for (std::size_t k = 0; k < count; ++k) {
-    const float x = rays.x[begin + k], y = rays.y[begin + k];  // z = 1
-    out.bin[k] = s.BinOf(R(0, 0) * x + R(0, 1) * y + R(0, 2), R(1, 0) * x + R(1, 1) * y + R(1, 2),
-                         R(2, 0) * x + R(2, 1) * y + R(2, 2), out.ground_m[k], out.height_m[k]);
-  }
-}
-void BinReturns(const Sector& sector, const Coordinates& g, std::size_t begin, std::size_t count,
-                Bins& out) {
-  const Sector s = sector;
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = begin + k;
-    out.bin[k] = s.BinOf(g.x[i], g.y[i], g.z[i], out.ground_m[k], out.height_m[k]);
   }
 }
 
@@ -300,38 +267,33 @@ Profile MeasureProfile(const Intrinsics& K, const Coordinates& g, const Sector& 
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
   const Rays& rays = RayGrid(K, p.ray_stride_px);
-  Bins bins;
-  for (std::size_t begin = 0; begin < rays.size(); begin += Bins::kChunk) {
-    const std::size_t count = std::min(Bins::kChunk, rays.size() - begin);
-    BinRays(s, rays, begin, count, bins);
-    for (std::size_t k = 0; k < count; ++k)
-      if (bins.bin[k] >= 0) c.expected[bins.bin[k]] += weight;
+  const Eigen::Matrix3f& R = s.R;
+  float ground_m = 0, h = 0;  // of the ray or return
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    const float x = rays.x[k], y = rays.y[k];  // z = 1, into the gravity frame
+    const int b = s.BinOf(R(0, 0) * x + R(0, 1) * y + R(0, 2), R(1, 0) * x + R(1, 1) * y + R(1, 2),
+                          R(2, 0) * x + R(2, 1) * y + R(2, 2), ground_m, h);
+    if (b >= 0) c.expected[b] += weight;
   }
-  // 2. every return, once: where its own ray meets the plane in the sector (first for a chunk of
-  //    them), then, for those in the sector, how far it lies from the plane, and, when raised,
-  //    its height for the step search
+  // 2. every return, once: where its own ray meets the plane in the sector, then, for those in
+  //    the sector, how far it lies from the plane, and, when raised, its height for the step
+  //    search
   const float band = static_cast<float>(p.floor_band_m);
-  for (std::size_t begin = 0; begin < g.size(); begin += Bins::kChunk) {
-    const std::size_t count = std::min(Bins::kChunk, g.size() - begin);
-    BinReturns(s, g, begin, count, bins);
-    for (std::size_t k = 0; k < count; ++k) {
-      // outside the sector (most returns): neither in the profile nor in the step search
-      if (bins.bin[k] == Sector::kOutside) continue;
-      const float h = bins.height_m[k];
-      AddRaised(h, bins.ground_m[k], s, p, out.levels);
-      const int b = bins.bin[k];
-      if (b < 0) continue;
-      if (h > band) {
-        c.above[b] += 1;
-      } else if (h >= -band) {
-        c.floor[b] += 1;
-      } else {
-        c.below[b] += 1;
-        // its ray's bearing, where it meets the plane
-        const std::size_t i = begin + k;
-        out.below_bearing_sum[b] += s.RelativeDeg(Eigen::Vector3f(g.x[i], g.y[i], g.z[i]));
-        out.below_depth_sum[b] += -h;
-      }
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const int b = s.BinOf(g.x[i], g.y[i], g.z[i], ground_m, h);
+    // outside the sector (most returns): neither in the profile nor in the step search
+    if (b == Sector::kOutside) continue;
+    AddRaised(h, ground_m, s, p, out.levels);
+    if (b < 0) continue;
+    if (h > band) {
+      c.above[b] += 1;
+    } else if (h >= -band) {
+      c.floor[b] += 1;
+    } else {
+      c.below[b] += 1;
+      // its ray's bearing, where it meets the plane
+      out.below_bearing_sum[b] += s.RelativeDeg(Eigen::Vector3f(g.x[i], g.y[i], g.z[i]));
+      out.below_depth_sum[b] += -h;
     }
   }
   return out;
