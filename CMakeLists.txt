@@ -53,17 +53,21 @@ target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
 set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # the hazard detector's v-disparity plane sums its moments across lanes where the loop says so
-# (`omp simd reduction`, no OpenMP run time: the same bits as main's build); clang's sanitizer and
-# fuzz builds (-O1) do not vectorise it, which it would otherwise report as an error under -Werror
+# (`omp simd reduction`, no OpenMP run time; kept for its bits, not its speed: core/hazard.cpp);
+# clang's sanitizer and fuzz builds (-O1) do not vectorise it, which it would otherwise report as an
+# error under -Werror
 set_source_files_properties(core/hazard.cpp PROPERTIES COMPILE_OPTIONS
   "-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 # multipath's sums over the senders vectorise only when their order may change (deterministic for
-# a build: the same binary gives the same bytes)
+# a build: the same binary gives the same bytes); kept speed trick (issue 25): without these flags
+# `vwc render office_clutter --sensor realistic --bench` renders x1.13 fewer frames a second (10
+# interleaved pairs, min x1.02; process CPU time x1.11; load average 12 on 2 cores), and other bytes
 set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 # the ToF model's per-pixel loops compute both sides of a select (a division where the pixel sees
 # nothing included), which the vectoriser may do only when no FP operation traps; the values stay
-# those of the scalar code (no reassociation)
+# those of the scalar code (no reassociation); kept speed trick (issue 25), its gain beside
+# the loops' "ivdep" in renderer/tof_model.cpp
 set_source_files_properties(renderer/tof_model.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fno-trapping-math")
 target_link_libraries(vwc_core PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES}

@@ -118,7 +118,10 @@ void ToGravity(const Eigen::Matrix3f& R, const std::vector<PointXYZC>& q, Coordi
 // The moments of the points within `band_m` of a plane (n . g + d = 0), about the plane's point
 // under the device: one pass without branches, the sums in float (the loop vectorises, the sums
 // reordered across lanes; float's rounding over offsets of a few metres is far below a floor's
-// noise).
+// noise). Kept trick (issue 25) for its values, not its speed: summed in order, the plane differs
+// in its last bits (drop_m of 49 of stairs_down's 75 frames with vdisparity in `vwc run`), while
+// `vwc eval stairs_down kerb_drop corridor_hole --methods vdisparity` took the same CPU time
+// (x1.00, 8 interleaved runs, load average 12 on 2 cores).
 PlaneMoments MomentsWithinBand(const Coordinates& g, const Eigen::Vector3f& n, float d,
                                float band_m) {
   const float nx = n.x(), ny = n.y(), nz = n.z(), ox = -d * nx, oy = -d * ny, oz = -d * nz;

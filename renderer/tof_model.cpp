@@ -23,6 +23,11 @@ constexpr std::uint64_t kFlyingBlock = 1;
 // The response table: nodes at the floats 2^-24 .. 2^6 whose low 18 mantissa bits are zero,
 // 32 per octave; between two nodes the float's bits are linear in the amplitude. The last node
 // is repeated once, so that an amplitude clamped onto it still has a next node.
+// Kept speed trick (issue 25): these tables and the normal quantile's below, read by the float's
+// bits, against sigma(a), C(a), P(return) and Q(p) evaluated per pixel: `vwc render office_clutter
+// --bench --frames 100`, 10 interleaved runs, load average 11 on 2 cores: 280 fps against 130
+// (x2.1 pair by pair, the process's CPU time x1.46). They are also the sensor model's values: the
+// functions evaluated directly would change the rendered bytes.
 constexpr int kNodeShift = 23 - 5;
 constexpr std::int32_t kNodeMask = (1 << kNodeShift) - 1;
 constexpr float kNodeFraction = 1.0f / (1 << kNodeShift);  // of the low bits, per unit
@@ -309,7 +314,11 @@ inline bool ToFModel::SendsLightBack(const DepthImage& clean, std::size_t i) con
 }
 
 // The per-pixel and per-survivor loops below are written for the vectoriser: selects instead of
-// branches, and "ivdep": no pixel's result depends on another's.
+// branches, and "ivdep": no pixel's result depends on another's. Kept speed trick (issue 25),
+// with this file's float flags (CMakeLists.txt): without both, the same bytes but `vwc render
+// office_clutter --sensor realistic --bench` x1.05-1.20 slower in fps (median of four
+// interleaved runs of 8-16 pairs, x1.12; process CPU time x1.03-1.09), the default profile
+// x1.02-1.04 (load average 11 on 2 cores): at the 10 % line, kept for the realistic sensor.
 template <bool kNoise>
 inline void ToFModel::RowAmplitudes(const DepthImage& clean, int v, RowScratch& row) const {
   const std::size_t first = clean.Index(0, v), width = row.amplitude.size();
