@@ -62,20 +62,22 @@ add_library(vwc_core
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
 set_source_files_properties(core/plane_model.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# the hazard detector's loops over every ray and return compute both sides of a select (a ray's
-# division and root where it meets no floor included): vectorised only when no FP operation traps;
-# its plane's sums are reordered across lanes where a loop says so (`omp simd reduction`, no
-# OpenMP run time); clang's sanitizer and fuzz builds (-O1) do not vectorise, which it would
-# otherwise report as an error under -Werror
+# the hazard detector's v-disparity plane sums its moments across lanes where the loop says so
+# (`omp simd reduction`, no OpenMP run time; kept for its bits, not its speed: core/hazard.cpp);
+# clang's sanitizer and fuzz builds (-O1) do not vectorise it, which it would otherwise report as an
+# error under -Werror
 set_source_files_properties(core/hazard.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
+  "-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 # multipath's sums over the senders vectorise only when their order may change (deterministic for
-# a build: the same binary gives the same bytes)
+# a build: the same binary gives the same bytes); kept speed trick (issue 25): without these flags
+# `vwc render office_clutter --sensor realistic --bench` renders x1.13 fewer frames a second (10
+# interleaved pairs, min x1.02; process CPU time x1.11; load average 12 on 2 cores), and other bytes
 set_source_files_properties(renderer/multipath.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 # the ToF model's per-pixel loops compute both sides of a select (a division where the pixel sees
 # nothing included), which the vectoriser may do only when no FP operation traps; the values stay
-# those of the scalar code (no reassociation)
+# those of the scalar code (no reassociation); kept speed trick (issue 25), its gain beside
+# the loops' "ivdep" in renderer/tof_model.cpp
 set_source_files_properties(renderer/tof_model.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fno-trapping-math")
 target_link_libraries(vwc_core PUBLIC vwc_input Eigen3::Eigen ${PCL_COMMON_LIBRARIES}
@@ -352,29 +354,6 @@ vwc_test_suite(vwc_eval_gl_tests LIBS vwc_eval LABELS gl SOURCES
 )
 target_compile_definitions(vwc_eval_gl_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_eval_gl_tests vwc)
-
-# the AVX2 clones of core/hazard.cpp against its generic code (issue 24): one probe linked with
-# core as shipped, one with a copy of hazard.cpp compiled without the clones (its object comes
-# before libvwc_core.a, so the archive's hazard.cpp.o is never pulled); HazardClones compares
-# their output bit for bit
-add_library(vwc_hazard_generic OBJECT core/hazard.cpp)
-target_compile_definitions(vwc_hazard_generic PRIVATE VWC_NO_AVX2_CLONES)
-target_compile_options(vwc_hazard_generic PRIVATE
-  "-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
-target_link_libraries(vwc_hazard_generic PRIVATE vwc_core)
-vwc_target_policy(vwc_hazard_generic)
-foreach(probe vwc_hazard_probe vwc_hazard_probe_generic)
-  add_executable(${probe} tests/core/hazard_probe.cpp)
-  target_link_libraries(${probe} PRIVATE vwc_eval)
-  vwc_target_policy(${probe})
-endforeach()
-target_sources(vwc_hazard_probe_generic PRIVATE $<TARGET_OBJECTS:vwc_hazard_generic>)
-vwc_test_suite(vwc_hazard_clones_tests LIBS vwc_core LABELS gl SOURCES
-  tests/core/hazard_clones_test.cpp)
-target_compile_definitions(vwc_hazard_clones_tests PRIVATE
-  VWC_HAZARD_PROBE="$<TARGET_FILE:vwc_hazard_probe>"
-  VWC_HAZARD_PROBE_GENERIC="$<TARGET_FILE:vwc_hazard_probe_generic>")
-add_dependencies(vwc_hazard_clones_tests vwc_hazard_probe vwc_hazard_probe_generic)
 
 # the simulator window under Xvfb (issue 12): the tests run through xvfb-run, on Mesa's llvmpipe;
 # without a display or an OpenGL 3.3 context the window does not open and the tests fail
