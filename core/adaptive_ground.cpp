@@ -8,41 +8,22 @@
 
 #include "core/frames.h"
 #include "core/ground_detection.h"
+#include "core/stage_timer.h"
+#include "core/units.h"
 
 namespace vwc::core {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-constexpr double kDegToRad = M_PI / 180.0;
+using Clock = StageClock;
 constexpr double kMinRollDeg = 1.0;  // below 1 deg of roll the image is used as it is: the floor
                                      //   line bends by under one disparity bin across the image
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // A level plane of the height histogram: its height below the device and its support.
 struct Level {
   double height_m = 0;
   int support = 0;
 };
-
-// The valid points in the gravity frame (y up, device at the origin), a deterministic stride
-// sample of at most max_points.
-std::vector<Eigen::Vector3f> GravitySample(const std::vector<PointXYZC>& points,
-                                           const std::vector<std::int32_t>& valid,
-                                           const Eigen::Matrix3f& R, int max_points) {
-  const std::size_t stride =
-      std::max<std::size_t>(1, (valid.size() + max_points - 1) / std::max(1, max_points));
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(valid.size() / stride + 1);
-  for (std::size_t k = 0; k < valid.size(); k += stride) {
-    const PointXYZC& p = points[valid[k]];
-    out.push_back(R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m));
-  }
-  return out;
-}
 
 // Points of the sample within `band_m` of a plane.
 int Support(const std::vector<Eigen::Vector3f>& sample, const Eigen::Vector4f& plane,
@@ -88,13 +69,6 @@ double TiltFromUpDeg(const Eigen::Vector4f& plane) {
   return std::acos(std::clamp(static_cast<double>(plane.y()), -1.0, 1.0)) / kDegToRad;
 }
 
-// PCL's coefficients as a unit plane with its normal up (n_y > 0).
-Eigen::Vector4f UpPlane(const std::vector<float>& c) {
-  Eigen::Vector4f plane(c[0], c[1], c[2], c[3]);
-  plane /= plane.head<3>().norm();
-  return plane.y() < 0 ? Eigen::Vector4f(-plane) : plane;
-}
-
 // The floor a candidate expects: its height below the device, and the normal a fit may turn
 // from by at most max_tilt_deg (gravity's up, or the tracked plane's normal).
 struct Expected {
@@ -116,21 +90,17 @@ std::optional<Eigen::Vector4f> LevelFit(const std::vector<Eigen::Vector3f>& clou
                                         const GroundDetectionParams& g, PlaneResult& plane) {
   plane.input_points = static_cast<int>(cloud.size());
   plane.verdict = PlaneVerdict::kTooFewPoints;
-  if (cloud.size() < 3) return std::nullopt;
-  const PclPlane fit =
-      SegmentPlanePcl(cloud, g.ransac.distance_threshold_m, g.ransac.max_iterations);
-  if (fit.coefficients.size() != 4 || fit.inliers == 0) return std::nullopt;
-  const Eigen::Vector4f c = UpPlane(fit.coefficients);
-  plane.coefficients = c, plane.inliers = fit.inliers, plane.height_m = c.w();
+  const std::optional<UpPlane> fit =
+      FitUpPlane(cloud, g.ransac.distance_threshold_m, g.ransac.max_iterations);
+  if (!fit) return std::nullopt;
+  const Eigen::Vector4f c = fit->coefficients;
+  plane.coefficients = c;
+  plane.inliers = fit->inliers;
+  plane.height_m = c.w();
   // level within max_tilt_deg, at the expected height, with enough inliers
-  if (TiltFromDeg(c, expected.normal) > expected.max_tilt_deg)
-    plane.verdict = PlaneVerdict::kNotDominantY;
-  else if (std::abs(c.w() - expected.height_m) > gate_m)
-    plane.verdict = PlaneVerdict::kOutsideHeight;
-  else if (fit.inliers < min_inliers)
-    plane.verdict = PlaneVerdict::kTooFewInliers;
-  else
-    plane.verdict = PlaneVerdict::kAccepted;
+  plane.verdict =
+      VerdictOf(!(TiltFromDeg(c, expected.normal) > expected.max_tilt_deg),
+                !(std::abs(c.w() - expected.height_m) > gate_m), !(fit->inliers < min_inliers));
   return plane.verdict == PlaneVerdict::kAccepted ? std::optional(c) : std::nullopt;
 }
 
@@ -187,14 +157,6 @@ OrganizedCloud Deroll(const OrganizedCloud& in, double roll_rad, const Eigen::Ve
   return out;
 }
 
-// The candidates of the line search as gravity-frame points (stride sample, no Y filter: the
-// window already follows the estimated height).
-std::vector<Eigen::Vector3f> GravityPoints(const std::vector<PointXYZC>& points,
-                                           const std::vector<std::int32_t>& indices,
-                                           const Eigen::Matrix3f& R, int max_points) {
-  return GravitySample(points, indices, R, max_points);
-}
-
 // The points of the sample within band_m of the level plane at height_m.
 std::vector<Eigen::Vector3f> Band(const std::vector<Eigen::Vector3f>& sample, double height_m,
                                   double band_m) {
@@ -241,12 +203,8 @@ std::optional<HoughLine> LineFor(const SensorFrame& frame, double height_m,
   line.max_height_m = height_m * g.adaptive.window_height_ratio;
   const LineWindow w = ComputeLineWindow(r.tilt_deg, frame.intrinsics, frame.display_rotation,
                                          r.vdisparity.rows, line, g.vdisparity);
-  for (const HoughLine& l : r.line.accepted) {
-    const double top = l.XAtRow(0), bottom = l.XAtRow(r.vdisparity.rows - 1);
-    if (l.theta_deg >= w.theta_min_deg && l.theta_deg <= w.theta_max_deg && top >= w.top_min &&
-        top <= w.top_max && bottom >= w.bottom_min && bottom <= w.bottom_max)
-      return l;
-  }
+  for (const HoughLine& l : r.line.accepted)
+    if (InsideWindow(l, w, r.vdisparity.rows)) return l;
   return std::nullopt;
 }
 
@@ -260,8 +218,9 @@ std::optional<Eigen::Vector4f> LinePlane(const SensorFrame& frame, const Organiz
   r.candidates = MaskCandidates(derolled, r.vdisparity, frame.points.size(), {line}, g.mask);
   r.times.filter_ms += MsSince(t);
   t = Clock::now();
+  // the candidates as gravity-frame points (no Y filter: the window follows the estimated height)
   const std::vector<Eigen::Vector3f> cloud =
-      GravityPoints(frame.points, r.candidates, R, g.adaptive.max_points);
+      GravityFrameSample(frame.points, r.candidates, R, g.adaptive.max_points);
   r.times.transform_ms += MsSince(t);
   t = Clock::now();
   const std::optional<Eigen::Vector4f> plane =
@@ -459,7 +418,7 @@ GroundDetectionResult DetectGroundAdaptive(const SensorFrame& frame,
   const Eigen::Matrix3f R = r.R_gl_camera.cast<float>();
   auto t = Clock::now();
   const std::vector<Eigen::Vector3f> sample =
-      GravitySample(frame.points, AllValid(r.labels), R, a.max_points);
+      GravityFrameSample(frame.points, AllValid(r.labels), R, a.max_points);
   r.times.transform_ms = MsSince(t);
   // 2. the heights to try: the tracked plane's, then the large level planes from the lowest
   const std::optional<Eigen::Vector4f> prior = tracker.Predict(frame);

@@ -13,17 +13,14 @@
 
 #include "core/ivdep.h"
 #include "core/plane_model.h"
+#include "core/stage_timer.h"
+#include "core/units.h"
 
 namespace vwc::core {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-constexpr double kDegToRad = M_PI / 180.0;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using Clock = StageClock;
 
 bool IsFinite(const PointXYZC& p) {
   return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.z_m);
@@ -101,63 +98,23 @@ double FloorThetaDeg(double tilt_deg, double height_m, double f, const VDisparit
   return 180.0 - std::atan(a) / kDegToRad;
 }
 
-bool InsideWindow(const HoughLine& line, const LineWindow& w, int rows) {
-  const double top = line.XAtRow(0), bottom = line.XAtRow(rows - 1);
-  return line.theta_deg >= w.theta_min_deg && line.theta_deg <= w.theta_max_deg &&
-         top >= w.top_min && top <= w.top_max && bottom >= w.bottom_min && bottom <= w.bottom_max;
-}
-
-// Candidates in the gravity frame (y up, device at the origin), after the Y filter (§4.3.3).
-std::vector<Eigen::Vector3f> GravityFrameCandidates(const std::vector<PointXYZC>& points,
-                                                    const std::vector<std::int32_t>& indices,
-                                                    const Eigen::Matrix3f& R,
-                                                    const RansacParams& params) {
-  std::vector<Eigen::Vector3f> cloud;
-  // a deterministic stride sample when there are more than max_points
-  const std::size_t stride =
-      params.max_points > 0
-          ? std::max<std::size_t>(1, (indices.size() + params.max_points - 1) / params.max_points)
-          : 1;
-  cloud.reserve(indices.size() / stride + 1);
-  for (std::size_t k = 0; k < indices.size(); k += stride) {
-    const PointXYZC& p = points[indices[k]];
-    const Eigen::Vector3f q = R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m);
-    if (q.y() < params.y_filter_m) cloud.push_back(q);
-  }
-  return cloud;
-}
-
 // §3.2.2, §4.3.3: the plane with the most inliers, if it is the floor.
 PlaneResult FitFloorPlane(const std::vector<Eigen::Vector3f>& cloud, const RansacParams& params) {
   PlaneResult result;
   result.input_points = static_cast<int>(cloud.size());
-  if (cloud.size() < 3) {
-    result.verdict = PlaneVerdict::kTooFewPoints;
-    return result;
-  }
-  const PclPlane plane = SegmentPlanePcl(cloud, params.distance_threshold_m, params.max_iterations);
-  if (plane.coefficients.size() != 4 || plane.inliers == 0) {
-    result.verdict = PlaneVerdict::kTooFewPoints;
-    return result;
-  }
-  // the normal points up (n_y > 0), |n| = 1
-  Eigen::Vector4f c(plane.coefficients[0], plane.coefficients[1], plane.coefficients[2],
-                    plane.coefficients[3]);
-  c /= c.head<3>().norm();
-  if (c.y() < 0) c = -c;
+  result.verdict = PlaneVerdict::kTooFewPoints;
+  const std::optional<UpPlane> fit =
+      FitUpPlane(cloud, params.distance_threshold_m, params.max_iterations);
+  if (!fit) return result;
+  const Eigen::Vector4f& c = fit->coefficients;
   result.coefficients = c;
-  result.inliers = plane.inliers;
+  result.inliers = fit->inliers;
   result.height_m = c.w();  // the device (origin) is d above the plane n.p + d = 0
   // the three checks of §4.3.3: dominant y, 0.8-1.3 m below the device, >= 30 % inliers
-  if (!(std::abs(c.y()) > std::abs(c.x()) && std::abs(c.y()) > std::abs(c.z())))
-    result.verdict = PlaneVerdict::kNotDominantY;
-  else if (result.height_m < params.min_height_m - params.height_tolerance_m ||
-           result.height_m > params.max_height_m + params.height_tolerance_m)
-    result.verdict = PlaneVerdict::kOutsideHeight;
-  else if (result.inliers < params.min_inlier_fraction * result.input_points)
-    result.verdict = PlaneVerdict::kTooFewInliers;
-  else
-    result.verdict = PlaneVerdict::kAccepted;
+  result.verdict = VerdictOf(std::abs(c.y()) > std::abs(c.x()) && std::abs(c.y()) > std::abs(c.z()),
+                             !(result.height_m < params.min_height_m - params.height_tolerance_m ||
+                               result.height_m > params.max_height_m + params.height_tolerance_m),
+                             !(result.inliers < params.min_inlier_fraction * result.input_points));
   return result;
 }
 
@@ -185,6 +142,49 @@ std::vector<std::uint8_t> BandUnion(const VDisparityMap& map, int rows,
 }
 
 }  // namespace
+
+bool InsideWindow(const HoughLine& line, const LineWindow& w, int rows) {
+  const double top = line.XAtRow(0), bottom = line.XAtRow(rows - 1);
+  return line.theta_deg >= w.theta_min_deg && line.theta_deg <= w.theta_max_deg &&
+         top >= w.top_min && top <= w.top_max && bottom >= w.bottom_min && bottom <= w.bottom_max;
+}
+
+std::vector<Eigen::Vector3f> GravityFrameSample(const std::vector<PointXYZC>& points,
+                                                const std::vector<std::int32_t>& indices,
+                                                const Eigen::Matrix3f& R, int max_points,
+                                                std::optional<double> y_filter_m) {
+  std::vector<Eigen::Vector3f> cloud;
+  // a deterministic stride sample when there are more than max_points
+  const std::size_t stride =
+      max_points > 0 ? std::max<std::size_t>(1, (indices.size() + max_points - 1) / max_points) : 1;
+  cloud.reserve(indices.size() / stride + 1);
+  for (std::size_t k = 0; k < indices.size(); k += stride) {
+    const PointXYZC& p = points[indices[k]];
+    const Eigen::Vector3f q = R * Eigen::Vector3f(p.x_m, p.y_m, p.z_m);
+    if (!y_filter_m || q.y() < *y_filter_m) cloud.push_back(q);
+  }
+  return cloud;
+}
+
+std::optional<UpPlane> FitUpPlane(const std::vector<Eigen::Vector3f>& cloud,
+                                  double distance_threshold_m, int max_iterations) {
+  if (cloud.size() < 3) return std::nullopt;
+  const PclPlane plane = SegmentPlanePcl(cloud, distance_threshold_m, max_iterations);
+  if (plane.coefficients.size() != 4 || plane.inliers == 0) return std::nullopt;
+  // the normal points up (n_y > 0), |n| = 1
+  Eigen::Vector4f c(plane.coefficients[0], plane.coefficients[1], plane.coefficients[2],
+                    plane.coefficients[3]);
+  c /= c.head<3>().norm();
+  if (c.y() < 0) c = -c;
+  return UpPlane{c, plane.inliers};
+}
+
+PlaneVerdict VerdictOf(bool level, bool at_height, bool enough_inliers) {
+  if (!level) return PlaneVerdict::kNotDominantY;
+  if (!at_height) return PlaneVerdict::kOutsideHeight;
+  if (!enough_inliers) return PlaneVerdict::kTooFewInliers;
+  return PlaneVerdict::kAccepted;
+}
 
 std::vector<std::int32_t> MaskCandidates(const OrganizedCloud& organized, const VDisparityMap& map,
                                          std::size_t point_count,
@@ -556,8 +556,8 @@ GroundDetectionResult DetectGround(const SensorFrame& frame, const GroundDetecti
   } else {
     // step 6: RANSAC in the gravity frame
     t = Clock::now();
-    const std::vector<Eigen::Vector3f> cloud =
-        GravityFrameCandidates(frame.points, r.candidates, R, params.ransac);
+    const std::vector<Eigen::Vector3f> cloud = GravityFrameSample(
+        frame.points, r.candidates, R, params.ransac.max_points, params.ransac.y_filter_m);
     r.times.transform_ms = MsSince(t);
     t = Clock::now();
     r.plane = FitFloorPlane(cloud, params.ransac);

@@ -134,6 +134,9 @@ std::vector<std::uint8_t> ScaledCounts(const VDisparityMap& map, CountScaling sc
 LineSearchResult FindFloorLine(const VDisparityMap& map, double tilt_deg,
                                const Intrinsics& intrinsics, DisplayRotation rotation,
                                const LineSearchParams& params, const VDisparityParams& vd);
+// Whether a line lies inside the window: its angle, and where it crosses the top and the bottom
+// of a map of `rows` rows (§3.1).
+bool InsideWindow(const HoughLine& line, const LineWindow& window, int rows);
 
 // --- steps 5-7: mask, RANSAC, classify -------------------------------------------------------
 
@@ -229,6 +232,20 @@ struct PclPlane {
 PclPlane SegmentPlanePcl(const std::vector<Eigen::Vector3f>& points, double distance_threshold_m,
                          int max_iterations);
 
+// SegmentPlanePcl's plane as the methods judge it: a unit normal pointing up (n_y > 0), and its
+// inliers; none for fewer than 3 points or no plane found.
+struct UpPlane {
+  Eigen::Vector4f coefficients = Eigen::Vector4f::Zero();
+  int inliers = 0;
+};
+std::optional<UpPlane> FitUpPlane(const std::vector<Eigen::Vector3f>& cloud,
+                                  double distance_threshold_m, int max_iterations);
+
+// The checks of §4.3.3 in their order, each method with its own tests: level (the thesis: the
+// normal's dominant axis is y), at the height, enough inliers. The first that fails names the
+// verdict.
+PlaneVerdict VerdictOf(bool level, bool at_height, bool enough_inliers);
+
 // The gravity-aligned frame with OpenGL axes (y up) for a camera: from the device pose when it is
 // known (keeps the world heading), else from gravity alone (heading of the camera's own axis).
 Eigen::Matrix3d RotationGlCamera(const SensorFrame& frame);
@@ -246,6 +263,13 @@ void ClassifyByPlane(const std::vector<PointXYZC>& points, const Eigen::Matrix3f
                      std::vector<PointLabel>& labels);
 std::vector<PointLabel> InitialLabels(const std::vector<PointXYZC>& points);
 std::vector<std::int32_t> AllValid(const std::vector<PointLabel>& labels);
+// The points `indices` in the gravity frame (y up, device at the origin): a deterministic stride
+// sample of at most max_points (all when max_points <= 0), and, with a Y filter, only those
+// lower than y_filter_m (§4.3.3).
+std::vector<Eigen::Vector3f> GravityFrameSample(const std::vector<PointXYZC>& points,
+                                                const std::vector<std::int32_t>& indices,
+                                                const Eigen::Matrix3f& R, int max_points,
+                                                std::optional<double> y_filter_m = std::nullopt);
 std::vector<Eigen::Vector3f> ObstaclesGl(const std::vector<PointXYZC>& points,
                                          const std::vector<PointLabel>& labels,
                                          const Eigen::Matrix3f& R);

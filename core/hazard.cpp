@@ -9,14 +9,12 @@
 #include <optional>
 
 #include "core/least_squares_plane.h"
+#include "core/units.h"
 #include "core/warnings.h"
 
 namespace vwc::core {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Points or rays by coordinate (x, y, z arrays: the loops over them vectorise).
 struct Coordinates {
@@ -138,7 +136,8 @@ struct Sector {
 // not under a sanitizer, whose run time is not ready when the loader picks a clone.
 // VWC_NO_AVX2_CLONES: the generic code alone (the test probe that checks the clones against it).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && !defined(VWC_NO_AVX2_CLONES)
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && \
+    !defined(VWC_NO_AVX2_CLONES)
 #define VWC_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define VWC_AVX2_CLONES

@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/units.h"
+
 namespace vwc::core {
 
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 void CheckParams(const PolarHistogramParams& params) {
   if (params.angle_bins <= 0 || params.angle_bins % 4 != 0)

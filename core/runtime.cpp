@@ -3,16 +3,9 @@
 #include <algorithm>
 #include <exception>
 
+#include "core/stage_timer.h"
+
 namespace vwc::core {
-
-namespace {
-
-double MillisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
 
 // --- the stages -----------------------------------------------------------------------------
 
@@ -48,11 +41,11 @@ WarningStageResult RunWarningStage(ConservativePolarHistogram& detector,
                                    const std::vector<WarningModule*>& modules) {
   WarningStageResult result;
   // the object detector: the Conservative Polar Histogram of the obstacles (§3.3.1)
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = StageClock::now();
   detector.SetPointCloud(std::move(obstacles_gl));
   detector.SetMVP(Eigen::Matrix4f::Identity());
   result.cph = detector.Compute();
-  result.cph_ms = MillisecondsSince(start);
+  result.cph_ms = MsSince(start);
   // each warning module in turn (§3.4.3, Listing 3.6)
   for (WarningModule* module : modules) module->Warn(result.cph.centroids, device);
   // then where the floor ahead ends (core/hazard.h)

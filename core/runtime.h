@@ -24,6 +24,7 @@
 #include "core/pipeline.h"
 #include "core/polar_histogram.h"
 #include "core/sensor_frame.h"
+#include "core/stage_timer.h"
 #include "core/warnings.h"
 
 namespace vwc::core {
@@ -58,10 +59,9 @@ inline GroundStage DetectGroundStage(GroundDetectionParams params = {},
     // the device's heading and rotation, translation removed (§3.3.2)
     out.device = DeviceStateOf(frame, out.ground.R_gl_camera);
     // where the floor plane ends ahead: drop-offs and stairs (§6.2's future work)
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = StageClock::now();
     out.hazard = DetectHazard(frame, out.ground, hazard, &out.floor_profile);
-    out.hazard_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out.hazard_ms = MsSince(start);
     return out;
   };
 }

@@ -5,11 +5,12 @@
 #include <limits>
 #include <tuple>
 
+#include "core/units.h"
+
 namespace vwc::core {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kDistanceToleranceM = 1e-6;  // float round trip of Eq. 3.5-3.6
 constexpr double kAngleToleranceDeg = 1e-6;   // float round trip of Eq. 3.4, 3.6
 

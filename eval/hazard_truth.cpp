@@ -4,11 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/units.h"
+
 namespace vwc::eval {
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using core::kDegToRad;
 constexpr float kNoFloor = std::numeric_limits<float>::quiet_NaN();
 
 // Surfaces one can stand on: the floor, ramps, and the treads of stairs.

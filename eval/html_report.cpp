@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/units.h"
 #include "eval/bench.h"
 #include "eval/thesis.h"
 
@@ -11,7 +12,7 @@ namespace vwc::eval {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using core::kDegToRad;
 
 std::string Fmt(const char* format, double x) {
   char s[64];

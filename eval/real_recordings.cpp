@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/pipeline.h"
+#include "core/units.h"
 #include "eval/json_file.h"
 #include "eval/report.h"
 #include "scenes/input_checks.h"
@@ -26,7 +27,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using core::kDegToRad;
 // a plane normal is unit when its length is within this of 1 (manifests print 6 decimals)
 constexpr double kUnitNormalTolerance = 0.01;
 

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/least_squares_plane.h"
+#include "core/units.h"
 #include "eval/metrics.h"
 #include "renderer/simulator.h"
 #include "scenes/scene_file.h"
@@ -23,7 +24,7 @@ namespace vwc::eval {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+using core::kRadToDeg;
 // 1.4826 * MAD estimates sigma for normal data (tools/floor.py patch_noise)
 constexpr double kMadToSigma = 1.4826;
 // the robust clip never goes below 0.1 mm (tools/floor.py: max(mad, 1e-4))

@@ -4,13 +4,14 @@
 #include <limits>
 #include <unordered_map>
 
+#include "core/units.h"
 #include "scenes/scene.h"
 
 namespace vwc::eval {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+using core::kRadToDeg;
 
 bool IsTrueObstacle(std::uint8_t semantic) {
   const auto c = static_cast<scenes::SemanticClass>(semantic);

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
+
 namespace vwc::scenes {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using core::kDegToRad;
 constexpr int kLegSegments = 12;         // round legs: thin, 12 facets are plenty
 constexpr double kChairSlab_m = 0.04;    // seat and backrest thickness
 constexpr double kWellWall_m = 0.10;     // side and end walls of a stair well

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "core/units.h"
 #include "scenes/builders.h"
 #include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
@@ -17,7 +18,7 @@ namespace vwc::scenes {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using core::kDegToRad;
 using Keys = std::vector<std::string_view>;
 
 // The door frame of a wall opening, for door leaves that name their wall.

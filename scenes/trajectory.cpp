@@ -4,11 +4,13 @@
 #include <cmath>
 #include <utility>
 
+#include "core/units.h"
+
 namespace vwc::scenes {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using core::kDegToRad;
 
 constexpr double kFullBobSpeed_m_s = 0.3;  // walking speed from which the bob is at full amplitude
 

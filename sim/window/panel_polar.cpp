@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/units.h"
 #include "sim/window/panels.h"
 
 namespace vwc::sim::window {
@@ -13,7 +14,7 @@ namespace vwc::sim::window {
 namespace {
 
 constexpr double kMaxRangeM = 4.0;  // the plot's radius: the sensor's 4 m range
-constexpr double kDegToRad = M_PI / 180;
+using core::kDegToRad;
 
 // Screen direction of a CPH angle beta (§3.3.1, beta clockwise seen from above) relative to the
 // heading: ahead up, right to the right.

@@ -8,13 +8,14 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/units.h"
 #include "sim/window/panels.h"
 
 namespace vwc::sim::window {
 
 namespace {
 
-constexpr float kDegToRad = static_cast<float>(M_PI / 180);
+using core::kDegToRadF;
 constexpr float kFovDeg = 60;  // the view's vertical field of view
 constexpr float kNearM = 0.1f;
 
@@ -33,7 +34,7 @@ struct Camera {
 };
 
 Camera OrbitCamera(const UiState& ui, ImVec2 origin, ImVec2 size) {
-  const float yaw = ui.orbit_yaw_deg * kDegToRad, pitch = ui.orbit_pitch_deg * kDegToRad;
+  const float yaw = ui.orbit_yaw_deg * kDegToRadF, pitch = ui.orbit_pitch_deg * kDegToRadF;
   Camera c;
   const Eigen::Vector3f back(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
                              std::sin(pitch));
@@ -43,7 +44,7 @@ Camera OrbitCamera(const UiState& ui, ImVec2 origin, ImVec2 size) {
   const Eigen::Vector3f down = forward.cross(right);
   c.R.row(0) = right, c.R.row(1) = down, c.R.row(2) = forward;
   c.centre = ImVec2(origin.x + size.x / 2, origin.y + size.y / 2);
-  c.focal_px = size.y / 2 / std::tan(kFovDeg / 2 * kDegToRad);
+  c.focal_px = size.y / 2 / std::tan(kFovDeg / 2 * kDegToRadF);
   return c;
 }
 

@@ -8,11 +8,11 @@
 #include <limits>
 
 #include "core/ground_detection.h"
+#include "core/units.h"
 
 namespace vwc::core {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A horizontal rectangle `depth_m` below the camera, over x (right) and y (ahead) in metres.

@@ -7,10 +7,10 @@
 #include <limits>
 #include <random>
 
+#include "core/units.h"
+
 namespace vwc::core {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 // Camera axes in the z-up world for a device held in portrait, facing +y, tilted down (frames.h).
 Eigen::Matrix3d PortraitCamera(double tilt_deg) {

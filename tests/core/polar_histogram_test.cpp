@@ -12,10 +12,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/units.h"
+
 namespace vwc::core {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 // A point on the ground at CPH angle beta (atan2(z, x)) and range r, at height y.
 Eigen::Vector3f PointAt(double beta_deg, double r_m, double y_m = 0.0) {

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "core/polar_histogram.h"
+#include "core/units.h"
 
 namespace vwc::core {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kAhead = 270.0;  // heading of a device looking along -z (warnings.h)
 
 // A centroid as the CPH reports it (Eq. 3.6): at angle beta and ground range r, Y = 1, bin k.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/intrinsics.h"
+#include "core/units.h"
 #include "renderer/depth_image.h"
 #include "renderer/ray_caster.h"
 #include "scenes/trajectory.h"
@@ -17,7 +18,7 @@
 namespace vwc::renderer {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using core::kDegToRad;
 
 // --- inline geometry ---------------------------------------------------------------------------
 

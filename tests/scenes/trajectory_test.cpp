@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
 #include "scenes/scene_file.h"
 
 namespace vwc::scenes {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+using core::kRadToDeg;
 
 // The interpolated channels as one vector: x, y, height, yaw, tilt, roll.
 Eigen::Matrix<double, 6, 1> Channels(const Trajectory& tr, double t_s) {
