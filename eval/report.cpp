@@ -466,7 +466,8 @@ std::vector<Counts> SummaryCounts(const Report& report) {
   return out;
 }
 
-json ProtocolJson(const ProtocolParams& p) {
+// The protocol of the floor, obstacle and CPH scores.
+json ScoringProtocol() {
   return {
       {"points",
        "Only valid returns are scored: the points of the frame's cloud with finite coordinates and "
@@ -497,6 +498,12 @@ json ProtocolJson(const ProtocolParams& p) {
        "cph_error_m: the median absolute difference between the CPH's nearest distance (Eq. 3.5) "
        "and the true one, over the sectors occupied in both, pooled over frames; resolved to "
        "cph_error_resolution_m (a histogram, so that shards merge exactly)."},
+  };
+}
+
+// The protocol of the warning figures, untimed and on the virtual clock.
+json WarningProtocol() {
+  return {
       {"warnings",
        "The tactile rule of core::TactileTriggered (bin centre within sector_half_width_deg of "
        "the heading, ground distance <= warning_distance_m) is applied to the pipeline's "
@@ -504,8 +511,9 @@ json ProtocolJson(const ProtocolParams& p) {
        "warning; missed_warnings: of those, frames where the tactile module is off; "
        "false_warnings: frames where it is on while the truth is clear within warning_distance_m "
        "+ warning_margin_m in the front sector: no obstacle and no drop (a hit more than "
-       "floor_band_m below the floor under the device, any class) there. warning_causes: each missed warning by where the "
-       "device's own CPH puts the nearest obstacle in its front sector: nowhere (missed_unseen), "
+       "floor_band_m below the floor under the device, any class) there. warning_causes: each "
+       "missed warning by where the device's own CPH puts the nearest obstacle in its front "
+       "sector: nowhere (missed_unseen), "
        "within 1 m + warning_margin_m (missed_boundary), beyond (missed_farther); each false one "
        "by the truth's front: nothing in the sector (false_phantom) or an obstacle beyond 1 m + "
        "warning_margin_m (false_nearer)."},
@@ -530,6 +538,12 @@ json ProtocolJson(const ProtocolParams& p) {
        "missed_warnings: frames where the truth asks and the timed vibrator is off at the "
        "frame's capture time. The floor and CPH scores above use every frame, whatever the "
        "timing."},
+  };
+}
+
+// The protocol of the hazard figures, and how scores are pooled.
+json HazardProtocol() {
+  return {
       {"hazards",
        "Drop-offs and stairs (issue 14). The truth comes from the scene's geometry, not the "
        "frame: a height map of the surfaces one can stand on (floor, ramps, stair treads, below "
@@ -548,6 +562,15 @@ json ProtocolJson(const ProtocolParams& p) {
        "Per scene, counts are summed over every frame and seed and the ratios taken of the sums "
        "(not averaged over frames); the summary sums over every scene. ms_per_frame is the "
        "pipeline's time (ground detection + CPH), rendering excluded."},
+  };
+}
+
+// The scoring protocol: its text, then the numbers it uses.
+json ProtocolJson(const ProtocolParams& p) {
+  json j = ScoringProtocol();
+  j.update(WarningProtocol());
+  j.update(HazardProtocol());
+  j.update(json{
       {"near_radius_m", p.near_radius_m},
       {"warning_distance_m", p.tactile.distance_m},
       {"sector_half_width_deg", p.tactile.sector_half_width_deg},
@@ -558,7 +581,8 @@ json ProtocolJson(const ProtocolParams& p) {
       {"hazard_goal_distance_m", p.hazard.goal_distance_m},
       {"hazard_false_range_margin_m", p.hazard.false_range_margin_m},
       {"hazard_false_sector_margin_deg", p.hazard.false_sector_margin_deg},
-  };
+  });
+  return j;
 }
 
 json ToJson(const Report& r) {

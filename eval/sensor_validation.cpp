@@ -327,11 +327,95 @@ std::filesystem::path RealFramesDir() {
   return VWC_TOF_DATA_DIR;
 }
 
+namespace {
+
+// The plane's region (PlaneEstimatorOptions::region) and every pixel's depth on the plane along
+// its ray (NaN where the ray does not meet it); a pixel whose ray misses the plane is outside.
+struct PlaneRegionPixels {
+  std::vector<std::uint8_t> region;
+  std::vector<double> predicted_z_m;
+};
+
+PlaneRegionPixels RegionOf(const DepthGrid& grid, const std::vector<Eigen::Vector3d>& rays,
+                           const Plane& plane, const PlaneEstimatorOptions& o) {
+  const int W = grid.intrinsics.width_px, H = grid.intrinsics.height_px;
+  PlaneRegionPixels out;
+  // each pixel on the plane, off it (an obstacle), and its predicted depth
+  out.predicted_z_m.assign(grid.z_m.size(), kNaN);
+  std::vector<std::uint8_t> on_plane(grid.z_m.size(), 0), off_plane(grid.z_m.size(), 0);
+  for (std::size_t i = 0; i < grid.z_m.size(); ++i) {
+    const double along = plane.normal.dot(rays[i]);
+    if (along > 0) out.predicted_z_m[i] = plane.offset_m / along;
+    if (!IsValid(grid.z_m[i])) continue;
+    const double residual = std::abs(Residual(plane, rays[i] * grid.z_m[i]));
+    on_plane[i] = residual < o.on_plane_threshold_m ? 1 : 0;
+    off_plane[i] = residual > o.obstacle_threshold_m ? 1 : 0;
+  }
+  const int r = o.close_radius_px;
+  std::vector<std::uint8_t>& region = out.region;
+  if (o.region == PlaneRegion::kClosedOnPlane) {
+    // the on-plane pixels, hole-closed
+    region = SquareFilter(SquareFilter(on_plane, W, H, r, true), W, H, r, false);
+  } else {
+    // the pixels near an on-plane return, less the hole-closed pixels off the plane
+    const std::vector<std::uint8_t> near_plane =
+        SquareFilter(on_plane, W, H, o.support_radius_px, true);
+    const std::vector<std::uint8_t> blocked =
+        SquareFilter(SquareFilter(off_plane, W, H, r, true), W, H, r, false);
+    region.assign(grid.z_m.size(), 0);
+    for (std::size_t i = 0; i < region.size(); ++i) region[i] = near_plane[i] && !blocked[i];
+  }
+  for (std::size_t i = 0; i < region.size(); ++i)
+    if (!std::isfinite(out.predicted_z_m[i])) region[i] = 0;
+  return out;
+}
+
+// valid(r): the valid pixels over the region's pixels, binned by the plane-predicted depth.
+void CountValid(const DepthGrid& grid, const PlaneRegionPixels& p, PlaneMeasurement& m) {
+  const std::size_t bins = m.region_pixels.size();
+  for (std::size_t i = 0; i < p.region.size(); ++i) {
+    if (!p.region[i]) continue;
+    const std::size_t b = BinOf(m.valid_bin_edges_m, p.predicted_z_m[i]);
+    if (b >= bins) continue;
+    ++m.region_pixels[b];
+    if (IsValid(grid.z_m[i])) ++m.valid_pixels[b];
+  }
+}
+
+// sigma: the windows wholly inside the region with enough valid pixels, each one's sigma.
+std::vector<PatchSigma> RegionPatches(const DepthGrid& grid,
+                                      const std::vector<Eigen::Vector3d>& rays,
+                                      const std::vector<std::uint8_t>& region,
+                                      const PlaneEstimatorOptions& o) {
+  const int W = grid.intrinsics.width_px, H = grid.intrinsics.height_px;
+  const int n = o.patch_size_px;
+  const auto min_valid = static_cast<std::size_t>(std::ceil(o.min_patch_valid_fraction * n * n));
+  std::vector<PatchSigma> patches;
+  for (int r0 = 0; r0 + n < H; r0 += o.patch_step_px)
+    for (int c0 = 0; c0 + n < W; c0 += o.patch_step_px) {
+      std::vector<Eigen::Vector3d> points;
+      bool inside = true;
+      for (int v = r0; v < r0 + n && inside; ++v)
+        for (int u = c0; u < c0 + n; ++u) {
+          const std::size_t i = static_cast<std::size_t>(v) * W + u;
+          if (!region[i]) {
+            inside = false;
+            break;
+          }
+          if (IsValid(grid.z_m[i])) points.push_back(rays[i] * grid.z_m[i]);
+        }
+      if (!inside || points.size() < min_valid) continue;
+      if (const auto patch = WindowSigma(points, o.outlier_sigmas)) patches.push_back(*patch);
+    }
+  return patches;
+}
+
+}  // namespace
+
 PlaneMeasurement MeasurePlane(const DepthGrid& grid, const std::vector<double>& valid_edges_m,
                               const PlaneEstimatorOptions& o) {
   const core::Intrinsics& K = grid.intrinsics;
-  const int W = K.width_px, H = K.height_px;
-  if (grid.z_m.size() != static_cast<std::size_t>(W) * H)
+  if (grid.z_m.size() != static_cast<std::size_t>(K.width_px) * K.height_px)
     throw std::invalid_argument("MeasurePlane: depth image size does not match the intrinsics");
   PlaneMeasurement m;
   m.valid_bin_edges_m = valid_edges_m;
@@ -348,63 +432,12 @@ PlaneMeasurement MeasurePlane(const DepthGrid& grid, const std::vector<double>& 
     if (grid.z_m[i] < o.max_depth_m) candidates.push_back(rays[i] * grid.z_m[i]);
   }
   if (candidates.size() < 3) return m;
-  // the dominant plane
+  // the dominant plane, its region, valid(r) over it and sigma in its windows
   m.found = true;
   m.plane = RansacPlane(candidates, o);
-  // the plane's region (PlaneEstimatorOptions::region)
-  std::vector<double> predicted_z(grid.z_m.size(), kNaN);
-  std::vector<std::uint8_t> on_plane(grid.z_m.size(), 0), off_plane(grid.z_m.size(), 0);
-  for (std::size_t i = 0; i < grid.z_m.size(); ++i) {
-    const double along = m.plane.normal.dot(rays[i]);
-    if (along > 0) predicted_z[i] = m.plane.offset_m / along;
-    if (!IsValid(grid.z_m[i])) continue;
-    const double residual = std::abs(Residual(m.plane, rays[i] * grid.z_m[i]));
-    on_plane[i] = residual < o.on_plane_threshold_m ? 1 : 0;
-    off_plane[i] = residual > o.obstacle_threshold_m ? 1 : 0;
-  }
-  const int r = o.close_radius_px;
-  std::vector<std::uint8_t> region;
-  if (o.region == PlaneRegion::kClosedOnPlane) {
-    // the on-plane pixels, hole-closed
-    region = SquareFilter(SquareFilter(on_plane, W, H, r, true), W, H, r, false);
-  } else {
-    // the pixels near an on-plane return, less the hole-closed pixels off the plane
-    const std::vector<std::uint8_t> near_plane =
-        SquareFilter(on_plane, W, H, o.support_radius_px, true);
-    const std::vector<std::uint8_t> blocked =
-        SquareFilter(SquareFilter(off_plane, W, H, r, true), W, H, r, false);
-    region.assign(grid.z_m.size(), 0);
-    for (std::size_t i = 0; i < region.size(); ++i) region[i] = near_plane[i] && !blocked[i];
-  }
-  for (std::size_t i = 0; i < region.size(); ++i)
-    if (!std::isfinite(predicted_z[i])) region[i] = 0;
-  // valid(r): valid over region pixels, binned by the plane-predicted depth
-  for (std::size_t i = 0; i < region.size(); ++i) {
-    if (!region[i]) continue;
-    const std::size_t b = BinOf(valid_edges_m, predicted_z[i]);
-    if (b >= bins) continue;
-    ++m.region_pixels[b];
-    if (IsValid(grid.z_m[i])) ++m.valid_pixels[b];
-  }
-  // sigma: windows wholly inside the region with enough valid pixels
-  const int n = o.patch_size_px;
-  const auto min_valid = static_cast<std::size_t>(std::ceil(o.min_patch_valid_fraction * n * n));
-  for (int r0 = 0; r0 + n < H; r0 += o.patch_step_px)
-    for (int c0 = 0; c0 + n < W; c0 += o.patch_step_px) {
-      std::vector<Eigen::Vector3d> points;
-      bool inside = true;
-      for (int v = r0; v < r0 + n && inside; ++v)
-        for (int u = c0; u < c0 + n; ++u) {
-          const std::size_t i = static_cast<std::size_t>(v) * W + u;
-          if (!region[i]) {
-            inside = false;
-            break;
-          }
-          if (IsValid(grid.z_m[i])) points.push_back(rays[i] * grid.z_m[i]);
-        }
-      if (!inside || points.size() < min_valid) continue;
-      if (const auto patch = WindowSigma(points, o.outlier_sigmas)) m.patches.push_back(*patch);
-    }
+  const PlaneRegionPixels region = RegionOf(grid, rays, m.plane, o);
+  CountValid(grid, region, m);
+  m.patches = RegionPatches(grid, rays, region.region, o);
   return m;
 }
 
