@@ -449,6 +449,50 @@ std::string Number(double v) {
   return text;
 }
 
+// --- what the panels show of a frame ----------------------------------------------------------
+
+// Panel 1's pose: where the depth camera is, how it is held, and its view 2 m ahead.
+void AddPose(FrameView& v, const scenes::DevicePose& pose, const core::Intrinsics& K) {
+  v.position_m = pose.position_world_m;
+  v.yaw_deg = pose.yaw_deg;
+  v.tilt_deg = pose.tilt_deg;
+  v.roll_deg = pose.roll_deg;
+  v.frustum_m = FrustumOf(K, pose.T_world_camera);
+}
+
+// Panel 2: the image as the phone displays it, one picture per DeviceViewMode.
+void AddImages(FrameView& v, const core::GroundDetectionResult& g,
+               const std::vector<renderer::PointTruth>& point_truth,
+               const eval::FrameTruth& truth) {
+  const core::OrganizedCloud& o = g.organized;
+  v.image_width_px = o.width_px;
+  v.image_height_px = o.height_px;
+  v.images[static_cast<int>(DeviceViewMode::kDepth)] = DepthRgb(o);
+  v.images[static_cast<int>(DeviceViewMode::kLabels)] = OverlayRgb(g).rgb;
+  v.images[static_cast<int>(DeviceViewMode::kTruth)] = TruthRgb(o, point_truth);
+  std::vector<bool> floor_truth(truth.points.size());
+  for (std::size_t k = 0; k < truth.points.size(); ++k)
+    floor_truth[k] = truth.points[k].kind == eval::TruthKind::kFloor;
+  v.images[static_cast<int>(DeviceViewMode::kError)] =
+      ErrorOverlayRgb(o, g.labels, floor_truth).rgb;
+}
+
+// Panel 3: the v-disparity map, its Hough lines, the accepted and chosen ones, and the window.
+void AddVDisparity(FrameView& v, const core::GroundDetectionResult& g) {
+  const core::VDisparityMap& m = g.vdisparity;
+  v.vd_rows = m.rows;
+  v.vd_bins = m.bins;
+  v.vd_rgb = VDisparityGreyRgb(m).rgb;
+  if (m.rows <= 0) return;
+  for (const core::HoughLine& l : g.line.lines) v.hough_lines.push_back(SegmentOf(l, m.rows));
+  for (const core::HoughLine& l : g.line.accepted) v.accepted_lines.push_back(SegmentOf(l, m.rows));
+  if (g.line.chosen) v.chosen_line = SegmentOf(*g.line.chosen, m.rows);
+  const core::LineWindow& w = g.line.window;
+  const auto bottom = static_cast<float>(m.rows - 1);
+  v.window_min = {static_cast<float>(w.top_min), 0, static_cast<float>(w.bottom_min), bottom};
+  v.window_max = {static_cast<float>(w.top_max), 0, static_cast<float>(w.bottom_max), bottom};
+}
+
 }  // namespace
 
 // --- the parameter table, public ---------------------------------------------------------------
@@ -617,53 +661,27 @@ std::shared_ptr<const Snapshot> Engine::Latest() const {
   return latest_;
 }
 
-void Engine::Run() {
-  // the pace: frame time t is due at wall_origin + (t - sim_origin) / speed
+// The device thread's pace: frame time t is due at wall_origin + (t - sim_origin) / speed.
+struct Engine::Pace {
   Clock::time_point wall_origin = Clock::now();
   double sim_origin_s = 0;
-  bool pace_reset = true;
+  bool reset = true;  // take the pace from the next frame
   bool was_playing = false;
   double last_speed = -1;
+};
+
+void Engine::Run() {
+  Pace pace;
   while (true) {
     Controls c;
     {
       std::unique_lock lock(mutex_);
-      for (;;) {
-        if (stop_) return;
-        if (options_.manual) {
-          // headless: a frame per frame asked for, unless paused (then only the steps)
-          if (pending_ > 0 && (controls_.playing || controls_.steps > 0)) break;
-          if (pending_ > 0) {
-            pending_ = 0;
-            done_cv_.notify_all();
-          }
-          wake_cv_.wait(lock);
-          continue;
-        }
-        if (controls_.restart) break;
-        if (controls_.steps > 0) break;
-        if (controls_.playing != was_playing || controls_.speed != last_speed) pace_reset = true;
-        was_playing = controls_.playing, last_speed = controls_.speed;
-        if (!controls_.playing) {
-          wake_cv_.wait(lock);
-          continue;
-        }
-        const double next_s = (device_ ? device_->next_index : 0) * kPeriodS;
-        if (pace_reset) wall_origin = Clock::now(), sim_origin_s = next_s, pace_reset = false;
-        if (controls_.speed <= 0) break;  // as fast as possible
-        const auto due =
-            wall_origin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                              (next_s - sim_origin_s) / controls_.speed));
-        const auto now = Clock::now();
-        // more than half a second behind: the device cannot keep up, take the pace from here
-        if (now - due > std::chrono::milliseconds(500)) pace_reset = true;
-        if (now >= due) break;
-        wake_cv_.wait_until(lock, due);
-      }
+      if (!WaitForFrame(lock, pace)) return;
+      // the controls of this frame; a restart takes the pace from here
       c = controls_;
       controls_.restart = false;
       if (controls_.steps > 0) --controls_.steps;
-      if (c.restart) pace_reset = true;
+      if (c.restart) pace.reset = true;
     }
     ProcessFrame(c);
     {
@@ -674,238 +692,61 @@ void Engine::Run() {
   }
 }
 
+bool Engine::WaitForFrame(std::unique_lock<std::mutex>& lock, Pace& pace) {
+  for (;;) {
+    if (stop_) return false;
+    if (options_.manual) {
+      // headless: a frame per frame asked for, unless paused (then only the steps)
+      if (pending_ > 0 && (controls_.playing || controls_.steps > 0)) return true;
+      if (pending_ > 0) {
+        pending_ = 0;
+        done_cv_.notify_all();
+      }
+      wake_cv_.wait(lock);
+      continue;
+    }
+    if (controls_.restart) return true;
+    if (controls_.steps > 0) return true;
+    if (controls_.playing != pace.was_playing || controls_.speed != pace.last_speed)
+      pace.reset = true;
+    pace.was_playing = controls_.playing;
+    pace.last_speed = controls_.speed;
+    if (!controls_.playing) {
+      wake_cv_.wait(lock);
+      continue;
+    }
+    const double next_s = (device_ ? device_->next_index : 0) * kPeriodS;
+    if (pace.reset) {
+      pace.wall_origin = Clock::now();
+      pace.sim_origin_s = next_s;
+      pace.reset = false;
+    }
+    if (controls_.speed <= 0) return true;  // as fast as possible
+    const auto due = pace.wall_origin +
+                     std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                         (next_s - pace.sim_origin_s) / controls_.speed));
+    const auto now = Clock::now();
+    // more than half a second behind: the device cannot keep up, take the pace from here
+    if (now - due > std::chrono::milliseconds(500)) pace.reset = true;
+    if (now >= due) return true;
+    wake_cv_.wait_until(lock, due);
+  }
+}
+
+// One device frame, in the order of the thesis's runtime: the device as the controls ask, then
+// the frame itself; an error is shown until the next scene opens.
 void Engine::ProcessFrame(const Controls& c) {
   const Clock::time_point start = Clock::now();
   std::string message = c.message;
   try {
-    // (re)build the device: the scene, its sensor, the renderer (its GL context on this thread)
-    const bool restart =
-        c.restart || !device_ || c.scene != device_->scene_name || c.frames != device_->frames;
-    if (restart) {
-      auto d = std::make_unique<Device>();
-      d->frames = c.frames;
-      if (c.frames)
-        d->scene = frames_scene_;
-      else
-        d->scene = c.scene == options_.scene && !device_
-                       ? scene_
-                       : std::make_shared<const scenes::Scene>(scenes::LoadScene(c.scene));
-      d->scene_name = c.scene;
-      d->live = *d->scene;
-      d->live.duration_s = kLiveDurationS;
-      // a frames folder: the camera its frames were taken with
-      d->base_profile =
-          c.frames ? renderer::Phab2ProProfile() : renderer::LoadSensorProfile(d->scene->sensor);
-      if (c.frames) d->base_profile.intrinsics = frames_->Frame(0).frame.intrinsics;
-      d->profile = d->base_profile;
-      d->rays = eval::MakeRayTable(d->profile.intrinsics);
-      d->geometry = c.frames ? frames_geometry_ : GeometryOf(*d->scene);
-      // keep the audio device over a restart
-      if (device_)
-        d->audio = std::move(device_->audio), d->audio_line = device_->audio_line,
-        d->audio_failed = device_->audio_failed;
-      device_ = std::move(d);
-      std::lock_guard lock(mutex_);
-      scene_ = device_->scene;
-      base_profile_ = device_->base_profile;
-      history_.clear();
-    }
-    Device& d = *device_;
-    if (!d.frames &&
-        (restart || c.seed != d.seed || c.noise != d.noise || c.sensor_serial != d.sensor_serial)) {
-      // the scene's profile with the fields set by hand (checked when set), and what depends on
-      // its camera: the truth's ray table (the simulator is made anew below)
-      d.profile = WithFields(d.base_profile, c.sensor_overrides, c.sensor_set_fields);
-      d.rays = eval::MakeRayTable(d.profile.intrinsics);
-      d.sensor_serial = c.sensor_serial;
-      d.sim.reset();
-      d.sim = std::make_unique<renderer::Simulator>(d.live, d.profile,
-                                                    renderer::SimulatorOptions{c.seed, c.noise});
-      d.seed = c.seed, d.noise = c.noise;
-    }
-    // the warning modules on the device's runtime with the timing profile (§3.4)
-    if (restart || c.timing != d.timing) {
-      d.tactile = std::make_unique<core::TactileWarning>();
-      d.changes_heard = 0;
-      d.acoustic = std::make_unique<core::AcousticWarning>(&d.sink);
-      d.runtime = std::make_unique<core::VirtualClockRuntime>(
-          std::vector<core::WarningModule*>{d.tactile.get(), d.acoustic.get()},
-          *core::TimingProfileByName(c.timing), d.params.cph,
-          d.frames ? core::PoseAt{}  // recorded frames: each keeps its capture pose
-                   : core::PoseAt([&d](double t_s) { return d.sim->ReportedDevicePose(t_s); }));
-      d.timing = c.timing;
-    }
-    // the method's parameters for this camera, then the fields set by hand
-    if (restart || c.method != d.method || c.window_mode != d.window_mode) d.tracker.Reset();
-    if (d.frames) {
-      d.defaults = PipelineParamsFor(c.method, *frames_, c.window_mode);  // as `vwc run DIR`
-    } else {
-      d.defaults = {};
-      d.defaults.ground.method = *core::MethodFromName(c.method);
-      d.defaults.ground.line = eval::LineSearchFor(d.profile, d.defaults.ground.line);
-      if (c.window_mode == "geometric") d.defaults.ground.line.mode = core::WindowMode::kGeometric;
-      if (c.window_mode == "thesis") d.defaults.ground.line.mode = core::WindowMode::kThesis;
-    }
-    d.params = d.defaults;
-    for (const std::string& name : c.set_fields)
-      for (const Field& f : Fields())
-        if (name == f.name) f.set(d.params, f.get(c.overrides));
-    d.method = c.method, d.window_mode = c.window_mode;
-    // the live radar at real time only (the live sink maps simulated to wall time)
-    // (opened again when the clock resumes at 1x, or the volume changes; tried once without a
-    // device)
-    const bool want_audio = options_.audio && c.playing && c.speed == 1;
-    const bool resumed = want_audio && !d.audio_wanted;
-    d.audio_wanted = want_audio;
-    if (want_audio && (resumed || c.volume != d.volume) && !d.audio_failed) {
-      try {
-        d.audio.reset();
-        AudioSinkParams ap;
-        ap.sound.burst.peak *= c.volume;
-        d.audio = std::make_unique<LiveSink>(ap);
-        d.audio_line = "audio: HRTF radar on the default output (" +
-                       std::to_string(d.audio->Info().rate_hz) + " Hz" +
-                       (d.audio->Info().hrtf ? ", HRTF " + d.audio->Info().hrtf_name : "") + ")";
-      } catch (const std::exception& e) {
-        d.audio_line = std::string("no audio device: ") + e.what();
-        d.audio_failed = true;
-      }
-      d.volume = c.volume;
-    }
-    if (!options_.audio) d.audio_line = "audio: off (headless)";
-    d.sink.live = options_.sound != nullptr ? options_.sound : want_audio ? d.audio.get() : nullptr;
-    if (options_.sound != nullptr) d.audio_line = "audio: to the loopback device (a test)";
-    d.sink.muted = c.muted;
-
-    // 1. where the phone is: the scene's trajectory, or the walk (the previous keys, one period)
-    const int i = d.next_index;
-    const double t_s = i * kPeriodS;
-    scenes::DeviceKeyframe pose = KeyframeOf(d.scene->trajectory.At(t_s), t_s);
-    if (c.walking && !d.frames) {
-      if (!d.walk) {
-        std::lock_guard lock(mutex_);
-        d.walk = history_.empty() ? pose : history_.back();
-      } else {
-        d.walk = Walked(*d.walk, d.walk_input, kPeriodS);
-      }
-      if (c.walk_height_m > 0) d.walk->height_m = std::clamp(c.walk_height_m, 0.3, 2.5);
-      d.walk->t_s = t_s;
-      pose = *d.walk;
-      d.walk_input = c.walk;
-      // the walk as the previous frame's pose, this one and the one the keys lead to, so that
-      // the profile's pose latency and motion over the exposure see the phone move
-      std::lock_guard lock(mutex_);
-      d.live.trajectory.keyframes.clear();
-      if (!history_.empty() && history_.back().t_s < t_s)
-        d.live.trajectory.keyframes.push_back(history_.back());
-      d.live.trajectory.keyframes.push_back(pose);
-      d.live.trajectory.keyframes.push_back(Walked(pose, c.walk, kPeriodS));
-      d.live.trajectory.walking = {};
-    } else {
-      // the scene's own trajectory, as renderer::Simulator plays the scene
-      d.walk.reset();
-      d.live.trajectory = d.scene->trajectory;
-    }
-
-    // 2. what the phone delivers, and its truth (a frames folder: the next frame, round again
-    // at its end; its points' truth when it has it, no true polar histogram: no clean depth)
-    const renderer::SimFrame f =
-        d.frames ? SimFrameOf(frames_->Frame(i % frames_->Count()), i, t_s) : d.sim->Frame(i);
-    if (d.frames) pose = KeyframeOf(f.pose, t_s);
-    const eval::ProtocolParams protocol;
-    const bool has_truth = !f.truth.points.empty();
-    const eval::FrameTruth truth =
-        eval::MakeFrameTruth(d.frames ? f.frame : eval::TruePoseOf(f), f.truth, d.rays,
-                             d.profile.max_range_m, d.params.cph, protocol);
-    // 3. the pipeline (§3.2, §3.3), scored
-    const core::FrameResult r = core::RunPipeline(f.frame, d.params, &d.tracker);
-    const eval::FrameScore score = eval::ScoreFrame(r, truth, d.params.cph, protocol);
-    // 4. the device's runtime: the warnings given until the next frame comes (§3.4)
-    d.sink.events.clear();
-    d.runtime->Publish(t_s, f.frame.points.size(), core::WarningInputOf(r), f.frame.has_pose);
-    d.runtime->AdvanceTo(t_s + kPeriodS * 0.999);
-    if (d.sink.live != nullptr) d.sink.live->MoveListener(r.device);
-    // the vibrator heard, when asked for: the buzz follows the tactile module's changes
-    const bool buzz = c.buzz && !c.muted && d.sink.live != nullptr;
-    const std::vector<core::VibrationChange> changes = d.tactile->Changes();
-    const bool was_on = d.changes_heard > 0 && changes[d.changes_heard - 1].on;
-    if (buzz != d.buzzing && d.sink.live != nullptr)
-      d.sink.live->SetBuzz(t_s, buzz && was_on), d.buzzing = buzz;
-    if (buzz)
-      for (std::size_t k = d.changes_heard; k < changes.size(); ++k)
-        d.sink.live->SetBuzz(changes[k].time_s, changes[k].on);
-    d.changes_heard = changes.size();
-
-    // 5. what the panels show of it
-    auto v = std::make_shared<FrameView>();
-    v->index = i;
-    v->time_s = t_s;
-    v->position_m = f.pose.position_world_m;
-    v->yaw_deg = f.pose.yaw_deg, v->tilt_deg = f.pose.tilt_deg, v->roll_deg = f.pose.roll_deg;
-    v->frustum_m = FrustumOf(d.profile.intrinsics, f.pose.T_world_camera);
-    const core::OrganizedCloud& o = r.ground.organized;
-    v->image_width_px = o.width_px, v->image_height_px = o.height_px;
-    v->images[static_cast<int>(DeviceViewMode::kDepth)] = DepthRgb(o);
-    v->images[static_cast<int>(DeviceViewMode::kLabels)] = OverlayRgb(r.ground).rgb;
-    v->images[static_cast<int>(DeviceViewMode::kTruth)] = TruthRgb(o, f.truth.points);
-    std::vector<bool> floor_truth(truth.points.size());
-    for (std::size_t k = 0; k < truth.points.size(); ++k)
-      floor_truth[k] = truth.points[k].kind == eval::TruthKind::kFloor;
-    v->images[static_cast<int>(DeviceViewMode::kError)] =
-        ErrorOverlayRgb(o, r.ground.labels, floor_truth).rgb;
-    const core::VDisparityMap& m = r.ground.vdisparity;
-    v->vd_rows = m.rows, v->vd_bins = m.bins;
-    v->vd_rgb = VDisparityGreyRgb(m).rgb;
-    if (m.rows > 0) {
-      for (const core::HoughLine& l : r.ground.line.lines)
-        v->hough_lines.push_back(SegmentOf(l, m.rows));
-      for (const core::HoughLine& l : r.ground.line.accepted)
-        v->accepted_lines.push_back(SegmentOf(l, m.rows));
-      if (r.ground.line.chosen) v->chosen_line = SegmentOf(*r.ground.line.chosen, m.rows);
-      const core::LineWindow& w = r.ground.line.window;
-      const auto bottom = static_cast<float>(m.rows - 1);
-      v->window_min = {static_cast<float>(w.top_min), 0, static_cast<float>(w.bottom_min), bottom};
-      v->window_max = {static_cast<float>(w.top_max), 0, static_cast<float>(w.bottom_max), bottom};
-    }
-    v->cph_m = score.cph_m;
-    v->true_m = truth.cph.nearest_m;
-    v->heading_deg = r.device.heading_deg;
-    v->tactile_half_width_deg = protocol.tactile.sector_half_width_deg;
-    v->tactile_distance_m = protocol.tactile.distance_m;
-    v->vibration = d.tactile->IsOn();
-    for (const core::SoundEvent& e : d.sink.events)
-      v->bursts.push_back({e.bin, e.start_s, e.duration_s, e.distance_m});
-    if (has_truth) v->floor_iou = eval::MetricsOf(score.counts).floor_iou;
-    const double pixels =
-        static_cast<double>(d.profile.intrinsics.width_px) * d.profile.intrinsics.height_px;
-    v->valid_fraction = f.frame.points.size() / pixels;
-    v->times = r.ground.times;
-    v->verdict = core::VerdictName(r.ground.plane.verdict);
-    for (core::PointLabel l : r.ground.labels) {
-      v->floor_points += l == core::PointLabel::kFloor;
-      v->obstacle_points += l == core::PointLabel::kObstacle;
-    }
-    v->cloud = CloudOf(f.frame, r.ground.labels, f.pose.T_world_camera);
-    if (!d.frames) v->moving = MovingTriangles(*d.scene, t_s);
-    if (r.ground.plane.verdict == core::PlaneVerdict::kAccepted)
-      v->floor_plane_z_m = f.pose.position_world_m.z() - r.ground.plane.height_m;
-
-    // 6. the run's history
-    d.recent.push_back(v);
-    if (d.recent.size() > kRecentFrames) d.recent.erase(d.recent.begin());
-    d.timeline.push_back({t_s, v->floor_iou ? static_cast<float>(*v->floor_iou) : -1.0f,
-                          static_cast<float>(v->valid_fraction),
-                          static_cast<float>(v->times.total_ms), v->vibration,
-                          static_cast<int>(v->bursts.size()), v->floor_points, v->obstacle_points,
-                          FrameHash(f.frame)});
-    d.path.push_back(f.pose.position_world_m.head<2>().cast<float>());
-    if (v->vibration && !d.was_vibrating) d.warnings.push_back(d.path.back());
-    d.was_vibrating = v->vibration;
-    d.next_index = i + 1;
-    {
-      std::lock_guard lock(mutex_);
-      history_.push_back(pose);
-    }
+    // the device: its scene, sensor, warning modules, the method's parameters and the audio
+    const bool restart = RebuildDevice(c);
+    ConfigureSensor(c, restart);
+    ConfigureWarnings(c, restart);
+    ConfigureParams(c, restart);
+    ConfigureAudio(c);
+    // the frame: pose, sensor, pipeline, warnings, what the panels show, the run's history
+    RunFrame(c);
   } catch (const std::exception& e) {
     // shown until the next scene opens
     message = e.what();
@@ -916,6 +757,267 @@ void Engine::ProcessFrame(const Controls& c) {
   Controls shown = c;
   shown.message = message;
   Publish(shown);
+}
+
+bool Engine::RebuildDevice(const Controls& c) {
+  // (re)build the device: the scene, its sensor, the renderer (its GL context on this thread)
+  const bool restart =
+      c.restart || !device_ || c.scene != device_->scene_name || c.frames != device_->frames;
+  if (!restart) return false;
+  auto d = std::make_unique<Device>();
+  d->frames = c.frames;
+  if (c.frames)
+    d->scene = frames_scene_;
+  else
+    d->scene = c.scene == options_.scene && !device_
+                   ? scene_
+                   : std::make_shared<const scenes::Scene>(scenes::LoadScene(c.scene));
+  d->scene_name = c.scene;
+  d->live = *d->scene;
+  d->live.duration_s = kLiveDurationS;
+  // a frames folder: the camera its frames were taken with
+  d->base_profile =
+      c.frames ? renderer::Phab2ProProfile() : renderer::LoadSensorProfile(d->scene->sensor);
+  if (c.frames) d->base_profile.intrinsics = frames_->Frame(0).frame.intrinsics;
+  d->profile = d->base_profile;
+  d->rays = eval::MakeRayTable(d->profile.intrinsics);
+  d->geometry = c.frames ? frames_geometry_ : GeometryOf(*d->scene);
+  // keep the audio device over a restart
+  if (device_) {
+    d->audio = std::move(device_->audio);
+    d->audio_line = device_->audio_line;
+    d->audio_failed = device_->audio_failed;
+  }
+  device_ = std::move(d);
+  std::lock_guard lock(mutex_);
+  scene_ = device_->scene;
+  base_profile_ = device_->base_profile;
+  history_.clear();
+  return true;
+}
+
+void Engine::ConfigureSensor(const Controls& c, bool restart) {
+  Device& d = *device_;
+  if (d.frames ||
+      !(restart || c.seed != d.seed || c.noise != d.noise || c.sensor_serial != d.sensor_serial))
+    return;
+  // the scene's profile with the fields set by hand (checked when set), and what depends on
+  // its camera: the truth's ray table (the simulator is made anew below)
+  d.profile = WithFields(d.base_profile, c.sensor_overrides, c.sensor_set_fields);
+  d.rays = eval::MakeRayTable(d.profile.intrinsics);
+  d.sensor_serial = c.sensor_serial;
+  d.sim.reset();
+  d.sim = std::make_unique<renderer::Simulator>(d.live, d.profile,
+                                                renderer::SimulatorOptions{c.seed, c.noise});
+  d.seed = c.seed;
+  d.noise = c.noise;
+}
+
+void Engine::ConfigureWarnings(const Controls& c, bool restart) {
+  Device& d = *device_;
+  if (!restart && c.timing == d.timing) return;
+  // the warning modules on the device's runtime with the timing profile (§3.4)
+  d.tactile = std::make_unique<core::TactileWarning>();
+  d.changes_heard = 0;
+  d.acoustic = std::make_unique<core::AcousticWarning>(&d.sink);
+  d.runtime = std::make_unique<core::VirtualClockRuntime>(
+      std::vector<core::WarningModule*>{d.tactile.get(), d.acoustic.get()},
+      *core::TimingProfileByName(c.timing), d.params.cph,
+      d.frames ? core::PoseAt{}  // recorded frames: each keeps its capture pose
+               : core::PoseAt([&d](double t_s) { return d.sim->ReportedDevicePose(t_s); }));
+  d.timing = c.timing;
+}
+
+void Engine::ConfigureParams(const Controls& c, bool restart) {
+  Device& d = *device_;
+  // the method's parameters for this camera, then the fields set by hand
+  if (restart || c.method != d.method || c.window_mode != d.window_mode) d.tracker.Reset();
+  if (d.frames) {
+    d.defaults = PipelineParamsFor(c.method, *frames_, c.window_mode);  // as `vwc run DIR`
+  } else {
+    d.defaults = {};
+    d.defaults.ground.method = *core::MethodFromName(c.method);
+    d.defaults.ground.line = eval::LineSearchFor(d.profile, d.defaults.ground.line);
+    if (c.window_mode == "geometric") d.defaults.ground.line.mode = core::WindowMode::kGeometric;
+    if (c.window_mode == "thesis") d.defaults.ground.line.mode = core::WindowMode::kThesis;
+  }
+  d.params = d.defaults;
+  for (const std::string& name : c.set_fields)
+    for (const Field& f : Fields())
+      if (name == f.name) f.set(d.params, f.get(c.overrides));
+  d.method = c.method;
+  d.window_mode = c.window_mode;
+}
+
+void Engine::ConfigureAudio(const Controls& c) {
+  Device& d = *device_;
+  // the live radar at real time only (the live sink maps simulated to wall time), opened again
+  // when the clock resumes at 1x or the volume changes; tried once without a device
+  const bool want_audio = options_.audio && c.playing && c.speed == 1;
+  const bool resumed = want_audio && !d.audio_wanted;
+  d.audio_wanted = want_audio;
+  if (want_audio && (resumed || c.volume != d.volume) && !d.audio_failed) {
+    try {
+      d.audio.reset();
+      AudioSinkParams ap;
+      ap.sound.burst.peak *= c.volume;
+      d.audio = std::make_unique<LiveSink>(ap);
+      d.audio_line = "audio: HRTF radar on the default output (" +
+                     std::to_string(d.audio->Info().rate_hz) + " Hz" +
+                     (d.audio->Info().hrtf ? ", HRTF " + d.audio->Info().hrtf_name : "") + ")";
+    } catch (const std::exception& e) {
+      d.audio_line = std::string("no audio device: ") + e.what();
+      d.audio_failed = true;
+    }
+    d.volume = c.volume;
+  }
+  if (!options_.audio) d.audio_line = "audio: off (headless)";
+  d.sink.live = options_.sound != nullptr ? options_.sound : want_audio ? d.audio.get() : nullptr;
+  if (options_.sound != nullptr) d.audio_line = "audio: to the loopback device (a test)";
+  d.sink.muted = c.muted;
+}
+
+// What one device frame made: the sensor's frame and truth, the pipeline's result, its score.
+struct Engine::DeviceFrame {
+  int index = 0;
+  double t_s = 0;
+  renderer::SimFrame sim;
+  eval::FrameTruth truth;
+  core::FrameResult result;
+  eval::FrameScore score;
+  eval::ProtocolParams protocol;
+};
+
+void Engine::RunFrame(const Controls& c) {
+  Device& d = *device_;
+  DeviceFrame f;
+  f.index = d.next_index;
+  f.t_s = f.index * kPeriodS;
+  // 1. where the phone is: the scene's trajectory, or the walk (the previous keys, one period)
+  scenes::DeviceKeyframe pose = NextPose(c, f.t_s);
+  // 2. what the phone delivers, and its truth (a frames folder: the next frame, round again
+  // at its end; its points' truth when it has it, no true polar histogram: no clean depth)
+  f.sim = d.frames ? SimFrameOf(frames_->Frame(f.index % frames_->Count()), f.index, f.t_s)
+                   : d.sim->Frame(f.index);
+  if (d.frames) pose = KeyframeOf(f.sim.pose, f.t_s);
+  f.truth = eval::MakeFrameTruth(d.frames ? f.sim.frame : eval::TruePoseOf(f.sim), f.sim.truth,
+                                 d.rays, d.profile.max_range_m, d.params.cph, f.protocol);
+  // 3. the pipeline (§3.2, §3.3), scored
+  f.result = core::RunPipeline(f.sim.frame, d.params, &d.tracker);
+  f.score = eval::ScoreFrame(f.result, f.truth, d.params.cph, f.protocol);
+  // 4. the device's runtime: the warnings given until the next frame comes (§3.4)
+  RunWarnings(c, f);
+  // 5. what the panels show of it, 6. the run's history
+  Remember(ViewOf(f), f, pose);
+}
+
+scenes::DeviceKeyframe Engine::NextPose(const Controls& c, double t_s) {
+  Device& d = *device_;
+  const scenes::DeviceKeyframe scripted = KeyframeOf(d.scene->trajectory.At(t_s), t_s);
+  if (!c.walking || d.frames) {
+    // the scene's own trajectory, as renderer::Simulator plays the scene
+    d.walk.reset();
+    d.live.trajectory = d.scene->trajectory;
+    return scripted;
+  }
+  // the previous frame's pose (this thread alone writes the history; the lock is for readers)
+  std::optional<scenes::DeviceKeyframe> last;
+  {
+    std::lock_guard lock(mutex_);
+    if (!history_.empty()) last = history_.back();
+  }
+  // the walk: from the last frame's pose (or the scene's at the start), then one period of the
+  // previous frame's keys
+  d.walk = d.walk ? Walked(*d.walk, d.walk_input, kPeriodS) : last.value_or(scripted);
+  if (c.walk_height_m > 0) d.walk->height_m = std::clamp(c.walk_height_m, 0.3, 2.5);
+  d.walk->t_s = t_s;
+  const scenes::DeviceKeyframe pose = *d.walk;
+  d.walk_input = c.walk;
+  // the walk as the previous frame's pose, this one and the one the keys lead to, so that
+  // the profile's pose latency and motion over the exposure see the phone move
+  d.live.trajectory.keyframes.clear();
+  if (last && last->t_s < t_s) d.live.trajectory.keyframes.push_back(*last);
+  d.live.trajectory.keyframes.push_back(pose);
+  d.live.trajectory.keyframes.push_back(Walked(pose, c.walk, kPeriodS));
+  d.live.trajectory.walking = {};
+  return pose;
+}
+
+void Engine::RunWarnings(const Controls& c, const DeviceFrame& f) {
+  Device& d = *device_;
+  d.sink.events.clear();
+  d.runtime->Publish(f.t_s, f.sim.frame.points.size(), core::WarningInputOf(f.result),
+                     f.sim.frame.has_pose);
+  d.runtime->AdvanceTo(f.t_s + kPeriodS * 0.999);
+  if (d.sink.live != nullptr) d.sink.live->MoveListener(f.result.device);
+  // the vibrator heard, when asked for: the buzz follows the tactile module's changes
+  const bool buzz = c.buzz && !c.muted && d.sink.live != nullptr;
+  const std::vector<core::VibrationChange> changes = d.tactile->Changes();
+  const bool was_on = d.changes_heard > 0 && changes[d.changes_heard - 1].on;
+  if (buzz != d.buzzing && d.sink.live != nullptr) {
+    d.sink.live->SetBuzz(f.t_s, buzz && was_on);
+    d.buzzing = buzz;
+  }
+  if (buzz)
+    for (std::size_t k = d.changes_heard; k < changes.size(); ++k)
+      d.sink.live->SetBuzz(changes[k].time_s, changes[k].on);
+  d.changes_heard = changes.size();
+}
+
+std::shared_ptr<const FrameView> Engine::ViewOf(const DeviceFrame& f) const {
+  const Device& d = *device_;
+  const core::FrameResult& r = f.result;
+  auto v = std::make_shared<FrameView>();
+  v->index = f.index;
+  v->time_s = f.t_s;
+  // panel 1: the pose, the view, the labelled cloud, the floor and the moving bodies
+  AddPose(*v, f.sim.pose, d.profile.intrinsics);
+  v->cloud = CloudOf(f.sim.frame, r.ground.labels, f.sim.pose.T_world_camera);
+  if (!d.frames) v->moving = MovingTriangles(*d.scene, f.t_s);
+  if (r.ground.plane.verdict == core::PlaneVerdict::kAccepted)
+    v->floor_plane_z_m = f.sim.pose.position_world_m.z() - r.ground.plane.height_m;
+  // panels 2 and 3: the device's images and the v-disparity map with its lines
+  AddImages(*v, r.ground, f.sim.truth.points, f.truth);
+  AddVDisparity(*v, r.ground);
+  // panel 4: the polar histograms, the tactile sector and the radar's bursts
+  v->cph_m = f.score.cph_m;
+  v->true_m = f.truth.cph.nearest_m;
+  v->heading_deg = r.device.heading_deg;
+  v->tactile_half_width_deg = f.protocol.tactile.sector_half_width_deg;
+  v->tactile_distance_m = f.protocol.tactile.distance_m;
+  v->vibration = d.tactile->IsOn();
+  for (const core::SoundEvent& e : d.sink.events)
+    v->bursts.push_back({e.bin, e.start_s, e.duration_s, e.distance_m});
+  // the frame's figures
+  if (!f.sim.truth.points.empty()) v->floor_iou = eval::MetricsOf(f.score.counts).floor_iou;
+  const double pixels =
+      static_cast<double>(d.profile.intrinsics.width_px) * d.profile.intrinsics.height_px;
+  v->valid_fraction = f.sim.frame.points.size() / pixels;
+  v->times = r.ground.times;
+  v->verdict = core::VerdictName(r.ground.plane.verdict);
+  for (core::PointLabel l : r.ground.labels) {
+    v->floor_points += l == core::PointLabel::kFloor;
+    v->obstacle_points += l == core::PointLabel::kObstacle;
+  }
+  return v;
+}
+
+void Engine::Remember(std::shared_ptr<const FrameView> v, const DeviceFrame& f,
+                      const scenes::DeviceKeyframe& pose) {
+  Device& d = *device_;
+  d.recent.push_back(v);
+  if (d.recent.size() > kRecentFrames) d.recent.erase(d.recent.begin());
+  d.timeline.push_back({f.t_s, v->floor_iou ? static_cast<float>(*v->floor_iou) : -1.0f,
+                        static_cast<float>(v->valid_fraction),
+                        static_cast<float>(v->times.total_ms), v->vibration,
+                        static_cast<int>(v->bursts.size()), v->floor_points, v->obstacle_points,
+                        FrameHash(f.sim.frame)});
+  d.path.push_back(f.sim.pose.position_world_m.head<2>().cast<float>());
+  if (v->vibration && !d.was_vibrating) d.warnings.push_back(d.path.back());
+  d.was_vibrating = v->vibration;
+  d.next_index = f.index + 1;
+  std::lock_guard lock(mutex_);
+  history_.push_back(pose);
 }
 
 void Engine::Publish(const Controls& c) {
@@ -937,20 +1039,34 @@ void Engine::Publish(const Controls& c) {
   s->params = ParamTable(d.params, d.defaults);
   if (!d.frames)  // the sensor's fields change nothing in frames already taken
     for (ParamValue& p : SensorParamTable(d.profile, d.base_profile)) s->params.push_back(p);
-  EngineStatus& st = s->status;
-  st.playing = c.playing, st.speed = c.speed, st.walking = c.walking, st.manual = options_.manual;
+  s->status = StatusOf(c);
+  std::lock_guard lock(mutex_);
+  latest_ = std::move(s);
+}
+
+EngineStatus Engine::StatusOf(const Controls& c) const {
+  const Device& d = *device_;
+  EngineStatus st;
+  st.playing = c.playing;
+  st.speed = c.speed;
+  st.walking = c.walking;
+  st.manual = options_.manual;
   st.frames = d.next_index;
   st.realtime_factor = d.work_s > 0 ? d.next_index * kPeriodS / d.work_s : 0;
-  st.method = c.method, st.window_mode = c.window_mode, st.timing = c.timing;
-  st.seed = c.seed, st.noise = c.noise;
+  st.method = c.method;
+  st.window_mode = c.window_mode;
+  st.timing = c.timing;
+  st.seed = c.seed;
+  st.noise = c.noise;
   st.audio = d.audio_line;
-  st.muted = c.muted, st.volume = c.volume, st.buzz = c.buzz;
+  st.muted = c.muted;
+  st.volume = c.volume;
+  st.buzz = c.buzz;
   st.walk_height_m =
       d.walk ? d.walk->height_m : (d.recent.empty() ? 0 : d.recent.back()->position_m.z());
   if (d.frames) st.no_walk = kNoWalkInFrames;
   st.message = c.message;
-  std::lock_guard lock(mutex_);
-  latest_ = std::move(s);
+  return st;
 }
 
 // --- controls (UI thread: set under the lock, applied at the next frame) ------------------------

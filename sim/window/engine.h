@@ -126,10 +126,30 @@ class Engine final : public Host {
     std::string message;    // the last error, shown until the next scene opens
   };
 
+  struct DeviceFrame;  // what one device frame made (sensor frame, truth, result, score)
+  struct Pace;         // the device thread's pace at the chosen speed
+
+  // The device thread: waits for a frame to be due, runs it, publishes it; until stopped.
   void Run();
-  // One device frame with the controls as they are now.
+  // Under `lock`: until a frame is due (the pace, a step, a restart, a headless request); false
+  // when the engine stops.
+  bool WaitForFrame(std::unique_lock<std::mutex>& lock, Pace& pace);
+  // One device frame with the controls as they are now, in steps: the device as the controls
+  // ask, then the frame.
   void ProcessFrame(const Controls& c);
+  bool RebuildDevice(const Controls& c);  // a new scene or a restart: true when rebuilt
+  void ConfigureSensor(const Controls& c, bool restart);           // the profile and the simulator
+  void ConfigureWarnings(const Controls& c, bool restart);         // the modules on the runtime
+  void ConfigureParams(const Controls& c, bool restart);           // the method's and the hand-set
+  void ConfigureAudio(const Controls& c);                          // the live radar, the sink
+  void RunFrame(const Controls& c);                                // steps 1-6 of a frame
+  scenes::DeviceKeyframe NextPose(const Controls& c, double t_s);  // the trajectory, or the walk
+  void RunWarnings(const Controls& c, const DeviceFrame& f);       // the runtime, the buzz
+  std::shared_ptr<const FrameView> ViewOf(const DeviceFrame& f) const;  // what the panels show
+  void Remember(std::shared_ptr<const FrameView> v, const DeviceFrame& f,
+                const scenes::DeviceKeyframe& pose);  // the run's history
   void Publish(const Controls& c);
+  EngineStatus StatusOf(const Controls& c) const;
 
   EngineOptions options_;
   std::unique_ptr<Device> device_;  // the device thread's

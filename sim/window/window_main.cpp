@@ -458,14 +458,13 @@ int SoundingBurst(const Snapshot& s, const UiState& ui) {
   return -1;
 }
 
-int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
-  const std::vector<ScriptEvent>& script = o.script;
-  // 1. the window and its OpenGL 3.3 core context
-  Window w;
+// The window and its OpenGL 3.3 core context, current on this thread; false with `error` when
+// there is no display or no such context.
+bool OpenWindow(const WindowOptions& o, Window& w, GlFunctions& gl, std::string& error) {
   if (!glfwInit()) {
     error = "no display: GLFW cannot start (" + GlfwError() +
             "); run under xvfb-run -a -s \"-screen 0 1600x900x24\" when headless";
-    return 1;
+    return false;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -474,199 +473,300 @@ int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
   w.window = glfwCreateWindow(o.width_px, o.height_px, "vwc sim", nullptr, nullptr);
   if (w.window == nullptr) {
     error = "no OpenGL 3.3 core window: " + GlfwError();
-    return 1;
+    return false;
   }
   glfwMakeContextCurrent(w.window);
   glfwSwapInterval(o.headless ? 0 : 1);
   glfwSetDropCallback(w.window, OnDrop);
-  const bool interactive = !o.headless;
-  if (interactive) InstallInputCounters(w.window);
-  GlFunctions gl;
+  if (!o.headless) InstallInputCounters(w.window);
   if (!LoadGlFunctions(gl)) {
     error = "the OpenGL context lacks a basic function";
-    return 1;
+    return false;
   }
+  return true;
+}
+
+// The canvases' repaintings spread over UI frames (one per frame; VWC_SIM_PAINTS_PER_FRAME=0:
+// all at once, as before), never in a headless screenshot, whose frames must be complete.
+int PaintsPerFrame(const WindowOptions& o) {
+  const char* paints_env = std::getenv("VWC_SIM_PAINTS_PER_FRAME");
+  if (o.headless && !o.bench) return 0;
+  return paints_env != nullptr ? std::atoi(paints_env) : 1;
+}
+
+// One run of the window: Dear ImGui on the window's context, then the loop of UI frames
+// (headless, one device frame per UI step; else the device runs on its own), then what the run
+// leaves: the edited parameters for the next run, the bench's line.
+class WindowRun {
+ public:
+  WindowRun(const WindowOptions& o, Host& host) : o_(o), host_(host) {}
+  // The window, Dear ImGui and the state of the last run; false with `error` as OpenWindow.
+  bool Open(std::string& error);
+  // The UI frames until the window closes or the headless run ends; false with `error` when a
+  // script line or the last frame's output fails.
+  bool Loop(std::string& error);
+  // The edited parameters kept, the bench's JSON line printed, Dear ImGui shut down.
+  void Finish();
+
+ private:
+  enum class Step { kDraw, kSkip, kStop };
+  Step Prepare(int ui_frame, std::string& error, bool& failed);
+  void WatchSceneFile(const Snapshot& s, int ui_frame);
+  void DrawUi(const Snapshot& s, Clock::time_point& ui_end);
+  bool Present(const Snapshot& s, int ui_frame, std::string& error);
+  void PrintBench() const;
+
+  const WindowOptions& o_;
+  Host& host_;
+  Window window_;  // first: destroyed last, after every GL object below
+  GlFunctions gl_;
+  ImGuiIO* io_ = nullptr;
+  Settings settings_;
+  bool settings_applied_ = false;
+  UiState ui_;
+  std::vector<std::pair<std::string, double>> kept_;  // the edited parameters of the last run
+  std::optional<Textures> textures_;
+  std::optional<CanvasCache> canvases_;
+  // the loop: headless, `steps_` device frames, then a few frames so that every window has its
+  // size; the script's next event; the frame times (of each frame: ImGui's and the panels' CPU
+  // part); the bench's diagnostics (one panel alone, the rasteriser's work per draw list)
+  int steps_ = 0;
+  static constexpr int kSettle = 2;
+  std::size_t next_event_ = 0;
+  std::vector<double> frame_ms_, ui_cpu_ms_;
+  std::string only_panel_;
+  bool draw_stats_ = false;
+  std::map<std::string, DrawListCost> draw_costs_;
+  Clock::time_point start_;
+  double wall_s_ = 0;
+  std::shared_ptr<const Snapshot> latest_;
+  // the scene file watched for changes on disk
+  std::optional<fs::file_time_type> scene_mtime_;
+  std::string watched_;
+  // what the last drawn frame showed: draw again only when one of these changes
+  std::shared_ptr<const Snapshot> drawn_;
+  long drawn_events_ = -1;
+  int drawn_burst_ = -1;
+  int settling_ = 0;  // ImGui needs a few frames after an input to settle hover states
+};
+
+bool WindowRun::Open(std::string& error) {
+  // 1. the window and its OpenGL 3.3 core context
+  if (!OpenWindow(o_, window_, gl_, error)) return false;
   // 2. Dear ImGui on it; the layout persists between interactive runs, never in headless ones
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  std::string ini = o.ini_path;
-  if (o.headless || ini.empty()) {
-    io.IniFilename = nullptr;
+  io_ = &ImGui::GetIO();
+  if (o_.headless || o_.ini_path.empty()) {
+    io_->IniFilename = nullptr;
   } else {
     std::error_code ec;
-    fs::create_directories(fs::path(ini).parent_path(), ec);
-    io.IniFilename = ini.c_str();
+    fs::create_directories(fs::path(o_.ini_path).parent_path(), ec);
+    io_->IniFilename = o_.ini_path.c_str();
   }
-  Settings settings;
-  if (io.IniFilename != nullptr) InstallSettingsHandler(settings);
-  bool settings_applied = false;
+  if (io_->IniFilename != nullptr) InstallSettingsHandler(settings_);
   ImGui::StyleColorsDark();
-  UiState ui;
   // the edited parameters of the last run
-  std::vector<std::pair<std::string, double>> kept;
-  if (!o.params_path.empty()) kept = LoadKeptParams(o.params_path, ui, host);
-  ImGui_ImplGlfw_InitForOpenGL(w.window, true);
+  if (!o_.params_path.empty()) kept_ = LoadKeptParams(o_.params_path, ui_, host_);
+  ImGui_ImplGlfw_InitForOpenGL(window_.window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  Textures textures(gl);
-  ui.headless = o.headless;
-  ui.textures = &textures;
-  // the canvases' repaintings spread over UI frames (one per frame; VWC_SIM_PAINTS_PER_FRAME=0:
-  // all at once, as before), never in a headless screenshot, whose frames must be complete
-  const char* paints_env = std::getenv("VWC_SIM_PAINTS_PER_FRAME");
-  const int paints_per_frame = o.headless && !o.bench  ? 0
-                               : paints_env != nullptr ? std::atoi(paints_env)
-                                                       : 1;
-  CanvasCache canvases(gl, paints_per_frame);
-  ui.canvases = &canvases;
-  ui.background = ImGui::GetColorU32(ImGuiCol_WindowBg, 1.0f) | IM_COL32_A_MASK;
-  // 3. the loop: headless, one device frame per UI step; else the device runs on its own
-  const int steps =
-      o.headless && !o.bench ? std::max(1, static_cast<int>(std::lround(o.seconds / kPeriodS))) : 0;
-  const int settle = 2;  // UI frames after the last step, so that every window has its size
-  std::size_t next_event = 0;
-  std::vector<double> frame_ms;
-  std::vector<double> ui_cpu_ms;  // of each frame: ImGui's and the panels' CPU part
-  // diagnostics of the bench: one panel alone, the rasteriser's work per draw list
+  textures_.emplace(gl_);
+  canvases_.emplace(gl_, PaintsPerFrame(o_));
+  ui_.headless = o_.headless;
+  ui_.textures = &*textures_;
+  ui_.canvases = &*canvases_;
+  ui_.background = ImGui::GetColorU32(ImGuiCol_WindowBg, 1.0f) | IM_COL32_A_MASK;
+  // 3. the loop's plan: headless, one device frame per UI step; else the device runs on its own
+  steps_ = o_.headless && !o_.bench
+               ? std::max(1, static_cast<int>(std::lround(o_.seconds / kPeriodS)))
+               : 0;
   const char* only_env = std::getenv("VWC_SIM_ONLY_PANEL");
-  const std::string only_panel = only_env != nullptr ? only_env : "";
-  const bool draw_stats = o.bench && std::getenv("VWC_SIM_DRAW_STATS") != nullptr;
-  std::map<std::string, DrawListCost> draw_costs;
-  const Clock::time_point start = Clock::now();
-  std::optional<fs::file_time_type> scene_mtime;
-  std::string watched;
-  // what the last drawn frame showed: draw again only when one of these changes
-  std::shared_ptr<const Snapshot> drawn;
-  long drawn_events = -1;
-  int drawn_burst = -1;
-  int settling = 0;  // ImGui needs a few frames after an input to settle hover states
-  int ui_frame = 0;
-  for (;; ++ui_frame) {
+  only_panel_ = only_env != nullptr ? only_env : "";
+  draw_stats_ = o_.bench && std::getenv("VWC_SIM_DRAW_STATS") != nullptr;
+  start_ = Clock::now();
+  return true;
+}
+
+bool WindowRun::Loop(std::string& error) {
+  for (int ui_frame = 0;; ++ui_frame) {
     const Clock::time_point frame_start = Clock::now();
-    if (glfwWindowShouldClose(w.window)) break;
-    const double wall_s = std::chrono::duration<double>(frame_start - start).count();
-    if (o.bench && wall_s >= o.seconds) break;
-    if (steps > 0 && ui_frame >= steps + settle) break;
-    // the script's events due by now (simulated time headless, the wall clock otherwise)
-    const double now_s = steps > 0 ? ui_frame * kPeriodS : wall_s;
-    while (next_event < script.size() && script[next_event].time_s <= now_s + 1e-9)
-      if (!ApplyScripted(script[next_event++], o, ui, host, error)) return 1;
-    if (interactive)
-      glfwWaitEventsTimeout(1.0 / 60);  // up to 60 UI frames/s, at once on input
-    else
-      glfwPollEvents();
-    if (!g_dropped.empty()) host.OpenScene(g_dropped), g_dropped.clear();
-    // headless: one device frame per step, done before the UI draws it
-    std::shared_ptr<const Snapshot> s = host.Latest();
-    if (o.headless) host.SetWalkInput(WalkOf(ui.keys_held));
-    if (steps > 0 && ui_frame < steps) {
-      host.AdvanceFrames(1);
-      s = host.Latest();
-    }
-    // reload the scene file when it changes on disk (about once a second)
-    if (!o.headless && s->scene && !s->scene->source_file.empty() && ui_frame % 60 == 0) {
-      std::error_code ec;
-      const auto mtime = fs::last_write_time(s->scene->source_file, ec);
-      if (!ec) {
-        if (watched == s->scene->source_file && scene_mtime && mtime != *scene_mtime)
-          host.OpenScene(s->scene->source_file);
-        watched = s->scene->source_file, scene_mtime = mtime;
-      }
-    }
-    // the interactive window draws when the snapshot, the input or the radar's burst changed
-    ui.ui_time_s = o.headless ? ui_frame * kPeriodS : wall_s;
-    const int burst = SoundingBurst(*s, ui);
-    if (s != drawn || g_input_events != drawn_events || burst != drawn_burst) settling = 3;
-    if (canvases.Pending()) settling = std::max(settling, 1);  // a canvas still to repaint
-    if (interactive && settling == 0 && !ui.screenshot_requested) continue;
-    settling = std::max(0, settling - 1);
-    drawn = s, drawn_events = g_input_events, drawn_burst = burst;
-    // the UI frame
+    wall_s_ = std::chrono::duration<double>(frame_start - start_).count();
+    bool failed = false;
+    const Step step = Prepare(ui_frame, error, failed);
+    if (failed) return false;
+    if (step == Step::kStop) return true;
+    if (step == Step::kSkip) continue;
+    // the UI frame, then its pixels
+    Clock::time_point ui_end;
     const Clock::time_point ui_start = Clock::now();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    if (o.headless) io.DeltaTime = 1.0f / 60;  // a fixed clock: the same pictures every run
-    ImGui::NewFrame();
-    canvases.NewFrame();
-    // the keys, as ImGui saw them this frame (a key event always brings a frame)
-    if (interactive) ReadKeyboard(w.window, ui, host, *s), host.SetWalkInput(WalkOf(ui.keys_held));
-    DrawFrame(*s, ui, host, only_panel);
-    ImGui::Render();
-    const Clock::time_point ui_end = Clock::now();
-    if (draw_stats) AddDrawCosts(*ImGui::GetDrawData(), draw_costs);
-    // the settings: the file's once it was read (at the first frame), then kept up to date
-    if (io.IniFilename != nullptr) {
-      if (!settings_applied) ApplySettings(settings.read, ui, host), settings_applied = true;
-      std::map<std::string, std::string> now = SettingsOf(*s, ui);
-      if (now != settings.current) settings.current = std::move(now), ImGui::MarkIniSettingsDirty();
-    }
-    int fb_w = 0, fb_h = 0;
-    glfwGetFramebufferSize(w.window, &fb_w, &fb_h);
-    gl.Viewport(0, 0, fb_w, fb_h);
-    const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
-    gl.ClearColor(bg.x, bg.y, bg.z, 1.0f);
-    gl.Clear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    // the screenshot: the last headless frame, or F12
-    const bool last = steps > 0 && ui_frame == steps + settle - 1;
-    if ((last && !o.screenshot.empty()) || ui.screenshot_requested) {
-      const std::string path = ui.screenshot_requested ? "vwc_sim_screenshot.png" : o.screenshot;
-      const std::string e = host.WritePng(path, fb_w, fb_h, ReadBack(gl, fb_w, fb_h));
-      ui.notice = e.empty() ? "screenshot: " + path : e;
-      ui.screenshot_requested = false;
-      if (!e.empty() && last) {
-        error = e;
-        return 1;
-      }
-    }
-    if (last && !o.state_json.empty()) {
-      const std::string e = host.WriteText(o.state_json, StateJson(*s, ui));
-      if (!e.empty()) {
-        error = e;
-        return 1;
-      }
-    }
-    glfwSwapBuffers(w.window);
-    if (o.bench) gl.Finish();
+    DrawUi(*latest_, ui_end);
+    if (!Present(*latest_, ui_frame, error)) return false;
     if (ui_frame > 0) {  // the first frame builds the font atlas
-      frame_ms.push_back(
+      frame_ms_.push_back(
           std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count());
-      ui_cpu_ms.push_back(std::chrono::duration<double, std::milli>(ui_end - ui_start).count());
+      ui_cpu_ms_.push_back(std::chrono::duration<double, std::milli>(ui_end - ui_start).count());
     }
   }
+}
+
+WindowRun::Step WindowRun::Prepare(int ui_frame, std::string& error, bool& failed) {
+  if (glfwWindowShouldClose(window_.window)) return Step::kStop;
+  if (o_.bench && wall_s_ >= o_.seconds) return Step::kStop;
+  if (steps_ > 0 && ui_frame >= steps_ + kSettle) return Step::kStop;
+  // the script's events due by now (simulated time headless, the wall clock otherwise)
+  const double now_s = steps_ > 0 ? ui_frame * kPeriodS : wall_s_;
+  while (next_event_ < o_.script.size() && o_.script[next_event_].time_s <= now_s + 1e-9)
+    if (!ApplyScripted(o_.script[next_event_++], o_, ui_, host_, error)) {
+      failed = true;
+      return Step::kStop;
+    }
+  if (!o_.headless)
+    glfwWaitEventsTimeout(1.0 / 60);  // up to 60 UI frames/s, at once on input
+  else
+    glfwPollEvents();
+  if (!g_dropped.empty()) {
+    host_.OpenScene(g_dropped);
+    g_dropped.clear();
+  }
+  // headless: one device frame per step, done before the UI draws it
+  latest_ = host_.Latest();
+  if (o_.headless) host_.SetWalkInput(WalkOf(ui_.keys_held));
+  if (steps_ > 0 && ui_frame < steps_) {
+    host_.AdvanceFrames(1);
+    latest_ = host_.Latest();
+  }
+  WatchSceneFile(*latest_, ui_frame);
+  // the interactive window draws when the snapshot, the input or the radar's burst changed
+  ui_.ui_time_s = o_.headless ? ui_frame * kPeriodS : wall_s_;
+  const int burst = SoundingBurst(*latest_, ui_);
+  if (latest_ != drawn_ || g_input_events != drawn_events_ || burst != drawn_burst_) settling_ = 3;
+  if (canvases_->Pending()) settling_ = std::max(settling_, 1);  // a canvas still to repaint
+  if (!o_.headless && settling_ == 0 && !ui_.screenshot_requested) return Step::kSkip;
+  settling_ = std::max(0, settling_ - 1);
+  drawn_ = latest_;
+  drawn_events_ = g_input_events;
+  drawn_burst_ = burst;
+  return Step::kDraw;
+}
+
+// Reloads the scene file when it changes on disk (interactive, about once a second).
+void WindowRun::WatchSceneFile(const Snapshot& s, int ui_frame) {
+  if (o_.headless || !s.scene || s.scene->source_file.empty() || ui_frame % 60 != 0) return;
+  std::error_code ec;
+  const auto mtime = fs::last_write_time(s.scene->source_file, ec);
+  if (ec) return;
+  if (watched_ == s.scene->source_file && scene_mtime_ && mtime != *scene_mtime_)
+    host_.OpenScene(s.scene->source_file);
+  watched_ = s.scene->source_file;
+  scene_mtime_ = mtime;
+}
+
+// ImGui's frame: the keys, the panels, the draw lists, the settings kept up to date.
+void WindowRun::DrawUi(const Snapshot& s, Clock::time_point& ui_end) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (o_.headless) io_->DeltaTime = 1.0f / 60;  // a fixed clock: the same pictures every run
+  ImGui::NewFrame();
+  canvases_->NewFrame();
+  // the keys, as ImGui saw them this frame (a key event always brings a frame)
+  if (!o_.headless) {
+    ReadKeyboard(window_.window, ui_, host_, s);
+    host_.SetWalkInput(WalkOf(ui_.keys_held));
+  }
+  DrawFrame(s, ui_, host_, only_panel_);
+  ImGui::Render();
+  ui_end = Clock::now();
+  if (draw_stats_) AddDrawCosts(*ImGui::GetDrawData(), draw_costs_);
+  // the settings: the file's once it was read (at the first frame), then kept up to date
+  if (io_->IniFilename == nullptr) return;
+  if (!settings_applied_) {
+    ApplySettings(settings_.read, ui_, host_);
+    settings_applied_ = true;
+  }
+  std::map<std::string, std::string> now = SettingsOf(s, ui_);
+  if (now != settings_.current) {
+    settings_.current = std::move(now);
+    ImGui::MarkIniSettingsDirty();
+  }
+}
+
+// The draw lists rendered and shown; the screenshot (the last headless frame, or F12) and the
+// state written. False with `error` when the last frame's output fails.
+bool WindowRun::Present(const Snapshot& s, int ui_frame, std::string& error) {
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(window_.window, &fb_w, &fb_h);
+  gl_.Viewport(0, 0, fb_w, fb_h);
+  const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+  gl_.ClearColor(bg.x, bg.y, bg.z, 1.0f);
+  gl_.Clear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  const bool last = steps_ > 0 && ui_frame == steps_ + kSettle - 1;
+  if ((last && !o_.screenshot.empty()) || ui_.screenshot_requested) {
+    const std::string path = ui_.screenshot_requested ? "vwc_sim_screenshot.png" : o_.screenshot;
+    const std::string e = host_.WritePng(path, fb_w, fb_h, ReadBack(gl_, fb_w, fb_h));
+    ui_.notice = e.empty() ? "screenshot: " + path : e;
+    ui_.screenshot_requested = false;
+    if (!e.empty() && last) {
+      error = e;
+      return false;
+    }
+  }
+  if (last && !o_.state_json.empty()) {
+    const std::string e = host_.WriteText(o_.state_json, StateJson(s, ui_));
+    if (!e.empty()) {
+      error = e;
+      return false;
+    }
+  }
+  glfwSwapBuffers(window_.window);
+  if (o_.bench) gl_.Finish();
+  return true;
+}
+
+void WindowRun::Finish() {
   // the edited parameters for the next run (once the device has shown its parameters)
-  if (const auto s = host.Latest(); !o.params_path.empty() && !s->params.empty()) {
+  if (const auto s = host_.Latest(); !o_.params_path.empty() && !s->params.empty()) {
     std::error_code ec;
-    fs::create_directories(fs::path(o.params_path).parent_path(), ec);
-    const std::string e = host.WriteText(o.params_path, KeptParamsText(*s, kept));
+    fs::create_directories(fs::path(o_.params_path).parent_path(), ec);
+    const std::string e = host_.WriteText(o_.params_path, KeptParamsText(*s, kept_));
     if (!e.empty()) std::fprintf(stderr, "vwc sim: the parameters were not kept: %s\n", e.c_str());
   }
-  if (o.bench) {
-    const double median_ms = Percentile(frame_ms, 0.5);
-    const std::shared_ptr<const Snapshot> s = host.Latest();
-    nlohmann::json j = {
-        {"ui_fps_median", median_ms > 0 ? 1000.0 / median_ms : 0.0},
-        {"ui_ms_p95", Percentile(frame_ms, 0.95)},
-        {"ui_ms_max", frame_ms.empty() ? 0.0 : *std::max_element(frame_ms.begin(), frame_ms.end())},
-        {"device_realtime_factor", s->status.realtime_factor},
-        {"ui_frames", frame_ms.size()},
-        {"ui_cpu_ms_median", Percentile(ui_cpu_ms, 0.5)},
-        {"canvas_paints", canvases.paints()},
-        {"device_frames", s->status.frames},
-        {"size", std::to_string(o.width_px) + "x" + std::to_string(o.height_px)},
-        {"gl_renderer", reinterpret_cast<const char*>(gl.GetString(GL_RENDERER))}};
-    if (draw_stats) {
-      const double frames = std::max<std::size_t>(1, frame_ms.size() + 1);
-      for (const auto& [name, c] : draw_costs)
-        j["draw_per_frame"][name] = {{"commands", c.commands / frames},
-                                     {"triangles", c.triangles / frames},
-                                     {"covered_px", c.covered_px / frames}};
-    }
-    std::printf("%s\n", j.dump().c_str());
-  }
+  if (o_.bench) PrintBench();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+}
+
+// The bench's line: the UI frame times, the device's pace, the paints, the draw costs.
+void WindowRun::PrintBench() const {
+  const double median_ms = Percentile(frame_ms_, 0.5);
+  const std::shared_ptr<const Snapshot> s = host_.Latest();
+  nlohmann::json j = {
+      {"ui_fps_median", median_ms > 0 ? 1000.0 / median_ms : 0.0},
+      {"ui_ms_p95", Percentile(frame_ms_, 0.95)},
+      {"ui_ms_max",
+       frame_ms_.empty() ? 0.0 : *std::max_element(frame_ms_.begin(), frame_ms_.end())},
+      {"device_realtime_factor", s->status.realtime_factor},
+      {"ui_frames", frame_ms_.size()},
+      {"ui_cpu_ms_median", Percentile(ui_cpu_ms_, 0.5)},
+      {"canvas_paints", canvases_->paints()},
+      {"device_frames", s->status.frames},
+      {"size", std::to_string(o_.width_px) + "x" + std::to_string(o_.height_px)},
+      {"gl_renderer", reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER))}};
+  if (draw_stats_) {
+    const double frames = std::max<std::size_t>(1, frame_ms_.size() + 1);
+    for (const auto& [name, c] : draw_costs_)
+      j["draw_per_frame"][name] = {{"commands", c.commands / frames},
+                                   {"triangles", c.triangles / frames},
+                                   {"covered_px", c.covered_px / frames}};
+  }
+  std::printf("%s\n", j.dump().c_str());
+}
+
+int RunWindow(const WindowOptions& o, Host& host, std::string& error) {
+  WindowRun run(o, host);
+  if (!run.Open(error) || !run.Loop(error)) return 1;
+  run.Finish();
   return 0;
 }
 
