@@ -271,6 +271,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/virtual_clock_runtime_test.cpp
   tests/core/plane_fit_test.cpp
   tests/core/least_squares_plane_test.cpp
+  tests/function_length_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp
