@@ -357,5 +357,63 @@ TEST(GroundDetection, GravityOnlyFrameMatchesThePosedFrame) {
   EXPECT_LT((with_pose - from_gravity).norm(), 1e-9);
 }
 
+TEST(SharedStages, VerdictNamesTheFirstFailedCheckInTheOrderOf433) {
+  // §4.3.3: level (dominant y), then the height, then the inliers
+  EXPECT_EQ(VerdictOf(true, true, true), PlaneVerdict::kAccepted);
+  EXPECT_EQ(VerdictOf(false, false, false), PlaneVerdict::kNotDominantY);
+  EXPECT_EQ(VerdictOf(true, false, false), PlaneVerdict::kOutsideHeight);
+  EXPECT_EQ(VerdictOf(true, true, false), PlaneVerdict::kTooFewInliers);
+}
+
+TEST(SharedStages, GravityFrameSampleStridesAndFiltersByHeight) {
+  // ten points at heights y = 0, -0.1, ..., -0.9 m (the identity: camera = gravity frame)
+  std::vector<PointXYZC> points;
+  std::vector<std::int32_t> indices;
+  for (int i = 0; i < 10; ++i) {
+    points.push_back({0, static_cast<float>(-0.1 * i), 1});
+    indices.push_back(i);
+  }
+  const Eigen::Matrix3f R = Eigen::Matrix3f::Identity();
+  // at most 5 points: every second one (stride ceil(10 / 5) = 2); 0 or less: all ten
+  EXPECT_EQ(GravityFrameSample(points, indices, R, 5).size(), 5u);
+  EXPECT_EQ(GravityFrameSample(points, indices, R, 0).size(), 10u);
+  // the Y filter keeps those lower than -0.5 m: -0.6 to -0.9 m, four points
+  const std::vector<Eigen::Vector3f> low = GravityFrameSample(points, indices, R, 0, -0.5);
+  ASSERT_EQ(low.size(), 4u);
+  EXPECT_FLOAT_EQ(low.front().y(), -0.6f);  // the first of them, point 6
+}
+
+TEST(SharedStages, FitUpPlaneTurnsTheNormalUpAndNeedsThreePoints) {
+  // a level floor 1.2 m below the device, its points in a 1 m grid
+  std::vector<Eigen::Vector3f> floor;
+  for (int i = 0; i < 10; ++i)
+    for (int k = 0; k < 10; ++k) floor.emplace_back(0.1f * i, -1.2f, 0.1f * k);
+  const std::optional<UpPlane> fit = FitUpPlane(floor, 0.03, 200);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_NEAR(fit->coefficients.y(), 1.0, 1e-5);  // the unit normal, pointing up
+  EXPECT_NEAR(fit->coefficients.w(), 1.2, 1e-5);  // n.p + d = 0: d is the height below
+  EXPECT_EQ(fit->inliers, 100);                   // every point lies on it
+  EXPECT_FALSE(FitUpPlane({floor[0], floor[1]}, 0.03, 200).has_value());  // two points: none
+}
+
+TEST(SharedStages, InsideWindowChecksTheAngleAndBothBorderCrossings) {
+  // a vertical line x = 100 over 100 rows (theta 0: x cos 0 + y sin 0 = rho)
+  const HoughLine line{100, 0, 50};
+  LineWindow w;
+  w.theta_min_deg = -1;
+  w.theta_max_deg = 1;
+  w.top_min = 90;
+  w.top_max = 110;
+  w.bottom_min = 90;
+  w.bottom_max = 110;
+  EXPECT_TRUE(InsideWindow(line, w, 100));  // crosses the top and bottom rows at 100
+  LineWindow steep = w;
+  steep.theta_min_deg = 10, steep.theta_max_deg = 20;
+  EXPECT_FALSE(InsideWindow(line, steep, 100));  // the angle is outside 10-20 deg
+  LineWindow low = w;
+  low.bottom_min = 120, low.bottom_max = 130;
+  EXPECT_FALSE(InsideWindow(line, low, 100));  // the bottom crossing is outside 120-130
+}
+
 }  // namespace
 }  // namespace vwc::core
