@@ -9,14 +9,12 @@
 #include <optional>
 
 #include "core/least_squares_plane.h"
+#include "core/units.h"
 #include "core/warnings.h"
 
 namespace vwc::core {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Points by coordinate (x, y, z arrays).
 struct Coordinates {

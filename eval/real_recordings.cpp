@@ -17,6 +17,7 @@
 #include "core/input/input_limits.h"
 #include "core/input/json_file.h"
 #include "core/pipeline.h"
+#include "core/units.h"
 #include "eval/report.h"
 
 namespace vwc::eval {
@@ -26,7 +27,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using core::kDegToRad;
 // a plane normal is unit when its length is within this of 1 (manifests print 6 decimals)
 constexpr double kUnitNormalTolerance = 0.01;
 

@@ -9,6 +9,7 @@
 
 #include "core/input/input_checks.h"
 #include "core/input/input_limits.h"
+#include "core/units.h"
 #include "scenes/builders.h"
 #include "scenes/mesh_import.h"
 #include "scenes/yaml_reader.h"
@@ -17,7 +18,7 @@ namespace vwc::scenes {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using core::kDegToRad;
 using Keys = std::vector<std::string_view>;
 
 // The door frame of a wall opening, for door leaves that name their wall.
