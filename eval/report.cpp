@@ -4,20 +4,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/input/input_checks.h"
+#include "core/input/input_limits.h"
+#include "core/input/json_file.h"
 #include "eval/baseline.h"
-#include "eval/json_file.h"
 #include "eval/thesis.h"
-#include "scenes/input_checks.h"
-#include "scenes/input_limits.h"
 
 namespace vwc::eval {
 
 using json = nlohmann::ordered_json;
-using In = OrderedJsonIn;
+using In = input::OrderedJsonIn;
 
 namespace {
 
-// What `vwc eval` can have written (sim/cli.h: --frames and --seeds at most 1 000 000, --jobs
+// What `vwc eval` can have written (sim/cli/cli.h: --frames and --seeds at most 1 000 000, --jobs
 // at most 1 024).
 constexpr std::int64_t kMaxRunCount = 1'000'000;
 constexpr std::int64_t kMaxJobs = 1'024;
@@ -258,7 +258,7 @@ json ToJson(const WorstFrame& w) {
 WorstFrame WorstFrom(const In& j) {
   WorstFrame w;
   w.seed = j.At("seed").Unsigned();
-  w.frame = static_cast<int>(j.At("frame").Integer(0, scenes::kMaxFrames));
+  w.frame = static_cast<int>(j.At("frame").Integer(0, input::kMaxFrames));
   w.floor_iou = j.At("floor_iou").Number();
   w.heading_deg = j.At("heading_deg").Number();
   w.cph_m = DistancesFrom(j.At("cph_m"));
@@ -303,7 +303,7 @@ std::vector<SeedSeries> SeriesFrom(const In& j, const std::vector<core::Method>&
 
 StageMedians StagesFrom(const In& j) {
   StageMedians m;
-  m.frames = static_cast<int>(j.At("frames").Integer(0, scenes::kMaxFrames));
+  m.frames = static_cast<int>(j.At("frames").Integer(0, input::kMaxFrames));
   m.points = j.At("points").Number();
   m.cph_points = j.At("cph_points").Number();
   const In ms = j.At("ms");
@@ -361,7 +361,7 @@ SceneReport SceneFrom(const In& j, const std::vector<core::Method>& methods) {
   SceneReport s;
   s.scene = j.At("scene").String();
   // a scene's name as the scene reader allows it (it names the pictures)
-  if (const std::string why = scenes::FileNameProblem(s.scene, scenes::kMaxNameChars); !why.empty())
+  if (const std::string why = input::FileNameProblem(s.scene, input::kMaxNameChars); !why.empty())
     j.At("scene").Fail(why);
   s.seeds = SeedsFrom(j.At("seeds"));
   const In by_method = j.At("methods");
@@ -471,7 +471,8 @@ std::vector<Counts> SummaryCounts(const Report& report) {
   return out;
 }
 
-json ProtocolJson(const ProtocolParams& p) {
+// The protocol of the floor, obstacle and CPH scores.
+json ScoringProtocol() {
   return {
       {"points",
        "Only valid returns are scored: the points of the frame's cloud with finite coordinates and "
@@ -502,6 +503,12 @@ json ProtocolJson(const ProtocolParams& p) {
        "cph_error_m: the median absolute difference between the CPH's nearest distance (Eq. 3.5) "
        "and the true one, over the sectors occupied in both, pooled over frames; resolved to "
        "cph_error_resolution_m (a histogram, so that shards merge exactly)."},
+  };
+}
+
+// The protocol of the warning figures, untimed and on the virtual clock.
+json WarningProtocol() {
+  return {
       {"warnings",
        "The tactile rule of core::TactileTriggered (bin centre within sector_half_width_deg of "
        "the heading, ground distance <= warning_distance_m) is applied to the pipeline's "
@@ -509,8 +516,9 @@ json ProtocolJson(const ProtocolParams& p) {
        "warning; missed_warnings: of those, frames where the tactile module is off; "
        "false_warnings: frames where it is on while the truth is clear within warning_distance_m "
        "+ warning_margin_m in the front sector: no obstacle and no drop (a hit more than "
-       "floor_band_m below the floor under the device, any class) there. warning_causes: each missed warning by where the "
-       "device's own CPH puts the nearest obstacle in its front sector: nowhere (missed_unseen), "
+       "floor_band_m below the floor under the device, any class) there. warning_causes: each "
+       "missed warning by where the device's own CPH puts the nearest obstacle in its front "
+       "sector: nowhere (missed_unseen), "
        "within 1 m + warning_margin_m (missed_boundary), beyond (missed_farther); each false one "
        "by the truth's front: nothing in the sector (false_phantom) or an obstacle beyond 1 m + "
        "warning_margin_m (false_nearer)."},
@@ -535,6 +543,12 @@ json ProtocolJson(const ProtocolParams& p) {
        "missed_warnings: frames where the truth asks and the timed vibrator is off at the "
        "frame's capture time. The floor and CPH scores above use every frame, whatever the "
        "timing."},
+  };
+}
+
+// The protocol of the hazard figures, and how scores are pooled.
+json HazardProtocol() {
+  return {
       {"hazards",
        "Drop-offs and stairs (issue 14). The truth comes from the scene's geometry, not the "
        "frame: a height map of the surfaces one can stand on (floor, ramps, stair treads, below "
@@ -553,6 +567,15 @@ json ProtocolJson(const ProtocolParams& p) {
        "Per scene, counts are summed over every frame and seed and the ratios taken of the sums "
        "(not averaged over frames); the summary sums over every scene. ms_per_frame is the "
        "pipeline's time (ground detection + CPH), rendering excluded."},
+  };
+}
+
+// The scoring protocol: its text, then the numbers it uses.
+json ProtocolJson(const ProtocolParams& p) {
+  json j = ScoringProtocol();
+  j.update(WarningProtocol());
+  j.update(HazardProtocol());
+  j.update(json{
       {"near_radius_m", p.near_radius_m},
       {"warning_distance_m", p.tactile.distance_m},
       {"sector_half_width_deg", p.tactile.sector_half_width_deg},
@@ -563,7 +586,8 @@ json ProtocolJson(const ProtocolParams& p) {
       {"hazard_goal_distance_m", p.hazard.goal_distance_m},
       {"hazard_false_range_margin_m", p.hazard.false_range_margin_m},
       {"hazard_false_sector_margin_deg", p.hazard.false_sector_margin_deg},
-  };
+  });
+  return j;
 }
 
 json ToJson(const Report& r) {
@@ -592,7 +616,7 @@ json ToJson(const Report& r) {
           {"run", RunJson(r)}};
 }
 
-Report ReportFromJson(const OrderedJsonIn& j) {
+Report ReportFromJson(const input::OrderedJsonIn& j) {
   Report r;
   r.protocol = ProtocolFrom(j.At("protocol"));
   const In params = j.At("params");
@@ -601,7 +625,7 @@ Report ReportFromJson(const OrderedJsonIn& j) {
   r.seed = j.At("seed").Unsigned();
   r.seeds = static_cast<int>(j.At("seeds").Integer(1, kMaxRunCount));
   // seed .. seed + seeds - 1 must not wrap past 2^64 - 1
-  if (const std::string why = scenes::SeedSpanProblem(r.seed, r.seeds); !why.empty())
+  if (const std::string why = input::SeedSpanProblem(r.seed, r.seeds); !why.empty())
     j.At("seeds").Fail(why);
   r.frames_limit = static_cast<int>(j.At("frames_limit").Integer(0, kMaxRunCount));
   const In methods = j.At("methods");
@@ -632,11 +656,11 @@ Report ReportFromJson(const OrderedJsonIn& j) {
 }
 
 Report ReportFromJson(const nlohmann::ordered_json& json, const std::filesystem::path& file) {
-  return ReportFromJson(OrderedJsonIn(json, file));
+  return ReportFromJson(input::OrderedJsonIn(json, file));
 }
 
 Report ReadReport(const std::filesystem::path& file) {
-  const JsonDocument document = ReadJsonDocument(file);
+  const input::JsonDocument document = input::ReadJsonDocument(file);
   return ReportFromJson(document.In());
 }
 

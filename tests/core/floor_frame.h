@@ -6,12 +6,13 @@
 #include "core/frames.h"
 #include "core/intrinsics.h"
 #include "core/sensor_frame.h"
+#include "core/units.h"
 
 namespace vwc::core {
 
 // Camera axes in the z-up world for a device held in portrait, facing +y, tilted down (frames.h).
 inline Eigen::Matrix3d PortraitCamera(double tilt_deg) {
-  const double p = tilt_deg * M_PI / 180.0;
+  const double p = tilt_deg * kDegToRad;
   const Eigen::Vector3d forward(0, std::cos(p), -std::sin(p)), right(1, 0, 0);
   const Eigen::Vector3d down = forward.cross(right);
   Eigen::Matrix3d R;
