@@ -48,6 +48,7 @@ add_library(vwc_core
   core/hazard.cpp
   core/runtime.cpp
   core/virtual_clock_runtime.cpp
+  core/parameters.cpp
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
@@ -112,6 +113,7 @@ add_dependencies(vwc_scenes vwc_pcd_pcl)
 add_library(vwc_renderer
   renderer/depth_image.cpp
   renderer/sensor_profile.cpp
+  renderer/sensor_parameters.cpp
   renderer/gl_renderer.cpp
   renderer/ray_caster.cpp
   renderer/tof_model.cpp
@@ -131,6 +133,7 @@ add_library(vwc_eval
   eval/params_file.cpp
   eval/tune.cpp
   eval/params_json.cpp
+  eval/params_table.cpp
   eval/true_polar_histogram.cpp
   eval/metrics.cpp
   eval/timing_metrics.cpp
@@ -184,6 +187,7 @@ add_library(vwc_sim
   sim/vtk_export.cpp
   sim/commands_sim.cpp
   sim/commands_soak.cpp
+  sim/commands_params.cpp
   sim/window/engine.cpp
   sim/window/script.cpp
 )
@@ -271,6 +275,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/virtual_clock_runtime_test.cpp
   tests/core/plane_fit_test.cpp
   tests/core/least_squares_plane_test.cpp
+  tests/core/parameters_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp
@@ -297,6 +302,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_crash_test.cpp
   tests/sim/hostile_input_output_test.cpp
   tests/sim/hostile_input_message_test.cpp
+  tests/sim/params_command_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
@@ -311,6 +317,7 @@ vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/dependency_test.cpp
   tests/eval/sensor_validation_test.cpp
   tests/eval/params_file_test.cpp
+  tests/eval/params_table_test.cpp
   tests/eval/real_recordings_test.cpp
   tests/eval/json_input_test.cpp
 )

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <iomanip>
-#include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "core/parameters.h"
+#include "renderer/param_yaml.h"
 
 #include "scenes/input_checks.h"
 #include "scenes/input_limits.h"
@@ -15,54 +18,36 @@ namespace vwc::eval {
 
 namespace {
 
-using scenes::Bounds;
 using scenes::YamlNode;
 
-void ReadLine(const YamlNode& n, core::LineSearchParams& p) {
-  n.AllowKeys({"scaling", "canny_low", "canny_high", "hough_votes_per_row", "hough_rho_px",
-               "hough_theta_deg", "border_tolerance_bins"});
-  if (const auto s = n.Optional("scaling"))
-    p.scaling = *core::CountScalingFromName(s->AsChoice({"raw", "log"}));
-  // Canny's thresholds on the 8-bit image's Sobel gradient (L1 norm, at most 8 x 255)
-  p.canny_low = n.Double("canny_low", p.canny_low, Bounds::Between(0, 2040));
-  p.canny_high = n.Double("canny_high", p.canny_high, Bounds::Between(0, 2040));
-  p.hough_votes_per_row =
-      n.Double("hough_votes_per_row", p.hough_votes_per_row, Bounds::Between(0, 1));
-  p.hough_rho_px = n.Double("hough_rho_px", p.hough_rho_px, Bounds::Between(0.1, 16));
-  p.hough_theta_deg = n.Double("hough_theta_deg", p.hough_theta_deg, Bounds::Between(0.05, 5));
-  p.border_tolerance_bins =
-      n.Double("border_tolerance_bins", p.border_tolerance_bins, Bounds::Between(0, 64));
-  if (p.canny_low > p.canny_high) n.Fail("canny_low is above canny_high");
-}
+// A params file holds the open parameters only (core::ParamInfo::file).
+bool Open(const core::ParamInfo& info) { return info.file; }
 
-void ReadMask(const YamlNode& n, core::MaskParams& p) {
-  n.AllowKeys({"half_width_bins", "all_accepted_lines"});
-  p.half_width_bins = n.Int("half_width_bins", p.half_width_bins, Bounds::Between(0, 64));
-  p.all_accepted_lines = n.Bool("all_accepted_lines", p.all_accepted_lines);
-}
-
-void ReadRansac(const YamlNode& n, core::RansacParams& p) {
-  n.AllowKeys({"distance_threshold_m", "max_iterations", "max_points", "y_filter_m"});
-  p.distance_threshold_m =
-      n.Double("distance_threshold_m", p.distance_threshold_m, Bounds::Between(0.001, 0.5));
-  p.max_iterations = n.Int("max_iterations", p.max_iterations, Bounds::Between(1, 100000));
-  p.max_points = n.Int("max_points", p.max_points, Bounds::Between(3, 10000000));
-  // the device frame's y is up: the filter lies below the device
-  p.y_filter_m = n.Double("y_filter_m", p.y_filter_m, Bounds::Between(-3, 0));
-}
-
-void ReadCph(const YamlNode& n, core::PolarHistogramParams& p) {
-  n.AllowKeys({"min_count"});
-  p.min_count = n.Int("min_count", p.min_count, Bounds::Between(1, 10000));
+// The sections of a params file: the groups of the open parameters, in the registry's order.
+std::vector<std::string> Sections() {
+  std::vector<std::string> sections;
+  for (const core::Param<core::PipelineParams>& p : core::PipelineParamTable()) {
+    const std::string group = p.info.name.substr(0, p.info.name.find('.'));
+    if (Open(p.info) && std::find(sections.begin(), sections.end(), group) == sections.end())
+      sections.push_back(group);
+  }
+  return sections;
 }
 
 core::PipelineParams Read(const YamlNode& root, core::PipelineParams p) {
-  if (!root.IsMap()) root.Fail("expected a map of line, mask, ransac and cph");
-  root.AllowKeys({"line", "mask", "ransac", "cph"});
-  if (const auto n = root.Optional("line")) ReadLine(*n, p.ground.line);
-  if (const auto n = root.Optional("mask")) ReadMask(*n, p.ground.mask);
-  if (const auto n = root.Optional("ransac")) ReadRansac(*n, p.ground.ransac);
-  if (const auto n = root.Optional("cph")) ReadCph(*n, p.cph);
+  const std::vector<std::string> sections = Sections();
+  if (!root.IsMap()) {
+    std::string listed;
+    for (const std::string& s : sections) listed += (listed.empty() ? "" : ", ") + s;
+    root.Fail("expected a map of " + listed);
+  }
+  root.AllowKeys(std::vector<std::string_view>(sections.begin(), sections.end()));
+  for (const std::string& section : sections)
+    if (const auto n = root.Optional(section))
+      renderer::ReadMap(*n, core::PipelineParamTable(), section + ".", Open, p);
+  // Canny's hysteresis needs the low threshold at most the high one
+  if (const auto n = root.Optional("line"); n && p.ground.line.canny_low > p.ground.line.canny_high)
+    n->Fail("canny_low is above canny_high");
   return p;
 }
 
@@ -132,29 +117,39 @@ core::PipelineParams ParsePipelineParams(const std::string& text,
   return Read(YamlNode::Parse(text, file_name), std::move(base));
 }
 
+core::PipelineParams ApplyParamSettings(const std::vector<std::string>& settings,
+                                        core::PipelineParams base) {
+  for (const std::string& setting : settings) {
+    // NAME=VALUE, NAME an open parameter of the registry
+    const std::size_t eq = setting.find('=');
+    const std::string name = setting.substr(0, eq);
+    const auto* p = core::FindParam(core::PipelineParamTable(), name);
+    auto fail = [&name](const std::string& what) {
+      throw scenes::InputError("--set: " + scenes::Printable(name) + ": " + what);
+    };
+    if (eq == std::string::npos) fail("expected NAME=VALUE");
+    if (!p) fail("unknown parameter (vwc params lists them)");
+    if (!Open(p->info)) fail("not an open parameter (a thesis constant, issue 11 §1)");
+    double value = 0;
+    if (const std::string why = core::ParseValue(p->info, setting.substr(eq + 1), value);
+        !why.empty())
+      fail(why);
+    p->set(base, value);
+  }
+  return base;
+}
+
 std::string PipelineParamsYaml(const core::PipelineParams& params, const std::string& header) {
-  const core::GroundDetectionParams& g = params.ground;
-  std::ostringstream out;
-  out << std::setprecision(9) << header;
-  out << "line:\n"
-      << "  scaling: " << core::CountScalingName(g.line.scaling) << "\n"
-      << "  canny_low: " << g.line.canny_low << "\n"
-      << "  canny_high: " << g.line.canny_high << "\n"
-      << "  hough_votes_per_row: " << g.line.hough_votes_per_row << "\n"
-      << "  hough_rho_px: " << g.line.hough_rho_px << "\n"
-      << "  hough_theta_deg: " << g.line.hough_theta_deg << "\n"
-      << "  border_tolerance_bins: " << g.line.border_tolerance_bins << "\n"
-      << "mask:\n"
-      << "  half_width_bins: " << g.mask.half_width_bins << "\n"
-      << "  all_accepted_lines: " << (g.mask.all_accepted_lines ? "true" : "false") << "\n"
-      << "ransac:\n"
-      << "  distance_threshold_m: " << g.ransac.distance_threshold_m << "\n"
-      << "  max_iterations: " << g.ransac.max_iterations << "\n"
-      << "  max_points: " << g.ransac.max_points << "\n"
-      << "  y_filter_m: " << g.ransac.y_filter_m << "\n"
-      << "cph:\n"
-      << "  min_count: " << params.cph.min_count << "\n";
-  return out.str();
+  std::string out = header;
+  // each section, then its parameters, each value in the fewest digits that read back to it
+  for (const std::string& section : Sections()) {
+    out += section + ":\n";
+    for (const core::Param<core::PipelineParams>& p : core::PipelineParamTable())
+      if (Open(p.info) && p.info.name.starts_with(section + "."))
+        out += "  " + p.info.name.substr(section.size() + 1) + ": " +
+               core::FormatValue(p.info, p.get(params)) + "\n";
+  }
+  return out;
 }
 
 }  // namespace vwc::eval

@@ -1,11 +1,11 @@
 #include "eval/tune.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
+#include "core/parameters.h"
 #include "eval/params_json.h"
 #include "scenes/input_checks.h"
 
@@ -27,14 +27,49 @@ class Draws {
   Draws(std::uint64_t seed, int trial) : state_(Mix(seed) ^ Mix(0x7475ull + trial)) {}
   double Uniform() { return static_cast<double>(Mix(state_++) >> 11) * 0x1p-53; }
   double Between(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
-  template <typename T, std::size_t N>
-  T Pick(const std::array<T, N>& choices) {
-    return choices[std::min<std::size_t>(N - 1, static_cast<std::size_t>(Uniform() * N))];
+  double Pick(const std::vector<double>& choices) {
+    const std::size_t n = choices.size();
+    return choices[std::min<std::size_t>(n - 1, static_cast<std::size_t>(Uniform() * n))];
   }
 
  private:
   std::uint64_t state_;
 };
+
+using PipelineParam = core::Param<core::PipelineParams>;
+
+const PipelineParam& Named(const std::string& name) {
+  const PipelineParam* p = core::FindParam(core::PipelineParamTable(), name);
+  if (!p) throw std::logic_error("tune: the search names no parameter " + name);
+  return *p;
+}
+
+// One parameter's draw (core::ParamSearch); a parameter that keeps its ratio to it follows.
+void DrawParam(const PipelineParam& param, Draws& d, core::PipelineParams& p) {
+  const core::ParamSearch& s = param.info.search;
+  double v = 0;
+  if (s.kind == core::ParamSearch::Kind::kUniform) v = d.Between(s.lo, s.hi);
+  if (s.kind == core::ParamSearch::Kind::kChoice) v = d.Pick(s.choices);
+  if (s.kind == core::ParamSearch::Kind::kFactorOf) v = Named(s.of).get(p) * d.Between(s.lo, s.hi);
+  if (s.round) v = std::round(v);
+  if (!s.keeps_ratio.empty()) {
+    const PipelineParam& follower = Named(s.keeps_ratio);
+    const double ratio = follower.get(p) / param.get(p);
+    const double moved = v * ratio;
+    follower.set(p, follower.info.search.round ? std::round(moved) : moved);
+  }
+  param.set(p, v);
+}
+
+// Several parameters scaled by one factor, each clamped to its own span.
+void DrawJoint(const core::JointSearch& joint, Draws& d, core::PipelineParams& p) {
+  const double scale = d.Between(joint.factor_lo, joint.factor_hi);
+  for (const core::JointSearch::Member& m : joint.members) {
+    const PipelineParam& param = Named(m.name);
+    const double v = std::clamp(param.get(p) * scale, m.lo, m.hi);
+    param.set(p, joint.round ? std::round(v) : v);
+  }
+}
 
 // Where the combined method stands in a report's methods.
 std::size_t CombinedIndex(const Report& report) {
@@ -118,51 +153,31 @@ bool TuneOptions::IsValid(std::string* error) const {
   return base.IsValid(error);
 }
 
+std::vector<SearchDimension> SearchSpace() {
+  std::vector<SearchDimension> space;
+  for (const core::Param<core::PipelineParams>& p : core::PipelineParamTable())
+    if (p.info.search.kind != core::ParamSearch::Kind::kNone) space.push_back({&p, nullptr});
+  for (const core::JointSearch& j : core::PipelineJointSearches()) space.push_back({nullptr, &j});
+  return space;
+}
+
 core::PipelineParams TrialParams(const core::PipelineParams& base, std::uint64_t search_seed,
                                  int trial) {
   if (trial == 0) return base;
   Draws d(search_seed, trial);
-  // which parameters this trial redraws: each with probability 2 / 15 (two on average, at least
+  // which dimensions this trial redraws: each with probability 2 / n (two on average, at least
   // one), the others keep the base's values, so that the trials explore around the base set
-  // instead of far from it in all fifteen dimensions at once
-  constexpr int kParameters = 15;
-  std::array<bool, kParameters> redraw{};
-  for (bool& r : redraw) r = d.Uniform() < 2.0 / kParameters;
-  redraw[static_cast<std::size_t>(d.Uniform() * kParameters)] = true;
+  // instead of far from it in all n dimensions at once
+  const std::vector<SearchDimension> space = SearchSpace();
+  const double n = static_cast<double>(space.size());
+  std::vector<bool> redraw(space.size());
+  for (std::size_t i = 0; i < redraw.size(); ++i) redraw[i] = d.Uniform() < 2.0 / n;
+  redraw[static_cast<std::size_t>(d.Uniform() * n)] = true;
   core::PipelineParams p = base;
-  core::LineSearchParams& line = p.ground.line;
-  core::RansacParams& ransac = p.ground.ransac;
-  int k = 0;
-  // the 8-bit image and Canny's thresholds on it (the high one 2-4 times the low, Canny 1986)
-  if (redraw[k++])
-    line.scaling = d.Pick(std::array{core::CountScaling::kRaw, core::CountScaling::kLog});
-  if (redraw[k++]) {
-    const double ratio = line.canny_high / line.canny_low;
-    line.canny_low = std::round(d.Between(5, 60));
-    line.canny_high = std::round(line.canny_low * ratio);
-  }
-  if (redraw[k++]) line.canny_high = std::round(line.canny_low * d.Between(2, 4));
-  // Hough: votes as a fraction of the rows, the accumulator's resolution, the border slack
-  if (redraw[k++]) line.hough_votes_per_row = d.Between(0.05, 0.25);
-  if (redraw[k++]) line.hough_rho_px = d.Pick(std::array{0.5, 1.0, 2.0});
-  if (redraw[k++]) line.hough_theta_deg = d.Pick(std::array{0.1, 0.25, 0.5});
-  if (redraw[k++]) line.border_tolerance_bins = std::round(d.Between(2, 12));
-  // the mask
-  if (redraw[k++]) p.ground.mask.half_width_bins = d.Pick(std::array{1, 2, 3, 4});
-  if (redraw[k++]) p.ground.mask.all_accepted_lines = d.Pick(std::array{true, false});
-  // RANSAC
-  if (redraw[k++]) ransac.distance_threshold_m = d.Between(0.01, 0.06);
-  if (redraw[k++]) ransac.max_iterations = d.Pick(std::array{100, 200, 400});
-  if (redraw[k++]) ransac.max_points = d.Pick(std::array{1500, 3000, 6000});
-  if (redraw[k++]) ransac.y_filter_m = d.Between(-0.8, -0.3);
-  // the CPH's outlier filter
-  if (redraw[k++]) p.cph.min_count = d.Pick(std::array{1, 2, 3, 4, 5, 6});
-  // (the fifteenth: both Canny thresholds at once, their ratio kept)
-  if (redraw[k++]) {
-    const double scale = d.Between(0.5, 2.5);
-    line.canny_low = std::round(std::clamp(line.canny_low * scale, 5.0, 60.0));
-    line.canny_high = std::round(std::clamp(line.canny_high * scale, 10.0, 240.0));
-  }
+  // the chosen dimensions, in the space's order
+  for (std::size_t i = 0; i < space.size(); ++i)
+    if (redraw[i])
+      space[i].param ? DrawParam(*space[i].param, d, p) : DrawJoint(*space[i].joint, d, p);
   return p;
 }
 

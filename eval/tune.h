@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/parameters.h"
 #include "eval/json_file.h"
 #include "eval/runner.h"
 
@@ -32,6 +33,15 @@ struct TuneOptions {
   double max_false_fraction = 0.05;  // a scene's false-vibration frames over its frames (issue 11)
   bool IsValid(std::string* error) const;
 };
+
+// One dimension of the search space: a parameter's draw (core::ParamSearch) or a joint draw.
+struct SearchDimension {
+  const core::Param<core::PipelineParams>* param = nullptr;
+  const core::JointSearch* joint = nullptr;
+};
+// The search space, from the parameter registry (core/parameters.h): every parameter with a
+// draw, in the registry's order, then the joint draws.
+std::vector<SearchDimension> SearchSpace();
 
 // Trial t's parameter set: the base for t = 0, else a draw from the search space.
 core::PipelineParams TrialParams(const core::PipelineParams& base, std::uint64_t search_seed,

@@ -46,6 +46,7 @@ int RunCli(int argc, char** argv) {
       AddBenchCommand(app),     AddEvalCommand(app),   AddReportCommand(app),
       AddCalibrateCommand(app), AddAudioCommand(app),  AddValidateCommand(app),
       AddTuneCommand(app),      AddSimCommand(app),    AddSoakCommand(app),
+      AddParamsCommand(app),
   };
   try {
     app.parse(argc, argv);

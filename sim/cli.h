@@ -33,6 +33,7 @@ Command AddValidateCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
 Command AddSimCommand(CLI::App& app);
 Command AddSoakCommand(CLI::App& app);
+Command AddParamsCommand(CLI::App& app);
 
 // Checks of option values before CLI11 converts them (scenes/input_checks.h), with short
 // messages: a seed is a whole number >= 0 ("-1" is refused, not wrapped to 2^64 - 1), a count a

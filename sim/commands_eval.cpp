@@ -60,9 +60,10 @@ struct EvalCliOptions {
   bool ablate_sensor = false;
   std::string timing = "phab2pro";
   bool thesis = false;
-  std::string params_file;    // --params: the open pipeline parameters (eval/params_file.h)
-  bool real = false;          // --real given
-  std::string real_manifest;  // its value; empty: eval/real/recordings.json
+  std::string params_file;            // --params: the open pipeline parameters (eval/params_file.h)
+  std::vector<std::string> settings;  // --set NAME=VALUE: open parameters, after --params
+  bool real = false;                  // --real given
+  std::string real_manifest;          // its value; empty: eval/real/recordings.json
 };
 
 // A baseline file, read and checked before any work (a bad one must not cost a whole run).
@@ -110,6 +111,7 @@ eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
   e.noise = o.noise == "on";
   e.sensor = o.sensor;
   if (!o.params_file.empty()) e.pipeline = eval::LoadPipelineParams(o.params_file, e.pipeline);
+  e.pipeline = eval::ApplyParamSettings(o.settings, e.pipeline);
   if (o.window == "geometric") e.pipeline.ground.line.mode = core::WindowMode::kGeometric;
   e.timing = TimingOption(o.timing);
   std::string why;
@@ -165,8 +167,8 @@ void PrintSummary(const eval::Report& r, const fs::path& dir) {
                 static_cast<long long>(t.frames_dropped));
   }
   // the truth audit (issue 24): why the missed and false warnings happened
-  std::printf("%-16s %9s %9s %9s %9s %9s\n", "warning causes", "m_unseen", "m_bound",
-              "m_farther", "f_phantom", "f_nearer");
+  std::printf("%-16s %9s %9s %9s %9s %9s\n", "warning causes", "m_unseen", "m_bound", "m_farther",
+              "f_phantom", "f_nearer");
   for (std::size_t m = 0; m < r.methods.size(); ++m) {
     const eval::WarningCauses& w = pooled[m].warning_causes;
     std::printf("%-16s %9lld %9lld %9lld %9lld %9lld\n",
@@ -317,8 +319,8 @@ int RunEval(const EvalCliOptions& o) {
   // the speed ratios, for a baseline to write or one that has them (same scene and frames)
   std::optional<eval::SpeedRatios> speed;
   if (new_baseline || (baseline && baseline->speed))
-    speed = MeasureSpeed(baseline && baseline->speed ? baseline->speed->options
-                                                     : eval::SpeedOptions{});
+    speed =
+        MeasureSpeed(baseline && baseline->speed ? baseline->speed->options : eval::SpeedOptions{});
   // the baseline's bytes first, then the report and the baseline put in place
   if (new_baseline) {
     eval::Baseline written = eval::BaselineOf(out.report);
@@ -489,6 +491,8 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("--write-baseline", o->write_baseline, "Write this run's figures as a baseline");
   cmd->add_option("--params", o->params_file,
                   "The pipeline's open parameters from a file (what `vwc tune` writes)");
+  cmd->add_option("--set", o->settings,
+                  "NAME=VALUE: an open parameter (vwc params), after --params; repeatable");
   cmd->add_option("--window", o->window, "Hough window: thesis (Eq. 3.1, default) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--noise", o->noise, "Sensor noise on or off")

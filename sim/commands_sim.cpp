@@ -51,12 +51,7 @@ std::pair<int, int> ParseSize(const std::string& text) {
 // methods and timing profiles, and the scenes `open` can read.
 window::ScriptRules ScriptRulesOfDevice() {
   window::ScriptRules rules;
-  std::vector<window::ParamValue> table = window::ParamTable(core::PipelineParams{}, {});
-  for (const window::ParamValue& p :
-       window::SensorParamTable(renderer::SensorProfile{}, renderer::SensorProfile{}))
-    table.push_back(p);
-  for (const window::ParamValue& p : table)
-    rules.fields.push_back({p.name, p.min, p.max, p.integer});
+  rules.field = window::FindWindowParam;
   rules.methods = {"combined", "vdisparity", "ransac", "adaptive"};
   rules.timings = core::TimingProfileNames();
   rules.scene_problem = [](const std::string& scene) -> std::string {

@@ -10,12 +10,14 @@
 #include <limits>
 #include <type_traits>
 
+#include "core/parameters.h"
 #include "core/runtime.h"
 #include "core/virtual_clock_runtime.h"
 #include "core/warnings.h"
 #include "eval/metrics.h"
 #include "eval/runner.h"
 #include "eval/true_polar_histogram.h"
+#include "renderer/sensor_parameters.h"
 #include "renderer/sensor_profile.h"
 #include "renderer/simulator.h"
 #include "scenes/input_limits.h"
@@ -44,211 +46,60 @@ constexpr double kFramesMarginM = 1.0;             // a frames folder's map: its
 constexpr const char* kNoWalkInFrames =
     "walk and record are off: a frames folder has no scene to walk through";
 
-// --- the parameter table --------------------------------------------------------------------
+// --- the parameter table: the registry's window fields (core/parameters.h) ---------------------
 
-template <typename T>
-double AsDouble(T v) {
-  if constexpr (std::is_enum_v<T>)
-    return static_cast<double>(static_cast<int>(v));
-  else
-    return static_cast<double>(v);
+// The names before issue 25 (the window's and scripts' "ground.line.canny_low") still work.
+constexpr std::string_view kLegacyPrefix = "ground.";
+
+// A registry parameter as the Controls panel lists it, with its values in `value` and `defaults`.
+template <typename Root>
+ParamValue ValueOf(const core::Param<Root>& p, const Root& value, const Root& defaults) {
+  const core::ParamInfo& i = p.info;
+  const std::string unit = i.unit.empty() ? "" : i.unit + ", ";
+  return {i.name,
+          p.get(value),
+          p.get(defaults),
+          i.min,
+          i.max,
+          i.type != core::ParamType::kReal,
+          unit + i.comment + " (" + i.source + ")"};
 }
 
-template <typename T>
-void Assign(T& field, double v) {
-  if constexpr (std::is_enum_v<T>)
-    field = static_cast<T>(static_cast<int>(std::lround(v)));
-  else if constexpr (std::is_same_v<T, bool>)
-    field = v >= 0.5;
-  else if constexpr (std::is_integral_v<T>)
-    field = static_cast<T>(std::llround(v));
-  else
-    field = static_cast<T>(v);
+template <typename Root>
+std::vector<ParamValue> TableOf(const std::vector<core::Param<Root>>& table, const Root& value,
+                                const Root& defaults) {
+  std::vector<ParamValue> rows;
+  for (const core::Param<Root>& p : table)
+    if (p.info.window) rows.push_back(ValueOf(p, value, defaults));
+  return rows;
 }
 
-// One editable field of a parameter struct T: its name, range, kind, comment and accessors.
-template <typename T>
-struct FieldOf {
-  const char* name;
-  double min, max;
-  bool integer;
-  const char* comment;
-  double (*get)(const T&);
-  void (*set)(T&, double);
-};
-using Field = FieldOf<core::PipelineParams>;
-using SensorField = FieldOf<renderer::SensorProfile>;
-
-// The table of `fields` for `value` beside `defaults`.
-template <typename T>
-std::vector<ParamValue> TableOf(const std::vector<FieldOf<T>>& fields, const T& value,
-                                const T& defaults) {
-  std::vector<ParamValue> table;
-  for (const FieldOf<T>& f : fields)
-    table.push_back({f.name, f.get(value), f.get(defaults), f.min, f.max, f.integer, f.comment});
-  return table;
+// The window field `name` of a table (its legacy name too), or null.
+template <typename Root>
+const core::Param<Root>* WindowField(const std::vector<core::Param<Root>>& table,
+                                     std::string_view name) {
+  if (name.starts_with(kLegacyPrefix)) name.remove_prefix(kLegacyPrefix.size());
+  const core::Param<Root>* p = core::FindParam(table, name);
+  return p && p->info.window ? p : nullptr;
 }
 
-// Sets the field `name` of `value`, clamped to its range; false for an unknown name.
-template <typename T>
-bool SetFieldOf(const std::vector<FieldOf<T>>& fields, T& value, const std::string& name,
-                double v) {
-  for (const FieldOf<T>& f : fields)
-    if (name == f.name) {
-      f.set(value, std::clamp(v, f.min, f.max));
-      return true;
-    }
-  return false;
+// Sets the window field `name` after core::ValueProblem: nullopt for an unknown name, else the
+// refusal ("" when set).
+template <typename Root>
+std::optional<std::string> SetWindowField(const std::vector<core::Param<Root>>& table, Root& root,
+                                          const std::string& name, double value) {
+  const core::Param<Root>* p = WindowField(table, name);
+  if (!p) return std::nullopt;
+  return core::SetParam(table, root, p->info.name, value);
 }
-
-// One entry per field: its path in core::PipelineParams, its range, its comment.
-#define VWC_FIELD(path, lo, hi, comment)                                                        \
-  Field {                                                                                       \
-#path, lo, hi, !std::is_floating_point_v < decltype(core::PipelineParams{}.path)>, comment, \
-        [](const core::PipelineParams&                                                          \
-               p) { return AsDouble(p.path); }, [](core::PipelineParams & p,                    \
-                                                   double v) { Assign(p.path, v); }             \
-  }
-
-// Every field of the pipeline's parameters but the method and window mode (their own controls)
-// and the CPH's bin counts (the polar plot is drawn for 72 x 256, §3.3.1).
-// Each range lies within the one the params file reader allows (eval/params_file.cpp), so that
-// a value set here (a script's `set` is checked against these) is one a params file may hold.
-const std::vector<Field>& Fields() {
-  static const std::vector<Field> fields = {
-      VWC_FIELD(ground.vdisparity.focal_baseline_m, 0.05, 1, "m, f*B of Eq. 4.4 (§4.4.1)"),
-      VWC_FIELD(ground.vdisparity.min_depth_m, 0, 1, "m, closer readings skipped (§4.4.1)"),
-      VWC_FIELD(ground.line.scaling, 0, 1, "0 raw, 1 log counts for Canny (PIPELINE.md step 3)"),
-      VWC_FIELD(ground.line.k, 0, 1, "Eq. 3.1 slope (§3.1)"),
-      VWC_FIELD(ground.line.d_deg, 90, 180, "deg, Eq. 3.1 offset (§3.1)"),
-      VWC_FIELD(ground.line.window_deg, 0, 10, "deg, accepted deviation from Eq. 3.1 (§3.1)"),
-      VWC_FIELD(ground.line.min_height_m, 0.3, 2.5, "m, floor at least this below (§3.1)"),
-      VWC_FIELD(ground.line.max_height_m, 0.3, 2.5, "m, floor at most this below (§3.1)"),
-      VWC_FIELD(ground.line.border_tolerance_bins, 0, 30, "bins, slack on border crossings"),
-      VWC_FIELD(ground.line.geometric_margin_deg, 0, 5, "deg, slack on the geometric window"),
-      VWC_FIELD(ground.line.canny_low, 0, 255, "Canny low threshold (vwc tune)"),
-      VWC_FIELD(ground.line.canny_high, 0, 255, "Canny high threshold (vwc tune)"),
-      VWC_FIELD(ground.line.hough_votes_per_row, 0.01, 1, "Hough votes per image row (vwc tune)"),
-      VWC_FIELD(ground.line.hough_rho_px, 0.25, 4, "px, Hough rho resolution"),
-      VWC_FIELD(ground.line.hough_theta_deg, 0.05, 2, "deg, Hough theta resolution"),
-      VWC_FIELD(ground.mask.half_width_bins, 0, 20, "bins, mask half width (Listing 4.3)"),
-      VWC_FIELD(ground.mask.all_accepted_lines, 0, 1, "mask every accepted line (step 5)"),
-      VWC_FIELD(ground.ransac.distance_threshold_m, 0.005, 0.2, "m, RANSAC inlier distance"),
-      VWC_FIELD(ground.ransac.max_iterations, 1, 2000, "RANSAC iterations"),
-      VWC_FIELD(ground.ransac.max_points, 100, 40000, "RANSAC stride sample"),
-      VWC_FIELD(ground.ransac.min_inlier_fraction, 0, 1, "plane's share of its input (§3.2.2)"),
-      VWC_FIELD(ground.ransac.min_height_m, 0.3, 2.5, "m, plane at least this below (§3.1)"),
-      VWC_FIELD(ground.ransac.max_height_m, 0.3, 2.5, "m, plane at most this below (§3.1)"),
-      VWC_FIELD(ground.ransac.height_tolerance_m, 0, 0.05, "m, rounding at the height bounds"),
-      VWC_FIELD(ground.ransac.y_filter_m, -2, 0, "m, candidates above dropped (§4.3.3)"),
-      VWC_FIELD(ground.classify.floor_band_m, 0.005, 0.3, "m, floor band (§3.2.2)"),
-      VWC_FIELD(ground.adaptive.min_height_m, 0.1, 2.5, "m, adaptive: lowest floor"),
-      VWC_FIELD(ground.adaptive.max_height_m, 0.3, 3, "m, adaptive: highest floor"),
-      VWC_FIELD(ground.adaptive.bin_m, 0.005, 0.1, "m, adaptive: height histogram bin"),
-      VWC_FIELD(ground.adaptive.max_points, 100, 40000, "adaptive: stride sample"),
-      VWC_FIELD(ground.adaptive.large_fraction, 0, 0.5, "adaptive: a large plane's share"),
-      VWC_FIELD(ground.adaptive.peak_window_m, 0.005, 0.2, "m, adaptive: a plane's support"),
-      VWC_FIELD(ground.adaptive.fit_band_m, 0.01, 0.5, "m, adaptive: constrained fit band"),
-      VWC_FIELD(ground.adaptive.max_normal_deg, 0, 45, "deg, adaptive: normal from gravity"),
-      VWC_FIELD(ground.adaptive.height_gate_m, 0, 0.5, "m, adaptive: line-search plane gate"),
-      VWC_FIELD(ground.adaptive.window_height_ratio, 1, 2, "adaptive: line window heights"),
-      VWC_FIELD(ground.adaptive.track_gate_m, 0, 0.5, "m, adaptive: tracked plane gate"),
-      VWC_FIELD(ground.adaptive.min_track_fraction, 0, 0.5, "adaptive: tracked plane support"),
-      VWC_FIELD(ground.adaptive.min_spread_m, 0, 1, "m, adaptive: a level plane's spread"),
-      VWC_FIELD(ground.adaptive.min_tracked_spread_m, 0, 1, "m, adaptive: the tracked spread"),
-      VWC_FIELD(ground.adaptive.max_candidates, 1, 10, "adaptive: level planes per frame"),
-      VWC_FIELD(ground.adaptive.min_fit_points, 3, 1000, "adaptive: points for a fit"),
-      VWC_FIELD(ground.adaptive.max_coast_frames, 0, 50, "frames, adaptive: coasting"),
-      VWC_FIELD(cph.focal_baseline_m, 0.05, 1, "m, f*B of Eq. 3.3"),
-      VWC_FIELD(cph.min_count, 1, 50, "CPH outlier filter (§3.3.1)"),
-  };
-  return fields;
-}
-
-#undef VWC_FIELD
-
-#define VWC_SENSOR_FIELD(path, lo, hi, comment)                                                   \
-  SensorField {                                                                                   \
-    "sensor." #path, lo, hi, !std::is_floating_point_v<decltype(renderer::SensorProfile{}.path)>, \
-        comment, [](const renderer::SensorProfile& p) { return AsDouble(p.path); },               \
-        [](renderer::SensorProfile& p, double v) { Assign(p.path, v); }                           \
-  }
-
-// Every field of the sensor profile but its name (renderer/sensor_profile.h): the camera, its
-// range and Eq. 3.1 line, the ToF noise, the motion over the exposure and the pose errors.
-// Each range lies within the profile reader's (renderer/sensor_profile.cpp); the principal point
-// is checked against the image size when it is set (SensorProblem).
-const std::vector<SensorField>& SensorFields() {
-  static const std::vector<SensorField> fields = {
-      VWC_SENSOR_FIELD(intrinsics.width_px, 1, scenes::kMaxImageSidePx,
-                       "px, native image width (§4.4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.height_px, 1, scenes::kMaxImageSidePx,
-                       "px, native image height (§4.4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.fx_px, 1, 4000, "px, focal length x (Eq. 4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.fy_px, 1, 4000, "px, focal length y (Eq. 4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.cx_px, 0, scenes::kMaxImageSidePx,
-                       "px, principal point x (Eq. 4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.cy_px, 0, scenes::kMaxImageSidePx,
-                       "px, principal point y (Eq. 4.1)"),
-      VWC_SENSOR_FIELD(intrinsics.k1, -10, 10, "radial distortion (Eq. 4.3)"),
-      VWC_SENSOR_FIELD(intrinsics.k2, -10, 10, "radial distortion (Eq. 4.3)"),
-      VWC_SENSOR_FIELD(intrinsics.k3, -10, 10, "radial distortion (Eq. 4.3)"),
-      VWC_SENSOR_FIELD(intrinsics.p1, -1, 1, "tangential distortion (Brown)"),
-      VWC_SENSOR_FIELD(intrinsics.p2, -1, 1, "tangential distortion (Brown)"),
-      VWC_SENSOR_FIELD(min_range_m, 0, 1, "m, saturation below (§4.4.1)"),
-      VWC_SENSOR_FIELD(max_range_m, 0.5, 10, "m, no return beyond"),
-      VWC_SENSOR_FIELD(hough_k, -1, 1, "Eq. 3.1 slope of this camera (§3.1)"),
-      VWC_SENSOR_FIELD(hough_d_deg, 0, 180, "deg, Eq. 3.1 offset of this camera (§3.1)"),
-      VWC_SENSOR_FIELD(noise.axial_noise, 0, 1, "shot noise along the ray"),
-      VWC_SENSOR_FIELD(noise.read_noise, 0, 1, "read and background noise"),
-      VWC_SENSOR_FIELD(noise.dropout, 0, 1, "no return at low signal"),
-      VWC_SENSOR_FIELD(noise.flying_pixels, 0, 1, "mixed depths at edges"),
-      VWC_SENSOR_FIELD(noise.mixed_pixels, 0, 1, "flying pixels as phasor sums"),
-      VWC_SENSOR_FIELD(noise.multipath, 0, 1, "second-bounce light"),
-      VWC_SENSOR_FIELD(noise.saturation, 0, 1, "no return where saturated"),
-      VWC_SENSOR_FIELD(noise.phase_wrapping, 0, 1, "ranges wrap at the unambiguous range"),
-      VWC_SENSOR_FIELD(noise.ambient_light, 0, 1, "ambient shot noise and saturation"),
-      VWC_SENSOR_FIELD(noise.range_limits, 0, 1, "min and max range"),
-      VWC_SENSOR_FIELD(noise.specular_holes, 0, 1, "no return from glass and mirrors"),
-      VWC_SENSOR_FIELD(noise.sigma_floor_m, 0, 0.01, "m, axial sigma at any signal"),
-      VWC_SENSOR_FIELD(noise.sigma_ref_m, 0, 0.02, "m, shot-noise sigma at the reference"),
-      VWC_SENSOR_FIELD(noise.sigma_ref_amplitude, 0.01, 2, "reference amplitude"),
-      VWC_SENSOR_FIELD(noise.read_noise_amplitude, 0, 0.5, "read noise as an amplitude"),
-      VWC_SENSOR_FIELD(noise.ambient_klux, 0, 120, "klux, ambient light"),
-      VWC_SENSOR_FIELD(noise.ambient_amplitude_per_klux, 0, 5, "ambient amplitude per klux"),
-      VWC_SENSOR_FIELD(noise.saturation_amplitude, 1, 200, "amplitude that saturates"),
-      VWC_SENSOR_FIELD(noise.modulation_frequency_hz, 1e6, 3e8, "Hz, modulation frequency"),
-      VWC_SENSOR_FIELD(noise.unambiguous_range_m, 1, 20, "m, where ranges wrap"),
-      VWC_SENSOR_FIELD(noise.dropout_amplitude, 0.001, 1, "amplitude at which half return"),
-      VWC_SENSOR_FIELD(noise.dropout_softness, 0.01, 5, "width of the dropout logistic"),
-      VWC_SENSOR_FIELD(noise.flying_threshold_m, 0.01, 1, "m, depth jump of an edge"),
-      VWC_SENSOR_FIELD(noise.flying_probability, 0, 1, "chance of a mixed edge pixel"),
-      VWC_SENSOR_FIELD(noise.confidence_amplitude, 0.001, 1, "confidence scale"),
-      VWC_SENSOR_FIELD(noise.illumination_falloff, 0, 8, "cos^n falloff to the edges"),
-      VWC_SENSOR_FIELD(noise.multipath_block_px, 4, 32, "px, multipath block size"),
-      VWC_SENSOR_FIELD(motion.enabled, 0, 1, "the phone moves over the exposure"),
-      VWC_SENSOR_FIELD(motion.exposure_s, 0, 0.2, "s, first to last raw phase image"),
-      VWC_SENSOR_FIELD(pose.enabled, 0, 1, "pose and gravity errors as Tango delivers them"),
-      VWC_SENSOR_FIELD(pose.gravity_noise_deg, 0, 45, "deg, white tilt noise per frame"),
-      VWC_SENSOR_FIELD(pose.gravity_bias_deg, 0, 45, "deg, Gauss-Markov tilt bias sigma"),
-      VWC_SENSOR_FIELD(pose.gravity_bias_time_s, 0.01, 1e6, "s, tilt bias correlation time"),
-      VWC_SENSOR_FIELD(pose.heading_noise_deg, 0, 90, "deg, white yaw noise per frame"),
-      VWC_SENSOR_FIELD(pose.heading_bias_deg, 0, 90, "deg, Gauss-Markov yaw bias sigma"),
-      VWC_SENSOR_FIELD(pose.heading_bias_time_s, 0.01, 1e6, "s, yaw bias correlation time"),
-      VWC_SENSOR_FIELD(pose.latency_s, 0, 1, "s, the delivered pose is this old"),
-  };
-  return fields;
-}
-
-#undef VWC_SENSOR_FIELD
 
 // `base` with the fields `names` taken from `overrides`.
 renderer::SensorProfile WithFields(renderer::SensorProfile base,
                                    const renderer::SensorProfile& overrides,
                                    const std::vector<std::string>& names) {
   for (const std::string& name : names)
-    for (const SensorField& f : SensorFields())
-      if (name == f.name) f.set(base, f.get(overrides));
+    if (const auto* p = core::FindParam(renderer::SensorParamTable(), name))
+      p->set(base, p->get(overrides));
   return base;
 }
 
@@ -455,20 +306,28 @@ std::string Number(double v) {
 
 std::vector<ParamValue> ParamTable(const core::PipelineParams& params,
                                    const core::PipelineParams& defaults) {
-  return TableOf(Fields(), params, defaults);
+  return TableOf(core::PipelineParamTable(), params, defaults);
 }
 
-bool SetParamField(core::PipelineParams& params, const std::string& name, double value) {
-  return SetFieldOf(Fields(), params, name, value);
+std::optional<std::string> SetParamField(core::PipelineParams& params, const std::string& name,
+                                         double value) {
+  return SetWindowField(core::PipelineParamTable(), params, name, value);
 }
 
 std::vector<ParamValue> SensorParamTable(const renderer::SensorProfile& profile,
                                          const renderer::SensorProfile& defaults) {
-  return TableOf(SensorFields(), profile, defaults);
+  return TableOf(renderer::SensorParamTable(), profile, defaults);
 }
 
-bool SetSensorField(renderer::SensorProfile& profile, const std::string& name, double value) {
-  return SetFieldOf(SensorFields(), profile, name, value);
+std::optional<std::string> SetSensorField(renderer::SensorProfile& profile, const std::string& name,
+                                          double value) {
+  return SetWindowField(renderer::SensorParamTable(), profile, name, value);
+}
+
+const core::ParamInfo* FindWindowParam(const std::string& name) {
+  if (const auto* p = WindowField(core::PipelineParamTable(), name)) return &p->info;
+  if (const auto* p = WindowField(renderer::SensorParamTable(), name)) return &p->info;
+  return nullptr;
 }
 
 std::uint64_t FrameHash(const core::SensorFrame& frame) {
@@ -748,8 +607,8 @@ void Engine::ProcessFrame(const Controls& c) {
     }
     d.params = d.defaults;
     for (const std::string& name : c.set_fields)
-      for (const Field& f : Fields())
-        if (name == f.name) f.set(d.params, f.get(c.overrides));
+      if (const auto* p = core::FindParam(core::PipelineParamTable(), name))
+        p->set(d.params, p->get(c.overrides));
     d.method = c.method, d.window_mode = c.window_mode;
     // the live radar at real time only (the live sink maps simulated to wall time)
     // (opened again when the clock resumes at 1x, or the volume changes; tried once without a
@@ -1058,26 +917,36 @@ void Engine::SetWalkHeight(double height_m) { VWC_CONTROL(walk_height_m, height_
 
 bool Engine::SetParam(const std::string& name, double value) {
   std::lock_guard lock(mutex_);
-  auto remember = [&name](std::vector<std::string>& fields) {
-    if (std::find(fields.begin(), fields.end(), name) == fields.end()) fields.push_back(name);
+  const core::ParamInfo* info = FindWindowParam(name);
+  if (!info) return false;
+  auto remember = [info](std::vector<std::string>& fields) {
+    if (std::find(fields.begin(), fields.end(), info->name) == fields.end())
+      fields.push_back(info->name);
   };
-  if (SetParamField(controls_.overrides, name, value)) {
-    remember(controls_.set_fields);
+  // a pipeline field: checked as a params file would check it, refused with one line on screen
+  if (const auto why = SetParamField(controls_.overrides, name, value)) {
+    if (why->empty())
+      remember(controls_.set_fields);
+    else
+      controls_.message = *why;
     return true;
   }
   // a sensor field: checked as a profile file would be, and the simulator built again at the
-  // next frame; an impossible camera is refused with one line on screen
-  renderer::SensorProfile overrides = controls_.sensor_overrides;
-  if (!SetSensorField(overrides, name, value)) return false;
+  // next frame
   if (controls_.frames) {
     controls_.message = name + ": the sensor's fields change nothing in frames already taken";
+    return true;
+  }
+  renderer::SensorProfile overrides = controls_.sensor_overrides;
+  if (const std::string why = *SetSensorField(overrides, name, value); !why.empty()) {
+    controls_.message = why;
     return true;
   }
   std::vector<std::string> fields = controls_.sensor_set_fields;
   remember(fields);
   if (const std::string why = SensorProblem(WithFields(base_profile_, overrides, fields));
       !why.empty()) {
-    controls_.message = name + " " + Number(value) + " refused: " + why;
+    controls_.message = info->name + " " + Number(value) + " refused: " + why;
     return true;
   }
   controls_.sensor_overrides = overrides;

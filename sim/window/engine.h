@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/parameters.h"
 #include "core/pipeline.h"
 #include "renderer/sensor_profile.h"
 #include "scenes/scene.h"
@@ -47,16 +48,24 @@ struct EngineOptions {
 };
 
 // The pipeline's fields as Snapshot::params lists them (name, default, range, comment), with
-// their values in `params`.
+// their values in `params`: the registry's window fields (core/parameters.h).
 std::vector<ParamValue> ParamTable(const core::PipelineParams& params,
                                    const core::PipelineParams& defaults);
-// Sets the field `name` of `params`; false for an unknown name.
-bool SetParamField(core::PipelineParams& params, const std::string& name, double value);
+// Sets the field `name` of `params` as every edit of the window does: nullopt for a name the
+// window does not edit; else "" when set, or core::ValueProblem's refusal naming the field (the
+// message a params file and `--set` give). The names before issue 25 ("ground.line.canny_low")
+// are taken for the registry's ("line.canny_low").
+std::optional<std::string> SetParamField(core::PipelineParams& params, const std::string& name,
+                                         double value);
 
 // The sensor profile's fields the same way (names "sensor.noise.dropout_amplitude", ...).
 std::vector<ParamValue> SensorParamTable(const renderer::SensorProfile& profile,
                                          const renderer::SensorProfile& defaults);
-bool SetSensorField(renderer::SensorProfile& profile, const std::string& name, double value);
+std::optional<std::string> SetSensorField(renderer::SensorProfile& profile, const std::string& name,
+                                          double value);
+
+// The registry's description of the window field `name` (pipeline or sensor), or null.
+const core::ParamInfo* FindWindowParam(const std::string& name);
 
 // FNV-1a over what a frame delivers (its points, pose, gravity and camera): the same frame, the
 // same number; for the tests to compare the window's frames with the simulator's.

@@ -69,13 +69,12 @@ class LineCheck {
 };
 
 void CheckSet(const ScriptEvent& e, const ScriptRules& rules, const LineCheck& check) {
-  const auto field = std::find_if(rules.fields.begin(), rules.fields.end(),
-                                  [&e](const ScriptField& f) { return f.name == e.args[0]; });
-  if (field == rules.fields.end())
-    check.Fail(e.args[0], "unknown field (the Controls panel lists every field)");
-  const double v = check.Number(e.args[1], field->name, field->min, field->max);
-  if (field->integer && v != std::floor(v))
-    check.Fail(field->name, "expected a whole number, got " + Printable(e.args[1], 24));
+  const core::ParamInfo* field = rules.field ? rules.field(e.args[0]) : nullptr;
+  if (!field) check.Fail(e.args[0], "unknown field (the Controls panel lists every field)");
+  // the number, then the registry's check: the message a params file and --set give
+  const double v = check.Number(e.args[1], e.args[0], -1e300, 1e300);
+  if (const std::string why = core::ValueProblem(*field, v); !why.empty())
+    check.Fail(e.args[0], why);
 }
 
 void CheckSpeed(const std::string& text, const LineCheck& check) {

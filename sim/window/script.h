@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "core/parameters.h"
+
 namespace vwc::sim::window {
 
 struct ScriptEvent {
@@ -21,16 +23,11 @@ struct ScriptEvent {
   int line = 0;  // 1-based, for messages
 };
 
-// A field `set` may name, with the range its value must lie in.
-struct ScriptField {
-  std::string name;  // "ground.ransac.distance_threshold_m", "sensor.intrinsics.fx_px"
-  double min = 0, max = 1;
-  bool integer = false;  // ints, bools (0/1) and enums: whole numbers only
-};
-
 // What a script's words are checked against: the device's fields and names, and the scenes.
 struct ScriptRules {
-  std::vector<ScriptField> fields;
+  // the field `set` names ("ransac.distance_threshold_m", "sensor.intrinsics.fx_px"), its value
+  // checked with core::ValueProblem; null for a name the window does not edit
+  std::function<const core::ParamInfo*(const std::string&)> field;
   std::vector<std::string> methods;  // `method`
   std::vector<std::string> timings;  // `timing`
   // why `open SCENE` cannot open that scene, or "" (unset: any scene is accepted)

@@ -104,13 +104,13 @@ TEST_F(HostileMessage, SimScriptFieldsAndNumbersAreCheckedBeforeTheRun) {
                 Line1() + "ground.classify.floor_band_m: 'nan' is not a number", Shot());
   ExpectRefused(SimScript("0 set ground.classify.floor_band_m inf\n"),
                 Line1() + "ground.classify.floor_band_m: 'inf' is not a number", Shot());
-  // the field's range in the engine's table (sim/window/engine.cpp: fx_px 1 to 4000)
+  // the field's range in the registry (renderer/sensor_parameters.cpp: fx_px 1 to 100000)
   ExpectRefused(SimScript("0 set sensor.intrinsics.fx_px 0\n"),
-                Line1() + "sensor.intrinsics.fx_px: must be between 1 and 4000, got 0", Shot());
-  // a value the params file reader refuses (y_filter_m at most 0, eval/params_file.cpp) is refused
-  // here too: the engine's range is -2 to 0
+                Line1() + "sensor.intrinsics.fx_px: must be between 1 and 100000, got 0", Shot());
+  // a value the params file reader refuses (y_filter_m -3 to 0, core/parameters.cpp) is refused
+  // here with its words; the name as the script gives it (the old "ground." one too)
   ExpectRefused(SimScript("0 set ground.ransac.y_filter_m 0.5\n"),
-                Line1() + "ground.ransac.y_filter_m: must be between -2 and 0, got 0.5", Shot());
+                Line1() + "ground.ransac.y_filter_m: must be between -3 and 0, got 0.5", Shot());
   // an integer field (RANSAC iterations) takes whole numbers only
   ExpectRefused(SimScript("0 set ground.ransac.max_iterations 2.5\n"),
                 Line1() + "ground.ransac.max_iterations: expected a whole number, got 2.5", Shot());

@@ -351,24 +351,24 @@ TEST(SimParams, EveryFieldSetsAndReadsBack) {
   core::PipelineParams p;
   for (const window::ParamValue& f : window::ParamTable(p, p)) {
     const double v = f.integer ? std::round((f.min + f.max) / 2) : (f.min + f.max) / 2;
-    ASSERT_TRUE(window::SetParamField(p, f.name, v)) << f.name;
+    ASSERT_EQ(window::SetParamField(p, f.name, v), "") << f.name;
     for (const window::ParamValue& g : window::ParamTable(p, core::PipelineParams{}))
       if (g.name == f.name) {
         EXPECT_NEAR(g.value, v, 1e-6 * std::max(1.0, std::abs(v))) << f.name;
       }
   }
-  EXPECT_FALSE(window::SetParamField(p, "ground.no_such_field", 1));
+  EXPECT_EQ(window::SetParamField(p, "ground.no_such_field", 1), std::nullopt);
   // and the sensor profile's
   renderer::SensorProfile sensor;
   for (const window::ParamValue& f : window::SensorParamTable(sensor, sensor)) {
     const double v = f.integer ? std::round((f.min + f.max) / 2) : (f.min + f.max) / 2;
-    ASSERT_TRUE(window::SetSensorField(sensor, f.name, v)) << f.name;
+    ASSERT_EQ(window::SetSensorField(sensor, f.name, v), "") << f.name;
     for (const window::ParamValue& g : window::SensorParamTable(sensor, sensor))
       if (g.name == f.name) {
         EXPECT_NEAR(g.value, v, 1e-6 * std::max(1.0, std::abs(v))) << f.name;
       }
   }
-  EXPECT_FALSE(window::SetSensorField(sensor, "sensor.no_such_field", 1));
+  EXPECT_EQ(window::SetSensorField(sensor, "sensor.no_such_field", 1), std::nullopt);
 }
 
 TEST(SimWindow, ScriptedSensorRangeChangesTheFrames) {
@@ -459,7 +459,7 @@ TEST(SimWindow, EditedParametersAreKeptBetweenRunsAndADamagedFileFallsBack) {
   const fs::path dir = TempDir("sim_kept");
   setenv("XDG_CONFIG_HOME", dir.c_str(), 1);  // the kept values beside the layout, here
   const fs::path file = dir / "vwc" / "sim_params.ini";
-  const std::string band = "ground.classify.floor_band_m";
+  const std::string band = "classify.floor_band_m";
   const std::string args = "empty_room --seconds 0.4 --keep-params";
   // set, exit, reopen: the value kept (2 cm instead of the 7 cm floor band of §3.2.2)
   Sim(dir, args, "0 set " + band + " 0.02\n");
@@ -570,7 +570,7 @@ TEST(Engine, PacedRunTakesTheUiThreadsControlsAndPlaysTheLiveRadar) {
   ASSERT_GE(first.frames, 3);  // 0.6 s of scene at 5 FPS (§3.1)
   EXPECT_EQ(first.audio, "audio: HRTF radar on the default output (44100 Hz, HRTF default-44100)");
   // a parameter set here reaches the device thread at its next frame
-  const std::string band = "ground.classify.floor_band_m";
+  const std::string band = "classify.floor_band_m";
   ASSERT_TRUE(engine.SetParam(band, 0.05));
   engine.SetAudio(false, 0.5);  // the volume changed: the live sink opened again
   const std::int64_t set_at = engine.Latest()->status.frames;
