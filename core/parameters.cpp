@@ -117,9 +117,9 @@ ParamSearch Uniform(double lo, double hi, bool round = false) {
 }
 ParamSearch Choice(std::vector<double> choices) { return {Kind::kChoice, 0, 0, choices}; }
 
-// ground.vdisparity and ground.line: PIPELINE.md steps 2-3. The open ones first, in the order
-// of tune's search (eval/tune.h) and of a params file.
-void AddLine(std::vector<Param<PP>>& t) {
+// ground.vdisparity: PIPELINE.md step 2, the thesis's constants. The open parameters come in
+// the order of tune's search (eval/tune.h) and of a params file.
+void AddVDisparity(std::vector<Param<PP>>& t) {
   t.push_back(VWC_PARAM(PP, ground.vdisparity.focal_baseline_m, "vdisparity.focal_baseline_m",
                         {.unit = "m",
                          .min = 0.05,
@@ -139,6 +139,10 @@ void AddLine(std::vector<Param<PP>>& t) {
                          .source = "§4.4.1",
                          .comment = "disparity bins of the v-disparity image",
                          .window = false}));
+}
+
+// ground.line, its open parameters: the 8-bit image, Canny, Hough (PIPELINE.md step 3).
+void AddLineOpen(std::vector<Param<PP>>& t) {
   t.push_back(VWC_PARAM(PP, ground.line.scaling, "line.scaling",
                         {.source = "PIPELINE.md step 3 (open); vwc tune: log finds sparse floors",
                          .comment = "counts to the 8-bit image Canny sees",
@@ -192,6 +196,10 @@ void AddLine(std::vector<Param<PP>>& t) {
                          .comment = "slack on the border crossings of the thesis window",
                          .file = true,
                          .search = Uniform(2, 12, true)}));
+}
+
+// ground.line, the thesis's window (§3.1).
+void AddLineWindow(std::vector<Param<PP>>& t) {
   t.push_back(VWC_PARAM(PP, ground.line.mode, "line.mode",
                         {.source = "§3.1 (thesis); geometric: ours",
                          .comment = "the line window: Eq. 3.1 or from intrinsics and heights",
@@ -235,7 +243,7 @@ void AddLine(std::vector<Param<PP>>& t) {
                          .comment = "slack on the geometric window"}));
 }
 
-// ground.mask, ground.ransac, ground.classify: PIPELINE.md steps 5-7.
+// ground.mask and ground.ransac's open parameters: PIPELINE.md steps 5-6.
 void AddMaskRansac(std::vector<Param<PP>>& t) {
   t.push_back(VWC_PARAM(PP, ground.mask.half_width_bins, "mask.half_width_bins",
                         {.unit = "bins",
@@ -280,6 +288,10 @@ void AddMaskRansac(std::vector<Param<PP>>& t) {
                          .comment = "candidates above this (device frame, y up) dropped",
                          .file = true,
                          .search = Uniform(-0.8, -0.3)}));
+}
+
+// ground.ransac, the thesis's plane checks (§3.1, §3.2.2), and ground.classify.
+void AddPlaneChecks(std::vector<Param<PP>>& t) {
   t.push_back(VWC_PARAM(PP, ground.ransac.min_inlier_fraction, "ransac.min_inlier_fraction",
                         {.min = 0,
                          .max = 1,
@@ -394,7 +406,8 @@ void AddCph(std::vector<Param<PP>>& t) {
                          .window = false}));
 }
 
-// hazard: the floor's end ahead (core/hazard.h), beyond the thesis (§5.1, §6.2).
+// hazard: the floor's end ahead (core/hazard.h), beyond the thesis (§5.1, §6.2): the floor
+// profile, drops and gaps.
 void AddHazard(std::vector<Param<PP>>& t) {
   const std::string ours = "ours (core/hazard.h)";
   auto info = [&](std::string unit, double lo, double hi, std::string comment,
@@ -435,6 +448,21 @@ void AddHazard(std::vector<Param<PP>>& t) {
                         info("px", 0, 1e6, "... where at least this many were predicted")));
   t.push_back(VWC_PARAM(PP, hazard.resume_min_px, "hazard.resume_min_px",
                         info("px", 0, 1e6, "... and fewer floor returns farther out")));
+}
+
+// hazard, the stairs up: level surfaces above the plane.
+void AddHazardSteps(std::vector<Param<PP>>& t) {
+  const std::string ours = "ours (core/hazard.h)";
+  auto info = [&](std::string unit, double lo, double hi, std::string comment,
+                  bool exclusive = false) {
+    return ParamInfo{.unit = unit,
+                     .min = lo,
+                     .max = hi,
+                     .min_exclusive = exclusive,
+                     .source = ours,
+                     .comment = comment,
+                     .file = true};
+  };
   t.push_back(VWC_PARAM(PP, hazard.min_step_m, "hazard.min_step_m",
                         info("m", 0, 1, "a level surface at least this above the plane")));
   t.push_back(VWC_PARAM(PP, hazard.max_step_m, "hazard.max_step_m",
@@ -466,11 +494,15 @@ void AddHazard(std::vector<Param<PP>>& t) {
 const std::vector<Param<PipelineParams>>& PipelineParamTable() {
   static const std::vector<Param<PP>> table = [] {
     std::vector<Param<PP>> t;
-    AddLine(t);
+    AddVDisparity(t);
+    AddLineOpen(t);
+    AddLineWindow(t);
     AddMaskRansac(t);
+    AddPlaneChecks(t);
     AddAdaptive(t);
     AddCph(t);
     AddHazard(t);
+    AddHazardSteps(t);
     return t;
   }();
   return table;
