@@ -175,9 +175,13 @@ core::PipelineParams TrialParams(const core::PipelineParams& base, std::uint64_t
   redraw[static_cast<std::size_t>(d.Uniform() * n)] = true;
   core::PipelineParams p = base;
   // the chosen dimensions, in the space's order
-  for (std::size_t i = 0; i < space.size(); ++i)
-    if (redraw[i])
-      space[i].param ? DrawParam(*space[i].param, d, p) : DrawJoint(*space[i].joint, d, p);
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    if (!redraw[i]) continue;
+    if (space[i].param)
+      DrawParam(*space[i].param, d, p);
+    else
+      DrawJoint(*space[i].joint, d, p);
+  }
   return p;
 }
 
