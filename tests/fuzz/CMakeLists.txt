@@ -76,7 +76,9 @@ add_library(vwc_eval_readers STATIC
   ${VWC_ROOT}/core/hazard.cpp
   ${VWC_ROOT}/core/runtime.cpp
   ${VWC_ROOT}/core/virtual_clock_runtime.cpp
+  ${VWC_ROOT}/core/parameters.cpp
   ${VWC_ROOT}/renderer/sensor_profile.cpp
+  ${VWC_ROOT}/renderer/sensor_parameters.cpp
   ${VWC_ROOT}/eval/params_file.cpp
   ${VWC_ROOT}/eval/params_json.cpp
   ${VWC_ROOT}/eval/report.cpp
