@@ -58,6 +58,7 @@ add_library(vwc_core
   core/hazard.cpp
   core/runtime.cpp
   core/virtual_clock_runtime.cpp
+  core/parameters.cpp
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
@@ -123,6 +124,7 @@ add_dependencies(vwc_scenes vwc_pcd_pcl)
 add_library(vwc_renderer
   renderer/depth_image.cpp
   renderer/sensor_profile.cpp
+  renderer/sensor_parameters.cpp
   renderer/gl_renderer.cpp
   renderer/ray_caster.cpp
   renderer/tof_model.cpp
@@ -142,6 +144,7 @@ add_library(vwc_eval
   eval/params_file.cpp
   eval/tune.cpp
   eval/params_json.cpp
+  eval/params_table.cpp
   eval/true_polar_histogram.cpp
   eval/metrics.cpp
   eval/timing_metrics.cpp
@@ -216,6 +219,7 @@ add_library(vwc_cli
   sim/cli/commands_sim.cpp
   sim/cli/commands_soak.cpp
   sim/cli/commands_tune.cpp
+  sim/cli/commands_params.cpp
   sim/cli/commands_validate.cpp
 )
 target_include_directories(vwc_cli PUBLIC ${CMAKE_SOURCE_DIR})
@@ -303,6 +307,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/plane_fit_test.cpp
   tests/core/least_squares_plane_test.cpp
   tests/function_length_test.cpp
+  tests/core/parameters_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp
@@ -330,6 +335,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_cli nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_output_test.cpp
   tests/sim/hostile_input_message_test.cpp
   tests/sim/rooms_test.cpp
+  tests/sim/params_command_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
@@ -344,6 +350,7 @@ vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/dependency_test.cpp
   tests/eval/sensor_validation_test.cpp
   tests/eval/params_file_test.cpp
+  tests/eval/params_table_test.cpp
   tests/eval/real_recordings_test.cpp
   tests/eval/json_input_test.cpp
 )
