@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 include(cmake/CompilerOptions.cmake)
 
-# --- dependencies (Debian 12 packages, see README) -------------------------------------------
+# --- dependencies (Debian 12 packages, scripts/bootstrap.sh) ---------------------------------
 # Debian 12 pitfall: PCL's and VTK 9.1's configs reference MPI::MPI_C; find it first.
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -297,6 +297,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_sim nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_crash_test.cpp
   tests/sim/hostile_input_output_test.cpp
   tests/sim/hostile_input_message_test.cpp
+  tests/sim/docs_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

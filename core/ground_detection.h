@@ -85,8 +85,9 @@ std::optional<CountScaling> CountScalingFromName(std::string_view name);
 
 struct LineSearchParams {
   WindowMode mode = WindowMode::kThesis;
-  CountScaling scaling = CountScaling::kLog;  // vwc tune (README "The thesis method's open
-                                              //   choices"): raw finds no line on sparse floors
+  CountScaling scaling = CountScaling::kLog;  // vwc tune (docs/methods-and-tuning.md, "The
+                                              //   thesis method's open choices"): raw finds no
+                                              //   line on sparse floors
   double k = 0.1478;                   // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
   double d_deg = 163.223;              // Eq. 3.1 offset (§3.1)
   double window_deg = 1.0;             // accepted deviation from Eq. 3.1 (§3.1)

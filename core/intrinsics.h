@@ -29,7 +29,8 @@ struct Intrinsics {
   bool HasDistortion() const { return k1 != 0 || k2 != 0 || k3 != 0 || p1 != 0 || p2 != 0; }
 };
 
-// The largest side of a camera image, in pixels (scenes::kMaxImageSidePx, README "Limits").
+// The largest side of a camera image, in pixels (scenes::kMaxImageSidePx,
+// docs/limits-and-errors.md).
 inline constexpr int kMaxImageSidePx = 4'096;
 
 // Why a camera cannot be used, or "" if it can: a size within 1..kMaxImageSidePx, finite positive

@@ -17,7 +17,7 @@ constexpr const char* kBuiltinName = "phab2pro";
 static_assert(scenes::kMaxImageSidePx == core::kMaxImageSidePx);
 
 // The ranges of a profile's numbers: every field has one, so that no value reaches the renderer
-// or OpenCV that they cannot use (README "Sensor profiles").
+// or OpenCV that they cannot use (docs/limits-and-errors.md, "sensor profiles").
 constexpr double kMaxFocalPx = 100'000;  // px, fx_px and fy_px (at least 1 px)
 constexpr double kMaxRadial = 10;        // |k1|, |k2|, |k3| (Eq. 4.3)
 constexpr double kMaxTangential = 1;     // |p1|, |p2| (Brown)

@@ -13,7 +13,7 @@ namespace vwc::renderer {
 
 // The ToF noise model (equations in renderer/tof_model.h); every effect can be switched off on
 // its own. Defaults: the Phab 2 Pro's pmd / Infineon REAL3 224 x 172 ToF camera, calibrated
-// against real ToF frames with `vwc validate-sensor` (README "The simulated sensor"); each
+// against real ToF frames with `vwc validate-sensor` (docs/sensor.md); each
 // default names its source.
 struct ToFNoiseParams {
   bool axial_noise = true;     // Gaussian range noise along the ray (shot noise)
@@ -69,7 +69,8 @@ struct ToFNoiseParams {
   // by cos^n of the angle between the pixel's ray and the optical axis (n = 4: the cos^4 law)
   double illumination_falloff = 4.0;
   int multipath_block_px = 12;  // multipath is computed between blocks of n x n pixels (19 x 15
-                                // blocks at 224 x 172: ~1 ms a frame, README)
+                                // blocks at 224 x 172: 3.4 ms a frame on a
+                                // second core, docs/sensor.md)
 };
 
 // The frame's motion over its exposure: the raw phase images of a ToF frame are taken one after

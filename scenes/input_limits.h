@@ -1,4 +1,4 @@
-// The documented limits of every input vwc reads (README "Limits and errors"). Each is checked
+// The documented limits of every input vwc reads (docs/limits-and-errors.md). Each is checked
 // before anything is allocated for the input, so a hostile file is refused at once instead of
 // exhausting memory or time. They are far above anything the workbench itself writes.
 #pragma once

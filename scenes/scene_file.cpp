@@ -682,7 +682,7 @@ void CheckWellsOpen(const Context& ctx) {
 }
 
 // The scene's name becomes a part of output file names (the worst frames' pictures): a plain
-// file name (README "Limits and errors"), refused here before any work starts.
+// file name (docs/limits-and-errors.md), refused here before any work starts.
 void CheckName(const YamlNode& root, const std::string& name) {
   const std::string why = FileNameProblem(name, kMaxNameChars);
   if (why.empty()) return;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Goal 1 of the drop-off warning over walks, not only over seeds (README, "Drop-offs and
-# stairs"): the four library scenes with a drop of 0.15 m or more, each approached along 16 walks
+# Goal 1 of the drop-off warning over walks, not only over seeds (docs/hazards.md, "Goal 1"):
+# the four library scenes with a drop of 0.15 m or more, each approached along 16 walks
 # the library does not hold, written as scene files into OUT (default walks/) and scored with
 # `vwc eval` into OUT/report:
 #   - 8 at 0.8 m/s: holding height 0.9 or 1.3 m (the thesis's 0.8-1.3 m band, §3.1), tilt 30 or

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's picture of the simulator window, sim/window/sim_window.png: a scripted
+# Regenerates the picture of the simulator window in docs/window.md, sim/window/sim_window.png: a scripted
 # walk through office_clutter (sim/window/screenshot_walk.txt), headless under Xvfb.
 # Usage: scripts/screenshot.sh [build-dir]   (default: build; built if missing)
 set -euo pipefail

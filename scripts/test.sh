@@ -15,7 +15,7 @@
 #  5. the readers of untrusted input under ASan + UBSan and each of their libFuzzer targets for
 #     10 s (scripts/fuzz.sh; clang and the sanitizer runtimes are required, not optional);
 #  6. that nothing above changed the source tree (git status --porcelain as it was at the start).
-# Time on a fresh clone without ccache, 2 cores: see README, "Threads and sanitizers".
+# Time on a fresh clone without ccache, 2 cores: see docs/sanitizers.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tree_status() { git status --porcelain --untracked-files=all 2>/dev/null || true; }

@@ -59,12 +59,12 @@ int RunCli(int argc, char** argv) {
     for (const Command& command : commands)
       if (command.cli->parsed()) return command.run();
   } catch (const std::bad_alloc&) {
-    std::cerr << "vwc: out of memory: an input is larger than this machine can hold (README, "
-                 "Limits and errors)\n";
+    std::cerr << "vwc: out of memory: an input is larger than this machine can hold (docs/"
+                 "limits-and-errors.md)\n";
     return 1;
   } catch (const std::length_error&) {
-    std::cerr << "vwc: an input asks for more memory than any machine has (README, Limits and "
-                 "errors)\n";
+    std::cerr << "vwc: an input asks for more memory than any machine has (docs/limits-and-"
+                 "errors.md)\n";
     return 1;
   } catch (const nlohmann::json::exception&) {
     std::cerr << "vwc: a JSON input has a value of the wrong type or lacks a field\n";

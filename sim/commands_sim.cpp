@@ -18,7 +18,7 @@ namespace vwc::sim {
 
 namespace {
 
-// A headless run's simulated time at most (README "Limits and errors"): the live scene's length.
+// A headless run's simulated time at most (docs/limits-and-errors.md): the live scene's length.
 constexpr double kMaxSimSeconds = 3600;  // s, 18 000 device frames
 
 struct SimOptions {
@@ -154,8 +154,9 @@ Command AddSimCommand(CLI::App& app) {
                   "Headless: simulated seconds (default 4; 10 with --bench; at most 3600)")
       ->check(PositiveUpTo(kMaxSimSeconds));
   cmd->add_option("--size", o->size, "Window size WxH (default 1600x900)");
-  cmd->add_option("--script", o->script,
-                  "Scripted input: lines 'TIME_S COMMAND ARGS' (keys, mouse, settings; README)");
+  cmd->add_option(
+      "--script", o->script,
+      "Scripted input: lines 'TIME_S COMMAND ARGS' (keys, mouse, settings; docs/window.md)");
   cmd->add_flag("--bench", o->bench,
                 "Run the window with the device on the wall clock for --seconds and print "
                 "{ui_fps_median, ui_ms_p95, ui_ms_max, device_realtime_factor}");

@@ -14,7 +14,7 @@ namespace vwc::sim {
 void Prefault(void* data, std::size_t bytes);
 
 // The process's heap policy, set at the start of the commands it was measured to help (`vwc
-// eval`, `audio`, `sim`; issue 13, README "Process settings") before they start any thread:
+// eval`, `audio`, `sim`; issue 13, docs/process-settings.md) before they start any thread:
 // - every thread allocates from glibc's one main heap (M_ARENA_MAX 1): frames allocated on one
 //   thread and freed on another are reused in place, and all of the heap gets the next point;
 // - the heap grows 128 MB at a time (M_TOP_PAD) and that range is asked for transparent huge

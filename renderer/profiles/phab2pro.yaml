@@ -1,7 +1,7 @@
 # The Lenovo Phab 2 Pro depth camera: the values of the built-in profile "phab2pro"
 # (renderer/sensor_profile.h), written out so a new camera can start from a copy of this file.
 # Every field is optional; an omitted field keeps the value shown here. The sources of the
-# defaults are in renderer/sensor_profile.h and the README ("The simulated sensor").
+# defaults are in renderer/sensor_profile.h and docs/sensor.md.
 name: phab2pro
 intrinsics:             # core/intrinsics.h: pinhole with Brown distortion (Eq. 4.1-4.3)
   width_px: 224

@@ -5,7 +5,7 @@
 # VWC (the vwc binary) and VWC_RUN_DIR. A rerun of a failed task is safe: vwc writes the shard's
 # folder whole or not at all and replaces only a folder it marked as its own (sim/atomic_output.h).
 #
-# Resources, measured (README, "Sweeps on a cluster"; /usr/bin/time -v on a 2-core machine at
+# Resources, measured (docs/cluster.md; /usr/bin/time -v on a 2-core machine at
 # load ~10 from other work): the four shards of the whole library at every frame, all four
 # methods, seed 1, --jobs 1, each 4 (scene, seed) units, took 10.2-15.7 s wall (6.3-9.0 s CPU)
 # and 125-127 MB max RSS. So: 1 CPU; 512 MB (4x; memory grows with --jobs, one simulator a

@@ -1,4 +1,4 @@
-// Scripted input for `vwc sim` (README "The simulator window"): one event per line,
+// Scripted input for `vwc sim` (docs/window.md): one event per line,
 //   TIME_S COMMAND ARGS...      # comment
 // applied when the simulated time reaches TIME_S (headless) or the wall clock does (window).
 // Commands: key NAME down|up, walk on|off, height METRES, set FIELD VALUE, method NAME,

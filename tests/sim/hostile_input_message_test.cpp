@@ -47,7 +47,7 @@ TEST_F(HostileMessage, SimSecondsAndSeedFollowTheOptionRules) {
   // --seconds inf ran one frame, nan became 4 s, 1e9 hung; --seed -1 and 2^64 were accepted
   ExpectRefused(Sim("--seconds inf"), "--seconds: 'inf' is not a number (see --help)", Shot());
   ExpectRefused(Sim("--seconds nan"), "--seconds: 'nan' is not a number (see --help)", Shot());
-  // at most 3600 s, the live scene's length (sim/commands_sim.cpp, README)
+  // at most 3600 s, the live scene's length (sim/commands_sim.cpp, docs/limits-and-errors.md)
   ExpectRefused(Sim("--seconds 1e9"),
                 "--seconds: 1e9 is out of range (at most 3600 in magnitude) (see --help)", Shot());
   ExpectRefused(Sim("--seconds 0"), "--seconds: must be > 0, got 0 (see --help)", Shot());
@@ -77,7 +77,7 @@ TEST_F(HostileMessage, SimScriptIsReadAsABoundedRegularFile) {
 TEST_F(HostileMessage, SimKeptParametersFileMustBeARegularFile) {
   // --keep-params read sim_params.ini with a bare stream: a FIFO there blocked for ever
   fs::create_directories(dir_ / "vwc");
-  const fs::path kept = dir_ / "vwc" / "sim_params.ini";  // beside the layout (README)
+  const fs::path kept = dir_ / "vwc" / "sim_params.ini";  // beside the layout (docs/window.md)
   ASSERT_EQ(::mkfifo(kept.c_str(), 0600), 0);
   setenv("XDG_CONFIG_HOME", dir_.c_str(), 1);
   const Result r = Sim("--keep-params");
@@ -213,7 +213,7 @@ TEST_F(HostileProfile, EveryProfileFieldHasARange) {
       RunWithProfile("noise:\n  saturation_amplitude: 1e300\n"),
       profile_.string() + ":2:25: noise.saturation_amplitude: must be > 0 and <= 1000, got 1e+300",
       dir_ / "out");
-  // the image side's limit is scenes/input_limits.h's, as the README says
+  // the image side's limit is scenes/input_limits.h's, as docs/limits-and-errors.md says
   ExpectRefused(RunWithProfile("intrinsics:\n  width_px: 20000\n"),
                 profile_.string() + ":2:13: intrinsics.width_px: must be between 1 and " +
                     std::to_string(scenes::kMaxImageSidePx) + ", got 20000",
@@ -221,13 +221,13 @@ TEST_F(HostileProfile, EveryProfileFieldHasARange) {
 }
 
 TEST(HostileReadme, SensorWidthLimitIsTheReaders) {
-  // README "Limits and errors" states the limit of scenes/input_limits.h (the reader's 4096,
+  // docs/limits-and-errors.md states the limit of scenes/input_limits.h (the reader's 4096,
   // which the README once gave as 16 384)
-  const std::string readme = ReadAll(fs::path(VWC_SOURCE_DIR) / "README.md");
-  EXPECT_NE(readme.find("a sensor's `width_px`/`height_px`, frames.json's intrinsics) | 1..4 096 "
+  const std::string limits = ReadAll(fs::path(VWC_SOURCE_DIR) / "docs" / "limits-and-errors.md");
+  EXPECT_NE(limits.find("a sensor's `width_px`/`height_px`, frames.json's intrinsics) | 1..4 096 "
                         "pixels a side"),
             std::string::npos);
-  EXPECT_EQ(scenes::kMaxImageSidePx, 4096);  // the README's "4 096"
+  EXPECT_EQ(scenes::kMaxImageSidePx, 4096);  // the limits page's "4 096"
 }
 
 // A manifest of one recording: `fields` replace the defaults of a 64 x 48 PCD camera.

@@ -64,8 +64,8 @@ void ExpectVerdictsMatchTheirBands(const nlohmann::json& c) {
   }
 }
 
-// The verdicts of the default sensor (phab2pro) as the README gives them ("Calibration, and which
-// figure wins"), with the command's defaults (seed 1, 4 frames per case).
+// The verdicts of the default sensor (phab2pro) as docs/sensor.md gives them ("Calibration, and
+// which figure wins"), with the command's defaults (seed 1, 4 frames per case).
 TEST(ValidateSensorCommand, VerdictsAreTheReadmes) {
   const Result r = RunVwc("validate-sensor --json");
   ASSERT_EQ(r.status, 0) << r.output;
