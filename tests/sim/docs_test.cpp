@@ -51,8 +51,10 @@ std::string WithoutCodeSpans(const std::string& line) {
   std::size_t i = 0;
   while ((i = out.find('`', i)) != std::string::npos) {
     // the opening run of backticks, and the same run closing it
-    const std::size_t run = out.find_first_not_of('`', i) - i;
-    const std::size_t close = out.find(std::string(run, '`'), i + run);
+    const std::size_t after = out.find_first_not_of('`', i);
+    if (after == std::string::npos) break;  // the line ends in backticks: no span opens
+    const std::size_t run = after - i;
+    const std::size_t close = out.find(std::string(run, '`'), after);
     if (close == std::string::npos) break;
     std::fill(out.begin() + i + run, out.begin() + close, ' ');
     i = close + run;
@@ -233,8 +235,9 @@ TEST(Docs, EveryRelativeLinkResolves) {
       const std::string path = link.target.substr(0, hash);
       const fs::path target = path.empty() ? page : page.parent_path() / path;
       const std::string where = page.string() + ":" + std::to_string(link.line) + ": ";
-      ASSERT_TRUE(fs::exists(target)) << where << link.target << " does not exist";
-      if (hash == std::string::npos || target.extension() != ".md") continue;
+      const bool exists = fs::exists(target);
+      EXPECT_TRUE(exists) << where << link.target << " does not exist";
+      if (!exists || hash == std::string::npos || target.extension() != ".md") continue;
       EXPECT_EQ(Anchors(target).count(link.target.substr(hash + 1)), 1u)
           << where << link.target << ": no such heading in " << target;
     }
