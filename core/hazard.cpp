@@ -9,16 +9,14 @@
 #include <optional>
 
 #include "core/least_squares_plane.h"
+#include "core/units.h"
 #include "core/warnings.h"
 
 namespace vwc::core {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-// Points or rays by coordinate (x, y, z arrays: the loops over them vectorise).
+// Points by coordinate (x, y, z arrays).
 struct Coordinates {
   std::vector<float> x, y, z;
   std::size_t size() const { return x.size(); }
@@ -27,39 +25,13 @@ struct Coordinates {
   }
 };
 
-// The unit-z rays (x, y, 1) of a stride grid over a camera's native image, made once per camera,
-// in tiles of 8 x 8 neighbours (each tile's rays contiguous) with the cone that holds each tile:
-// a tile wholly outside the sector, or wholly above the floor's horizon, is skipped (TileFilter).
+// The unit-z rays (x, y, 1) of a stride grid over a camera's native image, row by row.
 struct Rays {
-  struct Tile {
-    std::size_t begin = 0, end = 0;
-    Eigen::Vector3f axis;      // unit, camera frame
-    float sin_half_angle = 1;  // of the cone about the axis that holds every ray of the tile
-  };
   std::vector<float> x, y;
-  std::vector<Tile> tiles;
+  std::size_t size() const { return x.size(); }
 };
 
-// A tile of the grid (unit-z rays): its rays into `rays`, and its cone.
-void AddTile(const std::vector<Eigen::Vector3d>& tile_rays, Rays& rays) {
-  Rays::Tile tile;
-  tile.begin = rays.x.size();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& r : tile_rays) {
-    rays.x.push_back(static_cast<float>(r.x())), rays.y.push_back(static_cast<float>(r.y()));
-    sum += r.normalized();
-  }
-  tile.end = rays.x.size();
-  const Eigen::Vector3d axis = sum.normalized();
-  tile.axis = axis.cast<float>();
-  double half_angle = 0;
-  for (const Eigen::Vector3d& r : tile_rays)
-    half_angle = std::max(half_angle, std::acos(std::clamp(axis.dot(r.normalized()), -1.0, 1.0)));
-  // a milliradian wider for rounding; a cone of a half angle of 90 degrees or more is never skipped
-  tile.sin_half_angle =
-      static_cast<float>(std::sin(std::min(half_angle + 1e-3, std::numbers::pi / 2)));
-  rays.tiles.push_back(tile);
-}
+// The ray grid of a camera and stride, made once and kept (per thread) while they stay the same.
 const Rays& RayGrid(const Intrinsics& K, int stride_px) {
   struct Cache {
     Intrinsics K;
@@ -74,15 +46,11 @@ const Rays& RayGrid(const Intrinsics& K, int stride_px) {
   };
   if (cache.stride_px == stride_px && same(cache.K)) return cache.rays;
   cache.K = K, cache.stride_px = stride_px, cache.rays = {};
-  constexpr int kTile = 8;  // rays a side
-  const int step_px = kTile * stride_px;
-  for (int v0 = stride_px / 2; v0 < K.height_px; v0 += step_px)
-    for (int u0 = stride_px / 2; u0 < K.width_px; u0 += step_px) {
-      std::vector<Eigen::Vector3d> tile;
-      for (int v = v0; v < std::min(K.height_px, v0 + step_px); v += stride_px)
-        for (int u = u0; u < std::min(K.width_px, u0 + step_px); u += stride_px)
-          tile.push_back(PixelRay(K, Eigen::Vector2d(u, v)));
-      AddTile(tile, cache.rays);
+  for (int v = stride_px / 2; v < K.height_px; v += stride_px)
+    for (int u = stride_px / 2; u < K.width_px; u += stride_px) {
+      const Eigen::Vector3d ray = PixelRay(K, Eigen::Vector2d(u, v));
+      cache.rays.x.push_back(static_cast<float>(ray.x()));
+      cache.rays.y.push_back(static_cast<float>(ray.y()));
     }
   return cache.rays;
 }
@@ -100,25 +68,24 @@ struct Sector {
   // Where a ray from the device through a point (gx, gy, gz) of the gravity frame meets the
   // plane: the bin of ground distance, or kOutside when the ray leaves the sector ahead (or the
   // point is NaN: not in front of the camera), or kNowhere when it meets the plane nowhere within
-  // the range and the sensor's reach (level or rising, or beyond). Without branches (both sides
-  // of each select computed), so that the loops over every ray and every return vectorise;
-  // `ground_m` and `height_m` receive the point's own ground distance and height above the plane.
+  // the range and the sensor's reach (level or rising, or beyond). Within the sector, `ground_m`
+  // and `height_m` receive the point's own ground distance and height above the plane.
   static constexpr int kOutside = -2, kNowhere = -1;
   int BinOf(float gx, float gy, float gz, float& ground_m, float& height_m) const {
-    // in the sector: within the half width of the heading on the ground (NaN fails)
+    // 1. in the sector: within the half width of the heading on the ground (NaN fails)
     const float along = gx * ahead_xz.x() + gz * ahead_xz.y(), ground_sq = gx * gx + gz * gz;
-    const bool ahead = (along >= 0) & (along * along >= cos_half_sq * ground_sq);
-    // it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
-    // nearer than the range on the ground and the sensor's reach in slant
-    const float down = n.x() * gx + n.y() * gy + n.z() * gz, t = -d / down;
+    if (!(along >= 0 && along * along >= cos_half_sq * ground_sq)) return kOutside;
+    // 2. the point's own ground distance and height above the plane
+    const float down = n.x() * gx + n.y() * gy + n.z() * gz;
     ground_m = std::sqrt(ground_sq), height_m = down + d;
-    const float meet_ground_m = ground_m * t;
-    const bool meets = (down < 0) & (meet_ground_m < range_m) &
-                       ((ground_sq + gy * gy) * t * t <= max_slant_m * max_slant_m);
-    float bin = std::min(meet_ground_m * per_bin, static_cast<float>(bins - 1));  // float rounding
-    bin = meets ? bin : static_cast<float>(kNowhere);
-    bin = ahead ? bin : static_cast<float>(kOutside);
-    return static_cast<int>(bin);
+    // 3. it meets the plane at t = d / -down times the point (d > 0): falling towards the floor,
+    //    nearer than the range on the ground and the sensor's reach in slant
+    if (!(down < 0)) return kNowhere;
+    const float t = -d / down, meet_ground_m = ground_m * t;
+    if (!(meet_ground_m < range_m)) return kNowhere;
+    if (!((ground_sq + gy * gy) * t * t <= max_slant_m * max_slant_m)) return kNowhere;
+    // 4. its bin, the last one at most (float rounding at the range's end)
+    return static_cast<int>(std::min(meet_ground_m * per_bin, static_cast<float>(bins - 1)));
   }
   // The point on the plane at a ground distance and bearing (relative to the heading).
   Eigen::Vector3f OnPlane(double ground_m, double bearing_deg) const {
@@ -134,21 +101,9 @@ struct Sector {
   }
 };
 
-// GCC's clones of a function for AVX2 (eight lanes), chosen at load time where the CPU has it;
-// not under a sanitizer, whose run time is not ready when the loader picks a clone.
-// VWC_NO_AVX2_CLONES: the generic code alone (the test probe that checks the clones against it).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && !defined(VWC_NO_AVX2_CLONES)
-#define VWC_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define VWC_AVX2_CLONES
-#endif
-
 // The returns in the gravity frame; NaN where a point is not in front of the camera (an
 // organized grid's holes are NaN already), so that BinOf puts it outside the sector.
-VWC_AVX2_CLONES void ToGravity(const Eigen::Matrix3f& rotation, const std::vector<PointXYZC>& q,
-                               Coordinates& g) {
-  const Eigen::Matrix3f R = rotation;  // copied, so that the stores cannot alias it
+void ToGravity(const Eigen::Matrix3f& R, const std::vector<PointXYZC>& q, Coordinates& g) {
   for (std::size_t i = 0; i < q.size(); ++i) {
     const float x = q[i].x_m, y = q[i].y_m, z = q[i].z_m;
     const float in_front = z > 0 ? 1.0f : std::numeric_limits<float>::quiet_NaN();
@@ -158,42 +113,13 @@ VWC_AVX2_CLONES void ToGravity(const Eigen::Matrix3f& rotation, const std::vecto
   }
 }
 
-// Per ray or return of a chunk: its bin where its ray meets the plane, its ground distance and
-// its height (Sector::BinOf). A chunk at a time, so that they stay in the first-level cache
-// between the loop that computes them and the loop that counts them.
-struct Bins {
-  static constexpr std::size_t kChunk = 256;
-  std::array<int, kChunk> bin;
-  std::array<float, kChunk> ground_m, height_m;
-};
-
-// The bins of the rays of the grid (in the camera frame) from `begin`, and of the returns (in the
-// gravity frame): the two loops that take most of the detector's time. The sector is copied, so
-// that the stores cannot alias it.
-VWC_AVX2_CLONES void BinRays(const Sector& sector, const Rays& rays, std::size_t begin,
-                             std::size_t count, Bins& out) {
-  const Sector s = sector;
-  const Eigen::Matrix3f& R = s.R;
-  for (std::size_t k = 0; k < count; ++k) {
-    const float x = rays.x[begin + k], y = rays.y[begin + k];  // z = 1
-    out.bin[k] = s.BinOf(R(0, 0) * x + R(0, 1) * y + R(0, 2), R(1, 0) * x + R(1, 1) * y + R(1, 2),
-                         R(2, 0) * x + R(2, 1) * y + R(2, 2), out.ground_m[k], out.height_m[k]);
-  }
-}
-VWC_AVX2_CLONES void BinReturns(const Sector& sector, const Coordinates& g, std::size_t begin,
-                                std::size_t count, Bins& out) {
-  const Sector s = sector;
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = begin + k;
-    out.bin[k] = s.BinOf(g.x[i], g.y[i], g.z[i], out.ground_m[k], out.height_m[k]);
-  }
-}
-
 // The moments of the points within `band_m` of a plane (n . g + d = 0), about the plane's point
 // under the device: one pass without branches, the sums in float (the loop vectorises, the sums
 // reordered across lanes; float's rounding over offsets of a few metres is far below a floor's
-// noise). Not cloned for AVX2: eight lanes would sum in another order than the generic code's
-// four, and the plane, hence drop_m, would differ in its last bits (HazardClones, issue 24).
+// noise). Kept trick (issue 25) for its values, not its speed: summed in order, the plane differs
+// in its last bits (drop_m of 49 of stairs_down's 75 frames with vdisparity in `vwc run`), while
+// `vwc eval stairs_down kerb_drop corridor_hole --methods vdisparity` took the same CPU time
+// (x1.00, 8 interleaved runs, load average 12 on 2 cores).
 PlaneMoments MomentsWithinBand(const Coordinates& g, const Eigen::Vector3f& n, float d,
                                float band_m) {
   const float nx = n.x(), ny = n.y(), nz = n.z(), ox = -d * nx, oy = -d * ny, oz = -d * nz;
@@ -333,38 +259,6 @@ void AddRaised(float height_m, float ground_m, const Sector& s, const HazardPara
   levels.Add(height_m, ground_m);
 }
 
-// Which tiles of rays may meet the floor in the sector: not those whose cone lies wholly beyond
-// one side of the sector (a vertical plane through the device, here a degree wider for rounding),
-// nor those wholly above the plane's horizon (their rays meet it nowhere ahead). Both tests in
-// the camera frame, on the cone's axis: a cone is wholly on the negative side of a plane through
-// its apex when the axis is more than its half angle beyond it.
-class TileFilter {
- public:
-  TileFilter(const Sector& s, const HazardParams& p) {
-    const double half_deg = p.sector_half_width_deg + 1;
-    sides_ = half_deg < 89;  // a sector of 180 degrees or more has no such sides
-    const Eigen::Vector3f ahead(s.ahead_xz.x(), 0, s.ahead_xz.y()),
-        across(-ahead.z(), 0, ahead.x());
-    const float sin_half = static_cast<float>(std::sin(half_deg * kDegToRad));
-    const float cos_half = static_cast<float>(std::cos(half_deg * kDegToRad));
-    // inward normals of the two sides, and the plane's upward normal, in the camera frame
-    left_ = s.R.transpose() * (sin_half * ahead + cos_half * across);
-    right_ = s.R.transpose() * (sin_half * ahead - cos_half * across);
-    up_ = s.R.transpose() * s.n.normalized();
-  }
-  bool MayMeet(const Rays::Tile& t) const {
-    const float margin = t.sin_half_angle;
-    const bool dips_below_horizon = up_.dot(t.axis) <= margin;
-    const bool within_sides =
-        !sides_ || (left_.dot(t.axis) >= -margin && right_.dot(t.axis) >= -margin);
-    return dips_below_horizon && within_sides;
-  }
-
- private:
-  bool sides_ = false;
-  Eigen::Vector3f left_, right_, up_;
-};
-
 Profile MeasureProfile(const Intrinsics& K, const Coordinates& g, const Sector& s,
                        const HazardParams& p) {
   Profile out{{}, {}, {}, Levels(p, s.range_m)};
@@ -374,40 +268,33 @@ Profile MeasureProfile(const Intrinsics& K, const Coordinates& g, const Sector& 
   // 1. the pixels that should see the floor, from the ray grid (each stands for stride^2 pixels)
   const double weight = static_cast<double>(p.ray_stride_px) * p.ray_stride_px;
   const Rays& rays = RayGrid(K, p.ray_stride_px);
-  const TileFilter filter(s, p);
-  Bins bins;
-  for (const Rays::Tile& tile : rays.tiles) {
-    if (!filter.MayMeet(tile)) continue;
-    const std::size_t count = tile.end - tile.begin;
-    BinRays(s, rays, tile.begin, count, bins);
-    for (std::size_t k = 0; k < count; ++k)
-      if (bins.bin[k] >= 0) c.expected[bins.bin[k]] += weight;
+  const Eigen::Matrix3f& R = s.R;
+  float ground_m = 0, h = 0;  // of the ray or return
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    const float x = rays.x[k], y = rays.y[k];  // z = 1, into the gravity frame
+    const int b = s.BinOf(R(0, 0) * x + R(0, 1) * y + R(0, 2), R(1, 0) * x + R(1, 1) * y + R(1, 2),
+                          R(2, 0) * x + R(2, 1) * y + R(2, 2), ground_m, h);
+    if (b >= 0) c.expected[b] += weight;
   }
-  // 2. every return, once: where its own ray meets the plane in the sector (first for a chunk of
-  //    them), then, for those in the sector, how far it lies from the plane, and, when raised,
-  //    its height for the step search
+  // 2. every return, once: where its own ray meets the plane in the sector, then, for those in
+  //    the sector, how far it lies from the plane, and, when raised, its height for the step
+  //    search
   const float band = static_cast<float>(p.floor_band_m);
-  for (std::size_t begin = 0; begin < g.size(); begin += Bins::kChunk) {
-    const std::size_t count = std::min(Bins::kChunk, g.size() - begin);
-    BinReturns(s, g, begin, count, bins);
-    for (std::size_t k = 0; k < count; ++k) {
-      // outside the sector (most returns): neither in the profile nor in the step search
-      if (bins.bin[k] == Sector::kOutside) continue;
-      const float h = bins.height_m[k];
-      AddRaised(h, bins.ground_m[k], s, p, out.levels);
-      const int b = bins.bin[k];
-      if (b < 0) continue;
-      if (h > band) {
-        c.above[b] += 1;
-      } else if (h >= -band) {
-        c.floor[b] += 1;
-      } else {
-        c.below[b] += 1;
-        // its ray's bearing, where it meets the plane
-        const std::size_t i = begin + k;
-        out.below_bearing_sum[b] += s.RelativeDeg(Eigen::Vector3f(g.x[i], g.y[i], g.z[i]));
-        out.below_depth_sum[b] += -h;
-      }
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const int b = s.BinOf(g.x[i], g.y[i], g.z[i], ground_m, h);
+    // outside the sector (most returns): neither in the profile nor in the step search
+    if (b == Sector::kOutside) continue;
+    AddRaised(h, ground_m, s, p, out.levels);
+    if (b < 0) continue;
+    if (h > band) {
+      c.above[b] += 1;
+    } else if (h >= -band) {
+      c.floor[b] += 1;
+    } else {
+      c.below[b] += 1;
+      // its ray's bearing, where it meets the plane
+      out.below_bearing_sum[b] += s.RelativeDeg(Eigen::Vector3f(g.x[i], g.y[i], g.z[i]));
+      out.below_depth_sum[b] += -h;
     }
   }
   return out;
