@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 include(cmake/CompilerOptions.cmake)
 
-# --- dependencies (Debian 12 packages, see README) -------------------------------------------
+# --- dependencies (Debian 12 packages, scripts/bootstrap.sh) ---------------------------------
 # Debian 12 pitfall: PCL's and VTK 9.1's configs reference MPI::MPI_C; find it first.
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -172,7 +172,7 @@ target_compile_definitions(vwc_eval PRIVATE
   VWC_REAL_DIR="${CMAKE_SOURCE_DIR}/eval/real")
 vwc_target_policy(vwc_eval)
 
-# --- sim/: the programs, one room and one library each (README "The folders"); tests/sim/
+# --- sim/: the programs, one room and one library each (README.md, "Folders"); tests/sim/
 # rooms_test.cpp checks what each room may include. Lowest first:
 # process settings (memory prefault and locking for the threads that must not page-fault)
 add_library(vwc_sim_process sim/process/prefault.cpp)
@@ -336,6 +336,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_cli nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_message_test.cpp
   tests/sim/rooms_test.cpp
   tests/sim/params_command_test.cpp
+  tests/sim/docs_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)

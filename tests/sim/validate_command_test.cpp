@@ -64,26 +64,28 @@ void ExpectVerdictsMatchTheirBands(const nlohmann::json& c) {
   }
 }
 
-// The verdicts of the default sensor (phab2pro) as the README gives them ("Calibration, and which
-// figure wins"), with the command's defaults (seed 1, 4 frames per case).
+// The verdicts of the default sensor (phab2pro) as docs/sensor.md gives them ("Calibration, and
+// which figure wins"), with the command's defaults (seed 1, 4 frames per case).
 TEST(ValidateSensorCommand, VerdictsAreTheReadmes) {
   const Result r = RunVwc("validate-sensor --json");
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output);
   for (const nlohmann::json& c : j.at("cases")) ExpectVerdictsMatchTheirBands(c);
-  // README: the white wall at 0.5 m within 2x the Tango frame's sigma
+  // docs/sensor.md: the white wall at 0.5 m within 2x the Tango frame's sigma
   const nlohmann::json wall = CaseAt(j, "tango_wall_0.5m", 0.5);
   ASSERT_FALSE(wall.is_null());
   EXPECT_EQ(wall.at("sigma_inside"), true) << wall.dump();
-  EXPECT_EQ(wall.at("sim_within_datasheet"), true) << wall.dump();  // README: under pmd's 1 %
-  // README: the Kinect-matched carpet's sigma within the 2x band for a phone's light at 1 and 1.5 m
+  EXPECT_EQ(wall.at("sim_within_datasheet"), true)
+      << wall.dump();  // docs/sensor.md: under pmd's 1 %
+  // docs/sensor.md: the Kinect-matched carpet's sigma within the 2x band for a phone's light at 1
+  // and 1.5 m
   for (const double r_m : {1.0, 1.5}) {
     const nlohmann::json floor = CaseAt(j, "kinect2_floor_0000", r_m);
     ASSERT_FALSE(floor.is_null()) << r_m;
     EXPECT_EQ(floor.at("sigma_inside"), true) << floor.dump();
-    EXPECT_EQ(floor.at("sim_within_datasheet"), true) << floor.dump();  // README: under 1 %
-    // README: the valid fraction follows the thesis (0.35 / 0.15 at 1 / 1.5 m), not the Kinect's
-    // 0.91-0.97 of its floor: below its band, on purpose
+    EXPECT_EQ(floor.at("sim_within_datasheet"), true) << floor.dump();  // docs/sensor.md: under 1 %
+    // docs/sensor.md: the valid fraction follows the thesis (0.35 / 0.15 at 1 / 1.5 m), not the
+    // Kinect's 0.91-0.97 of its floor: below its band, on purpose
     EXPECT_EQ(floor.at("valid_inside"), false) << floor.dump();
   }
   // the simulation-only case has no real frame, so no band and no verdict
