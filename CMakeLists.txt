@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 include(cmake/CompilerOptions.cmake)
 
-# --- dependencies (Debian 12 packages, see README) -------------------------------------------
+# --- dependencies (Debian 12 packages, scripts/bootstrap.sh) ---------------------------------
 # Debian 12 pitfall: PCL's and VTK 9.1's configs reference MPI::MPI_C; find it first.
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -62,6 +62,7 @@ add_library(vwc_core
   core/hazard.cpp
   core/runtime.cpp
   core/virtual_clock_runtime.cpp
+  core/parameters.cpp
 )
 target_include_directories(vwc_core PUBLIC ${CMAKE_SOURCE_DIR})
 # the plane model's sums must round as PCL's library does: no fused multiply-adds (core/plane_model.cpp)
@@ -127,6 +128,7 @@ add_dependencies(vwc_scenes vwc_pcd_pcl)
 add_library(vwc_renderer
   renderer/depth_image.cpp
   renderer/sensor_profile.cpp
+  renderer/sensor_parameters.cpp
   renderer/gl_renderer.cpp
   renderer/ray_caster.cpp
   renderer/tof_model.cpp
@@ -146,6 +148,7 @@ add_library(vwc_eval
   eval/params_file.cpp
   eval/tune.cpp
   eval/params_json.cpp
+  eval/params_table.cpp
   eval/true_polar_histogram.cpp
   eval/metrics.cpp
   eval/timing_metrics.cpp
@@ -173,7 +176,7 @@ target_compile_definitions(vwc_eval PRIVATE
   VWC_REAL_DIR="${CMAKE_SOURCE_DIR}/eval/real")
 vwc_target_policy(vwc_eval)
 
-# --- sim/: the programs, one room and one library each (README "The folders"); tests/sim/
+# --- sim/: the programs, one room and one library each (README.md, "Folders"); tests/sim/
 # rooms_test.cpp checks what each room may include. Lowest first:
 # process settings (memory prefault and locking for the threads that must not page-fault)
 add_library(vwc_sim_process sim/process/prefault.cpp)
@@ -221,6 +224,7 @@ add_library(vwc_cli
   sim/cli/commands_sim.cpp
   sim/cli/commands_soak.cpp
   sim/cli/commands_tune.cpp
+  sim/cli/commands_params.cpp
   sim/cli/commands_validate.cpp
 )
 target_include_directories(vwc_cli PUBLIC ${CMAKE_SOURCE_DIR})
@@ -309,6 +313,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/plane_fit_test.cpp
   tests/core/least_squares_plane_test.cpp
   tests/function_length_test.cpp
+  tests/core/parameters_test.cpp
 )
 vwc_test_suite(vwc_scenes_tests LIBS vwc_scenes vwc_renderer SOURCES
   tests/scenes/trajectory_test.cpp
@@ -337,6 +342,8 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_cli nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_message_test.cpp
   tests/sim/methods_command_test.cpp
   tests/sim/rooms_test.cpp
+  tests/sim/params_command_test.cpp
+  tests/sim/docs_test.cpp
 )
 target_compile_definitions(vwc_sim_tests PRIVATE VWC_BINARY="$<TARGET_FILE:vwc>")
 add_dependencies(vwc_sim_tests vwc)
@@ -351,6 +358,7 @@ vwc_test_suite(vwc_eval_tests LIBS vwc_eval SOURCES
   tests/eval/dependency_test.cpp
   tests/eval/sensor_validation_test.cpp
   tests/eval/params_file_test.cpp
+  tests/eval/params_table_test.cpp
   tests/eval/real_recordings_test.cpp
   tests/eval/json_input_test.cpp
 )

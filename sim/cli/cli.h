@@ -33,6 +33,7 @@ Command AddValidateCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
 Command AddSimCommand(CLI::App& app);
 Command AddSoakCommand(CLI::App& app);
+Command AddParamsCommand(CLI::App& app);
 Command AddMethodsCommand(CLI::App& app);
 
 // Checks of option values before CLI11 converts them (core/input/input_checks.h), with short

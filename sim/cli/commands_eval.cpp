@@ -60,9 +60,10 @@ struct EvalCliOptions {
   bool ablate_sensor = false;
   std::string timing = "phab2pro";
   bool thesis = false;
-  std::string params_file;    // --params: the open pipeline parameters (eval/params_file.h)
-  bool real = false;          // --real given
-  std::string real_manifest;  // its value; empty: eval/real/recordings.json
+  std::string params_file;            // --params: the open pipeline parameters (eval/params_file.h)
+  std::vector<std::string> settings;  // --set NAME=VALUE: open parameters, after --params
+  bool real = false;                  // --real given
+  std::string real_manifest;          // its value; empty: eval/real/recordings.json
 };
 
 // A baseline file, read and checked before any work (a bad one must not cost a whole run).
@@ -109,6 +110,7 @@ eval::EvalOptions OptionsOf(const EvalCliOptions& o) {
   e.noise = o.noise == "on";
   e.sensor = o.sensor;
   if (!o.params_file.empty()) e.pipeline = eval::LoadPipelineParams(o.params_file, e.pipeline);
+  e.pipeline = eval::ApplyParamSettings(o.settings, e.pipeline);
   if (o.window == "geometric") e.pipeline.ground.line.mode = core::WindowMode::kGeometric;
   e.timing = TimingOption(o.timing);
   std::string why;
@@ -489,6 +491,8 @@ Command AddEvalCommand(CLI::App& app) {
   cmd->add_option("--write-baseline", o->write_baseline, "Write this run's figures as a baseline");
   cmd->add_option("--params", o->params_file,
                   "The pipeline's open parameters from a file (what `vwc tune` writes)");
+  cmd->add_option("--set", o->settings,
+                  "NAME=VALUE: an open parameter (vwc params), after --params; repeatable");
   cmd->add_option("--window", o->window, "Hough window: thesis (Eq. 3.1, default) or geometric")
       ->check(CLI::IsMember({"thesis", "geometric"}));
   cmd->add_option("--noise", o->noise, "Sensor noise on or off")

@@ -18,7 +18,7 @@ namespace vwc::sim {
 
 namespace {
 
-// A headless run's simulated time at most (README "Limits and errors"): the live scene's length.
+// A headless run's simulated time at most (docs/limits-and-errors.md): the live scene's length.
 constexpr double kMaxSimSeconds = 3600;  // s, 18 000 device frames
 
 struct SimOptions {
@@ -51,12 +51,7 @@ std::pair<int, int> ParseSize(const std::string& text) {
 // methods and timing profiles, and the scenes `open` can read.
 window::ScriptRules ScriptRulesOfDevice() {
   window::ScriptRules rules;
-  std::vector<window::ParamValue> table = window::ParamTable(core::PipelineParams{}, {});
-  for (const window::ParamValue& p :
-       window::SensorParamTable(renderer::SensorProfile{}, renderer::SensorProfile{}))
-    table.push_back(p);
-  for (const window::ParamValue& p : table)
-    rules.fields.push_back({p.name, p.min, p.max, p.integer});
+  rules.field = window::FindWindowParam;
   rules.methods = core::MethodNames();
   rules.timings = core::TimingProfileNames();
   rules.scene_problem = [](const std::string& scene) -> std::string {
@@ -155,8 +150,9 @@ Command AddSimCommand(CLI::App& app) {
                   "Headless: simulated seconds (default 4; 10 with --bench; at most 3600)")
       ->check(PositiveUpTo(kMaxSimSeconds));
   cmd->add_option("--size", o->size, "Window size WxH (default 1600x900)");
-  cmd->add_option("--script", o->script,
-                  "Scripted input: lines 'TIME_S COMMAND ARGS' (keys, mouse, settings; README)");
+  cmd->add_option(
+      "--script", o->script,
+      "Scripted input: lines 'TIME_S COMMAND ARGS' (keys, mouse, settings; docs/window.md)");
   cmd->add_flag("--bench", o->bench,
                 "Run the window with the device on the wall clock for --seconds and print "
                 "{ui_fps_median, ui_ms_p95, ui_ms_max, device_realtime_factor}");

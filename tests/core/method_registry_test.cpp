@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/parameters.h"
 #include "tests/core/floor_frame.h"
 
 namespace vwc::core {
@@ -86,6 +87,19 @@ TEST(MethodRegistry, NamesTheParameterGroupsEachMethodReads) {
   // RANSAC alone makes no v-disparity map (no picture of it in run and eval)
   EXPECT_FALSE(MethodInfo(MethodNamed("ransac")).vdisparity_image);
   EXPECT_TRUE(MethodInfo(MethodNamed("combined")).vdisparity_image);
+}
+
+// Each group a method names is a group of the parameter registry (core/parameters.h: a
+// parameter's dotted name begins with its group), so `vwc methods` and `vwc params` join.
+TEST(MethodRegistry, EveryGroupAMethodReadsIsAGroupOfTheParameterRegistry) {
+  for (Method m : AllMethods())
+    for (std::string_view group : MethodInfo(m).parameter_groups) {
+      const std::string prefix = std::string(group) + ".";
+      int declared = 0;
+      for (const Param<PipelineParams>& p : PipelineParamTable())
+        declared += p.info.name.rfind(prefix, 0) == 0;
+      EXPECT_GT(declared, 0) << MethodName(m) << " reads " << group;
+    }
 }
 
 TEST(MethodRegistry, DispatchGivesTheLabelsOfTheDirectCall) {

@@ -1,8 +1,9 @@
 // sim/ in rooms (issue 25, DESIGN.md "The desktop window"): each room of the programs may include
 // only the rooms below it. From the bottom: process settings; the file formats and audio (beside
 // each other); the device engine; the command line and the window on top. The window reaches the
-// device only through the engine's interface headers (host.h, snapshot.h, script.h), which is
-// what lets it link none of the workbench (CMakeLists.txt, -z defs).
+// device only through the engine's interface headers (host.h, snapshot.h, script.h) and core's
+// unit constants (core/units.h, constexpr only), which is what lets it link none of the
+// workbench (CMakeLists.txt, -z defs).
 #include <algorithm>
 #include <vector>
 
@@ -40,7 +41,7 @@ TEST(SimRooms, EngineIncludesNeitherTheCommandLineNorTheWindow) {
 
 TEST(SimRooms, WindowReachesTheDeviceOnlyThroughTheEngineInterface) {
   const auto forbidden = Includes(
-      R"(core/|scenes/|renderer/|eval/|sim/(?!window/|engine/(host|snapshot|script)\.h)|AL/|vtk)");
+      R"(core/(?!units\.h)|scenes/|renderer/|eval/|sim/(?!window/|engine/(host|snapshot|script)\.h)|AL/|vtk)");
   EXPECT_GT(ExpectNoForbiddenIncludes("sim/window", forbidden), 0);  // the scan saw the room
 }
 
