@@ -5,15 +5,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/input/input_checks.h"
 #include "core/parameters.h"
 #include "eval/params_file.h"
 #include "eval/params_json.h"
 #include "eval/params_table.h"
 #include "eval/tune.h"
 #include "renderer/sensor_parameters.h"
-#include "core/input/input_checks.h"
 #include "scenes/scene_file.h"
 #include "tests/field_count.h"
+#include "tests/input_error_message.h"
 
 namespace vwc::eval {
 namespace {
@@ -25,17 +26,6 @@ double OtherValue(const core::ParamInfo& i, double default_value) {
   if (i.type != core::ParamType::kReal) return default_value == i.min ? i.max : i.min;
   const double v = i.min + (i.max - i.min) * 0.37;  // an arbitrary point inside the range
   return v == default_value ? i.max : v;
-}
-
-// The message of what `f` throws ("" when nothing).
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(ParamsRegistry, EveryOpenFieldRoundTripsThroughAParamsFile) {
@@ -68,9 +58,9 @@ TEST(ParamsRegistry, FileAndSetRefuseAValueWithTheSameMessage) {
     const std::string section = name.substr(0, name.find('.'));
     const std::string key = name.substr(name.find('.') + 1);
     const std::string value = core::ShortestNumber(bad);
-    const std::string file = ErrorOf(
+    const std::string file = MessageOf(
         [&] { ParsePipelineParams(section + ":\n  " + key + ": " + value + "\n", "p.yaml"); });
-    const std::string set = ErrorOf([&] { ApplyParamSettings({name + "=" + value}, {}); });
+    const std::string set = MessageOf([&] { ApplyParamSettings({name + "=" + value}, {}); });
     core::PipelineParams params;
     const std::string direct = core::SetParam(core::PipelineParamTable(), params, name, bad);
     // FILE:LINE:COL before it, --set before it, the same words
@@ -87,9 +77,9 @@ TEST(ParamsRegistry, SetTakesOpenParametersByName) {
   EXPECT_EQ(p.cph.min_count, 5);                               // set above
   EXPECT_EQ(p.hazard.range_m, 2.5);                            // set above
   // a thesis constant is not an open parameter (issue 11 §1), as in a file
-  EXPECT_EQ(ErrorOf([] { ApplyParamSettings({"line.window_deg=2"}, {}); }),
+  EXPECT_EQ(MessageOf([] { ApplyParamSettings({"line.window_deg=2"}, {}); }),
             "--set: line.window_deg: not an open parameter (a thesis constant, issue 11 §1)");
-  EXPECT_EQ(ErrorOf([] { ApplyParamSettings({"line.canny_low"}, {}); }),
+  EXPECT_EQ(MessageOf([] { ApplyParamSettings({"line.canny_low"}, {}); }),
             "--set: line.canny_low: expected NAME=VALUE");
 }
 

@@ -8,21 +8,11 @@
 #include "eval/params_file.h"
 #include "renderer/sensor_parameters.h"
 #include "sim/engine/engine.h"
+#include "tests/input_error_message.h"
 #include "tests/sim/vwc_process.h"
 
 namespace vwc::sim {
 namespace {
-
-// The message of what `f` throws ("" when nothing).
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(ParamsCommand, JsonListsTheRegistry) {
   const Result r = RunVwc("params --json");
@@ -44,9 +34,9 @@ TEST(ParamsCommand, FileSetAndWindowRefuseWithTheSameMessage) {
   // y_filter_m above the device (§4.3.3: the filter lies below it): one message everywhere
   const std::string message = "ransac.y_filter_m: must be between -3 and 0, got 0.5";
   const std::string file =
-      ErrorOf([] { eval::ParsePipelineParams("ransac:\n  y_filter_m: 0.5\n", "p.yaml"); });
+      MessageOf([] { eval::ParsePipelineParams("ransac:\n  y_filter_m: 0.5\n", "p.yaml"); });
   EXPECT_EQ(file, "p.yaml:2:15: " + message);  // the value's line and column
-  EXPECT_EQ(ErrorOf([] { eval::ApplyParamSettings({"ransac.y_filter_m=0.5"}, {}); }),
+  EXPECT_EQ(MessageOf([] { eval::ApplyParamSettings({"ransac.y_filter_m=0.5"}, {}); }),
             "--set: " + message);
   core::PipelineParams params;
   EXPECT_EQ(window::SetParamField(params, "ransac.y_filter_m", 0.5), message);
