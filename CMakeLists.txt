@@ -50,6 +50,10 @@ add_library(vwc_core
   core/sensor_frame.cpp
   core/adaptive_ground.cpp
   core/ground_detection.cpp
+  core/method_registry.cpp
+  core/methods/combined.cpp
+  core/methods/vdisparity.cpp
+  core/methods/ransac.cpp
   core/plane_model.cpp
   core/least_squares_plane.cpp
   core/pipeline.cpp
@@ -213,6 +217,7 @@ add_library(vwc_cli
   sim/cli/commands_audio.cpp
   sim/cli/commands_bench.cpp
   sim/cli/commands_eval.cpp
+  sim/cli/commands_methods.cpp
   sim/cli/commands_render.cpp
   sim/cli/commands_run.cpp
   sim/cli/commands_scenes.cpp
@@ -298,6 +303,7 @@ vwc_test_suite(vwc_core_tests LIBS vwc_core ${PCL_SEGMENTATION_LIBRARIES} SOURCE
   tests/core/intrinsics_test.cpp
   tests/core/dependency_test.cpp
   tests/core/ground_detection_test.cpp
+  tests/core/method_registry_test.cpp
   tests/core/adaptive_ground_test.cpp
   tests/core/polar_histogram_test.cpp
   tests/core/warnings_test.cpp
@@ -334,6 +340,7 @@ vwc_test_suite(vwc_sim_tests LIBS vwc_cli nlohmann_json::nlohmann_json PkgConfig
   tests/sim/hostile_input_crash_test.cpp
   tests/sim/hostile_input_output_test.cpp
   tests/sim/hostile_input_message_test.cpp
+  tests/sim/methods_command_test.cpp
   tests/sim/rooms_test.cpp
   tests/sim/params_command_test.cpp
   tests/sim/docs_test.cpp

@@ -444,7 +444,7 @@ struct Engine::Device {
   eval::RayTable rays;
   std::shared_ptr<const SceneGeometry> geometry;
   core::PipelineParams defaults, params;
-  core::FloorTracker tracker;
+  core::MethodState method_state;  // what the method carries between frames (adaptive)
   std::unique_ptr<core::TactileWarning> tactile;
   BurstSink sink;
   std::unique_ptr<core::AcousticWarning> acoustic;
@@ -690,7 +690,7 @@ void Engine::ConfigureWarnings(const Controls& c, bool restart) {
 void Engine::ConfigureParams(const Controls& c, bool restart) {
   Device& d = *device_;
   // the method's parameters for this camera, then the fields set by hand
-  if (restart || c.method != d.method || c.window_mode != d.window_mode) d.tracker.Reset();
+  if (restart || c.method != d.method || c.window_mode != d.window_mode) d.method_state.Reset();
   if (d.frames) {
     d.defaults = PipelineParamsFor(c.method, *frames_, c.window_mode);  // as `vwc run DIR`
   } else {
@@ -762,7 +762,7 @@ void Engine::RunFrame(const Controls& c) {
   f.truth = eval::MakeFrameTruth(d.frames ? f.sim.frame : eval::TruePoseOf(f.sim), f.sim.truth,
                                  d.rays, d.profile.max_range_m, d.params.cph, f.protocol);
   // 3. the pipeline (§3.2, §3.3), scored
-  f.result = core::RunPipeline(f.sim.frame, d.params, &d.tracker);
+  f.result = core::RunPipeline(f.sim.frame, d.params, &d.method_state);
   f.score = eval::ScoreFrame(f.result, f.truth, d.params.cph, f.protocol);
   // 4. the device's runtime: the warnings given until the next frame comes (§3.4)
   RunWarnings(c, f);
@@ -913,6 +913,7 @@ EngineStatus Engine::StatusOf(const Controls& c) const {
   st.frames = d.next_index;
   st.realtime_factor = d.work_s > 0 ? d.next_index * kPeriodS / d.work_s : 0;
   st.method = c.method;
+  st.methods = core::MethodNames();
   st.window_mode = c.window_mode;
   st.timing = c.timing;
   st.seed = c.seed;
