@@ -79,20 +79,20 @@ struct LineSearchParams {
   CountScaling scaling = CountScaling::kLog;  // vwc tune (docs/methods-and-tuning.md, "The
                                               //   thesis method's open choices"): raw finds no
                                               //   line on sparse floors
-  double k = 0.1478;                   // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
-  double d_deg = 163.223;              // Eq. 3.1 offset (§3.1)
-  double window_deg = 1.0;             // accepted deviation from Eq. 3.1 (§3.1)
-  double min_height_m = 0.8;           // floor at least 0.8 m below the device (§3.1)
-  double max_height_m = 1.3;           // and at most 1.3 m (§3.1)
-  double border_tolerance_bins = 6.0;  // slack on the border crossings (noise, rounding)
-  double geometric_margin_deg = 0.5;   // slack on the geometric window
+  double k = 0.1478;                          // Eq. 3.1 slope, fitted on the Phab 2 Pro (§3.1)
+  double d_deg = 163.223;                     // Eq. 3.1 offset (§3.1)
+  double window_deg = 1.0;                    // accepted deviation from Eq. 3.1 (§3.1)
+  double min_height_m = 0.8;                  // floor at least 0.8 m below the device (§3.1)
+  double max_height_m = 1.3;                  // and at most 1.3 m (§3.1)
+  double border_tolerance_bins = 6.0;         // slack on the border crossings (noise, rounding)
+  double geometric_margin_deg = 0.5;          // slack on the geometric window
   double canny_low = 10;   // Canny hysteresis thresholds on the scaled v-disparity image (not
   double canny_high = 29;  //   given in the thesis; vwc tune trial 11 of 16, search seed 1)
   double hough_votes_per_row = 0.2092;  // minimum Hough votes as a fraction of the image rows
                                         //   (47 of the Phab 2 Pro's 224; not given in the
                                         //   thesis; vwc tune trial 11: 0.20917)
-  double hough_rho_px = 1.0;           // accumulator resolution in rho
-  double hough_theta_deg = 0.25;       // accumulator resolution in theta
+  double hough_rho_px = 1.0;            // accumulator resolution in rho
+  double hough_theta_deg = 0.25;        // accumulator resolution in theta
 };
 
 // A line in OpenCV's (rho, theta) convention over the v-disparity image (x = disparity index,

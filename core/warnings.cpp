@@ -55,10 +55,14 @@ double HeadingDeg(const Eigen::Vector3d& forward_gl) {
 
 std::string_view HazardKindName(HazardKind kind) {
   switch (kind) {
-    case HazardKind::kNone: return "none";
-    case HazardKind::kDrop: return "drop";
-    case HazardKind::kStepUp: return "step_up";
-    case HazardKind::kUnknownGap: return "unknown_gap";
+    case HazardKind::kNone:
+      return "none";
+    case HazardKind::kDrop:
+      return "drop";
+    case HazardKind::kStepUp:
+      return "step_up";
+    case HazardKind::kUnknownGap:
+      return "unknown_gap";
   }
   return "none";
 }

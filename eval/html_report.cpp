@@ -128,8 +128,7 @@ std::string TimingCells(const Counts& c) {
 std::string HazardCells(const Counts& c) {
   const HazardFigures f = FiguresOf(c.hazard);
   std::string row;
-  for (const std::optional<double>& x : {f.recall, f.false_rate})
-    row += "<td>" + Opt(x) + "</td>";
+  for (const std::optional<double>& x : {f.recall, f.false_rate}) row += "<td>" + Opt(x) + "</td>";
   row += "<td>" + std::to_string(c.hazard.approaches_warned) + " / " +
          std::to_string(c.hazard.approaches) + "</td><td>" + std::to_string(c.hazard.goal_met) +
          " / " + std::to_string(c.hazard.goal_approaches) + "</td>";
@@ -577,9 +576,10 @@ std::string CphSvg(const WorstFrame& w, int size_px) {
 std::string ReportHtml(const Report& r) {
   return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vwc eval report</title>" +
          std::string(kStyle) + "</head><body>\n" + Header(r) + SummaryTable(r) + ClaimsTable(r) +
-         Charts(r) + SceneTable(r) + TimingTable(r) + HazardTable(r) + StageTables(r) + WorstFrames(r) +
-         RealSection(r) + SensorValidationTables(r) + SensorAblationTable(r) + Protocol(r) +
-         "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) + "</pre>\n</body></html>\n";
+         Charts(r) + SceneTable(r) + TimingTable(r) + HazardTable(r) + StageTables(r) +
+         WorstFrames(r) + RealSection(r) + SensorValidationTables(r) + SensorAblationTable(r) +
+         Protocol(r) + "<h2>Parameters</h2>\n<pre>" + Escape(r.params.dump(2)) +
+         "</pre>\n</body></html>\n";
 }
 
 }  // namespace vwc::eval

@@ -170,9 +170,9 @@ UnitResult RunUnit(const scenes::Scene& scene, std::uint64_t seed, const EvalOpt
     // render once, then the truth the methods are scored against
     const renderer::SimFrame f = sim.Frame(i);
     const core::SensorFrame true_pose = TruePoseOf(f);
-    const FrameTruth truth = MakeFrameTruth(true_pose, f.truth, rays, profile.max_range_m,
-                                            o.pipeline.cph, o.protocol,
-                                            UserFloorZ(hazard_map, true_pose));
+    const FrameTruth truth =
+        MakeFrameTruth(true_pose, f.truth, rays, profile.max_range_m, o.pipeline.cph, o.protocol,
+                       UserFloorZ(hazard_map, true_pose));
     truth_series.push_back({f.frame.timestamp_s, truth.asks_warning, truth.front_m});
     const auto [hazard_truth, hazard_lenient] = TrueHazardsOf(hazard_map, f, truth, o);
     end_s = f.frame.timestamp_s + kPeriodS;

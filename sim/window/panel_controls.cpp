@@ -67,8 +67,7 @@ void DrawSceneSection(const Snapshot& s, UiState& ui, Host& host) {
 void DrawDeviceSection(const EngineStatus& st, Host& host) {
   if (!ImGui::CollapsingHeader("Device", ImGuiTreeNodeFlags_DefaultOpen)) return;
   std::string chosen;
-  if (Combo("method", st.method, st.methods, chosen))
-    host.SetMethod(chosen);
+  if (Combo("method", st.method, st.methods, chosen)) host.SetMethod(chosen);
   if (Combo("window", st.window_mode, {"", "thesis", "geometric"}, chosen))
     host.SetWindowMode(chosen);
   if (Combo("timing", st.timing, {"phab2pro", "desktop", "zero"}, chosen)) host.SetTiming(chosen);

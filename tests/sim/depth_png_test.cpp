@@ -120,7 +120,7 @@ TEST(DepthPng, AnInterlacedImageGivesTheSameValues) {
       sim::Gray16PngWith(3, 2, kStored, nullptr, [](png_structp p, png_infop i) {
         png_set_IHDR(p, i, 3, 2, 16, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_ADAM7,
                      PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-          });
+      });
   EXPECT_EQ(Decoded(adam7).values, kStored);  // as written
 }
 

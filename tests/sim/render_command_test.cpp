@@ -83,7 +83,7 @@ TEST(RenderCommand, WritesFramesThatReadBack) {
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(ReadAll(dir / "frames" / "frames.json"));
   EXPECT_EQ(j["scene"], "small_test");
-  ASSERT_EQ(j["frames"].size(), 5u);  // 1 s at 5 FPS
+  ASSERT_EQ(j["frames"].size(), 5u);                                 // 1 s at 5 FPS
   EXPECT_DOUBLE_EQ(j["frames"][1]["timestamp"].get<double>(), 0.2);  // 0.2 s steps (§3.1)
   for (const char* key : {"cloud", "truth", "depth", "truth_depth", "labels", "objects"})
     EXPECT_TRUE(fs::exists(dir / "frames" / j["frames"][0][key].get<std::string>())) << key;
@@ -99,10 +99,14 @@ TEST(RenderCommand, SameSeedSameBytesOtherSeedOtherNoise) {
   const fs::path dir = TempDir("determinism");
   const fs::path scene = WriteScene(dir, kSmallScene);
   for (const char* run : {"a", "b"})
-    ASSERT_EQ(RunVwc("render " + scene.string() + " --frames 2 --seed 7 --out " +
-                     (dir / run).string()).status, 0);
-  ASSERT_EQ(RunVwc("render " + scene.string() + " --frames 2 --seed 8 --out " +
-                   (dir / "c").string()).status, 0);
+    ASSERT_EQ(
+        RunVwc("render " + scene.string() + " --frames 2 --seed 7 --out " + (dir / run).string())
+            .status,
+        0);
+  ASSERT_EQ(
+      RunVwc("render " + scene.string() + " --frames 2 --seed 8 --out " + (dir / "c").string())
+          .status,
+      0);
   for (const char* f : {"frames.json", "cloud_0001.pcd", "truth_0001.pcd", "depth_0001.png"})
     EXPECT_EQ(ReadAll(dir / "a" / f), ReadAll(dir / "b" / f)) << f;
   EXPECT_NE(ReadAll(dir / "a" / "cloud_0001.pcd"), ReadAll(dir / "c" / "cloud_0001.pcd"));
@@ -122,7 +126,8 @@ TEST(RenderCommand, BrokenSceneFileFailsWithOneMessageAndWritesNothing) {
 
 TEST(RenderCommand, BenchPrintsOneJsonLine) {
   const fs::path dir = TempDir("bench");
-  const Result r = RunVwc("render " + WriteScene(dir, kSmallScene).string() + " --bench --frames 3");
+  const Result r =
+      RunVwc("render " + WriteScene(dir, kSmallScene).string() + " --bench --frames 3");
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   EXPECT_EQ(j["frames"], 3);  // --frames 3

@@ -66,11 +66,12 @@ TEST(RunCommand, OrganizedPcdGetsItsPointsBackLabelled) {
   const fs::path pcd = WritePcd(dir, xyz, g.width, g.height, true);
   // pitched 15 deg with a 21 deg half field of view: the top rows look above the horizon
   const std::string gravity = Gravity(15, 9.81);
-  const Result r = RunVwc("run --cloud " + pcd.string() + " --intrinsics 60,60,31.5,23.5 --gravity " +
-                          gravity + " --out " + (dir / "out").string());
+  const Result r =
+      RunVwc("run --cloud " + pcd.string() + " --intrinsics 60,60,31.5,23.5 --gravity " + gravity +
+             " --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const PcdData out = ReadPcd(dir / "out" / "organized_labelled.pcd");
-  EXPECT_EQ(out.width, 64u);   // the input's grid is kept
+  EXPECT_EQ(out.width, 64u);  // the input's grid is kept
   EXPECT_EQ(out.height, 48u);
   ASSERT_TRUE(out.Has("label") && out.Has("intensity"));  // every input field, plus the label
   int floor = 0, none = 0, obstacle = 0;
@@ -154,8 +155,9 @@ TEST(RunCommand, BadIntrinsicsFailWithOneMessageAndNoOutput) {
   const fs::path dir = TempDir("run_bad");
   const Grid g;
   const fs::path pcd = WritePcd(dir, FloorGrid(g, 40, 1.0), g.width, g.height, true);
-  const Result r = RunVwc("run --cloud " + pcd.string() + " --intrinsics 60,abc,31.5,23.5 --gravity 0,1,0 --out " +
-                          (dir / "out").string());
+  const Result r =
+      RunVwc("run --cloud " + pcd.string() +
+             " --intrinsics 60,abc,31.5,23.5 --gravity 0,1,0 --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 1);  // DESIGN.md: exit 1 on bad input
   EXPECT_NE(r.output.find("--intrinsics"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
@@ -164,8 +166,9 @@ TEST(RunCommand, BadIntrinsicsFailWithOneMessageAndNoOutput) {
 TEST(RunCommand, CorruptPcdNamesTheFile) {
   const fs::path dir = TempDir("run_corrupt");
   std::ofstream(dir / "junk.pcd") << "not a point cloud\n";
-  const Result r = RunVwc("run --cloud " + (dir / "junk.pcd").string() +
-                          " --intrinsics 60,60,31.5,23.5 --gravity 0,1,0 --out " + (dir / "out").string());
+  const Result r =
+      RunVwc("run --cloud " + (dir / "junk.pcd").string() +
+             " --intrinsics 60,60,31.5,23.5 --gravity 0,1,0 --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("junk.pcd"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
