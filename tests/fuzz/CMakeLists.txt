@@ -71,6 +71,10 @@ add_library(vwc_eval_readers STATIC
   ${VWC_ROOT}/core/plane_model.cpp
   ${VWC_ROOT}/core/least_squares_plane.cpp
   ${VWC_ROOT}/core/pipeline.cpp
+  ${VWC_ROOT}/core/method_registry.cpp
+  ${VWC_ROOT}/core/methods/combined.cpp
+  ${VWC_ROOT}/core/methods/vdisparity.cpp
+  ${VWC_ROOT}/core/methods/ransac.cpp
   ${VWC_ROOT}/core/polar_histogram.cpp
   ${VWC_ROOT}/core/warnings.cpp
   ${VWC_ROOT}/core/hazard.cpp
